@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.22)
+project(robosim VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# Every dependency is a Debian package (scripts/install-deps.sh installs them).
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+
+# Warnings for our code only (third-party headers are included as SYSTEM by their targets).
+add_library(robosim_warnings INTERFACE)
+target_compile_options(robosim_warnings INTERFACE -Wall -Wextra)
+
+# Model files are found relative to the working directory first, then to the source tree.
+add_compile_definitions(ROBOSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(sim)
+add_subdirectory(controllers)
+add_subdirectory(render)
+add_subdirectory(scenarios)
+add_subdirectory(tools)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

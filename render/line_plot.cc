@@ -1,0 +1,124 @@
+#include "render/line_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include <plplot/plplot.h>
+
+namespace robosim::render {
+
+namespace {
+// cmap0 on a white page: 0 background, 1 axes/text, then series colours.
+const int kPalette[][3] = {{255, 255, 255}, {0, 0, 0},     {31, 119, 180}, {214, 39, 40},
+                           {44, 160, 44},   {255, 127, 14}, {148, 103, 189}, {127, 127, 127}};
+constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
+constexpr int kFirstSeriesColour = 2;
+
+// PLplot interprets '#' as an escape character.
+std::string escapeText(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '#') out += "##"; else out += c;
+  }
+  return out;
+}
+// The inside corner of the plot that the data crosses least, for the legend.
+PLINT legendCorner(const PlotSpec& spec, double xmin, double xmax, double ymin, double ymax) {
+  const PLINT corners[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
+                            PL_POSITION_TOP | PL_POSITION_LEFT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+  long hits[4] = {0, 0, 0, 0};
+  for (const auto& s : spec.series) {
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      const double u = (s.x[i] - xmin) / (xmax - xmin), v = (s.y[i] - ymin) / (ymax - ymin);
+      const bool right = u > 0.55, left = u < 0.45, top = v > 0.6, bottom = v < 0.4;
+      hits[0] += right && top;
+      hits[1] += right && bottom;
+      hits[2] += left && top;
+      hits[3] += left && bottom;
+    }
+  }
+  int best = 0;
+  for (int i = 1; i < 4; ++i) {
+    if (hits[i] < hits[best]) best = i;
+  }
+  return corners[best];
+}
+
+}  // namespace
+
+void writeLinePlot(const std::string& path, const PlotSpec& spec) {
+  if (spec.series.empty()) throw std::invalid_argument("plot " + path + " has no series");
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (const auto& s : spec.series) {
+    if (s.x.size() != s.y.size()) throw std::invalid_argument("plot series '" + s.label + "': |x| != |y|");
+    for (size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      xmin = std::min(xmin, s.x[i]);
+      xmax = std::max(xmax, s.x[i]);
+      ymin = std::min(ymin, s.y[i]);
+      ymax = std::max(ymax, s.y[i]);
+    }
+  }
+  if (!(xmax >= xmin)) throw std::invalid_argument("plot " + path + " has no finite data");
+  if (xmax == xmin) xmax = xmin + 1;
+  const double pad = (ymax > ymin ? 0.06 * (ymax - ymin) : std::max(1e-9, 0.1 * std::abs(ymax)) + 1e-9);
+  ymin -= pad;
+  ymax += pad;
+
+  {  // PLplot reports a bad output path only by exiting: check first.
+    std::ofstream probe(path);
+    if (!probe) throw std::runtime_error("cannot write " + path);
+  }
+  PLINT stream;
+  plmkstrm(&stream);
+  plsdev("pngcairo");
+  plsfnam(path.c_str());
+  char geometry[32];
+  std::snprintf(geometry, sizeof(geometry), "%dx%d", spec.width, spec.height);
+  plsetopt("geometry", geometry);
+  plscmap0n(kPaletteSize);
+  for (int i = 0; i < kPaletteSize; ++i) plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
+  plinit();
+  pladv(0);
+  plvpor(0.11, 0.96, 0.11, 0.91);
+  plwind(xmin, xmax, ymin, ymax);
+  plcol0(7);
+  plwidth(0.5);
+  pllsty(2);
+  plbox("g", 0, 0, "g", 0, 0);  // light grid first, axes on top
+  pllsty(1);
+  plcol0(1);
+  plwidth(1.0);
+  plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+  pllab(escapeText(spec.xlabel).c_str(), escapeText(spec.ylabel).c_str(), escapeText(spec.title).c_str());
+
+  const int n = static_cast<int>(spec.series.size());
+  std::vector<PLINT> opts(n, PL_LEGEND_LINE), colours(n), styles(n), text_colours(n, 1);
+  std::vector<PLFLT> widths(n, 2.0);
+  std::vector<std::string> labels(n);
+  std::vector<const char*> label_ptrs(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& s = spec.series[i];
+    const int slot = s.colour >= 0 ? s.colour : i;
+    colours[i] = kFirstSeriesColour + slot % (kPaletteSize - kFirstSeriesColour);
+    styles[i] = s.dashed ? 3 : 1;
+    plcol0(colours[i]);
+    pllsty(styles[i]);
+    plwidth(widths[i]);
+    plline(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
+    labels[i] = escapeText(s.label);
+    label_ptrs[i] = labels[i].c_str();
+  }
+  pllsty(1);
+  PLFLT legend_w, legend_h;
+  pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           legendCorner(spec, xmin, xmax, ymin, ymax) | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opts.data(),
+           1.0, 0.9, 1.8, 0.0, text_colours.data(), label_ptrs.data(), nullptr, nullptr, nullptr, nullptr,
+           colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
+  plend1();
+}
+
+}  // namespace robosim::render

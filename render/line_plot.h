@@ -1,0 +1,27 @@
+// Line plots against time as PNG files, drawn by PLplot (pngcairo driver).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace robosim::render {
+
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;
+  bool dashed = false;
+  int colour = -1;  // palette index 0.. (blue, red, green, orange, purple, grey); -1 = by order
+};
+
+struct PlotSpec {
+  std::string title;
+  std::string xlabel;  // with unit, e.g. "t [s]"
+  std::string ylabel;  // with unit
+  std::vector<PlotSeries> series;
+  int width = 960, height = 600;
+};
+
+// Throws std::runtime_error if the plot cannot be written.
+void writeLinePlot(const std::string& path, const PlotSpec& spec);
+
+}  // namespace robosim::render

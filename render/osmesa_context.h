@@ -1,0 +1,23 @@
+// Offscreen OpenGL context (Mesa OSMesa, software). MuJoCo's glad finds OSMesa's
+// symbols in the process; libEGL must not be loaded (glad would pick EGL first).
+#pragma once
+
+#include <vector>
+
+namespace robosim::render {
+
+class OsmesaContext {
+ public:
+  // Creates and makes current an RGBA context with a depth buffer of width x height.
+  // Throws std::runtime_error if Mesa cannot create it.
+  OsmesaContext(int width, int height);
+  ~OsmesaContext();
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
+
+ private:
+  void* ctx_ = nullptr;  // OSMesaContext
+  std::vector<unsigned char> buffer_;
+};
+
+}  // namespace robosim::render

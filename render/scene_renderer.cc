@@ -1,0 +1,112 @@
+#include "render/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+namespace robosim::render {
+
+namespace {
+constexpr int kMaxGeoms = 6000;
+constexpr int kMaxLineSegments = 300;  // per polyline; longer ones are subsampled
+}  // namespace
+
+SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
+    : m_(m), width_(width), height_(height), gl_(width, height), model_copy_(mj_copyModel(nullptr, m)) {
+  // The offscreen framebuffer takes its size from the model's visual settings.
+  model_copy_->vis.global.offwidth = width;
+  model_copy_->vis.global.offheight = height;
+  d_.reset(mj_makeData(model_copy_.get()));
+  mjv_defaultScene(&scn_);
+  mjv_defaultCamera(&cam_);
+  mjv_defaultOption(&opt_);
+  mjr_defaultContext(&con_);
+  mjv_makeScene(model_copy_.get(), &scn_, kMaxGeoms);
+  mjr_makeContext(model_copy_.get(), &con_, mjFONTSCALE_150);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  if (con_.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&con_);
+    mjv_freeScene(&scn_);
+    throw std::runtime_error("MuJoCo: offscreen framebuffer unavailable in this OpenGL context");
+  }
+  opt_.frame = mjFRAME_NONE;
+  flipped_.resize(static_cast<size_t>(width) * height * 3);
+}
+
+SceneRenderer::~SceneRenderer() {
+  mjr_freeContext(&con_);
+  mjv_freeScene(&scn_);
+}
+
+void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, bool top_down) {
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(-0.5), hi = Eigen::Vector3d::Constant(0.5);
+  if (!points.empty()) {
+    lo = hi = points.front();
+    for (const auto& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  const Eigen::Vector3d centre = (lo + hi) / 2, extent = (hi - lo).cwiseMax(0.5);
+  const double aspect = static_cast<double>(width_) / height_;
+  const double half_fovy = 0.5 * model_copy_->vis.global.fovy * M_PI / 180.0;
+  cam_.type = mjCAMERA_FREE;
+  for (int i = 0; i < 3; ++i) cam_.lookat[i] = centre[i];
+  if (top_down) {
+    // Looking straight down with world +y up in the image and +x to the right.
+    const double half = 0.5 * std::max(extent.y(), extent.x() / aspect) * 1.15;
+    cam_.azimuth = 90;
+    cam_.elevation = -90;
+    cam_.distance = half / std::tan(half_fovy) + extent.z();
+  } else {
+    const double half = 0.5 * extent.norm() * 1.1;
+    cam_.azimuth = 135;
+    cam_.elevation = -25;
+    cam_.distance = half / std::tan(half_fovy);
+  }
+}
+
+void SceneRenderer::addLine(const Polyline& line) {
+  const size_t n = line.points_W.size();
+  if (n < 2) return;
+  const size_t stride = std::max<size_t>(1, (n - 1 + kMaxLineSegments - 1) / kMaxLineSegments);
+  size_t prev = 0;
+  for (size_t i = stride; prev + 1 < n; i += stride) {
+    const size_t cur = std::min(i, n - 1);
+    if (scn_.ngeom >= scn_.maxgeom) return;
+    mjvGeom* g = scn_.geoms + scn_.ngeom;
+    mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, line.rgba.data());
+    const auto& a = line.points_W[prev];
+    const auto& b = line.points_W[cur];
+    mjv_makeConnector(g, mjGEOM_CAPSULE, line.width_m, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+    g->category = mjCAT_DECOR;
+    g->emission = 0.4f;
+    scn_.ngeom++;
+    prev = cur;
+  }
+}
+
+void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& lines, const std::string& hud_labels,
+                           const std::string& hud_values, const std::string& caption,
+                           std::vector<unsigned char>& rgb) {
+  mjModel* m = model_copy_.get();
+  mjData* d = d_.get();
+  std::memcpy(d->qpos, qpos, sizeof(mjtNum) * m->nq);
+  mj_forward(m, d);
+  mjv_updateScene(m, d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  for (const auto& line : lines) addLine(line);
+  const mjrRect viewport{0, 0, width_, height_};
+  mjr_render(viewport, &scn_, &con_);
+  if (!hud_labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, hud_labels.c_str(), hud_values.c_str(), &con_);
+  if (!caption.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, caption.c_str(), nullptr, &con_);
+  mjr_readPixels(flipped_.data(), nullptr, viewport, &con_);
+  // mjr_readPixels returns the bottom row first.
+  rgb.resize(flipped_.size());
+  const size_t row = static_cast<size_t>(width_) * 3;
+  for (int y = 0; y < height_; ++y) {
+    std::memcpy(rgb.data() + y * row, flipped_.data() + (height_ - 1 - y) * row, row);
+  }
+}
+
+}  // namespace robosim::render

@@ -1,0 +1,59 @@
+// Renders a MuJoCo model offscreen with overlays: polylines drawn in the scene (desired
+// path, end-effector trace) and a text HUD. One OSMesa context per renderer.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <mujoco/mujoco.h>
+
+#include "render/osmesa_context.h"
+#include "sim/model_loader.h"
+
+namespace robosim::render {
+
+struct Polyline {
+  std::vector<Eigen::Vector3d> points_W;  // world [m]
+  std::array<float, 4> rgba{0.1f, 0.6f, 0.2f, 1.0f};
+  double width_m = 0.02;                  // drawn as capsules of this radius
+};
+
+class SceneRenderer {
+ public:
+  // m: model to draw (not owned). width, height in pixels. Throws std::runtime_error.
+  SceneRenderer(const mjModel* m, int width, int height);
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // Sets a free camera that keeps every point in view: from above (top_down) for
+  // planar robots moving on a horizontal plane, else from an oblique angle.
+  void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down);
+
+  // Draws the model at qpos (nq) with the lines and a HUD (two text columns:
+  // labels and values, one line each). rgb: width x height x 3, top row first.
+  void render(const double* qpos, const std::vector<Polyline>& lines, const std::string& hud_labels,
+              const std::string& hud_values, const std::string& caption, std::vector<unsigned char>& rgb);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+
+ private:
+  void addLine(const Polyline& line);
+
+  const mjModel* m_;
+  int width_, height_;
+  OsmesaContext gl_;
+  sim::ModelPtr model_copy_;  // with the offscreen buffer size set for this renderer
+  sim::DataPtr d_;
+  mjvScene scn_;
+  mjvCamera cam_;
+  mjvOption opt_;
+  mjrContext con_;
+  std::vector<unsigned char> flipped_;
+};
+
+}  // namespace robosim::render

@@ -1,0 +1,44 @@
+// Loading MJCF and URDF models with errors a user can act on.
+#pragma once
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+namespace robosim::sim {
+
+// Bad user input about a model: missing file, malformed XML, unknown body, bad value.
+// Scenario binaries map it to exit code 2.
+class ModelError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Returns `path` if it exists relative to the working directory, else the same path
+// under the source tree (so binaries work from any directory). Throws ModelError
+// naming both places when neither exists.
+std::string resolveModelPath(const std::string& path);
+
+// Loads an MJCF (.xml) or URDF (.urdf) file. Throws ModelError with MuJoCo's
+// message (which carries the XML line) prefixed by the file name.
+ModelPtr loadModel(const std::string& path);
+
+// Loads a model from XML text (tests embed small models this way).
+ModelPtr loadModelFromString(const std::string& xml, const std::string& name = "model.xml");
+
+// Installs MuJoCo error/warning handlers once per process: errors become
+// std::runtime_error instead of exit(), warnings go to stderr.
+void installMujocoHandlers();
+
+}  // namespace robosim::sim

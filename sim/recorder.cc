@@ -1,0 +1,50 @@
+#include "sim/recorder.h"
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace robosim::sim {
+
+Recorder::Recorder(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+
+void Recorder::addRow(const std::vector<double>& values) {
+  if (values.size() != columns_.size()) {
+    throw std::invalid_argument("recorder row has " + std::to_string(values.size()) + " values, expected " +
+                                std::to_string(columns_.size()));
+  }
+  data_.insert(data_.end(), values.begin(), values.end());
+}
+
+size_t Recorder::column(const std::string& name) const {
+  for (size_t i = 0; i < columns_.size(); ++i) {
+    if (columns_[i] == name) return i;
+  }
+  throw std::out_of_range("log has no column '" + name + "'");
+}
+
+std::vector<double> Recorder::series(const std::string& name) const {
+  const size_t c = column(name);
+  std::vector<double> out(rows());
+  for (size_t r = 0; r < out.size(); ++r) out[r] = at(r, c);
+  return out;
+}
+
+void Recorder::writeCsv(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  for (size_t i = 0; i < columns_.size(); ++i) f << (i ? "," : "") << columns_[i];
+  f << "\n";
+  char buf[32];
+  for (size_t r = 0; r < rows(); ++r) {
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      std::snprintf(buf, sizeof(buf), "%.17g", at(r, c));
+      f << (c ? "," : "") << buf;
+    }
+    f << "\n";
+  }
+  f.flush();
+  if (!f) throw std::runtime_error("error while writing " + path);
+}
+
+}  // namespace robosim::sim

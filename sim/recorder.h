@@ -1,0 +1,32 @@
+// Time series of a run (one row per control step), written as log.csv.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace robosim::sim {
+
+class Recorder {
+ public:
+  explicit Recorder(std::vector<std::string> columns);
+
+  void reserve(size_t rows) { data_.reserve(rows * columns_.size()); }
+  // values: one per column, in column order.
+  void addRow(const std::vector<double>& values);
+
+  size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
+  const std::vector<std::string>& columns() const { return columns_; }
+  // Index of a column; throws std::out_of_range naming it if absent.
+  size_t column(const std::string& name) const;
+  double at(size_t row, size_t col) const { return data_[row * columns_.size() + col]; }
+  std::vector<double> series(const std::string& name) const;
+
+  // CSV with a header row; full double round-trip precision.
+  void writeCsv(const std::string& path) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> data_;  // row-major (rows x columns)
+};
+
+}  // namespace robosim::sim
