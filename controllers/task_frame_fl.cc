@@ -30,6 +30,7 @@ TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
                                 ", |kd| = " + sz(p_.kd.size()) + ", m = " + sz(m_));
   }
   if (!p_.kp.allFinite() || !p_.kd.allFinite()) throw std::invalid_argument("task_frame_fl: gains must be finite");
+  if (!(p_.min_singular_value > 0)) throw std::invalid_argument("task_frame_fl: min_singular_value must be > 0");
   if (!p_.reference) throw std::invalid_argument("task_frame_fl: no reference trajectory");
   if (p_.reference->dim() != m_) {
     throw std::invalid_argument("task_frame_fl: reference has dimension " + sz(p_.reference->dim()) +
@@ -47,7 +48,9 @@ void TaskFrameFL::reset(const Observation& first) {
   }
   J_.setZero(m_, nv);
   aq_.setZero(nv);
+  JtJ_.setZero(m_, m_);
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(m_);
+  eig_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m_);
 }
 
 void TaskFrameFL::compute(const Observation& obs, Command& cmd) {
@@ -69,15 +72,16 @@ void TaskFrameFL::compute(const Observation& obs, Command& cmd) {
   x_.noalias() = p_.R * a_;
   x_ -= jdqd_;
 
-  // Scale-free singularity measure |det J| / prod ||row_i|| in [0, 1].
-  lu_.compute(J_);
-  double rows = 1;
-  for (int i = 0; i < m_; ++i) rows *= J_.row(i).norm();
-  if (!(rows > 0) || std::abs(lu_.determinant()) < 1e-9 * rows) {
+  // sigma_min(J)^2 = smallest eigenvalue of J^T J.
+  JtJ_.noalias() = J_.transpose() * J_;
+  eig_.compute(JtJ_, Eigen::EigenvaluesOnly);
+  const double smin2 = eig_.eigenvalues()[0];
+  if (!(smin2 >= p_.min_singular_value * p_.min_singular_value)) {
     cmd.failure = "task Jacobian is singular";
     cmd.value.setZero();
     return;
   }
+  lu_.compute(J_);
   aq_ = lu_.solve(x_);
   cmd.value.noalias() = T.M() * aq_;
   cmd.value += T.bias();

@@ -17,6 +17,9 @@
 namespace robosim::controllers {
 
 struct TaskFrameFLParams {
+  // Below this smallest singular value of the task Jacobian [m/rad or m/m] the command
+  // would be unbounded: compute() reports a singularity instead.
+  double min_singular_value = 1e-6;
   // World coordinates of the controller model's point forming the task: {0, 1} = (x, y).
   std::vector<int> task_axes;
   // (m x m) orthonormal; column i = task axis i in world (task) coordinates.
@@ -44,7 +47,9 @@ class TaskFrameFL final : public Controller {
   int m_;
   Eigen::VectorXd pd_, vd_, ad_, pos_, vel_, e_, ed_, eR_, edR_, a_, x_, aq_, jdqd_;
   Eigen::MatrixXd J_;
+  Eigen::MatrixXd JtJ_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
 };
 
 }  // namespace robosim::controllers

@@ -108,7 +108,6 @@ class RpTaskFrameFL final : public Scenario {
     opt_.control_period_s = p.number("control_period");
     sim_ = std::make_unique<sim::Simulation>(plant_.get(), controller_model_.get(), "ee", *controller_, opt_);
     sim_->setBreakpoints(path_->breakpoints());
-    if (std::abs(q0_[1]) < 1e-9) throw ParamError("q0: q2 = 0 puts the end effector on axis 1, a singularity");
 
     // Closed-form prediction of the task errors from the initial state.
     // The path starts at rest at Pi.

@@ -1,0 +1,114 @@
+// PNG, plots, the offscreen scene and the MP4 encoder, read back with independent decoders
+// (libpng's simplified API, libavformat/libavcodec).
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
+
+#include "render/line_plot.h"
+#include "render/mp4_writer.h"
+#include "render/png_writer.h"
+#include "render/scene_renderer.h"
+#include "sim/model_loader.h"
+
+namespace robosim::render {
+namespace {
+
+std::string tmp(const std::string& name) { return ::testing::TempDir() + "/" + name; }
+
+TEST(Png, RoundTrip) {
+  std::vector<unsigned char> rgb(8 * 4 * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = static_cast<unsigned char>(i * 7);
+  writePng(tmp("a.png"), rgb, 8, 4);
+  int w, h;
+  EXPECT_EQ(readPng(tmp("a.png"), w, h), rgb);
+  EXPECT_EQ(w, 8);
+  EXPECT_EQ(h, 4);
+  EXPECT_THROW(writePng("/nonexistent/dir/a.png", rgb, 8, 4), std::runtime_error);
+}
+
+TEST(LinePlot, WritesAPngOfTheRequestedSize) {
+  PlotSpec spec;
+  spec.title = "test";
+  spec.xlabel = "t [s]";
+  spec.ylabel = "e [m]";
+  PlotSeries s{"sin", {}, {}};
+  for (int i = 0; i < 100; ++i) {
+    s.x.push_back(i * 0.01);
+    s.y.push_back(std::sin(i * 0.1));
+  }
+  spec.series = {s};
+  spec.width = 400;
+  spec.height = 300;
+  writeLinePlot(tmp("plot.png"), spec);
+  int w, h;
+  const auto rgb = readPng(tmp("plot.png"), w, h);
+  EXPECT_EQ(w, 400);
+  EXPECT_EQ(h, 300);
+  size_t dark = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) dark += rgb[i] < 100;
+  EXPECT_GT(dark, 500u) << "axes, labels and the curve are drawn";
+  EXPECT_THROW(writeLinePlot("/nonexistent/dir/p.png", spec), std::runtime_error);
+}
+
+TEST(SceneRenderer, DrawsTheModelAndLines) {
+  auto m = sim::loadModel("models/rp_planar.xml");
+  SceneRenderer r(m.get(), 320, 240);
+  r.frame({Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)}, true);
+  std::vector<unsigned char> rgb;
+  const double q[2] = {0.5, 2.0};
+  Polyline line;
+  line.points_W = {Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)};
+  r.render(q, {line}, "t", "0.0", "caption", rgb);
+  ASSERT_EQ(rgb.size(), 320u * 240u * 3u);
+  size_t green = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) green += rgb[i + 1] > 150 && rgb[i] < 100 && rgb[i + 2] < 100;
+  EXPECT_GT(green, 100u) << "the green path is visible";
+}
+
+TEST(Mp4Writer, ProducesH264Yuv420pWithEveryFrame) {
+  const std::string path = tmp("v.mp4");
+  {
+    Mp4Writer w(path, 64, 48, 25);
+    std::vector<unsigned char> rgb(64 * 48 * 3);
+    for (int k = 0; k < 50; ++k) {
+      std::fill(rgb.begin(), rgb.end(), static_cast<unsigned char>(k * 5));
+      w.addFrame(rgb);
+    }
+    w.finalize();
+    EXPECT_EQ(w.framesWritten(), 50);
+  }
+  AVFormatContext* fmt = nullptr;
+  ASSERT_EQ(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), 0);
+  ASSERT_GE(avformat_find_stream_info(fmt, nullptr), 0);
+  ASSERT_EQ(fmt->nb_streams, 1u);
+  const AVCodecParameters* par = fmt->streams[0]->codecpar;
+  EXPECT_EQ(par->codec_id, AV_CODEC_ID_H264);
+  EXPECT_EQ(par->format, AV_PIX_FMT_YUV420P);
+  EXPECT_EQ(par->width, 64);
+  EXPECT_EQ(fmt->streams[0]->nb_frames, 50);
+  EXPECT_NEAR(fmt->duration / static_cast<double>(AV_TIME_BASE), 2.0, 0.05);
+  avformat_close_input(&fmt);
+  EXPECT_THROW(Mp4Writer(tmp("odd.mp4"), 63, 48, 25), std::invalid_argument);
+}
+
+TEST(Mp4Writer, DestructorFinalizesAPlayableFile) {
+  const std::string path = tmp("partial.mp4");
+  {
+    Mp4Writer w(path, 64, 48, 10);
+    std::vector<unsigned char> rgb(64 * 48 * 3, 128);
+    for (int k = 0; k < 5; ++k) w.addFrame(rgb);
+  }  // e.g. an exception unwound past the writer
+  AVFormatContext* fmt = nullptr;
+  ASSERT_EQ(avformat_open_input(&fmt, path.c_str(), nullptr, nullptr), 0);
+  ASSERT_GE(avformat_find_stream_info(fmt, nullptr), 0);
+  EXPECT_EQ(fmt->streams[0]->nb_frames, 5);
+  avformat_close_input(&fmt);
+}
+
+}  // namespace
+}  // namespace robosim::render
