@@ -1,5 +1,6 @@
 #include "controllers/task_frame_fl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -8,6 +9,28 @@ namespace robosim::controllers {
 
 namespace {
 std::string sz(long v) { return std::to_string(v); }
+
+// Smallest eigenvalue of a symmetric positive semi-definite matrix of size 1..3, in
+// closed form (a general eigensolver costs more than the rest of compute()).
+template <class Mat>
+double smallestEigenvalue(const Mat& A) {
+  const long n = A.rows();
+  if (n == 1) return A(0, 0);
+  if (n == 2) {
+    const double tr = A(0, 0) + A(1, 1), det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
+    return 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4 * det)));
+  }
+  // n == 3: trigonometric solution of the characteristic cubic.
+  const double p1 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
+  const double q = A.trace() / 3;
+  const double p2 = (A(0, 0) - q) * (A(0, 0) - q) + (A(1, 1) - q) * (A(1, 1) - q) + (A(2, 2) - q) * (A(2, 2) - q) + 2 * p1;
+  const double p = std::sqrt(p2 / 6);
+  if (p == 0) return q;
+  Eigen::Matrix3d B = (A - q * Eigen::Matrix3d::Identity()) / p;
+  const double r = std::clamp(B.determinant() / 2, -1.0, 1.0);
+  const double phi = std::acos(r) / 3;
+  return q + 2 * p * std::cos(phi + 2 * M_PI / 3);
+}
 }  // namespace
 
 TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
@@ -36,7 +59,11 @@ TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
     throw std::invalid_argument("task_frame_fl: reference has dimension " + sz(p_.reference->dim()) +
                                 ", the task " + sz(m_));
   }
-  for (auto* v : {&pd_, &vd_, &ad_, &pos_, &vel_, &e_, &ed_, &eR_, &edR_, &a_, &x_, &jdqd_}) v->setZero(m_);
+  for (auto* v : {&pd_, &vd_, &ad_}) v->setZero(m_);
+  for (auto* v : {&pos_, &vel_, &e_, &ed_, &eR_, &edR_, &a_, &x_, &jdqd_}) v->setZero(m_);
+  R_ = p_.R;
+  kp_ = p_.kp;
+  kd_ = p_.kd;
 }
 
 void TaskFrameFL::reset(const Observation& first) {
@@ -49,8 +76,6 @@ void TaskFrameFL::reset(const Observation& first) {
   J_.setZero(m_, nv);
   aq_.setZero(nv);
   JtJ_.setZero(m_, m_);
-  lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(m_);
-  eig_ = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(m_);
 }
 
 void TaskFrameFL::compute(const Observation& obs, Command& cmd) {
@@ -62,28 +87,32 @@ void TaskFrameFL::compute(const Observation& obs, Command& cmd) {
     jdqd_[i] = T.Jdot_qd()[a];
     J_.row(i) = T.J().row(a);
   }
-  vel_.noalias() = J_ * obs.qd;
+  // Small products: coefficient-wise (lazy) evaluation beats the general GEMV kernels.
+  vel_.noalias() = J_.lazyProduct(obs.qd);
   e_ = pd_ - pos_;
   ed_ = vd_ - vel_;
-  eR_.noalias() = p_.R.transpose() * e_;
-  edR_.noalias() = p_.R.transpose() * ed_;
-  a_.noalias() = p_.R.transpose() * ad_;  // R^T p̈_d
-  a_.array() += p_.kd.array() * edR_.array() + p_.kp.array() * eR_.array();
-  x_.noalias() = p_.R * a_;
+  eR_.noalias() = R_.transpose().lazyProduct(e_);
+  edR_.noalias() = R_.transpose().lazyProduct(ed_);
+  a_.noalias() = R_.transpose().lazyProduct(ad_);  // R^T p̈_d
+  a_.array() += kd_.array() * edR_.array() + kp_.array() * eR_.array();
+  x_.noalias() = R_.lazyProduct(a_);
   x_ -= jdqd_;
 
-  // sigma_min(J)^2 = smallest eigenvalue of J^T J.
-  JtJ_.noalias() = J_.transpose() * J_;
-  eig_.compute(JtJ_, Eigen::EigenvaluesOnly);
-  const double smin2 = eig_.eigenvalues()[0];
-  if (!(smin2 >= p_.min_singular_value * p_.min_singular_value)) {
+  JtJ_.noalias() = J_.transpose().lazyProduct(J_);
+  const double smin = p_.min_singular_value;
+  if (!(smallestEigenvalue(JtJ_) >= smin * smin)) {
     cmd.failure = "task Jacobian is singular";
     cmd.value.setZero();
     return;
   }
-  lu_.compute(J_);
-  aq_ = lu_.solve(x_);
-  cmd.value.noalias() = T.M() * aq_;
+  // J is square with m <= 3 rows: fixed-size cofactor inverses are exact and far cheaper
+  // than a general factorization at this size.
+  switch (m_) {
+    case 1: aq_[0] = x_[0] / J_(0, 0); break;
+    case 2: aq_ = Eigen::Matrix2d(J_).inverse() * Eigen::Vector2d(x_); break;
+    default: aq_ = Eigen::Matrix3d(J_).inverse() * Eigen::Vector3d(x_); break;
+  }
+  cmd.value.noalias() = T.M().lazyProduct(aq_);
   cmd.value += T.bias();
   cmd.failure = nullptr;
 }

@@ -40,16 +40,21 @@ class TaskFrameFL final : public Controller {
   void compute(const Observation& obs, Command& cmd) override;
 
   // Task-frame error R^T (p_d - p) at the last compute (m).
-  const Eigen::VectorXd& taskError() const { return eR_; }
+  Eigen::VectorXd taskError() const { return eR_; }
 
  private:
+  // Task quantities have at most 3 rows: fixed-capacity storage keeps compute() on the
+  // stack and its small loops unrolled.
+  using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+  using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+
   TaskFrameFLParams p_;
   int m_;
-  Eigen::VectorXd pd_, vd_, ad_, pos_, vel_, e_, ed_, eR_, edR_, a_, x_, aq_, jdqd_;
-  Eigen::MatrixXd J_;
-  Eigen::MatrixXd JtJ_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig_;
+  TaskMatrix R_;
+  TaskVector kp_, kd_;
+  Eigen::VectorXd pd_, vd_, ad_;  // reference outputs (TaskReference writes VectorXd)
+  TaskVector pos_, vel_, e_, ed_, eR_, edR_, a_, x_, aq_, jdqd_;
+  TaskMatrix J_, JtJ_;
 };
 
 }  // namespace robosim::controllers

@@ -37,7 +37,10 @@ Result run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-std::string freshDir(const std::string& name) {
+std::string freshDir(std::string name) {
+  for (char& c : name) {
+    if (c == '/') c = '_';
+  }
   const fs::path d = fs::path(::testing::TempDir()) / ("rp_tffl_" + name);
   fs::remove_all(d);
   return d.string();
@@ -66,7 +69,7 @@ TEST(RpTaskFrameFL, SeedDataPassesEveryCheck) {
 // twin: the checks are computed for whatever is set, so they must still pass.
 class Variants : public ::testing::TestWithParam<const char*> {};
 TEST_P(Variants, ChecksPass) {
-  const std::string dir = freshDir("variant");
+  const std::string dir = freshDir(std::string("variant_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   const Result r = run(std::string("--check --quiet --render none --out ") + dir + " " + GetParam());
   EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
   const auto s = summary(dir);
