@@ -62,6 +62,7 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, int fps)
     : impl_(std::make_unique<Impl>()), path_(path), width_(width), height_(height) {
   if (width % 2 || height % 2) throw std::invalid_argument("MP4 (yuv420p) needs even width and height");
   if (fps <= 0) throw std::invalid_argument("MP4 fps must be > 0");
+  av_log_set_level(AV_LOG_ERROR);  // x264's statistics are not the user's business
   Impl& I = *impl_;
   int rc = avformat_alloc_output_context2(&I.fmt, nullptr, "mp4", path.c_str());
   if (rc < 0 || !I.fmt) throw std::runtime_error("cannot create MP4 container: " + averr(rc));
