@@ -3,6 +3,9 @@ add_library(robosim_scenarios STATIC
   check.cc
   runner.cc
   reference/rp_planar.cc
+  reference/dh.cc
+  reference/polar2r.cc
+  reference/dh_lagrangian.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_controllers robosim_render nlohmann_json::nlohmann_json

@@ -36,6 +36,13 @@ void setBodyInertia(mjModel* m, const std::string& body, const Eigen::Vector3d& 
   m->body_iquat[4 * id + 1] = m->body_iquat[4 * id + 2] = m->body_iquat[4 * id + 3] = 0;
 }
 
+void setTendonStiffness(mjModel* m, const std::string& tendon, double stiffness) {
+  const int id = mj_name2id(m, mjOBJ_TENDON, tendon.c_str());
+  if (id < 0) throw ModelError("model has no tendon '" + tendon + "'");
+  if (!(stiffness > 0)) throw ModelError("stiffness of tendon '" + tendon + "' must be > 0");
+  m->tendon_stiffness[id] = stiffness;
+}
+
 void finalizeParams(mjModel* m) {
   DataPtr d(mj_makeData(m));
   mj_setConst(m, d.get());

@@ -22,7 +22,11 @@ void setBodyCom(mjModel* m, const std::string& body, const Eigen::Vector3d& com_
 // Throws ModelError if the values violate the triangle inequality or are not positive.
 void setBodyInertia(mjModel* m, const std::string& body, const Eigen::Vector3d& inertia_diag);
 
-// Recomputes the model constants derived from masses (mj_setConst). Call once after edits.
+// Stiffness [N/m or N m/rad] of a tendon's spring (e.g. an elastic cable).
+void setTendonStiffness(mjModel* m, const std::string& tendon, double stiffness);
+
+// Recomputes the model constants derived from masses (mj_setConst). Call once after
+// edits: constraint regularization (e.g. a rigid cable's equality) scales with them.
 void finalizeParams(mjModel* m);
 
 }  // namespace robosim::sim

@@ -1,0 +1,51 @@
+// render_model: a picture of a model in its home pose (qpos0), for models/README.md.
+// Usage: build/tools/render_model MODEL.xml|MODEL.urdf OUT.png [--width W] [--height H] [--top]
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "render/png_writer.h"
+#include "render/scene_renderer.h"
+#include "sim/model_loader.h"
+
+int main(int argc, char** argv) {
+  if (argc < 3 || std::strcmp(argv[1], "--help") == 0) {
+    std::fprintf(stderr,
+                 "usage: render_model MODEL OUT.png [--width W] [--height H] [--top]\n"
+                 "Renders MODEL (MJCF or URDF) in its home pose qpos0, framing every body.\n");
+    return argc < 3 ? 2 : 0;
+  }
+  int width = 800, height = 600;
+  bool top = false;
+  for (int i = 3; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--width") && i + 1 < argc) width = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--height") && i + 1 < argc) height = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--top")) top = true;
+    else {
+      std::fprintf(stderr, "render_model: unknown option '%s'\n", argv[i]);
+      return 2;
+    }
+  }
+  try {
+    auto m = robosim::sim::loadModel(argv[1]);
+    robosim::sim::DataPtr d(mj_makeData(m.get()));
+    mj_forward(m.get(), d.get());
+    // Frame the bodies' origins and centres of mass, and every site.
+    std::vector<Eigen::Vector3d> points;
+    for (int b = 0; b < m->nbody; ++b) {
+      points.emplace_back(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+      points.emplace_back(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
+    }
+    for (int s = 0; s < m->nsite; ++s) points.emplace_back(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
+    robosim::render::SceneRenderer r(m.get(), width, height);
+    r.frame(points, top);
+    std::vector<unsigned char> rgb;
+    r.render(d->qpos, {}, "", "", std::string(argv[1]) + "  (q = qpos0)", rgb);
+    robosim::render::writePng(argv[2], rgb, width, height);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render_model: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
