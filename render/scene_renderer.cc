@@ -48,7 +48,9 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, bool top_d
       hi = hi.cwiseMax(p);
     }
   }
-  const Eigen::Vector3d centre = (lo + hi) / 2, extent = (hi - lo).cwiseMax(0.5);
+  // Small robots (the NAO arm spans 0.2 m) get a tight frame; a floor of 5 cm keeps a
+  // single point or a flat set from collapsing the view.
+  const Eigen::Vector3d centre = (lo + hi) / 2, extent = (hi - lo).cwiseMax(0.05);
   const double aspect = static_cast<double>(width_) / height_;
   const double half_fovy = 0.5 * model_copy_->vis.global.fovy * M_PI / 180.0;
   cam_.type = mjCAMERA_FREE;

@@ -6,6 +6,7 @@ add_library(robosim_scenarios STATIC
   reference/dh.cc
   reference/polar2r.cc
   reference/dh_lagrangian.cc
+  reference/nao_left_arm.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_controllers robosim_render nlohmann_json::nlohmann_json

@@ -31,13 +31,24 @@ int main(int argc, char** argv) {
     auto m = robosim::sim::loadModel(argv[1]);
     robosim::sim::DataPtr d(mj_makeData(m.get()));
     mj_forward(m.get(), d.get());
-    // Frame the bodies' origins and centres of mass, and every site.
+    // Frame the bodies' origins and centres of mass, every site and geom.
     std::vector<Eigen::Vector3d> points;
     for (int b = 0; b < m->nbody; ++b) {
       points.emplace_back(d->xpos[3 * b], d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
       points.emplace_back(d->xipos[3 * b], d->xipos[3 * b + 1], d->xipos[3 * b + 2]);
     }
     for (int s = 0; s < m->nsite; ++s) points.emplace_back(d->site_xpos[3 * s], d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
+    // Every geom's bounding sphere but planes (floors are unbounded).
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_type[g] == mjGEOM_PLANE) continue;
+      const Eigen::Vector3d c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
+      for (int a = 0; a < 3; ++a) {
+        Eigen::Vector3d r = Eigen::Vector3d::Zero();
+        r[a] = m->geom_rbound[g];
+        points.push_back(c + r);
+        points.push_back(c - r);
+      }
+    }
     robosim::render::SceneRenderer r(m.get(), width, height);
     r.frame(points, top);
     std::vector<unsigned char> rgb;
