@@ -25,6 +25,12 @@ void setBodyInertia(mjModel* m, const std::string& body, const Eigen::Vector3d& 
 // Stiffness [N/m or N m/rad] of a tendon's spring (e.g. an elastic cable).
 void setTendonStiffness(mjModel* m, const std::string& tendon, double stiffness);
 
+// Planar chains (models/planar*.xml, elastic_joint_2r.xml): gives link `i` (1-based, body
+// "link<i>") the length L [m] and mass m [kg] of a uniform rod of its current radius:
+// moves the next joint (body "link<i+1>") or the tip site "ee", the centre of mass and
+// the inertia, and stretches the drawn capsule. Throws ModelError if the model lacks them.
+void setPlanarLinkLength(mjModel* m, int i, double length_m, double mass_kg);
+
 // Recomputes the model constants derived from masses (mj_setConst). Call once after
 // edits: constraint regularization (e.g. a rigid cable's equality) scales with them.
 void finalizeParams(mjModel* m);

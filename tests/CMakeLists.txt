@@ -23,6 +23,7 @@ robosim_test(spatial4r_model_test models/spatial4r_model_test.cc robosim_scenari
 robosim_test(planar_model_test models/planar_model_test.cc robosim_scenarios PkgConfig::URDFDOM)
 robosim_test(elastic_joint_ft_model_test models/elastic_joint_ft_model_test.cc robosim_scenarios)
 robosim_test(nao_left_arm_model_test models/nao_left_arm_model_test.cc robosim_scenarios PkgConfig::URDFDOM)
+robosim_test(urdf_twins_test models/urdf_twins_test.cc robosim_sim PkgConfig::URDFDOM)
 robosim_test(task_frame_fl_test controllers/task_frame_fl_test.cc robosim_scenarios)
 target_sources(task_frame_fl_test PRIVATE support/alloc_counter.cc)
 robosim_test(controller_conformance_test controllers/conformance_test.cc robosim_controllers)

@@ -7,6 +7,7 @@
 
 #include "scenarios/reference/dh_lagrangian.h"
 #include "sim/model_loader.h"
+#include "sim/model_terms.h"
 
 namespace robosim {
 namespace {
@@ -56,6 +57,19 @@ TEST(ElasticJoint2R, AccelerationsSatisfyTheReducedModel) {
     const Eigen::VectorXd motor_residual = Mm * thdd + K * (th - q) - tau;
     EXPECT_LT(link_residual.norm(), 1e-9 * (1 + K));
     EXPECT_LT(motor_residual.norm(), 1e-9 * (1 + tau.norm()));
+  }
+  // The end effector moves with the links only: planar 2R Jacobian (base frame x-y = world
+  // x-z), zero columns for the motors.
+  sim::ModelTerms ee(m.get(), "ee");
+  for (int k = 0; k < 100; ++k) {
+    Eigen::VectorXd x(4), xd = Eigen::VectorXd::Zero(4);
+    for (int i = 0; i < 4; ++i) x[i] = angle(rng);
+    ee.evaluate(x, xd);
+    const double a = x[iq[0]], b = x[iq[0]] + x[iq[1]];
+    Eigen::Matrix<double, 3, 4> J = Eigen::Matrix<double, 3, 4>::Zero();
+    J.col(iq[0]) << -std::sin(a) - std::sin(b), 0, std::cos(a) + std::cos(b);
+    J.col(iq[1]) << -std::sin(b), 0, std::cos(b);
+    EXPECT_LT((ee.J() - J).norm(), 1e-12);
   }
   // No inertial coupling between links and rotors: M is block diagonal, M_m = 0.05 I.
   Eigen::MatrixXd M(4, 4);

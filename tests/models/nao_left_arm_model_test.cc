@@ -81,6 +81,15 @@ TEST_P(NaoModel, MatchesTheDhTableAndLagrangian) {
     EXPECT_LT((Eigen::Map<const Vector3d>(pos) - T.block<3, 1>(0, 3)).norm(), 1e-12);
     EXPECT_LT((Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(mat) - T.block<3, 3>(0, 0)).norm(), 1e-12);
     hand.evaluate(q, qd);
+    // Geometric Jacobian of the hand base from the DH frames: z_{j-1} x (p - o_{j-1}).
+    const auto frames = reference::dhFrames(links, q);
+    const Eigen::Matrix4d T0 = nao::torsoToFrame0();
+    Eigen::Matrix<double, 3, 4> J;
+    for (int j = 0; j < 4; ++j) {
+      const Eigen::Matrix4d Tj = T0 * (j == 0 ? Eigen::Matrix4d::Identity() : frames[j - 1]);
+      J.col(j) = Tj.block<3, 1>(0, 2).cross(T.block<3, 1>(0, 3) - Tj.block<3, 1>(0, 3));
+    }
+    EXPECT_LT(relErr(hand.J(), J), 1e-12);
     const auto dyn = reference::dhDynamics(links, q, qd, gravity_0);
     EXPECT_LT(relErr(hand.M(), dyn.M), 1e-9);
     EXPECT_LT(relErr(hand.bias(), dyn.c + dyn.g), 1e-9);

@@ -9,6 +9,7 @@
 
 #include "scenarios/reference/dh_lagrangian.h"
 #include "sim/model_loader.h"
+#include "sim/model_params.h"
 #include "sim/model_terms.h"
 
 namespace robosim {
@@ -27,8 +28,8 @@ struct Case {
 
 class Planar : public ::testing::TestWithParam<Case> {};
 
-std::vector<reference::DhLink> rods(int n) {
-  const double L = 1, m = 1, r = 0.02;
+std::vector<reference::DhLink> rods(int n, double L = 1, double m = 1) {
+  const double r = 0.02;
   std::vector<reference::DhLink> links(n);
   for (auto& l : links) {
     l.row = {0, L, 0, 0};
@@ -90,6 +91,31 @@ INSTANTIATE_TEST_SUITE_P(Models, Planar,
                          ::testing::Values(Case{"planar2r", 2, false}, Case{"planar2r_vertical", 2, true},
                                            Case{"planar3r", 3, false}, Case{"planar3r_vertical", 3, true}),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Seed 002 ex. 3 uses l = 2: the scenario parameter rewrites the plant's links.
+TEST(PlanarLinkLength, SetLengthAndMassChangeThePlant) {
+  auto m = sim::loadModel("models/planar3r_vertical.xml");
+  for (int i = 1; i <= 3; ++i) sim::setPlanarLinkLength(m.get(), i, 2.0, 1.5);
+  sim::finalizeParams(m.get());
+  sim::ModelTerms ee(m.get(), "ee");
+  const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix();
+  std::mt19937 rng(30);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int k = 0; k < 100; ++k) {
+    VectorXd q(3), qd(3);
+    for (int i = 0; i < 3; ++i) {
+      q[i] = u(rng);
+      qd[i] = u(rng);
+    }
+    ee.evaluate(q, qd);
+    const auto dyn = reference::dhDynamics(rods(3, 2.0, 1.5), q, qd, R_WB.transpose() * Vector3d(0, 0, -9.81));
+    EXPECT_LT(relErr(ee.M(), dyn.M), 1e-9);
+    EXPECT_LT(relErr(ee.bias(), dyn.c + dyn.g), 1e-9);
+    EXPECT_LT(relErr((R_WB.transpose() * ee.J()).topRows(2), 2.0 * planarJacobian(q)), 1e-12);
+  }
+  EXPECT_THROW(sim::setPlanarLinkLength(m.get(), 4, 1.0, 1.0), sim::ModelError);
+  EXPECT_THROW(sim::setPlanarLinkLength(m.get(), 1, -1.0, 1.0), sim::ModelError);
+}
 
 }  // namespace
 }  // namespace robosim
