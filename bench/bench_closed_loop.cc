@@ -4,7 +4,7 @@
 //      Euler and RK4, and their ratio (target: closed loop <= 1.15x bare).
 //   2. frames/s of offscreen rendering alone vs rendering + in-process H.264 encoding
 //      (target: >= 0.9x the render-only rate).
-// Usage: build/bench/bench_closed_loop [--quick] [--steps-only]
+// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --video-only]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -62,10 +62,11 @@ std::unique_ptr<controllers::Controller> makeTaskFrameFL() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, steps_only = false;
+  bool quick = false, steps_only = false, video_only = false;
   for (int i = 1; i < argc; ++i) {
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     steps_only = steps_only || std::strcmp(argv[i], "--steps-only") == 0;
+    video_only = video_only || std::strcmp(argv[i], "--video-only") == 0;
   }
   const long steps = quick ? 20000 : 200000;
   const int reps = quick ? 2 : 7;
@@ -74,8 +75,9 @@ int main(int argc, char** argv) {
   auto m = sim::loadModel("models/rp_planar.xml");
   // mjcb_control is installed by the first Simulation; the bare loop then only pays its
   // (no-op) dispatch, as any program using robosim would.
-  std::printf("%-8s %16s %20s %8s\n", "integr.", "bare steps/s", "closed-loop steps/s", "ratio");
+  if (!video_only) std::printf("%-8s %16s %20s %8s\n", "integr.", "bare steps/s", "closed-loop steps/s", "ratio");
   for (auto integ : {sim::Integrator::kEuler, sim::Integrator::kRK4}) {
+    if (video_only) break;
     // The closed loop: one 2 s episode of the exercise (2000 steps), restarted from the
     // initial state until `steps` steps are done.
     auto controller = makeTaskFrameFL();
@@ -135,9 +137,13 @@ int main(int argc, char** argv) {
     return frames / seconds(t0, Clock::now());
   };
   renderAll(nullptr);  // warm-up
-  const double render_only = renderAll(nullptr);
-  render::Mp4Writer video("/tmp/robosim_bench.mp4", width, height, 30);
-  const double with_video = renderAll(&video);
+  // Interleaved repetitions, best of each (the machine's load drifts between runs).
+  double render_only = 0, with_video = 0;
+  for (int r = 0; r < (quick ? 1 : 3); ++r) {
+    render_only = std::max(render_only, renderAll(nullptr));
+    render::Mp4Writer video("/tmp/robosim_bench.mp4", width, height, 30);
+    with_video = std::max(with_video, renderAll(&video));
+  }
   std::printf("\n%dx%d: render only %.1f frames/s, render + MP4 %.1f frames/s, ratio %.2f\n", width, height,
               render_only, with_video, with_video / render_only);
   return 0;

@@ -79,8 +79,9 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, int fps)
   I.enc->gop_size = 2 * fps;
   I.enc->max_b_frames = 2;
   if (I.fmt->oformat->flags & AVFMT_GLOBALHEADER) I.enc->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  // Browser-friendly baseline of choices: High profile, yuv420p, CRF quality.
-  av_opt_set(I.enc->priv_data, "preset", "veryfast", 0);
+  // yuv420p H.264 plays in every browser. x264's fastest preset: the software rasterizer
+  // already loads both cores, and the encoder must keep up with it (bench/).
+  av_opt_set(I.enc->priv_data, "preset", "ultrafast", 0);
   av_opt_set(I.enc->priv_data, "crf", "20", 0);
   rc = avcodec_open2(I.enc, codec, nullptr);
   if (rc < 0) throw std::runtime_error("cannot open H.264 encoder: " + averr(rc));
