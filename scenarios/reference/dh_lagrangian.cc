@@ -70,6 +70,17 @@ std::vector<Eigen::Matrix4d> dhFrames(const std::vector<DhLink>& links, const Ei
   return out;
 }
 
+Eigen::Matrix<double, 3, Eigen::Dynamic> dhPointJacobian(const std::vector<DhLink>& links, const Eigen::VectorXd& q,
+                                                         const Eigen::Vector3d& p_W, const Eigen::Matrix4d& T_W0) {
+  const auto frames = dhFrames(links, q);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, links.size());
+  for (size_t j = 0; j < links.size(); ++j) {
+    const Eigen::Matrix4d T = T_W0 * (j == 0 ? Eigen::Matrix4d::Identity() : frames[j - 1]);
+    J.col(j) = T.block<3, 1>(0, 2).cross(p_W - T.block<3, 1>(0, 3));
+  }
+  return J;
+}
+
 DhDynamics dhDynamics(const std::vector<DhLink>& links, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                       const Eigen::Vector3d& gravity) {
   const int n = static_cast<int>(links.size());

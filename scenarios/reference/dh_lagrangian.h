@@ -36,4 +36,10 @@ DhDynamics dhDynamics(const std::vector<DhLink>& links, const Eigen::VectorXd& q
 // 0 T_i for i = 1..n at q (frame n last).
 std::vector<Eigen::Matrix4d> dhFrames(const std::vector<DhLink>& links, const Eigen::VectorXd& q);
 
+// Geometric (linear) Jacobian (3 x n) of a point p_W carried by the last link:
+// column j = z_{j-1} x (p - o_{j-1}), frames expressed in W = T_W0 * frame 0.
+Eigen::Matrix<double, 3, Eigen::Dynamic> dhPointJacobian(const std::vector<DhLink>& links, const Eigen::VectorXd& q,
+                                                         const Eigen::Vector3d& p_W,
+                                                         const Eigen::Matrix4d& T_W0 = Eigen::Matrix4d::Identity());
+
 }  // namespace robosim::reference

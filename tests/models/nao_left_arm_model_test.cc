@@ -9,6 +9,7 @@
 
 #include "scenarios/reference/nao_left_arm.h"
 #include "sim/model_loader.h"
+#include "tests/support/compare.h"
 #include "sim/model_terms.h"
 
 namespace robosim {
@@ -19,7 +20,7 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+using test::relErr;
 
 // Inertial data of the model's bodies (body frames = torso axes at q = 0) moved into the
 // DH frames, whose axes at q = 0 are (torso coordinates):
@@ -81,14 +82,8 @@ TEST_P(NaoModel, MatchesTheDhTableAndLagrangian) {
     EXPECT_LT((Eigen::Map<const Vector3d>(pos) - T.block<3, 1>(0, 3)).norm(), 1e-12);
     EXPECT_LT((Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(mat) - T.block<3, 3>(0, 0)).norm(), 1e-12);
     hand.evaluate(q, qd);
-    // Geometric Jacobian of the hand base from the DH frames: z_{j-1} x (p - o_{j-1}).
-    const auto frames = reference::dhFrames(links, q);
-    const Eigen::Matrix4d T0 = nao::torsoToFrame0();
-    Eigen::Matrix<double, 3, 4> J;
-    for (int j = 0; j < 4; ++j) {
-      const Eigen::Matrix4d Tj = T0 * (j == 0 ? Eigen::Matrix4d::Identity() : frames[j - 1]);
-      J.col(j) = Tj.block<3, 1>(0, 2).cross(T.block<3, 1>(0, 3) - Tj.block<3, 1>(0, 3));
-    }
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> J =
+        reference::dhPointJacobian(links, q, T.block<3, 1>(0, 3), nao::torsoToFrame0());
     EXPECT_LT(relErr(hand.J(), J), 1e-12);
     const auto dyn = reference::dhDynamics(links, q, qd, gravity_0);
     EXPECT_LT(relErr(hand.M(), dyn.M), 1e-9);

@@ -9,6 +9,7 @@
 
 #include "scenarios/reference/dh_lagrangian.h"
 #include "sim/model_loader.h"
+#include "tests/support/compare.h"
 #include "sim/model_params.h"
 #include "sim/model_terms.h"
 
@@ -18,7 +19,7 @@ namespace {
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+using test::relErr;
 
 struct Case {
   const char* name;

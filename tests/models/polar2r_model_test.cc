@@ -10,6 +10,7 @@
 #include "scenarios/reference/dh.h"
 #include "scenarios/reference/polar2r.h"
 #include "sim/model_loader.h"
+#include "tests/support/compare.h"
 #include "sim/model_terms.h"
 
 namespace robosim {
@@ -18,7 +19,7 @@ namespace {
 namespace pr = reference::polar2r;
 using Eigen::Vector2d;
 
-double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+using test::relErr;
 
 struct Case {
   const char* path;

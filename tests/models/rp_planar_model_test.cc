@@ -8,6 +8,7 @@
 
 #include "scenarios/reference/rp_planar.h"
 #include "sim/model_loader.h"
+#include "tests/support/compare.h"
 #include "sim/model_params.h"
 #include "sim/model_terms.h"
 
@@ -24,9 +25,7 @@ struct ModelCase {
 
 class RpPlanarModel : public ::testing::TestWithParam<ModelCase> {};
 
-double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(1.0, b.norm());
-}
+using test::relErr;
 
 void applyParams(mjModel* m, const rp::Params& p) {
   sim::setBodyMass(m, "link2", p.m2);

@@ -11,6 +11,7 @@
 #include "scenarios/reference/dh_lagrangian.h"
 #include "scenarios/reference/polar2r.h"
 #include "sim/model_loader.h"
+#include "tests/support/compare.h"
 #include "sim/model_terms.h"
 
 namespace robosim {
@@ -21,7 +22,7 @@ using reference::DhRow;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / std::max(1.0, b.norm()); }
+using test::relErr;
 
 // The models give each link's inertial data in its body frame B_i (DH frame i-1 rotated
 // by q_i); DH frame i = B_i Trans_z(d) Trans_x(a) Rot_x(alpha).
@@ -104,14 +105,7 @@ TEST_P(Spatial4R, DynamicsPoseAndJacobianMatchTheReference) {
                              : d->site_xmat + 9 * mj_name2id(m.get(), mjOBJ_SITE, "frame4");
     const Eigen::Matrix3d R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(mat);
     EXPECT_LT((R - T04.block<3, 3>(0, 0)).norm(), 1e-12);
-    // Geometric Jacobian of the TCP: z_{j-1} x (p - o_{j-1}).
-    const auto frames = reference::dhFrames(links, q);
-    Eigen::Matrix<double, 3, 4> J;
-    for (int j = 0; j < 4; ++j) {
-      const Eigen::Matrix4d Tj = j == 0 ? Eigen::Matrix4d::Identity() : frames[j - 1];
-      J.col(j) = Tj.block<3, 1>(0, 2).cross(tcp_expected - Tj.block<3, 1>(0, 3));
-    }
-    EXPECT_LT(relErr(tcp.J(), J), 1e-12);
+    EXPECT_LT(relErr(tcp.J(), reference::dhPointJacobian(links, q, tcp_expected)), 1e-12);
   }
 }
 
