@@ -258,15 +258,17 @@ void Simulation::finish() {
 }
 
 void Simulation::checkHealth() {
-  if (!failure_.empty()) throw SimulationError(failure_);
+  // Divergence first: MuJoCo resets the data when the state blows up, and a controller
+  // evaluated at that reset state may then report a misleading failure of its own.
   const mjData* d = d_.get();
   bool finite = true;
   for (int i = 0; i < m_->nq; ++i) finite = finite && std::isfinite(d->qpos[i]);
   for (int i = 0; i < m_->nv; ++i) finite = finite && std::isfinite(d->qvel[i]);
   if (!finite || badStateWarnings(d) > warnings_at_start_) {
-    throw SimulationError("simulation diverged at t = " + std::to_string(d->time) +
-                          " s (non-finite or unstable state; MuJoCo reset the data)");
+    throw SimulationError("simulation diverged in the step ending at t = " + std::to_string(steps_ * opt_.dt_s) +
+                          " s (non-finite or huge accelerations; MuJoCo reset the state)");
   }
+  if (!failure_.empty()) throw SimulationError(failure_);
 }
 
 }  // namespace robosim::sim

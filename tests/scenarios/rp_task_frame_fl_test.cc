@@ -181,6 +181,31 @@ TEST(RpTaskFrameFL, SingularityIsExitThreeWithLogsKept) {
   EXPECT_TRUE(fs::exists(dir + "/final.png"));
 }
 
+TEST(RpTaskFrameFL, DivergenceIsExitThreeWithLogAndVideoFinalized) {
+  // Absurd gains with explicit Euler: the closed loop blows up within a few steps.
+  const std::string dir = freshDir("diverge");
+  const Result r = run("--quiet --render all --width 320 --height 240 --set kp_t=1e9 --set kd_t=1e5 "
+                       "--set integrator=euler --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("diverged"), std::string::npos) << r.output;
+  const auto s = summary(dir);
+  EXPECT_EQ(s["status"], "simulation_failed");
+  EXPECT_GE(s["steps"].get<int>(), 1);
+  for (const char* f : {"log.csv", "final.png", "rollout.mp4"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+}
+
+TEST(RpTaskFrameFL, YamlConfigWithSetOverriding) {
+  const std::string dir = freshDir("yaml");
+  const std::string cfg = ::testing::TempDir() + "/rp_fig5.yaml";
+  std::ofstream(cfg) << "# seed 000, Fig. 5\nkp_t: 25\nkd_t: 10\nq0: [0.1, 2.2]\n";
+  const Result r = run("--check --quiet --render none --config " + cfg + " --set kd_t=11 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto p = summary(dir)["params"];
+  EXPECT_EQ(p["kp_t"], 25);
+  EXPECT_EQ(p["kd_t"], 11) << "--set wins over --config";
+  EXPECT_EQ(p["q0"][1], 2.2);
+}
+
 TEST(RpTaskFrameFL, RendersPngPlotsAndMp4) {
   const std::string dir = freshDir("render");
   const Result r = run("--quiet --render all --duration 0.5 --width 320 --height 240 --fps 20 --out " + dir);
