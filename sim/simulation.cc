@@ -59,6 +59,30 @@ Simulation::Simulation(mjModel* plant, const mjModel* controller_model, const st
   servo_acc_.setZero(m_->nv);
   for (auto& k : k_) k.setZero(m_->nv);
   q_stage_.setZero(m_->nq);
+  mapMotorActuators();
+}
+
+void Simulation::mapMotorActuators() {
+  if (m_->nu == 0) return;
+  std::vector<int> act(m_->nv, -1);
+  std::vector<double> scale(m_->nv, 0);
+  for (int a = 0; a < m_->nu; ++a) {
+    const bool motor = m_->actuator_trntype[a] == mjTRN_JOINT && m_->actuator_dyntype[a] == mjDYN_NONE &&
+                       m_->actuator_gaintype[a] == mjGAIN_FIXED && m_->actuator_biastype[a] == mjBIAS_NONE;
+    const int joint = m_->actuator_trnid[2 * a];
+    const int type = joint >= 0 ? m_->jnt_type[joint] : -1;
+    const double k = m_->actuator_gainprm[mjNGAIN * a] * m_->actuator_gear[6 * a];
+    if (!motor || (type != mjJNT_HINGE && type != mjJNT_SLIDE) || k == 0) return;  // not plain motors
+    const int dof = m_->jnt_dofadr[joint];
+    if (act[dof] >= 0) return;  // two actuators on one dof: ambiguous
+    act[dof] = a;
+    scale[dof] = k;
+  }
+  for (int i = 0; i < m_->nv; ++i) {
+    if (act[i] < 0) return;  // a dof without a motor: use qfrc_applied for all
+  }
+  dof_actuator_ = std::move(act);
+  dof_torque_per_ctrl_ = std::move(scale);
 }
 
 Simulation::~Simulation() = default;
@@ -113,6 +137,11 @@ void Simulation::evaluateController(mjData* d) {
 
 void Simulation::applyTorque(mjData* d) {
   if (cmd_.kind == CommandKind::kTorque) {
+    if (!dof_actuator_.empty()) {
+      // Through the motors, so their ctrlrange (saturation) applies as on the real robot.
+      for (int i = 0; i < m_->nv; ++i) d->ctrl[dof_actuator_[i]] = cmd_.value[i] / dof_torque_per_ctrl_[i];
+      return;
+    }
     for (int i = 0; i < m_->nv; ++i) d->qfrc_applied[i] = cmd_.value[i];
     return;
   }

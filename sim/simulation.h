@@ -47,6 +47,7 @@ class Simulation {
   using StepHook = std::function<void(const mjModel* m, const mjData* d, const controllers::Command& cmd)>;
 
   // plant: stepped model (not owned; its opt.timestep/integrator are set from options).
+  // Torque commands drive the plant's motors when every dof has one, else qfrc_applied.
   // controller_model: model for the controller's terms; nullptr = the plant's own.
   // point: site or body whose position/Jacobian the controller model provides.
   Simulation(mjModel* plant, const mjModel* controller_model, const std::string& point,
@@ -85,6 +86,7 @@ class Simulation {
   double breakpointNear(double t) const;  // the breakpoint within 1e-9 dt of t, or NaN
   void evaluateAtKinematicState(double t, const mjtNum* q);
   void checkHealth();
+  void mapMotorActuators();
 
   mjModel* m_;
   DataPtr d_;
@@ -107,6 +109,11 @@ class Simulation {
   Eigen::VectorXd k_[4], q_stage_;
   int warnings_at_start_ = 0;
   std::vector<double> breakpoints_;
+  // Torque actuation through the model's motors when every dof has exactly one (joint
+  // transmission, fixed gain, no bias or dynamics): ctrl = tau / (gain * gear).
+  // Empty: torques go to qfrc_applied.
+  std::vector<int> dof_actuator_;          // (nv) actuator of each dof
+  std::vector<double> dof_torque_per_ctrl_;  // (nv) gain * gear
   int stage_ = 0;                 // integrator stage within the current (sub)step
   double last_stage_time_ = NAN;  // RK4 stage 4 evaluates here: left limit at a breakpoint
 };

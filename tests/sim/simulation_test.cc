@@ -221,6 +221,27 @@ TEST(Simulation, ParallelRunsMatchSequentialOnes) {
   EXPECT_EQ(b, sequential_euler);
 }
 
+TEST(Simulation, TorquesDriveTheModelsMotorsWhenItHasThem) {
+  // The same rail with a motor of gear 4: the closed loop must be unchanged.
+  std::string xml = railXml(2);
+  xml.replace(xml.find("</mujoco>"), 9, "<actuator><motor joint=\"x\" gear=\"4\"/></actuator></mujoco>");
+  auto with_motor = loadModelFromString(xml);
+  auto plain = loadModelFromString(railXml(2));
+  Pd a(8, 2), b(8, 2);
+  Simulation sa(with_motor.get(), nullptr, "p", a, SimulationOptions{});
+  Simulation sb(plain.get(), nullptr, "p", b, SimulationOptions{});
+  sa.reset(Vec::Constant(1, 1.0), Vec::Zero(1));
+  sb.reset(Vec::Constant(1, 1.0), Vec::Zero(1));
+  for (int k = 0; k < 500; ++k) {
+    sa.step();
+    sb.step();
+  }
+  EXPECT_NEAR(sa.data()->qpos[0], sb.data()->qpos[0], 1e-12);
+  EXPECT_NE(sa.data()->ctrl[0], 0.0);
+  EXPECT_EQ(sa.data()->qfrc_applied[0], 0.0);
+  EXPECT_NEAR(sa.data()->actuator_force[0] * 4, -8 * sa.data()->qpos[0] - 2 * sa.data()->qvel[0], 0.05);
+}
+
 TEST(Simulation, RejectsWrongInitialStateSize) {
   auto m = loadModelFromString(railXml(2));
   Pd pd(1, 1);
