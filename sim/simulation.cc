@@ -50,6 +50,11 @@ Simulation::Simulation(mjModel* plant, const mjModel* controller_model, const st
   plant_terms_ = std::make_unique<ModelTerms>(m_, point);
   const double period = opt_.control_period_s > 0 ? opt_.control_period_s : opt_.dt_s;
   steps_per_sample_ = std::max(1L, std::lround(period / opt_.dt_s));
+  if (opt_.timing == ControlTiming::kSampled &&
+      std::abs(steps_per_sample_ * opt_.dt_s - period) > 1e-9 * std::max(period, opt_.dt_s)) {
+    throw std::invalid_argument("control_period (" + std::to_string(period) + " s) must be a whole multiple of dt (" +
+                                std::to_string(opt_.dt_s) + " s)");
+  }
   obs_.q.setZero(m_->nq);
   obs_.qd.setZero(m_->nv);
   obs_.terms = terms_.get();

@@ -35,7 +35,7 @@ struct SimulationOptions {
   double dt_s = 1e-3;
   Integrator integrator = Integrator::kRK4;
   ControlTiming timing = ControlTiming::kContinuous;
-  double control_period_s = 0;  // sampled only; 0 means dt_s. Rounded to whole steps.
+  double control_period_s = 0;  // sampled only; 0 means dt_s; a whole multiple of dt_s
   VelocityRealization velocity = VelocityRealization::kIdeal;
   double servo_gain_per_s = 200;  // Kv of tau = M Kv (qd_cmd - qd) + c + g
 };

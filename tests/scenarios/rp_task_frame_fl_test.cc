@@ -157,6 +157,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadInput{"bad_render", "--render gif", "--render"},
                       BadInput{"odd_width", "--width 641", "even"},
                       BadInput{"unknown_flag", "--frobnicate", "frobnicate"},
+                      BadInput{"period_not_multiple", "--set timing=sampled --set control_period=0.0025",
+                               "must be a whole multiple of dt"},
                       BadInput{"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"}),
     [](const auto& info) { return std::string(info.param.name); });
 
