@@ -12,24 +12,23 @@ std::string sz(long v) { return std::to_string(v); }
 
 // Smallest eigenvalue of a symmetric positive semi-definite matrix of size 1..3, in
 // closed form (a general eigensolver costs more than the rest of compute()).
-template <class Mat>
-double smallestEigenvalue(const Mat& A) {
-  const long n = A.rows();
-  if (n == 1) return A(0, 0);
-  if (n == 2) {
-    const double tr = A(0, 0) + A(1, 1), det = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0);
-    return 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4 * det)));
-  }
-  // n == 3: trigonometric solution of the characteristic cubic.
+double smallestEigenvalue(const Eigen::Matrix<double, 1, 1>& A) { return A(0, 0); }
+
+double smallestEigenvalue(const Eigen::Matrix2d& A) {
+  const double tr = A.trace(), det = A.determinant();
+  return 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4 * det)));
+}
+
+// Trigonometric solution of the characteristic cubic.
+double smallestEigenvalue(const Eigen::Matrix3d& A) {
   const double p1 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
   const double q = A.trace() / 3;
   const double p2 = (A(0, 0) - q) * (A(0, 0) - q) + (A(1, 1) - q) * (A(1, 1) - q) + (A(2, 2) - q) * (A(2, 2) - q) + 2 * p1;
   const double p = std::sqrt(p2 / 6);
   if (p == 0) return q;
-  Eigen::Matrix3d B = (A - q * Eigen::Matrix3d::Identity()) / p;
+  const Eigen::Matrix3d B = (A - q * Eigen::Matrix3d::Identity()) / p;
   const double r = std::clamp(B.determinant() / 2, -1.0, 1.0);
-  const double phi = std::acos(r) / 3;
-  return q + 2 * p * std::cos(phi + 2 * M_PI / 3);
+  return q + 2 * p * std::cos(std::acos(r) / 3 + 2 * M_PI / 3);
 }
 }  // namespace
 
@@ -60,10 +59,12 @@ TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
                                 ", the task " + sz(m_));
   }
   for (auto* v : {&pd_, &vd_, &ad_}) v->setZero(m_);
-  for (auto* v : {&pos_, &vel_, &e_, &ed_, &eR_, &edR_, &a_, &x_, &jdqd_}) v->setZero(m_);
-  R_ = p_.R;
-  kp_ = p_.kp;
-  kd_ = p_.kd;
+  R3_.setZero();
+  R3_.topLeftCorner(m_, m_) = p_.R;
+  kp3_.setZero();
+  kd3_.setZero();
+  kp3_.head(m_) = p_.kp;
+  kd3_.head(m_) = p_.kd;
 }
 
 void TaskFrameFL::reset(const Observation& first) {
@@ -73,47 +74,48 @@ void TaskFrameFL::reset(const Observation& first) {
     throw std::invalid_argument("task_frame_fl needs a square task Jacobian: task dimension " + sz(m_) +
                                 ", robot nv = " + sz(nv));
   }
-  J_.setZero(m_, nv);
-  aq_.setZero(nv);
-  JtJ_.setZero(m_, m_);
 }
 
 void TaskFrameFL::compute(const Observation& obs, Command& cmd) {
+  // The task (and so the robot, J being square) has 1 to 3 dofs: fixed-size arithmetic
+  // keeps every product unrolled and on the stack.
+  switch (m_) {
+    case 1: computeFixed<1>(obs, cmd); break;
+    case 2: computeFixed<2>(obs, cmd); break;
+    default: computeFixed<3>(obs, cmd); break;
+  }
+}
+
+template <int N>
+void TaskFrameFL::computeFixed(const Observation& obs, Command& cmd) {
+  using Vec = Eigen::Matrix<double, N, 1>;
+  using Mat = Eigen::Matrix<double, N, N>;
   const sim::ModelTerms& T = *obs.terms;
   p_.reference->evaluate(obs.t, pd_, vd_, ad_);
-  for (int i = 0; i < m_; ++i) {
+  Vec pos, jdqd;
+  Mat J;
+  for (int i = 0; i < N; ++i) {
     const int a = p_.task_axes[i];
-    pos_[i] = T.p()[a];
-    jdqd_[i] = T.Jdot_qd()[a];
-    J_.row(i) = T.J().row(a);
+    pos[i] = T.p()[a];
+    jdqd[i] = T.Jdot_qd()[a];
+    J.row(i) = T.J().row(a).template head<N>();
   }
-  // Small products: coefficient-wise (lazy) evaluation beats the general GEMV kernels.
-  vel_.noalias() = J_.lazyProduct(obs.qd);
-  e_ = pd_ - pos_;
-  ed_ = vd_ - vel_;
-  eR_.noalias() = R_.transpose().lazyProduct(e_);
-  edR_.noalias() = R_.transpose().lazyProduct(ed_);
-  a_.noalias() = R_.transpose().lazyProduct(ad_);  // R^T p̈_d
-  a_.array() += kd_.array() * edR_.array() + kp_.array() * eR_.array();
-  x_.noalias() = R_.lazyProduct(a_);
-  x_ -= jdqd_;
+  const auto R = R3_.template topLeftCorner<N, N>();
+  const Vec e_R = R.transpose() * (pd_.template head<N>() - pos);
+  const Vec ed_R = R.transpose() * (vd_.template head<N>() - J * obs.qd.template head<N>());
+  const Vec a = R.transpose() * ad_.template head<N>() + kd3_.template head<N>().cwiseProduct(ed_R) +
+                kp3_.template head<N>().cwiseProduct(e_R);
+  const Vec x = R * a - jdqd;
 
-  JtJ_.noalias() = J_.transpose().lazyProduct(J_);
   const double smin = p_.min_singular_value;
-  if (!(smallestEigenvalue(JtJ_) >= smin * smin)) {
+  if (!(smallestEigenvalue(Mat(J.transpose() * J)) >= smin * smin)) {
     cmd.failure = "task Jacobian is singular";
     cmd.value.setZero();
     return;
   }
-  // J is square with m <= 3 rows: fixed-size cofactor inverses are exact and far cheaper
-  // than a general factorization at this size.
-  switch (m_) {
-    case 1: aq_[0] = x_[0] / J_(0, 0); break;
-    case 2: aq_ = Eigen::Matrix2d(J_).inverse() * Eigen::Vector2d(x_); break;
-    default: aq_ = Eigen::Matrix3d(J_).inverse() * Eigen::Vector3d(x_); break;
-  }
-  cmd.value.noalias() = T.M().lazyProduct(aq_);
-  cmd.value += T.bias();
+  // Fixed-size cofactor inverse: exact and cheaper than a factorization at this size.
+  const Vec aq = J.inverse() * x;
+  cmd.value.template head<N>() = T.M().template topLeftCorner<N, N>() * aq + T.bias().template head<N>();
   cmd.failure = nullptr;
 }
 

@@ -39,22 +39,17 @@ class TaskFrameFL final : public Controller {
   void reset(const Observation& first) override;
   void compute(const Observation& obs, Command& cmd) override;
 
-  // Task-frame error R^T (p_d - p) at the last compute (m).
-  Eigen::VectorXd taskError() const { return eR_; }
 
  private:
-  // Task quantities have at most 3 rows: fixed-capacity storage keeps compute() on the
-  // stack and its small loops unrolled.
-  using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-  using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+  template <int N>
+  void computeFixed(const Observation& obs, Command& cmd);
 
   TaskFrameFLParams p_;
   int m_;
-  TaskMatrix R_;
-  TaskVector kp_, kd_;
+  // R, kp, kd padded to 3 so that compute() can take fixed-size corners of them.
+  Eigen::Matrix3d R3_;
+  Eigen::Vector3d kp3_, kd3_;
   Eigen::VectorXd pd_, vd_, ad_;  // reference outputs (TaskReference writes VectorXd)
-  TaskVector pos_, vel_, e_, ed_, eR_, edR_, a_, x_, aq_, jdqd_;
-  TaskMatrix J_, JtJ_;
 };
 
 }  // namespace robosim::controllers
