@@ -13,7 +13,7 @@ constexpr int kMaxLineSegments = 300;  // per polyline; longer ones are subsampl
 }  // namespace
 
 SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
-    : m_(m), width_(width), height_(height), gl_(width, height), model_copy_(mj_copyModel(nullptr, m)) {
+    : width_(width), height_(height), gl_(width, height), model_copy_(mj_copyModel(nullptr, m)) {
   // The offscreen framebuffer takes its size from the model's visual settings.
   model_copy_->vis.global.offwidth = width;
   model_copy_->vis.global.offheight = height;

@@ -44,7 +44,6 @@ class SceneRenderer {
  private:
   void addLine(const Polyline& line);
 
-  const mjModel* m_;
   int width_, height_;
   OsmesaContext gl_;
   sim::ModelPtr model_copy_;  // with the offscreen buffer size set for this renderer

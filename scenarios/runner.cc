@@ -6,8 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <memory>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -15,9 +13,7 @@
 #include "render/mp4_writer.h"
 #include "render/png_writer.h"
 #include "render/scene_renderer.h"
-#include "sim/model_loader.h"
 #include "sim/simulation.h"
-#include "sim/trajectory.h"
 
 namespace robosim::scenarios {
 
