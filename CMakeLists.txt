@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(robosim VERSION 0.1.0 LANGUAGES C CXX)
+project(robosim VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -30,14 +30,29 @@ target_compile_options(robosim_warnings INTERFACE -Wall -Wextra)
 # Model files are found relative to the working directory first, then to the source tree.
 add_compile_definitions(ROBOSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-include_directories(${CMAKE_SOURCE_DIR})
+# The build enforces the layering core -> sim, controllers -> scenarios -> render -> app: there is
+# no project-wide include path; each layer's headers are reachable only through an include root
+# of its own (build/include_roots/<layer>/<folder> -> the source folder), which a target gets by
+# linking that layer. Including a layer one does not build on fails to compile.
+function(robosim_layer target folder)
+  string(REPLACE "/" "_" root_name "${folder}")
+  set(root ${CMAKE_BINARY_DIR}/include_roots/${root_name})
+  get_filename_component(parent ${root}/${folder} DIRECTORY)
+  file(MAKE_DIRECTORY ${parent})
+  if(NOT EXISTS ${root}/${folder})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(controllers)
-add_subdirectory(render)
 add_subdirectory(scenarios)
+add_subdirectory(render)
+add_subdirectory(app)
 add_subdirectory(tools)
-add_subdirectory(bench)
+#add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

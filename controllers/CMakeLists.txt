@@ -1,7 +1,14 @@
+# One file per controller, and the registry listing them. Builds on core only.
 add_library(robosim_controllers STATIC
   registry.cc
+  joint_set.cc
   task_frame_fl.cc
+  pid.cc
+  pd_iterative_feedforward.cc
+  slotine_li.cc
+  polar2r_payload_regressor.cc
 )
 target_link_libraries(robosim_controllers
-  PUBLIC robosim_sim
+  PUBLIC robosim_core
   PRIVATE robosim_warnings)
+robosim_layer(robosim_controllers controllers)

@@ -1,66 +1,95 @@
 #include "controllers/registry.h"
 
-#include <cmath>
-#include <stdexcept>
-
-#include "controllers/task_frame_fl.h"
+#include "controllers/polar2r_payload_regressor.h"
+#include "core/errors.h"
+#include "core/joint_references.h"
+#include "core/trajectory.h"
 
 namespace robosim::controllers {
 
 namespace {
 
-const std::vector<double>& require(const ControllerConfig& c, const std::string& key) {
-  auto it = c.values.find(key);
-  if (it == c.values.end()) throw std::invalid_argument("controller config lacks '" + key + "'");
-  return it->second;
+template <class C, class P>
+std::function<std::unique_ptr<core::Controller>(const ControllerParams&)> builder(const char* name, const char* type) {
+  return [name, type](const ControllerParams& v) -> std::unique_ptr<core::Controller> {
+    const P* p = std::get_if<P>(&v);
+    if (!p) throw core::ConfigError(std::string("controller '") + name + "' is built from " + type);
+    return std::make_unique<C>(*p);
+  };
 }
 
-Eigen::VectorXd vec(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()); }
-
-std::unique_ptr<Controller> makeTaskFrameFL(const ControllerConfig& c) {
+ControllerParams exampleTaskFrameFL() {
   TaskFrameFLParams p;
-  for (double a : require(c, "task_axes")) p.task_axes.push_back(static_cast<int>(a));
-  const auto& R = require(c, "R");  // row-major m x m
-  const int m = static_cast<int>(std::lround(std::sqrt(static_cast<double>(R.size()))));
-  if (m * m != static_cast<int>(R.size())) throw std::invalid_argument("task_frame_fl: R must have m*m entries");
-  p.R.resize(m, m);
-  for (int i = 0; i < m; ++i)
-    for (int j = 0; j < m; ++j) p.R(i, j) = R[i * m + j];
-  p.kp = vec(require(c, "kp"));
-  p.kd = vec(require(c, "kd"));
-  p.reference = c.reference;
-  return std::make_unique<TaskFrameFL>(std::move(p));
+  p.frame = "ee";
+  p.task_axes = {0, 1};
+  p.R.resize(2, 2);
+  p.R << 0.6, -0.8, 0.8, 0.6;
+  p.kp = Eigen::Vector2d(4, 16);
+  p.kd = Eigen::Vector2d(4, 8);
+  const Eigen::Vector2d Pi(2, 1), Pf(1, 2.5);
+  p.reference = std::make_shared<core::LinearPath>(Pi, Pf, std::make_shared<core::Quintic>((Pf - Pi).norm(), 1.0));
+  p.axis_names = {"t", "n"};
+  return p;
 }
 
-ControllerConfig exampleTaskFrameFL() {
-  ControllerConfig c;
-  c.values["task_axes"] = {0, 1};
-  c.values["R"] = {0.6, -0.8, 0.8, 0.6};
-  c.values["kp"] = {4, 16};
-  c.values["kd"] = {4, 8};
-  Eigen::Vector2d Pi(2, 1), Pf(1, 2.5);
-  auto law = std::make_shared<sim::Quintic>((Pf - Pi).norm(), 1.0);
-  c.reference = std::make_shared<sim::LinearPath>(Pi, Pf, law);
-  return c;
+ControllerParams examplePid() {
+  PidParams p;
+  p.joints = {"theta"};
+  p.kp = Eigen::VectorXd::Constant(1, 60);
+  p.kd = Eigen::VectorXd::Constant(1, 20);
+  p.ki = Eigen::VectorXd::Constant(1, 30);
+  p.reference = std::make_shared<core::ConstantReference>(Eigen::VectorXd::Constant(1, 0.5));
+  return p;
+}
+
+ControllerParams examplePdIterativeFeedforward() {
+  PdIterativeFeedforwardParams p;
+  p.joints = {"theta"};
+  p.kp = Eigen::VectorXd::Constant(1, 50);
+  p.kd = Eigen::VectorXd::Constant(1, 20);
+  p.reference = std::make_shared<core::ConstantReference>(Eigen::VectorXd::Constant(1, 0.5));
+  return p;
+}
+
+ControllerParams exampleSlotineLi() {
+  SlotineLiParams p;
+  p.kp = Eigen::Vector2d(100, 100);
+  p.kd = Eigen::Vector2d(20, 20);
+  p.gamma = Eigen::Vector4d(0.05, 0.5, 0.5, 2).asDiagonal();
+  p.reference = std::make_shared<core::SinusoidReference>(
+      Eigen::Vector2d(0, 0.2), std::vector<core::SinusoidReference::Term>{{0, 1.0, 1.0, 0}, {1, 0.6, 1.7, 0.3}});
+  p.regressor = std::make_shared<Polar2rPayloadRegressor>(0.6, 9.81);
+  return p;
 }
 
 }  // namespace
 
 const std::vector<ControllerEntry>& controllerRegistry() {
   static const std::vector<ControllerEntry> entries = {
-      {"task_frame_fl", "task-frame feedback linearization with decoupled task-frame PD (seed 000 ex2)",
-       makeTaskFrameFL, exampleTaskFrameFL, "models/rp_planar.xml", "ee"},
+      {"task_frame_fl", "task-frame feedback linearization with decoupled task-frame PD (seed 000 ex. 2)",
+       builder<TaskFrameFL, TaskFrameFLParams>("task_frame_fl", "TaskFrameFLParams"), "rp_task_frame_fl",
+       exampleTaskFrameFL, "models/rp_planar.xml", "", {}, {0.3, 2.0}},
+      {"pid", "joint PID with the integral as integrated controller state (seed 000 ex. 3)",
+       builder<Pid, PidParams>("pid", "PidParams"), "mass_pulley_pid", examplePid, "models/mass_pulley_rigid.xml", "",
+       {"theta"}, {0.1, 0.1}},
+      {"pd_iterative_feedforward", "PD with a feedforward learned over trials (seed 000 ex. 3, ILC)",
+       builder<PdIterativeFeedforward, PdIterativeFeedforwardParams>("pd_iterative_feedforward",
+                                                                     "PdIterativeFeedforwardParams"),
+       "mass_pulley_ilc", examplePdIterativeFeedforward, "models/mass_pulley_rigid.xml", "", {"theta"}, {0.1, 0.1}},
+      {"slotine_li", "Slotine-Li adaptive tracking with a regressor of the unknown part (seed 003 ex. 3)",
+       builder<SlotineLi, SlotineLiParams>("slotine_li", "SlotineLiParams"), "polar2r_adaptive", exampleSlotineLi,
+       "models/polar2r_payload.xml", "models/polar2r.xml", {}, {0.3, 0.2}},
   };
   return entries;
 }
 
-std::unique_ptr<Controller> makeController(const std::string& name, const ControllerConfig& config) {
+std::unique_ptr<core::Controller> makeController(const std::string& name, const ControllerParams& params) {
   std::string names;
   for (const auto& e : controllerRegistry()) {
-    if (e.name == name) return e.make(config);
+    if (e.name == name) return e.make(params);
     names += (names.empty() ? "" : ", ") + e.name;
   }
-  throw std::invalid_argument("unknown controller '" + name + "' (registered: " + names + ")");
+  throw core::ConfigError("unknown controller '" + name + "' (registered: " + names + ")");
 }
 
 }  // namespace robosim::controllers

@@ -1,36 +1,44 @@
-// Every controller, by name. Scenarios and tests pick controllers here.
+// Every controller, by name: the one list scenarios, the conformance test and the benchmark use.
+// Controllers are built from their own typed parameter structs (validated in their constructors).
 #pragma once
 
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include "controllers/controller.h"
-#include "sim/trajectory.h"
+#include <Eigen/Dense>
+
+#include "controllers/pd_iterative_feedforward.h"
+#include "controllers/pid.h"
+#include "controllers/slotine_li.h"
+#include "controllers/task_frame_fl.h"
+#include "core/controller.h"
 
 namespace robosim::controllers {
 
-// Generic construction data: numeric parameters by key, plus a reference trajectory.
-struct ControllerConfig {
-  std::map<std::string, std::vector<double>> values;
-  std::shared_ptr<const sim::TaskReference> reference;
-};
+using ControllerParams = std::variant<TaskFrameFLParams, PidParams, PdIterativeFeedforwardParams, SlotineLiParams>;
 
 struct ControllerEntry {
   std::string name;
   std::string description;
-  std::function<std::unique_ptr<Controller>(const ControllerConfig&)> make;
-  // A configuration valid for `example_model` (used by the conformance test).
-  std::function<ControllerConfig()> example;
-  std::string example_model;  // model file
-  std::string example_point;  // its task point
+  std::function<std::unique_ptr<core::Controller>(const ControllerParams&)> make;
+  // An example for the conformance test and the benchmark, on the model of the controller's own
+  // scenario: a valid configuration, the plant (and controller model, if different), the joints
+  // the plant actuates (empty: all) and a start state away from singularities.
+  std::string scenario;
+  std::function<ControllerParams()> example;
+  std::string example_model;
+  std::string example_controller_model;  // empty: the plant's own
+  std::vector<std::string> example_actuated;
+  std::vector<double> example_q0;
 };
 
 const std::vector<ControllerEntry>& controllerRegistry();
 
-// Throws std::invalid_argument listing the registered names if `name` is unknown.
-std::unique_ptr<Controller> makeController(const std::string& name, const ControllerConfig& config);
+// Throws core::ConfigError listing the registered names if `name` is unknown, or naming the
+// parameter type the controller takes if `params` holds another.
+std::unique_ptr<core::Controller> makeController(const std::string& name, const ControllerParams& params);
 
 }  // namespace robosim::controllers

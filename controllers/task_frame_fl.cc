@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/errors.h"
+
 namespace robosim::controllers {
 
 namespace {
@@ -34,28 +36,35 @@ double smallestEigenvalue(const Eigen::Matrix3d& A) {
 
 TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
   m_ = static_cast<int>(p_.task_axes.size());
-  if (m_ < 1 || m_ > 3) throw std::invalid_argument("task_frame_fl: task_axes must name 1 to 3 axes, got " + sz(m_));
+  if (m_ < 1 || m_ > 3) throw core::ConfigError("task_frame_fl: task_axes must name 1 to 3 axes, got " + sz(m_));
   for (size_t i = 0; i < p_.task_axes.size(); ++i) {
     const int a = p_.task_axes[i];
-    if (a < 0 || a > 2) throw std::invalid_argument("task_frame_fl: task axis " + sz(a) + " is not 0 (x), 1 (y) or 2 (z)");
+    if (a < 0 || a > 2) throw core::ConfigError("task_frame_fl: task axis " + sz(a) + " is not 0 (x), 1 (y) or 2 (z)");
     for (size_t j = 0; j < i; ++j) {
-      if (p_.task_axes[j] == a) throw std::invalid_argument("task_frame_fl: task axis " + sz(a) + " repeated");
+      if (p_.task_axes[j] == a) throw core::ConfigError("task_frame_fl: task axis " + sz(a) + " repeated");
     }
   }
   if (p_.R.rows() != m_ || p_.R.cols() != m_) {
-    throw std::invalid_argument("task_frame_fl: R must be " + sz(m_) + " x " + sz(m_) + ", got " + sz(p_.R.rows()) +
+    throw core::ConfigError("task_frame_fl: R must be " + sz(m_) + " x " + sz(m_) + ", got " + sz(p_.R.rows()) +
                                 " x " + sz(p_.R.cols()));
   }
-  if (!(p_.R.transpose() * p_.R).isIdentity(1e-9)) throw std::invalid_argument("task_frame_fl: R is not orthonormal");
+  if (!(p_.R.transpose() * p_.R).isIdentity(1e-9)) throw core::ConfigError("task_frame_fl: R is not orthonormal");
   if (p_.kp.size() != m_ || p_.kd.size() != m_) {
-    throw std::invalid_argument("task_frame_fl: gains must have the task dimension: |kp| = " + sz(p_.kp.size()) +
+    throw core::ConfigError("task_frame_fl: gains must have the task dimension: |kp| = " + sz(p_.kp.size()) +
                                 ", |kd| = " + sz(p_.kd.size()) + ", m = " + sz(m_));
   }
-  if (!p_.kp.allFinite() || !p_.kd.allFinite()) throw std::invalid_argument("task_frame_fl: gains must be finite");
-  if (!(p_.min_singular_value > 0)) throw std::invalid_argument("task_frame_fl: min_singular_value must be > 0");
-  if (!p_.reference) throw std::invalid_argument("task_frame_fl: no reference trajectory");
+  if (!p_.kp.allFinite() || !p_.kd.allFinite()) throw core::ConfigError("task_frame_fl: gains must be finite");
+  if (!(p_.min_singular_value > 0)) throw core::ConfigError("task_frame_fl: min_singular_value must be > 0");
+  if (!p_.reference) throw core::ConfigError("task_frame_fl: no reference trajectory");
+  if (p_.axis_names.empty()) {
+    for (int i = 0; i < m_; ++i) p_.axis_names.push_back(std::to_string(i + 1));
+  }
+  if (static_cast<int>(p_.axis_names.size()) != m_) {
+    throw core::ConfigError("task_frame_fl: axis_names must have the task dimension: " + sz(p_.axis_names.size()) +
+                            " names, m = " + sz(m_));
+  }
   if (p_.reference->dim() != m_) {
-    throw std::invalid_argument("task_frame_fl: reference has dimension " + sz(p_.reference->dim()) +
+    throw core::ConfigError("task_frame_fl: reference has dimension " + sz(p_.reference->dim()) +
                                 ", the task " + sz(m_));
   }
   for (auto* v : {&pd_, &vd_, &ad_}) v->setZero(m_);
@@ -67,38 +76,50 @@ TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
   kd3_.head(m_) = p_.kd;
 }
 
-void TaskFrameFL::reset(const Observation& first) {
-  if (!first.terms) throw std::invalid_argument("task_frame_fl needs model terms");
-  const int nv = first.terms->nv();
-  if (nv != m_) {
-    throw std::invalid_argument("task_frame_fl needs a square task Jacobian: task dimension " + sz(m_) +
-                                ", robot nv = " + sz(nv));
+void TaskFrameFL::configure(const core::ModelTerms& model) {
+  if (model.nv() != m_) {
+    throw core::ConfigError("task_frame_fl needs a square task Jacobian: task dimension " + sz(m_) +
+                            ", robot nv = " + sz(model.nv()));
+  }
+  for (int i = 0; i < model.nv(); ++i) {
+    if (!model.actuated()[i]) throw core::ConfigError("task_frame_fl needs every dof actuated; '" + model.dofName(i) + "' is passive");
   }
 }
 
-void TaskFrameFL::compute(const Observation& obs, Command& cmd) {
+std::vector<core::SignalSpec> TaskFrameFL::signals() const {
+  static const char* world[3] = {"x", "y", "z"};
+  std::vector<core::SignalSpec> s;
+  for (int i = 0; i < m_; ++i) s.push_back({std::string("p_") + world[p_.task_axes[i]], "m", "task point, world"});
+  for (int i = 0; i < m_; ++i) s.push_back({std::string("pd_") + world[p_.task_axes[i]], "m", "desired task point, world"});
+  for (int i = 0; i < m_; ++i) s.push_back({std::string("e_") + world[p_.task_axes[i]], "m", "error p_d - p, world"});
+  for (int i = 0; i < m_; ++i) s.push_back({"e_" + p_.axis_names[i], "m", "error R^T (p_d - p), task frame"});
+  return s;
+}
+
+void TaskFrameFL::compute(const core::Observation& obs, const Eigen::VectorXd&, core::ControllerOutput& out) {
   // The task (and so the robot, J being square) has 1 to 3 dofs: fixed-size arithmetic
   // keeps every product unrolled and on the stack.
   switch (m_) {
-    case 1: computeFixed<1>(obs, cmd); break;
-    case 2: computeFixed<2>(obs, cmd); break;
-    default: computeFixed<3>(obs, cmd); break;
+    case 1: computeFixed<1>(obs, out); break;
+    case 2: computeFixed<2>(obs, out); break;
+    default: computeFixed<3>(obs, out); break;
   }
 }
 
 template <int N>
-void TaskFrameFL::computeFixed(const Observation& obs, Command& cmd) {
+void TaskFrameFL::computeFixed(const core::Observation& obs, core::ControllerOutput& out) {
   using Vec = Eigen::Matrix<double, N, 1>;
   using Mat = Eigen::Matrix<double, N, N>;
-  const sim::ModelTerms& T = *obs.terms;
+  const core::ModelTerms& T = *obs.model;
+  const core::Frame& F = T.frame(0);
   p_.reference->evaluate(obs.t, pd_, vd_, ad_);
   Vec pos, jdqd;
   Mat J;
   for (int i = 0; i < N; ++i) {
     const int a = p_.task_axes[i];
-    pos[i] = T.p()[a];
-    jdqd[i] = T.Jdot_qd()[a];
-    J.row(i) = T.J().row(a).template head<N>();
+    pos[i] = F.p[a];
+    jdqd[i] = F.Jdot_qd[a];
+    J.row(i) = F.J.row(a).template head<N>();
   }
   const auto R = R3_.template topLeftCorner<N, N>();
   const Vec e_R = R.transpose() * (pd_.template head<N>() - pos);
@@ -106,17 +127,24 @@ void TaskFrameFL::computeFixed(const Observation& obs, Command& cmd) {
   const Vec a = R.transpose() * ad_.template head<N>() + kd3_.template head<N>().cwiseProduct(ed_R) +
                 kp3_.template head<N>().cwiseProduct(e_R);
   const Vec x = R * a - jdqd;
+  const Vec e_W = pd_.template head<N>() - pos;
+  for (int i = 0; i < N; ++i) {
+    out.signals[i] = pos[i];
+    out.signals[N + i] = pd_[i];
+    out.signals[2 * N + i] = e_W[i];
+    out.signals[3 * N + i] = e_R[i];
+  }
 
   const double smin = p_.min_singular_value;
   if (!(smallestEigenvalue(Mat(J.transpose() * J)) >= smin * smin)) {
-    cmd.failure = "task Jacobian is singular";
-    cmd.value.setZero();
+    out.failure = "task Jacobian is singular";
+    out.command.value.setZero();
     return;
   }
   // Fixed-size cofactor inverse: exact and cheaper than a factorization at this size.
   const Vec aq = J.inverse() * x;
-  cmd.value.template head<N>() = T.M().template topLeftCorner<N, N>() * aq + T.bias().template head<N>();
-  cmd.failure = nullptr;
+  out.command.value.template head<N>() = T.M().template topLeftCorner<N, N>() * aq + T.bias().template head<N>() -
+                                         T.passive().template head<N>();
 }
 
 }  // namespace robosim::controllers

@@ -19,6 +19,9 @@
   <default>
     <geom contype="0" conaffinity="0"/>
   </default>
+  <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.93 0.95 0.98" rgb2="0.62 0.72 0.84" width="512" height="512"/>
+  </asset>
   <worldbody>
     <light pos="1 -1 3" dir="-0.3 0.3 -1" directional="true" diffuse="0.4 0.4 0.4" castshadow="false"/>
     <geom name="mount" type="box" pos="0 0 -0.05" size="0.2 0.2 0.05" rgba="0.3 0.3 0.3 1"/>

@@ -1,3 +1,4 @@
+# Offscreen rendering (OSMesa), PNG, MP4 and plots; builds on core.
 add_library(robosim_render STATIC
   osmesa_context.cc
   scene_renderer.cc
@@ -6,5 +7,12 @@ add_library(robosim_render STATIC
   line_plot.cc
 )
 target_link_libraries(robosim_render
-  PUBLIC robosim_sim
+  PUBLIC robosim_core
   PRIVATE robosim_warnings PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::PLPLOT PNG::PNG Threads::Threads)
+robosim_layer(robosim_render render)
+
+# Drawing a scenario's run: above the scenarios layer.
+add_library(robosim_run_render STATIC run_renderer.cc)
+target_link_libraries(robosim_run_render
+  PUBLIC robosim_render robosim_scenarios
+  PRIVATE robosim_warnings)

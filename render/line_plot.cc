@@ -49,8 +49,15 @@ PLINT legendCorner(const PlotSpec& spec, double xmin, double xmax, double ymin, 
 
 }  // namespace
 
-void writeLinePlot(const std::string& path, const PlotSpec& spec) {
-  if (spec.series.empty()) throw std::invalid_argument("plot " + path + " has no series");
+void writeLinePlot(const std::string& path, const PlotSpec& in) {
+  if (in.series.empty()) throw std::invalid_argument("plot " + path + " has no series");
+  // A logarithmic axis plots log10 |y|; PLplot labels it in decades.
+  PlotSpec spec = in;
+  if (spec.log_y) {
+    for (auto& s : spec.series) {
+      for (double& y : s.y) y = std::abs(y) > 0 ? std::log10(std::abs(y)) : NAN;
+    }
+  }
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (const auto& s : spec.series) {
     if (s.x.size() != s.y.size()) throw std::invalid_argument("plot series '" + s.label + "': |x| != |y|");
@@ -88,11 +95,11 @@ void writeLinePlot(const std::string& path, const PlotSpec& spec) {
   plcol0(7);
   plwidth(0.5);
   pllsty(2);
-  plbox("g", 0, 0, "g", 0, 0);  // light grid first, axes on top
+  plbox("g", 0, 0, spec.log_y ? "gl" : "g", 0, 0);  // light grid first, axes on top
   pllsty(1);
   plcol0(1);
   plwidth(1.0);
-  plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+  plbox("bcnst", 0, 0, spec.log_y ? "bcnstvl" : "bcnstv", 0, 0);
   pllab(escapeText(spec.xlabel).c_str(), escapeText(spec.ylabel).c_str(), escapeText(spec.title).c_str());
 
   const int n = static_cast<int>(spec.series.size());
@@ -104,11 +111,19 @@ void writeLinePlot(const std::string& path, const PlotSpec& spec) {
     const auto& s = spec.series[i];
     const int slot = s.colour >= 0 ? s.colour : i;
     colours[i] = kFirstSeriesColour + slot % (kPaletteSize - kFirstSeriesColour);
-    styles[i] = s.dashed ? 3 : 1;
+    styles[i] = s.style == PlotSeries::Style::kDashed ? 3 : s.style == PlotSeries::Style::kDotted ? 2 : 1;
     plcol0(colours[i]);
     pllsty(styles[i]);
     plwidth(widths[i]);
-    plline(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
+    // Draw the finite runs of points (a log axis leaves zeros out).
+    size_t k = 0;
+    while (k < s.x.size()) {
+      while (k < s.x.size() && !(std::isfinite(s.x[k]) && std::isfinite(s.y[k]))) ++k;
+      size_t e = k;
+      while (e < s.x.size() && std::isfinite(s.x[e]) && std::isfinite(s.y[e])) ++e;
+      if (e > k) plline(static_cast<PLINT>(e - k), s.x.data() + k, s.y.data() + k);
+      k = e;
+    }
     labels[i] = escapeText(s.label);
     label_ptrs[i] = labels[i].c_str();
   }

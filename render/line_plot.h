@@ -7,9 +7,10 @@
 namespace robosim::render {
 
 struct PlotSeries {
+  enum class Style { kSolid, kDashed, kDotted };
   std::string label;
   std::vector<double> x, y;
-  bool dashed = false;
+  Style style = Style::kSolid;
   int colour = -1;  // palette index 0.. (blue, red, green, orange, purple, grey); -1 = by order
 };
 
@@ -18,6 +19,7 @@ struct PlotSpec {
   std::string xlabel;  // with unit, e.g. "t [s]"
   std::string ylabel;  // with unit
   std::vector<PlotSeries> series;
+  bool log_y = false;  // logarithmic y axis: |y| is plotted, zeros are left out
   int width = 960, height = 600;
 };
 

@@ -9,7 +9,7 @@ namespace robosim::render {
 
 namespace {
 constexpr int kMaxGeoms = 6000;
-constexpr int kMaxLineSegments = 300;  // per polyline; longer ones are subsampled
+constexpr int kMaxLineSegments = 150;  // per polyline; longer ones are subsampled (capsules are costly in llvmpipe)
 }  // namespace
 
 SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
@@ -39,7 +39,7 @@ SceneRenderer::~SceneRenderer() {
   mjv_freeScene(&scn_);
 }
 
-void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, bool top_down) {
+void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(-0.5), hi = Eigen::Vector3d::Constant(0.5);
   if (!points.empty()) {
     lo = hi = points.front();
@@ -55,12 +55,18 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, bool top_d
   const double half_fovy = 0.5 * model_copy_->vis.global.fovy * M_PI / 180.0;
   cam_.type = mjCAMERA_FREE;
   for (int i = 0; i < 3; ++i) cam_.lookat[i] = centre[i];
-  if (top_down) {
+  if (view == View::kTopDown) {
     // Looking straight down with world +y up in the image and +x to the right.
     const double half = 0.5 * std::max(extent.y(), extent.x() / aspect) * 1.15;
     cam_.azimuth = 90;
     cam_.elevation = -90;
     cam_.distance = half / std::tan(half_fovy) + extent.z();
+  } else if (view == View::kFront) {
+    // Looking along +y (a little from above) with +x to the right and +z up.
+    const double half = 0.5 * std::max(extent.z(), extent.x() / aspect) * 1.2;
+    cam_.azimuth = 90;
+    cam_.elevation = -12;
+    cam_.distance = half / std::tan(half_fovy) + extent.y();
   } else {
     const double half = 0.5 * extent.norm() * 1.1;
     cam_.azimuth = 135;
@@ -89,8 +95,8 @@ void SceneRenderer::addLine(const Polyline& line) {
   }
 }
 
-void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& lines, const std::string& hud_labels,
-                           const std::string& hud_values, const std::string& caption,
+void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& lines, const std::vector<Marker>& markers,
+                           const std::string& hud_labels, const std::string& hud_values, const std::string& caption,
                            std::vector<unsigned char>& rgb) {
   mjModel* m = model_copy_.get();
   mjData* d = d_.get();
@@ -98,6 +104,16 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
   mj_forward(m, d);
   mjv_updateScene(m, d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
   for (const auto& line : lines) addLine(line);
+  for (const auto& mk : markers) {
+    if (scn_.ngeom >= scn_.maxgeom) break;
+    mjvGeom* g = scn_.geoms + scn_.ngeom;
+    const mjtNum size[3] = {mk.radius_m, mk.radius_m, mk.radius_m};
+    const mjtNum pos[3] = {mk.p_W.x(), mk.p_W.y(), mk.p_W.z()};
+    mjv_initGeom(g, mjGEOM_SPHERE, size, pos, nullptr, mk.rgba.data());
+    g->category = mjCAT_DECOR;
+    g->emission = 0.4f;
+    scn_.ngeom++;
+  }
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scn_, &con_);
   if (!hud_labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, hud_labels.c_str(), hud_values.c_str(), &con_);

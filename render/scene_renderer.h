@@ -11,9 +11,18 @@
 #include <mujoco/mujoco.h>
 
 #include "render/osmesa_context.h"
-#include "sim/model_loader.h"
+#include "core/mujoco_handles.h"
 
 namespace robosim::render {
+
+enum class View { kTopDown, kOblique, kFront };
+
+// A sphere drawn at a point (e.g. the moving reference p_d(t)).
+struct Marker {
+  Eigen::Vector3d p_W;
+  std::array<float, 4> rgba{0.1f, 0.65f, 0.2f, 1.0f};
+  double radius_m = 0.06;
+};
 
 struct Polyline {
   std::vector<Eigen::Vector3d> points_W;  // world [m]
@@ -29,14 +38,23 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Sets a free camera that keeps every point in view: from above (top_down) for
-  // planar robots moving on a horizontal plane, else from an oblique angle.
-  void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down);
+  // Sets a free camera that keeps every point in view: from above (kTopDown) for planar robots
+  // moving on a horizontal plane, from the front (kFront: x right, z up) for systems in the x-z
+  // plane, else from an oblique angle.
+  void frame(const std::vector<Eigen::Vector3d>& points_W, View view);
+  void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down) {
+    frame(points_W, top_down ? View::kTopDown : View::kOblique);
+  }
 
-  // Draws the model at qpos (nq) with the lines and a HUD (two text columns:
-  // labels and values, one line each). rgb: width x height x 3, top row first.
+  // Draws the model at qpos (nq) with the lines, markers and a HUD (two text columns: labels and
+  // values, one line each). rgb: width x height x 3, top row first.
+  void render(const double* qpos, const std::vector<Polyline>& lines, const std::vector<Marker>& markers,
+              const std::string& hud_labels, const std::string& hud_values, const std::string& caption,
+              std::vector<unsigned char>& rgb);
   void render(const double* qpos, const std::vector<Polyline>& lines, const std::string& hud_labels,
-              const std::string& hud_values, const std::string& caption, std::vector<unsigned char>& rgb);
+              const std::string& hud_values, const std::string& caption, std::vector<unsigned char>& rgb) {
+    render(qpos, lines, {}, hud_labels, hud_values, caption, rgb);
+  }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -46,8 +64,8 @@ class SceneRenderer {
 
   int width_, height_;
   OsmesaContext gl_;
-  sim::ModelPtr model_copy_;  // with the offscreen buffer size set for this renderer
-  sim::DataPtr d_;
+  core::ModelPtr model_copy_;  // with the offscreen buffer size set for this renderer
+  core::DataPtr d_;
   mjvScene scn_;
   mjvCamera cam_;
   mjvOption opt_;

@@ -5,6 +5,10 @@
 
 namespace robosim::scenarios {
 
+namespace {
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+}  // namespace
+
 Check Check::near(std::string name, const Eigen::VectorXd& expected, const Eigen::VectorXd& actual, double tol,
                   std::string source) {
   Check c;
@@ -14,7 +18,7 @@ Check Check::near(std::string name, const Eigen::VectorXd& expected, const Eigen
   c.tol = tol;
   c.scalar = false;
   c.source = std::move(source);
-  c.pass = c.error() <= tol;
+  c.status = c.error() <= tol ? Status::kPass : Status::kFail;
   return c;
 }
 
@@ -22,6 +26,15 @@ Check Check::near(std::string name, double expected, double actual, double tol, 
   Check c = near(std::move(name), Eigen::VectorXd::Constant(1, expected), Eigen::VectorXd::Constant(1, actual), tol,
                  std::move(source));
   c.scalar = true;
+  return c;
+}
+
+Check Check::skipped(std::string name, std::string reason, bool required) {
+  Check c;
+  c.name = std::move(name);
+  c.status = Status::kSkipped;
+  c.reason = std::move(reason);
+  c.required = required;
   return c;
 }
 
@@ -38,7 +51,17 @@ double Check::error() const {
 nlohmann::json Check::toJson() const {
   nlohmann::json j;
   j["name"] = name;
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  if (status == Status::kSkipped) {
+    j["expected"] = nullptr;
+    j["actual"] = nullptr;
+    j["tol"] = nullptr;
+    j["pass"] = nullptr;
+    j["skipped"] = true;
+    j["reason"] = reason;
+    j["required"] = required;
+    j["source"] = source;
+    return j;
+  }
   if (scalar && expected.size() == 1 && actual.size() == 1) {
     j["expected"] = num(expected[0]);
     j["actual"] = num(actual[0]);
@@ -48,10 +71,39 @@ nlohmann::json Check::toJson() const {
     for (double v : expected) j["expected"].push_back(num(v));
     for (double v : actual) j["actual"].push_back(num(v));
   }
+  j["error"] = num(error());
   j["tol"] = tol;
-  j["pass"] = pass;
+  j["pass"] = status == Status::kPass;
+  j["skipped"] = false;
   j["source"] = source;
   return j;
+}
+
+void Report::value(const std::string& key, const Eigen::VectorXd& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(num(v[i]));
+  values_[key] = a;
+}
+
+int Report::passed() const {
+  int n = 0;
+  for (const auto& c : checks_) n += c.status == Check::Status::kPass;
+  return n;
+}
+int Report::failed() const {
+  int n = 0;
+  for (const auto& c : checks_) n += c.status == Check::Status::kFail;
+  return n;
+}
+int Report::skipped() const {
+  int n = 0;
+  for (const auto& c : checks_) n += c.status == Check::Status::kSkipped;
+  return n;
+}
+int Report::requiredSkipped() const {
+  int n = 0;
+  for (const auto& c : checks_) n += c.status == Check::Status::kSkipped && c.required;
+  return n;
 }
 
 }  // namespace robosim::scenarios

@@ -1,7 +1,9 @@
-// A named comparison of a simulated (or recomputed) figure against an independently
-// derived expectation, written to summary.json.
+// A named comparison of a simulated (or recomputed) figure against an independently derived
+// expectation, and the report of a run: its named values and its checks (passed, failed or
+// skipped with the reason).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -11,18 +13,66 @@
 namespace robosim::scenarios {
 
 struct Check {
+  enum class Status { kPass, kFail, kSkipped };
   std::string name;
   std::vector<double> expected, actual;
   double tol = 0;      // absolute: pass iff max_i |actual_i - expected_i| <= tol
-  bool pass = false;
+  Status status = Status::kFail;
   bool scalar = true;  // written as a number rather than a list
-  std::string source;  // where `expected` comes from
+  std::string source;  // where `expected` comes from (and how tol was set)
+  std::string reason;  // why it was skipped
+  // Skipped only: the default settings evaluate it, so --check treats the skip as a failure.
+  bool required = true;
 
   static Check near(std::string name, const Eigen::VectorXd& expected, const Eigen::VectorXd& actual, double tol,
                     std::string source);
   static Check near(std::string name, double expected, double actual, double tol, std::string source);
-  double error() const;  // max_i |actual_i - expected_i| (inf if sizes differ)
+  static Check skipped(std::string name, std::string reason, bool required);
+  double error() const;  // max_i |actual_i - expected_i| (inf if sizes differ, NaN fails)
+  bool passed() const { return status == Status::kPass; }
+  bool skippedCheck() const { return status == Status::kSkipped; }
   nlohmann::json toJson() const;
+};
+
+class Report {
+ public:
+  // A named figure of the exercise (SCENARIOS.md) under summary.json "values".
+  void value(const std::string& key, nlohmann::json v) { values_[key] = std::move(v); }
+  void value(const std::string& key, const Eigen::VectorXd& v);
+  template <class Derived>
+  void value(const std::string& key, const Eigen::MatrixBase<Derived>& v) {
+    value(key, Eigen::VectorXd(v));
+  }
+  void value(const std::string& key, double v) { values_[key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+  void value(const std::string& key, bool v) { values_[key] = v; }
+  void value(const std::string& key, int v) { values_[key] = v; }
+  void check(Check c) { checks_.push_back(std::move(c)); }
+  void check(std::string name, double expected, double actual, double tol, std::string source) {
+    check(Check::near(std::move(name), expected, actual, tol, std::move(source)));
+  }
+  void check(std::string name, const Eigen::VectorXd& expected, const Eigen::VectorXd& actual, double tol,
+             std::string source) {
+    check(Check::near(std::move(name), expected, actual, tol, std::move(source)));
+  }
+  // This run cannot evaluate the check (too short, no matched start) though the defaults do:
+  // listed as skipped, and --check fails.
+  void skip(std::string name, std::string reason) { checks_.push_back(Check::skipped(std::move(name), std::move(reason), true)); }
+  // The check does not apply to the variant chosen by a parameter (a quintic law has no ramp):
+  // listed as skipped, not counted against --check.
+  void notApplicable(std::string name, std::string reason) {
+    checks_.push_back(Check::skipped(std::move(name), std::move(reason), false));
+  }
+
+  const nlohmann::json& values() const { return values_; }
+  const std::vector<Check>& checks() const { return checks_; }
+  int passed() const;
+  int failed() const;
+  int skipped() const;
+  int requiredSkipped() const;
+
+ private:
+  nlohmann::json values_ = nlohmann::json::object();
+  std::vector<Check> checks_;
 };
 
 }  // namespace robosim::scenarios

@@ -2,333 +2,297 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
 
-#include <CLI/CLI.hpp>
-
-#include "render/line_plot.h"
-#include "render/mp4_writer.h"
-#include "render/png_writer.h"
-#include "render/scene_renderer.h"
-#include "sim/simulation.h"
+#include "core/errors.h"
+#include "sim/model_loader.h"
 
 namespace robosim::scenarios {
 
-namespace fs = std::filesystem;
-
 namespace {
 
-struct Options {
-  std::string out;
-  std::vector<std::string> sets;
-  std::string config;
-  bool list_params = false;
-  double duration_s = NAN;
-  double dt_s = NAN;
-  std::string render = "png";
-  int width = 1280, height = 720, fps = 30;
-  bool check = false;
-  bool quiet = false;
-};
-
-bool wantsPng(const std::string& r) { return r == "png" || r == "all"; }
-bool wantsMp4(const std::string& r) { return r == "mp4" || r == "all"; }
-
-void validateOptions(const Options& o, RunSettings& s, const Scenario& sc) {
-  s.duration_s = std::isnan(o.duration_s) ? sc.defaultDuration() : o.duration_s;
-  s.dt_s = std::isnan(o.dt_s) ? sc.defaultDt() : o.dt_s;
-  s.quiet = o.quiet;
-  auto bad = [](const std::string& what) { throw ParamError(what); };
-  if (!std::isfinite(s.duration_s) || !(s.duration_s > 0)) bad("--duration must be a finite number > 0 s");
-  if (!std::isfinite(s.dt_s) || !(s.dt_s > 0)) bad("--dt must be a finite number > 0 s, got " + std::to_string(s.dt_s));
-  if (s.dt_s > s.duration_s) bad("--dt (" + std::to_string(s.dt_s) + " s) exceeds --duration (" + std::to_string(s.duration_s) + " s)");
-  if (s.duration_s / s.dt_s > 5e7) bad("--duration / --dt exceeds 5e7 steps");
-  if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) bad("--width and --height must be within 16..7680 x 16..4320");
-  if (o.width % 2 || o.height % 2) bad("--width and --height must be even (H.264 yuv420p video)");
-  if (o.fps < 1 || o.fps > 240) bad("--fps must be within 1..240");
+sim::Integrator integratorFrom(const std::string& s) { return s == "euler" ? sim::Integrator::kEuler : sim::Integrator::kRK4; }
+sim::ControlTiming timingFrom(const std::string& s) {
+  return s == "sampled" ? sim::ControlTiming::kSampled : sim::ControlTiming::kContinuous;
 }
 
-// Creates the output folder and proves it writable, before anything is computed.
-void prepareOutDir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    throw ParamError("cannot create output folder '" + dir + "': " + (ec ? ec.message() : "not a directory"));
-  }
-  const fs::path probe = fs::path(dir) / ".robosim-write-probe";
-  {
-    std::ofstream f(probe);
-    if (!f || !(f << "x") || !(f.flush())) throw ParamError("output folder '" + dir + "' is not writable");
-  }
-  fs::remove(probe, ec);
-}
-
-void writeTextAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    f.flush();
-    if (!f) throw std::runtime_error("cannot write " + path.string());
-  }
-  fs::rename(tmp, path);
-}
-
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
-// Everything drawn: final.png and rollout.mp4 from the log's rows, plots from its columns.
-class OutputRenderer {
- public:
-  OutputRenderer(const Scenario& sc, const Visuals& v, const Options& o, const fs::path& dir)
-      : sc_(sc), v_(v), o_(o), dir_(dir), log_(sc.log()) {
-    for (const auto& c : sc.qColumns()) q_cols_.push_back(log_.column(c));
-    for (int i = 0; i < 3; ++i) {
-      trace_cols_[i] = v.trace_columns[i].empty() ? -1 : static_cast<long>(log_.column(v.trace_columns[i]));
-    }
-    for (const auto& h : v.hud) hud_cols_.push_back(log_.column(h.second));
-    t_col_ = log_.column("t");
-  }
-
-  void images(bool png, bool mp4, std::vector<std::string>& written) {
-    const size_t rows = log_.rows();
-    if (rows == 0) return;
-    render::SceneRenderer renderer(v_.model, o_.width, o_.height);
-    std::vector<Eigen::Vector3d> framing = v_.frame_points;
-    for (size_t r = 0; r < rows; r += std::max<size_t>(1, rows / 400)) framing.push_back(tracePoint(r));
-    framing.push_back(tracePoint(rows - 1));
-    renderer.frame(framing, v_.top_down);
-    std::vector<unsigned char> rgb;
-    if (mp4) {
-      const double t_end = log_.at(rows - 1, t_col_);
-      const long frames = std::max(1L, std::lround(std::floor(t_end * o_.fps + 1e-9)));
-      render::Mp4Writer video((dir_ / "rollout.mp4").string(), o_.width, o_.height, o_.fps);
-      size_t row = 0;
-      for (long k = 0; k < frames; ++k) {
-        const double t = static_cast<double>(k) / o_.fps;
-        while (row + 1 < rows && log_.at(row + 1, t_col_) <= t + 1e-9) ++row;
-        draw(renderer, row, rgb);
-        video.addFrame(rgb);
-      }
-      video.finalize();
-      written.push_back("rollout.mp4");
-    }
-    if (png) {
-      draw(renderer, rows - 1, rgb);
-      render::writePng((dir_ / "final.png").string(), rgb, o_.width, o_.height);
-      written.push_back("final.png");
-    }
-  }
-
-  void plots(std::vector<std::string>& written) {
-    if (log_.rows() < 2) return;
-    fs::create_directories(dir_ / "plots");
-    const std::vector<double> t = log_.series("t");
-    for (const auto& p : v_.plots) {
-      render::PlotSpec spec;
-      spec.title = p.title;
-      spec.xlabel = "t [s]";
-      spec.ylabel = p.ylabel;
-      for (const auto& s : p.series) spec.series.push_back({s.label, t, log_.series(s.column), s.dashed, s.colour});
-      render::writeLinePlot((dir_ / "plots" / p.file).string(), spec);
-      written.push_back("plots/" + p.file);
-    }
-  }
-
- private:
-  Eigen::Vector3d tracePoint(size_t r) const {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int i = 0; i < 3; ++i) {
-      if (trace_cols_[i] >= 0) p[i] = log_.at(r, static_cast<size_t>(trace_cols_[i]));
-    }
-    return p;
-  }
-
-  void draw(render::SceneRenderer& renderer, size_t row, std::vector<unsigned char>& rgb) {
-    qpos_.resize(q_cols_.size());
-    for (size_t i = 0; i < q_cols_.size(); ++i) qpos_[i] = log_.at(row, q_cols_[i]);
-    std::vector<render::Polyline> lines = v_.static_lines;
-    render::Polyline trace;
-    trace.rgba = v_.trace_rgba;
-    trace.width_m = 0.025;
-    for (size_t r = 0; r <= row; ++r) trace.points_W.push_back(tracePoint(r));
-    lines.push_back(std::move(trace));
-    std::string labels = "t", values = fmt("%.3f s", log_.at(row, t_col_));
-    for (size_t i = 0; i < hud_cols_.size(); ++i) {
-      labels += "\n" + v_.hud[i].first;
-      values += "\n" + fmt("%+.4f", log_.at(row, hud_cols_[i]));
-    }
-    renderer.render(qpos_.data(), lines, labels, values, sc_.name(), rgb);
-  }
-
-  const Scenario& sc_;
-  const Visuals& v_;
-  const Options& o_;
-  fs::path dir_;
-  const sim::Recorder& log_;
-  std::vector<size_t> q_cols_, hud_cols_;
-  std::array<long, 3> trace_cols_{-1, -1, -1};
-  size_t t_col_ = 0;
-  std::vector<double> qpos_;
-};
-
-nlohmann::json finalState(const Scenario& sc) {
-  const sim::Recorder& log = sc.log();
-  nlohmann::json f;
-  if (log.rows() == 0) return f;
-  const size_t r = log.rows() - 1;
-  f["t"] = log.at(r, log.column("t"));
-  f["q"] = nlohmann::json::array();
-  f["qd"] = nlohmann::json::array();
-  for (const auto& c : sc.qColumns()) f["q"].push_back(log.at(r, log.column(c)));
-  for (const auto& c : sc.qdColumns()) f["qd"].push_back(log.at(r, log.column(c)));
-  return f;
-}
-
-// Removes outputs of an earlier run that this run does not rewrite, so a folder never
-// mixes two runs.
-void removeStaleOutputs(const fs::path& dir) {
-  std::error_code ec;
-  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4"}) fs::remove(dir / f, ec);
-  if (fs::is_directory(dir / "plots")) {
-    for (const auto& e : fs::directory_iterator(dir / "plots", ec)) {
-      if (e.path().extension() == ".png") fs::remove(e.path(), ec);
-    }
-  }
+std::string jointColumn(const mjModel* m, int j) {
+  const char* n = mj_id2name(m, mjOBJ_JOINT, j);
+  return n && *n ? n : "joint" + std::to_string(j);
 }
 
 }  // namespace
 
-int runScenario(Scenario& sc, int argc, char** argv) {
-  Options o;
-  CLI::App app(sc.description(), sc.name());
-  app.add_option("--out", o.out, "output folder (default: out/" + sc.name() + ")");
-  app.add_option("--set", o.sets, "override a parameter, KEY=VALUE; vectors as comma lists (--set q0=0,2); repeatable");
-  app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it");
-  app.add_flag("--list-params", o.list_params, "print every parameter: key, default, unit, meaning; then exit");
-  app.add_option("--duration", o.duration_s, "simulated time [s] (default " + fmt("%g", sc.defaultDuration()) + ")");
-  app.add_option("--dt", o.dt_s, "integration step [s] (default " + fmt("%g", sc.defaultDt()) + ")");
-  app.add_option("--render", o.render, "none | png (final.png + plots/*.png) | mp4 (rollout.mp4) | all")->capture_default_str()
-      ->check(CLI::IsMember({"none", "png", "mp4", "all"}));
-  app.add_option("--width", o.width, "image width [px], even")->capture_default_str();
-  app.add_option("--height", o.height, "image height [px], even")->capture_default_str();
-  app.add_option("--fps", o.fps, "video frame rate [1/s]")->capture_default_str();
-  app.add_flag("--check", o.check, "exit 1 if any check fails");
-  app.add_flag("--quiet", o.quiet, "no progress output");
-  app.footer(
-      "Outputs in the folder: summary.json, log.csv, final.png, plots/*.png, rollout.mp4.\n"
-      "Exit codes: 0 ok, 1 a check failed (with --check), 2 bad input (usage, parameter, model file),\n"
-      "3 simulation failure (divergence, singularity the controller cannot handle).\n"
-      "Parameters: see --list-params.");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << sc.name() << ": " << e.what() << "\nRun with --help for usage.\n";
-    return kExitBadInput;
-  }
+DerivedColumn closedFormColumn(std::string name, std::string unit, std::function<double(double, int)> f) {
+  return {std::move(name), std::move(unit), [f = std::move(f)](const Run& run) {
+            const auto t = run.series("t"), trial = run.series("trial");
+            std::vector<double> v(t.size());
+            for (size_t k = 0; k < t.size(); ++k) v[k] = f(t[k], static_cast<int>(trial[k]) - 1);
+            return v;
+          }};
+}
 
-  ParamSet params(sc.params());
-  if (o.list_params) {
-    params.print(std::cout);
-    return kExitOk;
-  }
+void Setup::requireJoints(const std::vector<JointRequirement>& joints) const {
+  auto check = [&](const mjModel* m, const std::string& which) {
+    for (size_t k = 0; k < joints.size(); ++k) {
+      const JointRequirement& r = joints[k];
+      const char* type = r.type == mjJNT_HINGE ? "hinge" : "slide";
+      const int j = mj_name2id(m, mjOBJ_JOINT, r.name.c_str());
+      std::string have;
+      for (int i = 0; i < m->njnt; ++i) have += (i ? ", " : "") + jointColumn(m, i);
+      if (j < 0) {
+        throw core::ModelError("the " + which + " has no joint '" + r.name + "' (" + type + "); its joints: " + have);
+      }
+      if (m->jnt_type[j] != r.type) throw core::ModelError("the " + which + "'s joint '" + r.name + "' is not a " + type);
+      if (m->jnt_dofadr[j] != static_cast<int>(k)) {
+        throw core::ModelError("the " + which + "'s joint '" + r.name + "' is dof " + std::to_string(m->jnt_dofadr[j]) +
+                               ", the scenario needs it as dof " + std::to_string(k));
+      }
+    }
+  };
+  check(plant, "plant");
+  if (controller_model != plant) check(controller_model, "controller model");
+}
 
-  RunSettings settings;
-  const fs::path out_dir = o.out.empty() ? fs::path("out") / sc.name() : fs::path(o.out);
-  try {
-    validateOptions(o, settings, sc);
-    if (!o.config.empty()) params.loadYaml(o.config);
-    for (const auto& s : o.sets) params.setAssignment(s);
-    sc.setup(params, settings);
-    prepareOutDir(out_dir.string());
-  } catch (const std::exception& e) {
-    std::cerr << sc.name() << ": error: " << e.what() << "\n";
-    return kExitBadInput;
+ParamSet makeParamSet(const Scenario& sc) {
+  const ScenarioInfo info = sc.info();
+  std::vector<ParamSpec> specs = {
+      ParamSpec::text("model", info.model, "plant model file (MJCF .xml or URDF .urdf)"),
+      ParamSpec::text("controller_model", info.controller_model,
+                      "model the controller takes M, c, g, J from; 'plant' = the plant's own"),
+      ParamSpec::vector("q0", info.q0, "", "initial joint position of every trial (model units: rad, m)"),
+      ParamSpec::vector("qd0", info.qd0, "", "initial joint velocity of every trial (rad/s, m/s)"),
+  };
+  for (ParamSpec& s : sc.params()) specs.push_back(std::move(s));
+  specs.push_back(ParamSpec::choice("integrator", "rk4", {"rk4", "euler"},
+                                    "integrator of plant and controller state (euler: MuJoCo's semi-implicit)"));
+  specs.push_back(ParamSpec::choice("timing", "continuous", {"continuous", "sampled"},
+                                    "control timing: every integrator stage, or zero-order hold"));
+  specs.push_back(ParamSpec::number("control_period", 0, "s", "zero-order-hold period when timing=sampled; 0 = dt")
+                      .nonNegative());
+  if (info.velocity_commands) {
+    specs.push_back(ParamSpec::choice("velocity", "ideal", {"ideal", "servo"},
+                                      "joint-velocity commands: followed exactly, or by a computed-torque servo"));
   }
+  return ParamSet(std::move(specs));
+}
 
-  if (!settings.quiet) {
-    std::cout << sc.name() << ": simulating " << settings.duration_s << " s at dt = " << settings.dt_s << " s\n";
+Runner::Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level)
+    : factory_(std::move(factory)),
+      scenario_(factory_()),
+      info_(scenario_->info()),
+      params_(std::make_shared<const ParamSet>(params)),
+      duration_s_(duration_s),
+      dt_s_(dt_s),
+      refine_level_(refine_level),
+      run_(std::make_unique<Run>()) {}
+
+Runner::~Runner() = default;
+
+std::string Runner::controllerName() const { return plan_.controller ? plan_.controller->name() : "none"; }
+
+void Runner::prepare() {
+  const ParamSet& p = *params_;
+  const double scale = std::ldexp(1.0, -refine_level_);
+  RunSettings& s = run_->settings_;
+  s.duration_s = duration_s_;
+  s.dt_s = dt_s_ * scale;
+  s.integrator = integratorFrom(p.text("integrator"));
+  s.timing = timingFrom(p.text("timing"));
+  const double period = p.number("control_period");
+  s.control_period_s = (period > 0 ? period : dt_s_) * scale;
+  if (info_.velocity_commands) {
+    s.velocity = p.text("velocity") == "servo" ? sim::VelocityRealization::kServo : sim::VelocityRealization::kIdeal;
   }
-  std::string sim_error;
+  run_->params_ = params_;
+  run_->refine_ = [this](int level) { return refinedRun(level); };
+
+  const std::string model = p.wasSet("model") ? p.text("model") : scenario_->defaultModel(p);
+  run_->model_path_ = model;
+  run_->plant_ = sim::loadModel(model);
+  if (p.text("controller_model") != "plant") run_->controller_model_ = sim::loadModel(p.text("controller_model"));
+  const mjModel* plant = run_->plant();
+  q0_ = p.vector("q0");
+  qd0_ = p.vector("qd0");
+  if (q0_.size() != plant->nq || qd0_.size() != plant->nv) {
+    throw core::ModelError("model '" + model + "' has nq = " + std::to_string(plant->nq) + ", nv = " +
+                           std::to_string(plant->nv) + ", but this scenario's q0, qd0 have " +
+                           std::to_string(q0_.size()) + " and " + std::to_string(qd0_.size()) + " entries");
+  }
+  const std::vector<Binding> bindings = scenario_->bindings(p);
+  applyBindings(run_->plant_.get(), bindings, p, true);
+  if (run_->controller_model_) applyBindings(run_->controller_model_.get(), bindings, p, false);
+  const Setup setup{p, plant, run_->controllerModel(), duration_s_, s.dt_s};
+  plan_ = scenario_->plan(setup);
+  run_->trials_ = plan_.trials;
+  if (plan_.trials < 1) throw std::invalid_argument("a scenario needs at least one trial");
+  if (!plan_.controller) return;
+
+  sim::SimulationOptions o;
+  o.dt_s = s.dt_s;
+  o.integrator = s.integrator;
+  o.timing = s.timing;
+  o.control_period_s = s.control_period_s;
+  o.velocity = s.velocity;
+  o.actuated_joints = plan_.actuated_joints;
+  sim_ = std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *plan_.controller, o);
+  buildLog();
+}
+
+void Runner::buildLog() {
+  const mjModel* m = run_->plant();
+  std::vector<std::string> cols = {"t", "trial"};
+  auto& units = run_->units_;
+  units["t"] = "s";
+  for (int j = 0; j < m->njnt; ++j) {
+    const std::string name = jointColumn(m, j);
+    const int nq = (j + 1 < m->njnt ? m->jnt_qposadr[j + 1] : m->nq) - m->jnt_qposadr[j];
+    for (int k = 0; k < nq; ++k) {
+      const std::string c = nq == 1 ? name : name + "_" + std::to_string(k);
+      cols.push_back(c);
+      run_->q_columns_.push_back(c);
+      units[c] = sim_->controllerTerms().dofUnit(m->jnt_dofadr[j]);
+    }
+  }
+  for (int i = 0; i < m->nv; ++i) {
+    const std::string c = sim_->controllerTerms().dofName(i) + "_dot";
+    cols.push_back(c);
+    run_->qd_columns_.push_back(c);
+    units[c] = std::string(sim_->controllerTerms().dofUnit(i)) + "/s";
+  }
+  const bool torque = plan_.controller->commandKind() == core::CommandKind::kTorque;
+  for (int i = 0; i < m->nv; ++i) {
+    if (!sim_->actuated()[i]) continue;
+    const std::string c = "u_" + sim_->controllerTerms().dofName(i);
+    cols.push_back(c);
+    const std::string unit = sim_->controllerTerms().dofUnit(i);
+    units[c] = torque ? (unit == "m" ? "N" : "N m") : unit + "/s";
+  }
+  for (const auto& s : plan_.controller->signals()) {
+    cols.push_back(s.name);
+    units[s.name] = s.unit;
+  }
+  for (const auto& s : plan_.controller->state()) {
+    cols.push_back(s.name);
+    units[s.name] = s.unit;
+  }
+  for (const std::string& f : plan_.traced) {
+    const int site = mj_name2id(m, mjOBJ_SITE, f.c_str());
+    const int body = site >= 0 ? -1 : mj_name2id(m, mjOBJ_BODY, f.c_str());
+    if (site < 0 && body < 0) throw core::ModelError("plant has no site or body '" + f + "' to trace");
+    traced_site_.push_back(site);
+    traced_body_.push_back(body);
+    for (const char* a : {"_x", "_y", "_z"}) {
+      cols.push_back(f + a);
+      units[f + a] = "m";
+    }
+  }
+  for (size_t i = 0; i < cols.size(); ++i) {
+    for (size_t k = 0; k < i; ++k) {
+      if (cols[i] == cols[k]) throw std::logic_error("log column '" + cols[i] + "' defined twice");
+    }
+  }
+  run_->log_ = sim::Recorder(cols);
+  run_->trial_col_ = 1;
+  run_->t_col_ = 0;
+  row_.assign(cols.size(), 0.0);
+
+  sim_->setHook([this](const sim::Sample& s) {
+    size_t c = 0;
+    const mjModel* m = s.plant;
+    row_[c++] = s.t;
+    row_[c++] = s.trial + 1;
+    for (int i = 0; i < m->nq; ++i) row_[c++] = s.data->qpos[i];
+    for (int i = 0; i < m->nv; ++i) row_[c++] = s.data->qvel[i];
+    for (int i = 0; i < m->nv; ++i) {
+      if (sim_->actuated()[i]) row_[c++] = s.command.value[i];
+    }
+    for (Eigen::Index i = 0; i < s.signals.size(); ++i) row_[c++] = s.signals[i];
+    for (Eigen::Index i = 0; i < s.state.size(); ++i) row_[c++] = s.state[i];
+    for (size_t f = 0; f < traced_site_.size(); ++f) {
+      const mjtNum* p = traced_site_[f] >= 0 ? s.data->site_xpos + 3 * traced_site_[f] : s.data->xpos + 3 * traced_body_[f];
+      for (int k = 0; k < 3; ++k) row_[c++] = p[k];
+    }
+    run_->log_.addRow(row_);
+  });
+}
+
+void Runner::simulate() {
+  if (!sim_) return;
+  const long n = std::lround(duration_s_ / run_->settings_.dt_s);
+  run_->log_.reserve(static_cast<size_t>(plan_.trials) * (n + 1));
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    sc.simulate(settings);
+    for (int trial = 0; trial < plan_.trials; ++trial) {
+      sim_->startTrial(q0_, qd0_);
+      for (long k = 0; k < n; ++k) {
+        sim_->step();
+        ++steps_;
+      }
+      sim_->endTrial();
+    }
   } catch (const sim::SimulationError& e) {
-    sim_error = e.what();
+    run_->failure_ = e.what();
+  } catch (const core::ConfigError&) {
+    throw;
   } catch (const std::exception& e) {
-    sim_error = std::string("simulation failed: ") + e.what();
+    run_->failure_ = std::string("simulation failed: ") + e.what();
   }
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  int code = kExitOk;
-  try {
-    removeStaleOutputs(out_dir);
-    nlohmann::json summary;
-    summary["scenario"] = sc.name();
-    summary["model"] = sc.modelPath();
-    summary["controller"] = sc.controllerName();
-    summary["params"] = params.toJson();
-    summary["dt"] = settings.dt_s;
-    summary["duration"] = settings.duration_s;
-    summary["steps"] = sc.log().rows() ? static_cast<long>(sc.log().rows()) - 1 : 0;
-    summary["wall_s"] = wall_s;
-    summary["final"] = finalState(sc);
-    summary["values"] = nlohmann::json::object();
-    summary["checks"] = nlohmann::json::array();
-    std::vector<Check> checks;
-    if (sim_error.empty()) {
-      sc.evaluate(summary["values"], checks);
-      for (const auto& c : checks) summary["checks"].push_back(c.toJson());
-      summary["status"] = "ok";
-    } else {
-      summary["status"] = "simulation_failed";
-      summary["error"] = sim_error;
-      std::cerr << sc.name() << ": error: " << sim_error << "\n";
-      code = kExitSimulationFailed;
-    }
-
-    sc.log().writeCsv((out_dir / "log.csv").string());
-    std::vector<std::string> written{"summary.json", "log.csv"};
-    if (o.render != "none") {
-      const Visuals visuals = sc.visuals();
-      OutputRenderer renderer(sc, visuals, o, out_dir);
-      try {
-        renderer.images(wantsPng(o.render), wantsMp4(o.render), written);
-        if (wantsPng(o.render)) renderer.plots(written);
-      } catch (const std::exception& e) {
-        // Rendering problems must not lose the numbers: report them in the summary.
-        summary["render_error"] = e.what();
-        std::cerr << sc.name() << ": render error: " << e.what() << "\n";
-        if (code == kExitOk) code = kExitSimulationFailed;
-      }
-    }
-    summary["outputs"] = written;
-    writeTextAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
-
-    int failed = 0;
-    for (const auto& c : checks) failed += c.pass ? 0 : 1;
-    if (!settings.quiet) {
-      for (const auto& c : checks) {
-        std::cout << "  [" << (c.pass ? "pass" : "FAIL") << "] " << c.name << "  err " << fmt("%.3g", c.error())
-                  << " <= tol " << fmt("%.3g", c.tol) << "\n";
-      }
-      std::cout << sc.name() << ": " << (checks.size() - failed) << "/" << checks.size() << " checks passed; wrote "
-                << out_dir.string() << "/ in " << fmt("%.2f", wall_s) << " s of simulation\n";
-    }
-    if (failed && code == kExitOk && o.check) code = kExitCheckFailed;
-  } catch (const std::exception& e) {
-    std::cerr << sc.name() << ": error while writing outputs: " << e.what() << "\n";
-    return kExitSimulationFailed;
+  for (const DerivedColumn& d : plan_.derived) {
+    run_->log_.appendColumn(d.name, d.values(*run_));
+    run_->units_[d.name] = d.unit;
   }
-  return code;
+}
+
+void Runner::evaluate(Report& report) {
+  if (!run_->completed()) return;
+  scenario_->evaluate(*run_, report);
+}
+
+Visuals Runner::visuals() const { return scenario_->visuals(*run_); }
+
+std::unique_ptr<Run> Runner::refinedRun(int level) const {
+  // A fresh scenario instance: the one being evaluated keeps its state untouched.
+  const double steps = duration_s_ / (dt_s_ * std::ldexp(1.0, -(refine_level_ + level))) * plan_.trials;
+  if (steps > 5e7) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
+  Runner r(factory_, *params_, duration_s_, dt_s_, refine_level_ + level);
+  r.prepare();
+  r.simulate();
+  r.run_->refine_ = nullptr;  // it would call back into r, which ends here
+  return std::move(r.run_);
+}
+
+nlohmann::json summaryJson(const Runner& runner, const Report& report) {
+  const Run& run = runner.run();
+  nlohmann::json s;
+  s["scenario"] = runner.info().name;
+  s["seed"] = runner.info().seed;
+  s["model"] = run.modelPath();
+  s["controller"] = runner.controllerName();
+  s["params"] = run.params().toJson();
+  s["dt"] = run.settings().dt_s;
+  s["duration"] = run.settings().duration_s;
+  s["trials"] = run.trials();
+  s["steps"] = runner.steps();
+  s["wall_s"] = runner.wallSeconds();
+  nlohmann::json f = nlohmann::json::object();
+  if (!run.empty()) {
+    const Row last = run.last();
+    f["t"] = last.t();
+    if (run.trials() > 1) f["trial"] = last.trial() + 1;
+    f["q"] = nlohmann::json::array();
+    f["qd"] = nlohmann::json::array();
+    for (const auto& c : run.qColumns()) f["q"].push_back(last[c]);
+    for (const auto& c : run.qdColumns()) f["qd"].push_back(last[c]);
+  }
+  s["final"] = f;
+  s["values"] = report.values();
+  s["checks"] = nlohmann::json::array();
+  for (const Check& c : report.checks()) s["checks"].push_back(c.toJson());
+  s["counts"] = {{"passed", report.passed()}, {"failed", report.failed()}, {"skipped", report.skipped()}};
+  s["units"] = run.units();
+  return s;
 }
 
 }  // namespace robosim::scenarios

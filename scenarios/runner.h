@@ -1,18 +1,72 @@
-// The shared command line of every scenario binary (DESIGN.md, "CLI contract"):
-// parses options and parameters, runs the scenario, writes summary.json, log.csv,
-// final.png, plots/*.png and rollout.mp4, and returns the documented exit code.
+// Executes a scenario: adds the common parameters, loads the plant and controller model,
+// applies the bindings to both, builds the plan and the simulation, runs the trials into the
+// log, evaluates the values and checks, and assembles summary.json. Files and renders are the
+// app's (app/cli.cc); nothing here draws.
 #pragma once
 
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/run.h"
 #include "scenarios/scenario.h"
 
 namespace robosim::scenarios {
 
-// Exit codes.
-constexpr int kExitOk = 0;
-constexpr int kExitCheckFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitSimulationFailed = 3;
+using ScenarioFactory = std::function<std::unique_ptr<Scenario>()>;
 
-int runScenario(Scenario& scenario, int argc, char** argv);
+// The scenario's parameters with the common ones around them: model, controller_model, q0, qd0
+// first; integrator, timing, control_period (and velocity) last.
+ParamSet makeParamSet(const Scenario& scenario);
+
+class Runner {
+ public:
+  // refine_level: dt and the control period divided by 2^level (the reruns of Run::tolerance).
+  Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level = 0);
+  ~Runner();
+
+  // Loads and binds the models, plans, configures the controller. Throws ParamError,
+  // core::ModelError, core::ConfigError, core::TrajectoryError or std::invalid_argument for bad
+  // input (exit code 2).
+  void prepare();
+  // Runs every trial. A simulation failure ends the run and is kept in run().failure(); bad
+  // configuration found while running (a command on a passive dof) throws core::ConfigError.
+  void simulate();
+  // The scenario's values and checks of a completed run.
+  void evaluate(Report& report);
+  Visuals visuals() const;
+
+  const Run& run() const { return *run_; }
+  const Scenario& scenario() const { return *scenario_; }
+  const ScenarioInfo& info() const { return info_; }
+  std::string controllerName() const;
+  double wallSeconds() const { return wall_s_; }
+  long steps() const { return steps_; }
+
+ private:
+  void buildLog();
+  std::unique_ptr<Run> refinedRun(int level) const;
+
+  ScenarioFactory factory_;
+  std::unique_ptr<Scenario> scenario_;
+  ScenarioInfo info_;
+  std::shared_ptr<const ParamSet> params_;
+  double duration_s_, dt_s_;
+  int refine_level_;
+  std::unique_ptr<Run> run_;
+  Plan plan_;
+  std::unique_ptr<sim::Simulation> sim_;
+  Eigen::VectorXd q0_, qd0_;
+  std::vector<int> traced_site_, traced_body_;
+  std::vector<double> row_;
+  double wall_s_ = 0;
+  long steps_ = 0;
+};
+
+// summary.json as far as the run decides it: scenario, model, controller, params, dt, duration,
+// trials, steps, wall_s, final, values, checks, counts (the app adds status and outputs).
+nlohmann::json summaryJson(const Runner& runner, const Report& report);
 
 }  // namespace robosim::scenarios

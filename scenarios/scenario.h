@@ -1,77 +1,97 @@
-// What a scenario binary provides to the shared runner (runner.h): parameters, setup,
-// the rollout, its named values and checks, and what to draw.
+// A scenario states one exercise and nothing else: its parameters, how they bind to model
+// quantities, how to build its controller (and reference), its trials, and its values, checks
+// and pictures through the query API of the completed run (run.h). The runner (runner.h) adds
+// the common parameters, loads and binds the models, simulates, logs and writes every output.
 #pragma once
 
-#include <array>
+#include <functional>
+#include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
-#include <nlohmann/json.hpp>
 
-#include "render/scene_renderer.h"
+#include "core/controller.h"
+#include "scenarios/binding.h"
 #include "scenarios/check.h"
 #include "scenarios/params.h"
-#include "sim/recorder.h"
+#include "scenarios/run.h"
+#include "scenarios/visuals.h"
 
 namespace robosim::scenarios {
 
-struct RunSettings {
-  double duration_s = 0;
-  double dt_s = 0;
-  bool quiet = false;
+struct ScenarioInfo {
+  std::string name;         // the binary's name
+  std::string seed;         // the seed exercise, e.g. "000 ex. 2"
+  std::string robot;        // e.g. "RP planar, horizontal plane"
+  std::string model;        // default plant file
+  std::string controller_model = "plant";  // default controller model ('plant': the plant's own)
+  std::string description;  // a paragraph for --help
+  double duration_s = 1;    // default --duration: the length of one trial [s]
+  double dt_s = 1e-3;       // default --dt [s]
+  std::vector<double> q0, qd0;  // default initial state of every trial
+  bool velocity_commands = false;  // adds the common parameter 'velocity' (ideal | servo)
 };
 
-struct PlotRequest {
-  std::string file;    // under plots/, e.g. "task_error.png"
-  std::string title;
-  std::string ylabel;  // with unit
-  struct Series {
-    std::string label, column;
-    bool dashed = false;
-    int colour = -1;  // render::PlotSeries::colour
-  };
-  std::vector<Series> series;
+// A joint the scenario's models must have, in this order of dofs.
+struct JointRequirement {
+  std::string name;
+  int type;  // mjJNT_HINGE or mjJNT_SLIDE
 };
 
-struct Visuals {
-  const mjModel* model = nullptr;          // the plant, as simulated
-  std::vector<render::Polyline> static_lines;  // e.g. the desired path
-  std::array<std::string, 3> trace_columns;    // traced point (x, y, z) columns; z may be ""
-  std::array<float, 4> trace_rgba{0.85f, 0.1f, 0.1f, 1.0f};
-  std::vector<std::pair<std::string, std::string>> hud;  // (label, column)
-  std::vector<Eigen::Vector3d> frame_points;  // camera keeps these in view (trace added)
-  bool top_down = true;
-  std::vector<PlotRequest> plots;
+// What plan() sees: the validated parameters and the loaded, bound models.
+struct Setup {
+  const ParamSet& params;
+  const mjModel* plant;
+  const mjModel* controller_model;  // the plant itself unless 'controller_model' names a file
+  double duration_s, dt_s;
+  // Throws core::ModelError saying what differs when a model lacks the joints.
+  void requireJoints(const std::vector<JointRequirement>& joints) const;
+};
+
+// A column computed from the completed log (a closed form at every logged time, a Lyapunov
+// function) and added to it, so that plots and log.csv show it beside the simulation.
+struct DerivedColumn {
+  std::string name, unit;
+  std::function<std::vector<double>(const Run& run)> values;  // one per logged row
+};
+
+// A derived column that is a function of (t, trial) alone.
+DerivedColumn closedFormColumn(std::string name, std::string unit, std::function<double(double t_s, int trial)> f);
+
+struct Plan {
+  std::unique_ptr<core::Controller> controller;  // nullptr: a static scenario, no rollout
+  int trials = 1;
+  std::vector<std::string> actuated_joints;  // empty: the motors' dofs, or every dof
+  std::vector<std::string> traced;           // plant sites/bodies logged as <name>_x, _y, _z
+  std::vector<DerivedColumn> derived;
 };
 
 class Scenario {
  public:
   virtual ~Scenario() = default;
-  virtual std::string name() const = 0;
-  virtual std::string description() const = 0;  // one paragraph for --help
+  virtual ScenarioInfo info() const = 0;
+  // The exercise's own parameters (the runner adds model, controller_model, q0, qd0,
+  // integrator, timing, control_period).
   virtual std::vector<ParamSpec> params() const = 0;
-  virtual double defaultDuration() const = 0;
-  virtual double defaultDt() const { return 1e-3; }
-
-  // Builds the plant, controller and simulation. Throws ParamError, sim::ModelError,
-  // sim::TrajectoryError or std::invalid_argument for bad input (exit code 2).
-  virtual void setup(const ParamSet& params, const RunSettings& settings) = 0;
-  // Runs to the duration, recording log(). Throws sim::SimulationError (exit code 3);
-  // the rows recorded so far stay in log().
-  virtual void simulate(const RunSettings& settings) = 0;
-
-  virtual const sim::Recorder& log() const = 0;
-  virtual std::vector<std::string> qColumns() const = 0;
-  virtual std::vector<std::string> qdColumns() const = 0;
-  virtual std::string modelPath() const = 0;
-  virtual std::string controllerName() const = 0;
-
-  // Named values (SCENARIOS.md) and checks of a completed run.
-  virtual void evaluate(nlohmann::json& values, std::vector<Check>& checks) = 0;
-  virtual Visuals visuals() const = 0;
+  // Which parameters set which model quantities (they may depend on a variant parameter).
+  virtual std::vector<Binding> bindings(const ParamSet& params) const {
+    (void)params;
+    return {};
+  }
+  // The plant file when the parameter 'model' is not set (a variant may pick another model).
+  virtual std::string defaultModel(const ParamSet& params) const {
+    (void)params;
+    return info().model;
+  }
+  // Builds the controller and trials from the parameters; called once per rollout (again for
+  // the runs at dt/2, dt/4 that measure discretization errors). Throws ParamError,
+  // core::ConfigError, core::ModelError or core::TrajectoryError for bad input (exit code 2).
+  virtual Plan plan(const Setup& setup) = 0;
+  // The named values and checks of the completed run.
+  virtual void evaluate(const Run& run, Report& report) = 0;
+  virtual Visuals visuals(const Run& run) const = 0;
 };
 
 }  // namespace robosim::scenarios

@@ -1,12 +1,12 @@
+# Engine layer: loading, model parameters, actuation, the closed-loop step and trials, recording.
 add_library(robosim_sim STATIC
   model_loader.cc
   model_params.cc
-  model_terms.cc
-  trajectory.cc
-  second_order_response.cc
+  actuation.cc
   simulation.cc
   recorder.cc
 )
 target_link_libraries(robosim_sim
-  PUBLIC mujoco::mujoco Eigen3::Eigen
+  PUBLIC robosim_core
   PRIVATE robosim_warnings)
+robosim_layer(robosim_sim sim)

@@ -1,29 +1,19 @@
 // Loading MJCF and URDF models with errors a user can act on.
 #pragma once
 
-#include <memory>
-#include <stdexcept>
 #include <string>
 
 #include <mujoco/mujoco.h>
 
+#include "core/errors.h"
+#include "core/mujoco_handles.h"
+
 namespace robosim::sim {
 
-// Bad user input about a model: missing file, malformed XML, unknown body, bad value.
-// Scenario binaries map it to exit code 2.
-class ModelError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-struct ModelDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-struct DataDeleter {
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+// Bad user input about a model (exit code 2 in scenario binaries).
+using core::ModelError;
+using core::ModelPtr;
+using core::DataPtr;
 
 // Returns `path` if it exists relative to the working directory, else the same path
 // under the source tree (so binaries work from any directory). Throws ModelError

@@ -1,5 +1,7 @@
 #include "sim/model_params.h"
 
+#include <cmath>
+
 #include "sim/model_loader.h"
 
 namespace robosim::sim {
@@ -41,6 +43,13 @@ void setTendonStiffness(mjModel* m, const std::string& tendon, double stiffness)
   if (id < 0) throw ModelError("model has no tendon '" + tendon + "'");
   if (!(stiffness > 0)) throw ModelError("stiffness of tendon '" + tendon + "' must be > 0");
   m->tendon_stiffness[id] = stiffness;
+}
+
+void setGravityMagnitude(mjModel* m, double g0) {
+  const double norm = mju_norm3(m->opt.gravity);
+  if (!(norm > 0)) throw ModelError("model has no gravity whose magnitude could be set");
+  if (!(g0 >= 0) || !std::isfinite(g0)) throw ModelError("gravity magnitude must be >= 0, got " + std::to_string(g0));
+  for (int i = 0; i < 3; ++i) m->opt.gravity[i] *= g0 / norm;
 }
 
 void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {

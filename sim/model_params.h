@@ -25,6 +25,10 @@ void setBodyInertia(mjModel* m, const std::string& body, const Eigen::Vector3d& 
 // Stiffness [N/m or N m/rad] of a tendon's spring (e.g. an elastic cable).
 void setTendonStiffness(mjModel* m, const std::string& tendon, double stiffness);
 
+// Magnitude g0 [m/s^2] of gravity, keeping its direction. Throws ModelError if the model has
+// no gravity to scale or g0 is negative.
+void setGravityMagnitude(mjModel* m, double g0);
+
 // Planar chains (models/planar*.xml, elastic_joint_2r.xml): gives link `i` (1-based, body
 // "link<i>") the length L [m] and mass m [kg] of a uniform rod of its current radius:
 // moves the next joint (body "link<i+1>") or the tip site "ee", the centre of mass and

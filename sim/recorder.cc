@@ -16,6 +16,30 @@ void Recorder::addRow(const std::vector<double>& values) {
   data_.insert(data_.end(), values.begin(), values.end());
 }
 
+void Recorder::appendColumn(const std::string& name, const std::vector<double>& values) {
+  if (values.size() != rows()) {
+    throw std::invalid_argument("column '" + name + "' has " + std::to_string(values.size()) + " values, the log " +
+                                std::to_string(rows()) + " rows");
+  }
+  if (hasColumn(name)) throw std::invalid_argument("log already has a column '" + name + "'");
+  const size_t n = columns_.size(), r = rows();
+  std::vector<double> data;
+  data.reserve(r * (n + 1));
+  for (size_t i = 0; i < r; ++i) {
+    data.insert(data.end(), data_.begin() + i * n, data_.begin() + (i + 1) * n);
+    data.push_back(values[i]);
+  }
+  columns_.push_back(name);
+  data_ = std::move(data);
+}
+
+bool Recorder::hasColumn(const std::string& name) const {
+  for (const auto& c : columns_) {
+    if (c == name) return true;
+  }
+  return false;
+}
+
 size_t Recorder::column(const std::string& name) const {
   for (size_t i = 0; i < columns_.size(); ++i) {
     if (columns_[i] == name) return i;

@@ -13,11 +13,15 @@ class Recorder {
   void reserve(size_t rows) { data_.reserve(rows * columns_.size()); }
   // values: one per column, in column order.
   void addRow(const std::vector<double>& values);
+  // Adds a column after the fact (e.g. a closed form evaluated at every logged time);
+  // values: one per row.
+  void appendColumn(const std::string& name, const std::vector<double>& values);
 
   size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
   // Index of a column; throws std::out_of_range naming it if absent.
   size_t column(const std::string& name) const;
+  bool hasColumn(const std::string& name) const;
   double at(size_t row, size_t col) const { return data_[row * columns_.size() + col]; }
   std::vector<double> series(const std::string& name) const;
 

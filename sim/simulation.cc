@@ -2,223 +2,294 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
+#include <cstdio>
+
+#include "core/errors.h"
 
 namespace robosim::sim {
 
-using controllers::CommandKind;
+using core::CommandKind;
 
 namespace {
-// mjcb_control is one process-wide pointer: dispatch to the simulation stepping on
-// this thread, so parallel runs on other threads stay correct.
-thread_local Simulation* tl_current = nullptr;
-
-void dispatchControl(const mjModel* m, mjData* d) {
-  if (tl_current) tl_current->onControl(m, d);
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.9g", v);
+  return buf;
 }
-
-struct CurrentGuard {
-  explicit CurrentGuard(Simulation* s) : prev(tl_current) { tl_current = s; }
-  ~CurrentGuard() { tl_current = prev; }
-  Simulation* prev;
-};
-
-int badStateWarnings(const mjData* d) {
-  return d->warning[mjWARN_BADQACC].number + d->warning[mjWARN_BADQVEL].number +
-         d->warning[mjWARN_BADQPOS].number;
-}
+// NaN, infinite or beyond MuJoCo's own sanity bound.
+bool bad(double x) { return !(std::abs(x) <= mjMAXVAL); }
 }  // namespace
 
-Simulation::Simulation(mjModel* plant, const mjModel* controller_model, const std::string& point,
-                       controllers::Controller& controller, const SimulationOptions& options)
+Simulation::Simulation(mjModel* plant, const mjModel* controller_model, core::Controller& controller,
+                       SimulationOptions options)
     : m_(plant),
       d_(mj_makeData(plant)),
       cm_(controller_model ? controller_model : plant),
-      shared_terms_(cm_ == plant),
       controller_(controller),
-      opt_(options) {
-  static std::once_flag once;
-  std::call_once(once, [] { mjcb_control = dispatchControl; });
-  if (!(opt_.dt_s > 0) || !std::isfinite(opt_.dt_s)) throw std::invalid_argument("dt must be > 0");
-  if (cm_->nv != m_->nv || cm_->nq != m_->nq) {
-    throw ModelError("controller model has nq=" + std::to_string(cm_->nq) + ", nv=" + std::to_string(cm_->nv) +
-                     " but the plant has nq=" + std::to_string(m_->nq) + ", nv=" + std::to_string(m_->nv));
+      opt_(std::move(options)),
+      request_(controller.request()),
+      shared_terms_(cm_ == plant && !request_.coriolis_products),
+      actuation_(plant, opt_.actuated_joints) {
+  if (!(opt_.dt_s > 0) || !std::isfinite(opt_.dt_s)) throw std::invalid_argument("dt must be a finite number > 0");
+  if (cm_->nq != m_->nq || cm_->nv != m_->nv) {
+    throw core::ModelError("controller model has nq=" + std::to_string(cm_->nq) + ", nv=" + std::to_string(cm_->nv) +
+                           " but the plant has nq=" + std::to_string(m_->nq) + ", nv=" + std::to_string(m_->nv));
   }
-  m_->opt.timestep = opt_.dt_s;
-  m_->opt.integrator = opt_.integrator == Integrator::kRK4 ? mjINT_RK4 : mjINT_EULER;
-  terms_ = std::make_unique<ModelTerms>(cm_, point);
-  plant_terms_ = std::make_unique<ModelTerms>(m_, point);
   const double period = opt_.control_period_s > 0 ? opt_.control_period_s : opt_.dt_s;
   steps_per_sample_ = std::max(1L, std::lround(period / opt_.dt_s));
   if (opt_.timing == ControlTiming::kSampled &&
       std::abs(steps_per_sample_ * opt_.dt_s - period) > 1e-9 * std::max(period, opt_.dt_s)) {
-    throw std::invalid_argument("control_period (" + std::to_string(period) + " s) must be a whole multiple of dt (" +
-                                std::to_string(opt_.dt_s) + " s)");
+    throw std::invalid_argument("control_period (" + num(period) + " s) must be a whole multiple of dt (" +
+                                num(opt_.dt_s) + " s)");
   }
-  obs_.q.setZero(m_->nq);
-  obs_.qd.setZero(m_->nv);
-  obs_.terms = terms_.get();
-  cmd_.kind = controller_.commandKind();
-  cmd_.value.setZero(m_->nv);
-  tau_.setZero(m_->nv);
-  servo_acc_.setZero(m_->nv);
-  for (auto& k : k_) k.setZero(m_->nv);
-  q_stage_.setZero(m_->nq);
-  mapMotorActuators();
-}
+  m_->opt.timestep = opt_.dt_s;
+  terms_ = std::make_unique<core::ModelTerms>(cm_, request_.frames);
+  terms_->setActuated(actuation_.actuated());
+  for (const std::string& name : request_.sensors) {
+    const int id = mj_name2id(m_, mjOBJ_SENSOR, name.c_str());
+    if (id < 0) throw core::ConfigError("controller '" + controller.name() + "' reads sensor '" + name + "', which the plant lacks");
+    sensor_ids_.push_back(id);
+    obs_.sensors.push_back(Eigen::VectorXd::Zero(m_->sensor_dim[id]));
+  }
+  if (controller.commandKind() == CommandKind::kJointVelocity && opt_.velocity == VelocityRealization::kServo &&
+      !actuation_.allActuated()) {
+    throw core::ConfigError("the velocity servo needs every dof actuated");
+  }
+  controller_.configure(*terms_);
 
-void Simulation::mapMotorActuators() {
-  if (m_->nu == 0) return;
-  std::vector<int> act(m_->nv, -1);
-  std::vector<double> scale(m_->nv, 0);
-  for (int a = 0; a < m_->nu; ++a) {
-    const bool motor = m_->actuator_trntype[a] == mjTRN_JOINT && m_->actuator_dyntype[a] == mjDYN_NONE &&
-                       m_->actuator_gaintype[a] == mjGAIN_FIXED && m_->actuator_biastype[a] == mjBIAS_NONE;
-    const int joint = m_->actuator_trnid[2 * a];
-    const int type = joint >= 0 ? m_->jnt_type[joint] : -1;
-    const double k = m_->actuator_gainprm[mjNGAIN * a] * m_->actuator_gear[6 * a];
-    if (!motor || (type != mjJNT_HINGE && type != mjJNT_SLIDE) || k == 0) return;  // not plain motors
-    const int dof = m_->jnt_dofadr[joint];
-    if (act[dof] >= 0) return;  // two actuators on one dof: ambiguous
-    act[dof] = a;
-    scale[dof] = k;
+  const int nv = m_->nv, na = m_->na, nx = static_cast<int>(controller_.state().size());
+  out_.command.kind = controller_.commandKind();
+  out_.command.value.setZero(nv);
+  out_.state_dot.setZero(nx);
+  out_.signals.setZero(static_cast<Eigen::Index>(controller_.signals().size()));
+  x_.setZero(nx);
+  x_stage_.setZero(nx);
+  x0_.setZero(nx);
+  obs_.q.setZero(m_->nq);
+  obs_.qd.setZero(nv);
+  obs_.model = terms_.get();
+  tau_.setZero(nv);
+  acc_.setZero(nv);
+  qpos0_.setZero(m_->nq);
+  qvel0_.setZero(nv);
+  act0_.setZero(na);
+  vbar_.setZero(nv);
+  for (Derivative& k : k_) {
+    k.qvel.setZero(nv);
+    k.qacc.setZero(nv);
+    k.act_dot.setZero(na);
+    k.x_dot.setZero(nx);
   }
-  for (int i = 0; i < m_->nv; ++i) {
-    if (act[i] < 0) return;  // a dof without a motor: use qfrc_applied for all
-  }
-  dof_actuator_ = std::move(act);
-  dof_torque_per_ctrl_ = std::move(scale);
+  breakpoints_ = opt_.breakpoints_s;
+  for (double b : controller_.breakpoints()) breakpoints_.push_back(b);
+  std::sort(breakpoints_.begin(), breakpoints_.end());
+  breakpoints_.erase(std::unique(breakpoints_.begin(), breakpoints_.end()), breakpoints_.end());
 }
 
 Simulation::~Simulation() = default;
 
-void Simulation::reset(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) {
+bool Simulation::dynamicsMode() const {
+  return controller_.commandKind() == CommandKind::kTorque || opt_.velocity == VelocityRealization::kServo;
+}
+
+bool Simulation::controllerDue(bool first_stage) const {
+  return opt_.timing == ControlTiming::kContinuous || (first_stage && sample_due_);
+}
+
+void Simulation::startTrial(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0) {
+  if (trial_open_) throw std::logic_error("startTrial() while trial " + std::to_string(trial_) + " is open");
   if (q0.size() != m_->nq || qd0.size() != m_->nv) {
     throw std::invalid_argument("initial state has |q0| = " + std::to_string(q0.size()) + ", |qd0| = " +
                                 std::to_string(qd0.size()) + "; the model needs " + std::to_string(m_->nq) +
                                 " and " + std::to_string(m_->nv));
   }
-  mj_resetData(m_, d_.get());
-  for (int i = 0; i < m_->nq; ++i) d_->qpos[i] = q0[i];
-  for (int i = 0; i < m_->nv; ++i) d_->qvel[i] = qd0[i];
-  mj_fwdPosition(m_, d_.get());
-  mj_fwdVelocity(m_, d_.get());
-  obs_.t = 0;
-  obs_.q = q0;
-  obs_.qd = qd0;
-  if (shared_terms_) terms_->extract(d_.get()); else terms_->evaluate(obs_.q, obs_.qd);
-  controller_.reset(obs_);
-  cmd_.kind = controller_.commandKind();
-  cmd_.value.setZero();
-  cmd_.failure = nullptr;
+  ++trial_;
+  trial_open_ = true;
   steps_ = 0;
-  sample_due_ = true;
-  failure_.clear();
+  failure_ = nullptr;
+  mjData* d = d_.get();
+  mj_resetData(m_, d);
+  for (int i = 0; i < m_->nq; ++i) d->qpos[i] = q0[i];
+  for (int i = 0; i < m_->nv; ++i) d->qvel[i] = qd0[i];
+  d->time = 0;
+  mj_fwdPosition(m_, d);
+  mj_sensorPos(m_, d);
+  mj_fwdVelocity(m_, d);
+  mj_sensorVel(m_, d);
+  fillObservation(0);
+  controller_.reset(obs_, x_);
+  out_.command.value.setZero();
+  out_.state_dot.setZero();
+  out_.signals.setZero();
 }
 
-void Simulation::evaluateController(mjData* d) {
-  obs_.t = d->time;
-  if (stage_ == 4 && opt_.integrator == Integrator::kRK4 && !std::isnan(last_stage_time_)) obs_.t = last_stage_time_;
+void Simulation::fillObservation(double t) {
+  const mjData* d = d_.get();
+  obs_.t = t;
+  obs_.trial = trial_;
   for (int i = 0; i < m_->nq; ++i) obs_.q[i] = d->qpos[i];
   for (int i = 0; i < m_->nv; ++i) obs_.qd[i] = d->qvel[i];
+  for (size_t s = 0; s < sensor_ids_.size(); ++s) {
+    const int id = sensor_ids_[s];
+    for (int k = 0; k < m_->sensor_dim[id]; ++k) obs_.sensors[s][k] = d->sensordata[m_->sensor_adr[id] + k];
+  }
   if (shared_terms_) {
     terms_->extract(d);
   } else {
-    terms_->evaluate(obs_.q, obs_.qd);
+    terms_->evaluate(d->qpos, d->qvel);
   }
-  controller_.compute(obs_, cmd_);
-  if (cmd_.failure && failure_.empty()) {
-    failure_ = std::string("controller '") + controller_.name() + "' failed at t = " + std::to_string(d->time) +
-               " s: " + cmd_.failure;
+}
+
+void Simulation::runController(double t) {
+  fillObservation(t);
+  out_.failure = nullptr;
+  controller_.compute(obs_, x_stage_, out_);
+  if (out_.failure && !failure_) {
+    failure_ = out_.failure;
+    failure_detail_ = "controller '" + controller_.name() + "' failed at t = " + num(t) + " s: " + out_.failure;
   }
   for (int i = 0; i < m_->nv; ++i) {
-    if (!std::isfinite(cmd_.value[i]) && failure_.empty()) {
-      failure_ = "controller '" + controller_.name() + "' produced a non-finite command at t = " +
-                 std::to_string(d->time) + " s";
+    const double u = out_.command.value[i];
+    if (!std::isfinite(u) && !failure_) {
+      failure_ = "non-finite command";
+      failure_detail_ = "controller '" + controller_.name() + "' produced a non-finite command at t = " + num(t) + " s";
+    }
+    if (u != 0 && !actuation_.actuated()[i] && std::isfinite(u)) {
+      throw core::ConfigError("controller '" + controller_.name() + "' commands the passive dof '" +
+                              terms_->dofName(i) + "', which the plant cannot actuate");
     }
   }
-  if (!failure_.empty()) cmd_.value.setZero();
+  if (!out_.state_dot.allFinite() && !failure_) {
+    failure_ = "non-finite state derivative";
+    failure_detail_ = "controller '" + controller_.name() + "' produced a non-finite state derivative at t = " + num(t) + " s";
+  }
+  if (failure_) {
+    out_.command.value.setZero();
+    out_.state_dot.setZero();
+  }
 }
 
-void Simulation::applyTorque(mjData* d) {
-  if (cmd_.kind == CommandKind::kTorque) {
-    if (!dof_actuator_.empty()) {
-      // Through the motors, so their ctrlrange (saturation) applies as on the real robot.
-      for (int i = 0; i < m_->nv; ++i) d->ctrl[dof_actuator_[i]] = cmd_.value[i] / dof_torque_per_ctrl_[i];
-      return;
-    }
-    for (int i = 0; i < m_->nv; ++i) d->qfrc_applied[i] = cmd_.value[i];
+void Simulation::actuate() {
+  mjData* d = d_.get();
+  if (out_.command.kind == CommandKind::kTorque) {
+    actuation_.applyTorque(d, out_.command.value);
     return;
   }
-  // Velocity servo: computed-torque inner loop on the plant's full dynamic model.
-  plant_terms_->extract(d);
-  for (int i = 0; i < m_->nv; ++i) servo_acc_[i] = opt_.servo_gain_per_s * (cmd_.value[i] - d->qvel[i]);
-  tau_.noalias() = plant_terms_->M() * servo_acc_;
-  tau_ += plant_terms_->bias();
-  for (int i = 0; i < m_->nv; ++i) d->qfrc_applied[i] = tau_[i];
+  // Velocity servo: computed torque on the plant's own model, tau = M Kv (qd_cmd - qd) + c + g - passive.
+  for (int i = 0; i < m_->nv; ++i) acc_[i] = opt_.servo_gain_per_s * (out_.command.value[i] - d->qvel[i]);
+  mj_mulM(m_, d, tau_.data(), acc_.data());
+  for (int i = 0; i < m_->nv; ++i) tau_[i] += d->qfrc_bias[i] - d->qfrc_passive[i];
+  actuation_.applyGeneralizedForce(d, tau_);
 }
 
-void Simulation::onControl(const mjModel* m, mjData* d) {
-  if (m != m_ || d != d_.get()) return;
-  // No exception may cross MuJoCo's C frames: record it and stop after the step.
-  try {
-    const bool first = at_step_start_;
-    at_step_start_ = false;
-    ++stage_;
-    if (opt_.timing == ControlTiming::kContinuous || (first && sample_due_)) evaluateController(d);
-    if (first && hook_) hook_(m_, d, cmd_);
-    applyTorque(d);
-  } catch (const std::exception& e) {
-    if (failure_.empty()) failure_ = e.what();
-    for (int i = 0; i < m_->nv; ++i) d->qfrc_applied[i] = 0;
-  }
-}
-
-void Simulation::evaluateAtKinematicState(double t, const mjtNum* q) {
+void Simulation::evaluateStage(double t, bool controller_due, bool dynamics) {
   mjData* d = d_.get();
+  const bool energy = m_->opt.enableflags & mjENBL_ENERGY;
   d->time = t;
-  for (int i = 0; i < m_->nq; ++i) d->qpos[i] = q[i];
   mj_fwdPosition(m_, d);
+  mj_sensorPos(m_, d);
+  if (energy) mj_energyPos(m_, d);
   mj_fwdVelocity(m_, d);
-  evaluateController(d);
+  mj_sensorVel(m_, d);
+  if (energy) mj_energyVel(m_, d);
+  if (controller_due) runController(t);
+  if (!dynamics) return;
+  actuate();
+  mj_fwdActuation(m_, d);
+  mj_fwdAcceleration(m_, d);
+  mj_fwdConstraint(m_, d);
+  mj_sensorAcc(m_, d);
 }
 
-void Simulation::stepIdealVelocity() {
+void Simulation::record() {
+  if (hook_) hook_(Sample{trial_, d_->time, m_, d_.get(), out_.command, out_.signals, x_stage_});
+}
+
+void Simulation::throwIfFailed() const {
+  if (failure_) throw SimulationError(failure_detail_);
+}
+
+void Simulation::eulerStep(double t0, double h, bool first, bool dynamics) {
   mjData* d = d_.get();
-  const double h = opt_.dt_s, t0 = d->time;
-  const bool continuous_rk4 = opt_.timing == ControlTiming::kContinuous && opt_.integrator == Integrator::kRK4;
-  for (int i = 0; i < m_->nq; ++i) q_stage_[i] = d->qpos[i];
-  const Eigen::VectorXd& q0 = q_stage_;
-
-  if (opt_.timing == ControlTiming::kContinuous || sample_due_) {
-    evaluateAtKinematicState(t0, q0.data());
+  x_stage_ = x_;
+  evaluateStage(t0, controllerDue(first), dynamics);
+  if (!dynamics) {
+    for (int i = 0; i < m_->nv; ++i) d->qvel[i] = out_.command.value[i];
+  }
+  if (first) record();
+  throwIfFailed();
+  x_ += h * out_.state_dot;
+  if (dynamics) {
+    mj_Euler(m_, d);  // semi-implicit, with MuJoCo's implicit joint damping; time += h
   } else {
-    mj_fwdPosition(m_, d);
-    mj_fwdVelocity(m_, d);
+    mj_integratePos(m_, d->qpos, out_.command.value.data(), h);
+    d->time = t0 + h;
   }
-  if (hook_) hook_(m_, d, cmd_);
-  k_[0] = cmd_.value;
-
-  if (continuous_rk4) {
-    // Classical RK4 on qdot = u(t, q); qpos is reset to q0 before each stage.
-    static const double c[3] = {0.5, 0.5, 1.0};
-    for (int s = 1; s < 4; ++s) {
-      for (int i = 0; i < m_->nq; ++i) d->qpos[i] = q0[i];
-      mj_integratePos(m_, d->qpos, k_[s - 1].data(), c[s - 1] * h);
-      evaluateAtKinematicState(t0 + c[s - 1] * h, d->qpos);
-      k_[s] = cmd_.value;
-    }
-    k_[0] = (k_[0] + 2 * k_[1] + 2 * k_[2] + k_[3]) / 6;
-  }
-  for (int i = 0; i < m_->nq; ++i) d->qpos[i] = q0[i];
-  mj_integratePos(m_, d->qpos, k_[0].data(), h);
-  for (int i = 0; i < m_->nv; ++i) d->qvel[i] = k_[0][i];
-  d->time = t0 + h;
 }
 
-void Simulation::setBreakpoints(std::vector<double> times_s) {
-  std::sort(times_s.begin(), times_s.end());
-  breakpoints_ = std::move(times_s);
+void Simulation::rk4Step(double t0, double h, bool stage4_left_limit, bool first, bool dynamics) {
+  static const double c[3] = {0.5, 0.5, 1.0};
+  static const double b[4] = {1.0 / 6, 1.0 / 3, 1.0 / 3, 1.0 / 6};
+  mjData* d = d_.get();
+  const int nq = m_->nq, nv = m_->nv, na = m_->na;
+  for (int i = 0; i < nq; ++i) qpos0_[i] = d->qpos[i];
+  for (int i = 0; i < nv; ++i) qvel0_[i] = d->qvel[i];
+  for (int i = 0; i < na; ++i) act0_[i] = d->act[i];
+  x0_ = x_;
+
+  auto store = [&](Derivative& k) {
+    for (int i = 0; i < nv; ++i) {
+      k.qvel[i] = dynamics ? d->qvel[i] : out_.command.value[i];
+      k.qacc[i] = dynamics ? d->qacc[i] : 0;
+    }
+    for (int i = 0; i < na; ++i) k.act_dot[i] = d->act_dot[i];
+    k.x_dot = out_.state_dot;
+  };
+
+  x_stage_ = x0_;
+  evaluateStage(t0, controllerDue(first), dynamics);
+  if (!dynamics) {
+    for (int i = 0; i < nv; ++i) d->qvel[i] = out_.command.value[i];
+  }
+  if (first) record();
+  throwIfFailed();
+  store(k_[0]);
+  for (int s = 1; s < 4; ++s) {
+    const double a = c[s - 1] * h;
+    const Derivative& prev = k_[s - 1];
+    for (int i = 0; i < nq; ++i) d->qpos[i] = qpos0_[i];
+    mj_integratePos(m_, d->qpos, prev.qvel.data(), a);
+    for (int i = 0; i < nv; ++i) d->qvel[i] = dynamics ? qvel0_[i] + a * prev.qacc[i] : prev.qvel[i];
+    for (int i = 0; i < na; ++i) d->act[i] = act0_[i] + a * prev.act_dot[i];
+    x_stage_ = x0_ + a * prev.x_dot;
+    // A stage on a breakpoint that ends the interval sees the reference's left limit.
+    const double ts = (s == 3 && stage4_left_limit) ? std::nextafter(t0 + h, -INFINITY) : t0 + a;
+    evaluateStage(ts, controllerDue(false), dynamics);
+    throwIfFailed();
+    store(k_[s]);
+  }
+
+  vbar_.setZero();
+  for (int s = 0; s < 4; ++s) vbar_ += b[s] * k_[s].qvel;
+  for (int i = 0; i < nq; ++i) d->qpos[i] = qpos0_[i];
+  mj_integratePos(m_, d->qpos, vbar_.data(), h);
+  for (int i = 0; i < nv; ++i) {
+    double acc = 0;
+    for (int s = 0; s < 4; ++s) acc += b[s] * k_[s].qacc[i];
+    d->qvel[i] = dynamics ? qvel0_[i] + h * acc : k_[3].qvel[i];
+  }
+  for (int i = 0; i < na; ++i) {
+    double ad = 0;
+    for (int s = 0; s < 4; ++s) ad += b[s] * k_[s].act_dot[i];
+    d->act[i] = act0_[i] + h * ad;
+    const int u = i + m_->nu - na;  // as mj_advance: activations are clamped to actrange
+    if (m_->actuator_actlimited[u]) {
+      d->act[i] = std::clamp(d->act[i], m_->actuator_actrange[2 * u], m_->actuator_actrange[2 * u + 1]);
+    }
+  }
+  x_ = x0_;
+  for (int s = 0; s < 4; ++s) x_ += (h * b[s]) * k_[s].x_dot;
+  d->time = t0 + h;
 }
 
 double Simulation::breakpointNear(double t) const {
@@ -228,81 +299,71 @@ double Simulation::breakpointNear(double t) const {
   return NAN;
 }
 
-void Simulation::stepDynamics() {
-  mjData* d = d_.get();
-  const double h = opt_.dt_s, t0 = d->time, t1 = t0 + h;
-  // Sub-step boundaries strictly inside (t0, t1); sampled control holds, so no split.
+void Simulation::step() {
+  if (!trial_open_) throw std::logic_error("Simulation::step() outside a trial: call startTrial() first");
+  throwIfFailed();
+  const bool continuous = opt_.timing == ControlTiming::kContinuous;
+  sample_due_ = continuous || steps_ % steps_per_sample_ == 0;
+  const double h = opt_.dt_s, t0 = d_->time, t1 = t0 + h;
+  // Sub-interval ends strictly inside (t0, t1); sampled control holds, so it is not split.
   double ends[9];
   int nends = 0;
-  if (opt_.timing == ControlTiming::kContinuous) {
+  if (continuous) {
     for (double b : breakpoints_) {
       if (b > t0 + 1e-9 * h && b < t1 - 1e-9 * h && nends < 8) ends[nends++] = b;
     }
   }
   ends[nends++] = t1;
-  at_step_start_ = true;
+  const bool dynamics = dynamicsMode();
   double start = t0;
   for (int i = 0; i < nends; ++i) {
     const double end = ends[i];
-    stage_ = 0;
-    // A stage at a breakpoint that ends the interval must see the left limit of the
-    // reference; every evaluation at the interval's start sees the right limit.
-    const double b = opt_.timing == ControlTiming::kContinuous ? breakpointNear(end) : NAN;
-    last_stage_time_ = std::isnan(b) ? NAN : std::nextafter(b, -INFINITY);
+    const bool left = continuous && !std::isnan(breakpointNear(end));
     m_->opt.timestep = end - start;
-    mj_step(m_, d);
-    d->time = end;
+    if (opt_.integrator == Integrator::kEuler) {
+      eulerStep(start, end - start, i == 0, dynamics);
+    } else {
+      rk4Step(start, end - start, left, i == 0, dynamics);
+    }
     start = end;
   }
   m_->opt.timestep = h;
-  last_stage_time_ = NAN;
-  at_step_start_ = false;
-}
-
-void Simulation::step() {
-  if (!failure_.empty()) throw SimulationError(failure_);
-  CurrentGuard guard(this);
-  sample_due_ = opt_.timing == ControlTiming::kContinuous || steps_ % steps_per_sample_ == 0;
-  warnings_at_start_ = badStateWarnings(d_.get());
-  if (controller_.commandKind() == CommandKind::kJointVelocity && opt_.velocity == VelocityRealization::kIdeal) {
-    stepIdealVelocity();
-  } else {
-    stepDynamics();
-  }
   ++steps_;
   // Time on the exact grid (no drift over long runs), snapped onto a breakpoint it meets.
-  d_->time = steps_ * opt_.dt_s;
+  d_->time = steps_ * h;
   const double b = breakpointNear(d_->time);
   if (!std::isnan(b)) d_->time = b;
   checkHealth();
 }
 
-void Simulation::finish() {
-  CurrentGuard guard(this);
+void Simulation::endTrial() {
+  if (!trial_open_) throw std::logic_error("Simulation::endTrial() without an open trial");
+  trial_open_ = false;
+  throwIfFailed();
+  const bool dynamics = dynamicsMode();
   sample_due_ = opt_.timing == ControlTiming::kContinuous || steps_ % steps_per_sample_ == 0;
-  if (controller_.commandKind() == CommandKind::kJointVelocity && opt_.velocity == VelocityRealization::kIdeal) {
-    if (sample_due_) evaluateAtKinematicState(d_->time, d_->qpos);
-    if (hook_) hook_(m_, d_.get(), cmd_);
-  } else {
-    at_step_start_ = true;
-    mj_forward(m_, d_.get());
-    at_step_start_ = false;
+  x_stage_ = x_;
+  evaluateStage(d_->time, controllerDue(true), dynamics);
+  if (!dynamics) {
+    for (int i = 0; i < m_->nv; ++i) d_->qvel[i] = out_.command.value[i];
   }
-  if (!failure_.empty()) throw SimulationError(failure_);
+  record();
+  throwIfFailed();
+  fillObservation(d_->time);
+  controller_.endTrial(obs_, x_);
 }
 
 void Simulation::checkHealth() {
-  // Divergence first: MuJoCo resets the data when the state blows up, and a controller
-  // evaluated at that reset state may then report a misleading failure of its own.
   const mjData* d = d_.get();
-  bool finite = true;
-  for (int i = 0; i < m_->nq; ++i) finite = finite && std::isfinite(d->qpos[i]);
-  for (int i = 0; i < m_->nv; ++i) finite = finite && std::isfinite(d->qvel[i]);
-  if (!finite || badStateWarnings(d) > warnings_at_start_) {
-    throw SimulationError("simulation diverged in the step ending at t = " + std::to_string(steps_ * opt_.dt_s) +
-                          " s (non-finite or huge accelerations; MuJoCo reset the state)");
+  bool ok = true;
+  for (int i = 0; i < m_->nq; ++i) ok = ok && !bad(d->qpos[i]);
+  for (int i = 0; i < m_->nv; ++i) ok = ok && !bad(d->qvel[i]);
+  for (int i = 0; i < m_->na; ++i) ok = ok && !bad(d->act[i]);
+  for (int i = 0; i < x_.size(); ++i) ok = ok && !bad(x_[i]);
+  if (!ok) {
+    throw SimulationError("simulation diverged in the step ending at t = " + num(d->time) + " s of trial " +
+                          std::to_string(trial_ + 1) + " (non-finite state, or beyond |1e10|)");
   }
-  if (!failure_.empty()) throw SimulationError(failure_);
 }
 
 }  // namespace robosim::sim

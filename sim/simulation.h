@@ -1,7 +1,11 @@
-// Closed-loop stepping of a MuJoCo plant under a Controller.
+// Closed-loop stepping of a MuJoCo plant under a core::Controller, in trials.
+//
+// The simulation owns the integrator: at every stage it runs MuJoCo's position, velocity and
+// (for torque control) acceleration stages on the plant, with its sensors, evaluates the
+// controller there, and integrates [q, q̇, act, x_c] together with Euler (MuJoCo's
+// semi-implicit one) or classical RK4, so stateful controllers keep the scheme's order.
 #pragma once
 
-#include <cmath>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -11,9 +15,10 @@
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
 
-#include "controllers/controller.h"
+#include "core/controller.h"
+#include "core/model_terms.h"
+#include "sim/actuation.h"
 #include "sim/model_loader.h"
-#include "sim/model_terms.h"
 
 namespace robosim::sim {
 
@@ -24,98 +29,119 @@ class SimulationError : public std::runtime_error {
 };
 
 enum class Integrator { kEuler, kRK4 };
-// continuous: the controller is evaluated at every integrator stage (mjcb_control), so
-// RK4 integrates the true closed-loop ODE. sampled: zero-order hold at control_period_s.
+// continuous: the controller is evaluated at every integrator stage, so RK4 integrates the true
+// closed-loop ODE. sampled: evaluated every control_period_s, command and ẋ_c held in between
+// (zero-order hold, like hardware; x_c then advances by rectangles).
 enum class ControlTiming { kContinuous, kSampled };
-// ideal: the plant follows a joint-velocity command exactly (q integrated here, MuJoCo
-// gives the kinematics). servo: an inner torque loop on the full dynamic model.
+// ideal: the plant follows a joint-velocity command exactly (q integrated here, MuJoCo gives the
+// kinematics). servo: a computed-torque velocity loop on the plant's full dynamic model.
 enum class VelocityRealization { kIdeal, kServo };
 
 struct SimulationOptions {
   double dt_s = 1e-3;
   Integrator integrator = Integrator::kRK4;
   ControlTiming timing = ControlTiming::kContinuous;
-  double control_period_s = 0;  // sampled only; 0 means dt_s; a whole multiple of dt_s
+  double control_period_s = 0;  // sampled only; a whole multiple of dt_s; 0 means dt_s
   VelocityRealization velocity = VelocityRealization::kIdeal;
   double servo_gain_per_s = 200;  // Kv of tau = M Kv (qd_cmd - qd) + c + g
+  // Joints the plant can actuate; empty: those with a motor, or all if the model has none.
+  std::vector<std::string> actuated_joints;
+  // Times [s] where the loop's right-hand side jumps, besides the controller's own breakpoints.
+  // In continuous timing a step spanning one is split there, so RK4 keeps its accuracy; the
+  // logged grid stays at multiples of dt.
+  std::vector<double> breakpoints_s;
+};
+
+// What the recorder sees at each logged instant: the start of every step, and the end of a trial.
+struct Sample {
+  int trial;                        // 0-based
+  double t;                         // [s] within the trial
+  const mjModel* plant;
+  const mjData* data;               // the plant at t: position and velocity stages valid
+  const core::Command& command;     // applied from t on
+  const Eigen::VectorXd& signals;   // the controller's published signals at t
+  const Eigen::VectorXd& state;     // x_c(t)
 };
 
 class Simulation {
  public:
-  // Called once per step with the plant at the step's start state (derived quantities
-  // valid) and the command applied from there; and once by finish() at the end state.
-  using StepHook = std::function<void(const mjModel* m, const mjData* d, const controllers::Command& cmd)>;
+  using Hook = std::function<void(const Sample&)>;
 
-  // plant: stepped model (not owned; its opt.timestep/integrator are set from options).
-  // Torque commands drive the plant's motors when every dof has one, else qfrc_applied.
-  // controller_model: model for the controller's terms; nullptr = the plant's own.
-  // point: site or body whose position/Jacobian the controller model provides.
-  Simulation(mjModel* plant, const mjModel* controller_model, const std::string& point,
-             controllers::Controller& controller, const SimulationOptions& options);
+  // plant: the stepped model (not owned; its opt.timestep is set here). controller_model: the
+  // model of the controller's terms, nullptr = the plant's own. Calls controller.configure().
+  // Throws core::ModelError, core::ConfigError or std::invalid_argument for bad input.
+  Simulation(mjModel* plant, const mjModel* controller_model, core::Controller& controller,
+             SimulationOptions options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  void setStepHook(StepHook hook) { hook_ = std::move(hook); }
-  // Times [s] where the closed loop's right-hand side jumps (a reference acceleration
-  // switching). In continuous torque control a step that spans one is split there, so
-  // RK4 keeps its accuracy; the logged grid stays at multiples of dt.
-  void setBreakpoints(std::vector<double> times_s);
+  void setHook(Hook hook) { hook_ = std::move(hook); }
 
-  // Sets q (nq), qd (nv), time 0, and resets the controller.
-  void reset(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0);
-  // Advances one dt. Throws SimulationError on divergence or controller failure.
+  // Starts the next trial at time 0 from q0 (nq), qd0 (nv): controller.reset() sets x_c(0).
+  void startTrial(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0);
+  // Advances one dt. Throws SimulationError on divergence or controller failure; the samples
+  // already recorded stay valid (the last one is the last finite state).
   void step();
-  // Evaluates the final state (hook and command at the end time); no integration.
-  void finish();
+  // Evaluates the final instant (a sample, no integration), then controller.endTrial().
+  void endTrial();
 
   double time() const { return d_->time; }
+  int trial() const { return trial_; }
+  long steps() const { return steps_; }  // in the current trial
   const mjModel* plant() const { return m_; }
   const mjData* data() const { return d_.get(); }
-  const controllers::Command& command() const { return cmd_; }
-  long steps() const { return steps_; }
-
-  // Entry point of the global mjcb_control dispatcher (public for it only).
-  void onControl(const mjModel* m, mjData* d);
+  const core::ModelTerms& controllerTerms() const { return *terms_; }
+  const core::Controller& controller() const { return controller_; }
+  const Eigen::VectorXd& controllerState() const { return x_; }
+  const std::vector<bool>& actuated() const { return actuation_.actuated(); }
+  const std::vector<double>& breakpoints() const { return breakpoints_; }
 
  private:
-  void evaluateController(mjData* d);
-  void applyTorque(mjData* d);
-  void stepIdealVelocity();
-  void stepDynamics();
-  double breakpointNear(double t) const;  // the breakpoint within 1e-9 dt of t, or NaN
-  void evaluateAtKinematicState(double t, const mjtNum* q);
+  struct Derivative {  // of the integrated state at one stage
+    Eigen::VectorXd qvel, qacc, act_dot, x_dot;  // (nv), (nv), (na), (nx)
+  };
+  void evaluateStage(double t, bool controller_due, bool dynamics);
+  void fillObservation(double t);
+  void runController(double t);
+  void throwIfFailed() const;
+  void actuate();
+  void eulerStep(double t0, double h, bool first, bool dynamics);
+  void rk4Step(double t0, double h, bool stage4_left_limit, bool first, bool dynamics);
+  void record();
   void checkHealth();
-  void mapMotorActuators();
+  bool dynamicsMode() const;
+  bool controllerDue(bool first_stage) const;
+  double breakpointNear(double t) const;  // the breakpoint within 1e-9 dt of t, or NaN
 
   mjModel* m_;
   DataPtr d_;
   const mjModel* cm_;
-  bool shared_terms_;
-  std::unique_ptr<ModelTerms> terms_;        // controller-model terms
-  std::unique_ptr<ModelTerms> plant_terms_;  // for the velocity servo's inner loop
-  controllers::Controller& controller_;
+  core::Controller& controller_;
   SimulationOptions opt_;
-  StepHook hook_;
-  controllers::Observation obs_;
-  controllers::Command cmd_;
-  Eigen::VectorXd tau_, servo_acc_;  // (nv) servo torque and its acceleration demand
+  core::ObservationRequest request_;
+  bool shared_terms_;  // the controller's terms read from the plant's own data
+  std::unique_ptr<core::ModelTerms> terms_;
+  Actuation actuation_;
+  std::vector<int> sensor_ids_;
+  Hook hook_;
+
+  core::Observation obs_;
+  core::ControllerOutput out_;
+  Eigen::VectorXd x_;        // (nx) controller state at the current time
+  Eigen::VectorXd x_stage_;  // (nx) controller state of the stage being evaluated
+  Eigen::VectorXd tau_, acc_;  // (nv) servo scratch
+  // Integrator scratch: the state at the interval's start, and the stages' derivatives.
+  Eigen::VectorXd qpos0_, qvel0_, act0_, x0_, vbar_;
+  Derivative k_[4];
+  std::vector<double> breakpoints_;
+  int trial_ = -1;
+  bool trial_open_ = false;
   long steps_ = 0;
   long steps_per_sample_ = 1;
-  bool at_step_start_ = false;
   bool sample_due_ = true;
-  std::string failure_;
-  // ideal-velocity RK4 scratch (nv) and state copy (nq)
-  Eigen::VectorXd k_[4], q_stage_;
-  int warnings_at_start_ = 0;
-  std::vector<double> breakpoints_;
-  // Torque actuation through the model's motors when every dof has exactly one (joint
-  // transmission, fixed gain, no bias or dynamics): ctrl = tau / (gain * gear).
-  // Empty: torques go to qfrc_applied.
-  std::vector<int> dof_actuator_;          // (nv) actuator of each dof
-  std::vector<double> dof_torque_per_ctrl_;  // (nv) gain * gear
-  int stage_ = 0;                 // integrator stage within the current (sub)step
-  double last_stage_time_ = NAN;  // RK4 stage 4 evaluates here: left limit at a breakpoint
+  const char* failure_ = nullptr;
+  std::string failure_detail_;
 };
 
 }  // namespace robosim::sim

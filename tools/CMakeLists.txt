@@ -1,2 +1,2 @@
 add_executable(render_model render_model.cc)
-target_link_libraries(render_model PRIVATE robosim_render robosim_warnings)
+target_link_libraries(render_model PRIVATE robosim_render robosim_sim robosim_warnings)

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     robosim::render::SceneRenderer r(m.get(), width, height);
     r.frame(points, top);
     std::vector<unsigned char> rgb;
-    r.render(d->qpos, {}, "", "", std::string(argv[1]) + "  (q = qpos0)", rgb);
+    r.render(d->qpos, std::vector<robosim::render::Polyline>{}, "", "", std::string(argv[1]) + "  (q = qpos0)", rgb);
     robosim::render::writePng(argv[2], rgb, width, height);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_model: %s\n", e.what());

@@ -40,4 +40,23 @@ Eigen::Matrix<double, 3, 2> tipJacobian(const Params& p, const Eigen::Vector2d& 
   return J;
 }
 
+Eigen::Matrix2d coriolisMatrix(const Params& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd) {
+  const double b = B(p) * std::sin(q[1]) * std::cos(q[1]);
+  Eigen::Matrix2d C;
+  C << -b * qd[1], -b * qd[0],
+        b * qd[0], 0;
+  return C;
+}
+
+Eigen::Vector4d payloadCoefficients(const Params& p) {
+  const double a2sq = p.a2 * p.a2;
+  return {p.Ipx, p.Ipy + p.mp * a2sq - p.Ipx, p.Ipz + p.mp * a2sq, p.mp};
+}
+
+Eigen::Vector4d payloadParameters(const Eigen::Vector4d& rho, double a2) {
+  const double a2sq = a2 * a2;
+  // Ipx = rho1; m_p = rho4; Ipy = rho2 + Ipx - m_p a2^2; Ipz = rho3 - m_p a2^2.
+  return {rho[0], rho[1] + rho[0] - a2sq * rho[3], rho[2] - a2sq * rho[3], rho[3]};
+}
+
 }  // namespace robosim::reference::polar2r

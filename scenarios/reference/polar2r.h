@@ -28,5 +28,15 @@ Eigen::Matrix2d inertia(const Params& p, const Eigen::Vector2d& q);
 Eigen::Vector2d coriolis(const Params& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd);
 Eigen::Vector2d gravity(const Params& p, const Eigen::Vector2d& q);
 Eigen::Matrix<double, 3, 2> tipJacobian(const Params& p, const Eigen::Vector2d& q);  // of O2
+// Christoffel factorization c = C(q, q') q' of the closed form: C = B s2 c2 [[-q2', -q1'], [q1', 0]].
+Eigen::Matrix2d coriolisMatrix(const Params& p, const Eigen::Vector2d& q, const Eigen::Vector2d& qd);
+
+// The payload's contribution to the dynamics is linear in the minimal coefficients (read off the
+// kinetic energy above: the payload adds Ipx to A, Ipy - Ipx + m_p a2^2 to B, Ipz + m_p a2^2 to M22,
+// and m_p a2 g0 c2 to g2):
+//   rho = (Ipx, Ipy + m_p a2^2 - Ipx, Ipz + m_p a2^2, m_p) = T pi,  pi = (Ipx, Ipy, Ipz, m_p).
+Eigen::Vector4d payloadCoefficients(const Params& p);
+// pi = T^{-1} rho: the payload parameters that a coefficient vector stands for.
+Eigen::Vector4d payloadParameters(const Eigen::Vector4d& rho, double a2);
 
 }  // namespace robosim::reference::polar2r

@@ -4,11 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "controllers/registry.h"
+#include "core/errors.h"
+#include "core/trajectory.h"
 #include "scenarios/reference/rp_planar.h"
 #include "sim/model_loader.h"
-#include "sim/simulation.h"
-#include "tests/support/alloc_counter.h"
 
 namespace robosim::controllers {
 namespace {
@@ -22,8 +21,8 @@ TaskFrameFLParams rpParams() {
   p.R = rp::pathFrame(Vector2d(2, 3), Vector2d(-2, 0));
   p.kp = Vector2d(4, 16);
   p.kd = Vector2d(4, 8);
-  auto law = std::make_shared<sim::BangCoastBang>(5, 3, 2);
-  p.reference = std::make_shared<sim::LinearPath>(Vector2d(2, 3), Vector2d(-2, 0), law);
+  auto law = std::make_shared<core::BangCoastBang>(5, 3, 2);
+  p.reference = std::make_shared<core::LinearPath>(Vector2d(2, 3), Vector2d(-2, 0), law);
   return p;
 }
 
@@ -33,18 +32,21 @@ TEST(TaskFrameFL, ValidatesParametersWithSizes) {
   try {
     TaskFrameFL c(p);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("|kp| = 2, |kd| = 3"), std::string::npos) << e.what();
   }
   p = rpParams();
   p.R(0, 0) = 2;
-  EXPECT_THROW(TaskFrameFL{p}, std::invalid_argument);
+  EXPECT_THROW(TaskFrameFL{p}, core::ConfigError);
   p = rpParams();
   p.task_axes = {0, 0};
-  EXPECT_THROW(TaskFrameFL{p}, std::invalid_argument);
+  EXPECT_THROW(TaskFrameFL{p}, core::ConfigError);
   p = rpParams();
   p.reference.reset();
-  EXPECT_THROW(TaskFrameFL{p}, std::invalid_argument);
+  EXPECT_THROW(TaskFrameFL{p}, core::ConfigError);
+  p = rpParams();
+  p.axis_names = {"t"};
+  EXPECT_THROW(TaskFrameFL{p}, core::ConfigError);
 }
 
 TEST(TaskFrameFL, NeedsASquareTaskJacobian) {
@@ -53,87 +55,65 @@ TEST(TaskFrameFL, NeedsASquareTaskJacobian) {
     <geom type="capsule" fromto="0 0 0 1 0 0" size=".05"/><body pos="1 0 0"><joint type="hinge" axis="0 0 1"/>
     <geom type="capsule" fromto="0 0 0 1 0 0" size=".05"/><site name="ee" pos="1 0 0"/></body></body></body>
     </worldbody></mujoco>)");
-  sim::ModelTerms terms(m.get(), "ee");
-  Observation obs;
-  obs.q = obs.qd = Eigen::VectorXd::Zero(3);
-  obs.terms = &terms;
+  core::ModelTerms terms(m.get(), {"ee"});
   TaskFrameFL c(rpParams());
   try {
-    c.reset(obs);
+    c.configure(terms);
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const core::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("square"), std::string::npos) << e.what();
   }
 }
 
+struct Harness {
+  sim::ModelPtr m = sim::loadModel("models/rp_planar.xml");
+  core::ModelTerms terms{m.get(), {"ee"}};
+  core::Observation obs;
+  core::ControllerOutput out;
+  explicit Harness(core::Controller& c) {
+    obs.q = obs.qd = Eigen::VectorXd::Zero(2);
+    obs.model = &terms;
+    c.configure(terms);
+    out.command.value.setZero(2);
+    out.signals.setZero(static_cast<Eigen::Index>(c.signals().size()));
+  }
+  void at(double t, const Vector2d& q, const Vector2d& qd) {
+    obs.t = t;
+    obs.q = q;
+    obs.qd = qd;
+    terms.evaluate(q.data(), qd.data());
+  }
+};
+
 TEST(TaskFrameFL, CommandEqualsTheClosedFormLawAtRandomStates) {
-  auto m = sim::loadModel("models/rp_planar.xml");
-  sim::ModelTerms terms(m.get(), "ee");
   const auto params = rpParams();
   TaskFrameFL c(params);
-  Observation obs;
-  obs.q = obs.qd = Eigen::VectorXd::Zero(2);
-  obs.terms = &terms;
-  terms.evaluate(Eigen::Vector2d(0, 2), Eigen::Vector2d::Zero());
-  c.reset(obs);
-  Command cmd;
-  cmd.value.setZero(2);
+  Harness h(c);
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> u(-2, 2);
   Eigen::VectorXd pd(2), vd(2), ad(2);
   for (int k = 0; k < 100; ++k) {
-    obs.t = 1 + 0.5 * u(rng);
-    obs.q = Vector2d(u(rng), 1.5 + std::abs(u(rng)));
-    obs.qd = Vector2d(u(rng), u(rng));
-    terms.evaluate(obs.q, obs.qd);
-    c.compute(obs, cmd);
-    params.reference->evaluate(obs.t, pd, vd, ad);
-    const Vector2d expected =
-        rp::taskFrameFLCommand({10, 2.5, 20, 20}, obs.q, obs.qd, params.R, params.kp, params.kd, pd, vd, ad);
-    EXPECT_LT((cmd.value - expected).norm(), 1e-9 * (1 + expected.norm()));
-    EXPECT_EQ(cmd.failure, nullptr);
+    h.at(1 + 0.5 * u(rng), Vector2d(u(rng), 1.5 + std::abs(u(rng))), Vector2d(u(rng), u(rng)));
+    c.compute(h.obs, Eigen::VectorXd(), h.out);
+    params.reference->evaluate(h.obs.t, pd, vd, ad);
+    const Vector2d expected = rp::taskFrameFLCommand({10, 2.5, 20, 20}, h.obs.q, h.obs.qd, params.R, params.kp,
+                                                     params.kd, pd, vd, ad);
+    EXPECT_LT((h.out.command.value - expected).norm(), 1e-9 * (1 + expected.norm()));
+    EXPECT_EQ(h.out.failure, nullptr);
+    // Published signals: the task-frame error is R^T (p_d - p) with the closed-form kinematics.
+    const Vector2d eR = params.R.transpose() * (pd - rp::position(h.obs.q));
+    EXPECT_LT((h.out.signals.tail<2>() - eR).norm(), 1e-12);
   }
+  EXPECT_EQ(c.signals()[6].name, "e_1");
 }
 
 TEST(TaskFrameFL, ReportsASingularJacobianInsteadOfDividing) {
-  auto m = sim::loadModel("models/rp_planar.xml");
-  sim::ModelTerms terms(m.get(), "ee");
   TaskFrameFL c(rpParams());
-  Observation obs;
-  obs.q = Vector2d(0.3, 0.0);  // end effector on axis 1
-  obs.qd = Vector2d::Zero();
-  obs.terms = &terms;
-  terms.evaluate(obs.q, obs.qd);
-  c.reset(obs);
-  Command cmd;
-  cmd.value.setZero(2);
-  c.compute(obs, cmd);
-  ASSERT_NE(cmd.failure, nullptr);
-  EXPECT_TRUE(cmd.value.isZero());
-}
-
-TEST(TaskFrameFL, ComputeAndTheClosedLoopStepDoNotAllocate) {
-  auto m = sim::loadModel("models/rp_planar.xml");
-  TaskFrameFL c(rpParams());
-  for (auto integrator : {sim::Integrator::kRK4, sim::Integrator::kEuler}) {
-    sim::SimulationOptions o;
-    o.integrator = integrator;
-    sim::Simulation s(m.get(), nullptr, "ee", c, o);
-    s.reset(Vector2d(0, 2), Vector2d::Zero());
-    s.step();  // warm-up
-    test::AllocationCounter counter;
-    for (int k = 0; k < 500; ++k) s.step();  // crosses the breakpoint-free ramp
-    EXPECT_EQ(counter.count(), 0);
-  }
-  // compute() alone, with a separate controller model (terms evaluated on its own data).
-  auto nominal = sim::loadModel("models/rp_planar.xml");
-  sim::SimulationOptions o;
-  sim::Simulation s(m.get(), nominal.get(), "ee", c, o);
-  s.reset(Vector2d(0, 2), Vector2d::Zero());
-  s.step();
-  test::AllocationCounter counter;
-  for (int k = 0; k < 100; ++k) s.step();
-  EXPECT_EQ(counter.count(), 0);
+  Harness h(c);
+  h.at(0, Vector2d(0.3, 0.0), Vector2d::Zero());  // end effector on axis 1
+  c.compute(h.obs, Eigen::VectorXd(), h.out);
+  ASSERT_NE(h.out.failure, nullptr);
+  EXPECT_TRUE(h.out.command.value.isZero());
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "scenarios/reference/dh_lagrangian.h"
 #include "sim/model_loader.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -60,7 +60,7 @@ TEST(ElasticJoint2R, AccelerationsSatisfyTheReducedModel) {
   }
   // The end effector moves with the links only: planar 2R Jacobian (base frame x-y = world
   // x-z), zero columns for the motors.
-  sim::ModelTerms ee(m.get(), "ee");
+  test::PointTerms ee(m.get(), "ee");
   for (int k = 0; k < 100; ++k) {
     Eigen::VectorXd x(4), xd = Eigen::VectorXd::Zero(4);
     for (int i = 0; i < 4; ++i) x[i] = angle(rng);

@@ -10,7 +10,7 @@
 #include "scenarios/reference/nao_left_arm.h"
 #include "sim/model_loader.h"
 #include "tests/support/compare.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -60,7 +60,7 @@ TEST_P(NaoModel, MatchesTheDhTableAndLagrangian) {
   auto m = sim::loadModel(GetParam());
   ASSERT_EQ(m->nv, 4);
   sim::DataPtr d(mj_makeData(m.get()));
-  sim::ModelTerms hand(m.get(), "hand_base");
+  test::PointTerms hand(m.get(), "hand_base");
   const int site = mj_name2id(m.get(), mjOBJ_SITE, "hand_base");
   const int body = mj_name2id(m.get(), mjOBJ_BODY, "hand_base");
   const auto links = naoLinks();

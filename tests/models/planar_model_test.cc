@@ -11,7 +11,7 @@
 #include "sim/model_loader.h"
 #include "tests/support/compare.h"
 #include "sim/model_params.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -62,7 +62,7 @@ TEST_P(Planar, MjcfAndUrdfMatchTheReference) {
   for (const char* ext : {".xml", ".urdf"}) {
     auto m = sim::loadModel(std::string("models/") + c.name + ext);
     ASSERT_EQ(m->nv, c.n) << ext;
-    sim::ModelTerms ee(m.get(), "ee");
+    test::PointTerms ee(m.get(), "ee");
     std::mt19937 rng(c.n * 10 + c.vertical);
     std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-2, 2);
     for (int k = 0; k < 110; ++k) {
@@ -98,7 +98,7 @@ TEST(PlanarLinkLength, SetLengthAndMassChangeThePlant) {
   auto m = sim::loadModel("models/planar3r_vertical.xml");
   for (int i = 1; i <= 3; ++i) sim::setPlanarLinkLength(m.get(), i, 2.0, 1.5);
   sim::finalizeParams(m.get());
-  sim::ModelTerms ee(m.get(), "ee");
+  test::PointTerms ee(m.get(), "ee");
   const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix();
   std::mt19937 rng(30);
   std::uniform_real_distribution<double> u(-2, 2);

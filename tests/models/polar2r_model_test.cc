@@ -11,7 +11,7 @@
 #include "scenarios/reference/polar2r.h"
 #include "sim/model_loader.h"
 #include "tests/support/compare.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -43,7 +43,7 @@ TEST_P(Polar2R, DynamicsAndKinematicsMatchClosedFormAndDh) {
   auto m = sim::loadModel(GetParam().path);
   ASSERT_EQ(m->nv, 2);
   const pr::Params p = params(GetParam().payload);
-  sim::ModelTerms terms(m.get(), "tip");
+  test::PointTerms terms(m.get(), "tip");
   sim::DataPtr d(mj_makeData(m.get()));
   const int tip_site = mj_name2id(m.get(), mjOBJ_SITE, "tip");
   const int tip_body = mj_name2id(m.get(), mjOBJ_BODY, "tip");
@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(Models, Polar2R,
 TEST(Polar2RTwins, PayloadTwinDiffersByExactlyThePayload) {
   auto with = sim::loadModel("models/polar2r_payload.xml");
   auto without = sim::loadModel("models/polar2r.xml");
-  sim::ModelTerms tw(with.get(), "tip"), to(without.get(), "tip");
+  test::PointTerms tw(with.get(), "tip"), to(without.get(), "tip");
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> u(-3, 3);
   for (int k = 0; k < 100; ++k) {
@@ -101,7 +101,7 @@ TEST(Polar2RTwins, MjcfAndUrdfAgreeAndUrdfdomParses) {
   for (const char* name : {"polar2r", "polar2r_payload"}) {
     auto a = sim::loadModel(std::string("models/") + name + ".xml");
     auto b = sim::loadModel(std::string("models/") + name + ".urdf");
-    sim::ModelTerms ta(a.get(), "tip"), tb(b.get(), "tip");
+    test::PointTerms ta(a.get(), "tip"), tb(b.get(), "tip");
     for (int k = 0; k < 100; ++k) {
       const Vector2d q(0.07 * k, -0.05 * k), qd(std::sin(k), std::cos(k));
       ta.evaluate(q, qd);
@@ -119,6 +119,32 @@ TEST(Polar2RTwins, MjcfAndUrdfAgreeAndUrdfdomParses) {
       EXPECT_EQ(a->jnt_limited[mj_name2id(a.get(), mjOBJ_JOINT, j)], 0);
     }
   }
+}
+
+}  // namespace
+}  // namespace robosim
+
+namespace robosim {
+namespace {
+namespace pr2 = reference::polar2r;
+
+// The payload's minimal coefficients: the difference of the closed forms with and without it is
+// linear in rho (seed 003 eq. (40)-(43)), and pi = T^-1 rho inverts rho = T pi.
+TEST(Polar2rPayload, CoefficientsParametrizeThePayloadsContribution) {
+  pr2::Params with, without;
+  with.mp = 2;
+  with.Ipx = 0.01;
+  with.Ipy = 0.02;
+  with.Ipz = 0.03;
+  const Eigen::Vector4d rho = pr2::payloadCoefficients(with);
+  const Eigen::Vector2d q(0.4, -0.9);
+  const Eigen::Matrix2d dM = pr2::inertia(with, q) - pr2::inertia(without, q);
+  const double c2 = std::cos(q[1]);
+  EXPECT_NEAR(dM(0, 0), rho[0] + rho[1] * c2 * c2, 1e-14);
+  EXPECT_NEAR(dM(1, 1), rho[2], 1e-14);
+  EXPECT_NEAR((pr2::gravity(with, q) - pr2::gravity(without, q))[1], rho[3] * with.a2 * with.g0 * c2, 1e-12);
+  const Eigen::Vector4d pi = pr2::payloadParameters(rho, with.a2);
+  EXPECT_LT((pi - Eigen::Vector4d(0.01, 0.02, 0.03, 2)).norm(), 1e-15);
 }
 
 }  // namespace

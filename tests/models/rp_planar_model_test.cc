@@ -10,7 +10,7 @@
 #include "sim/model_loader.h"
 #include "tests/support/compare.h"
 #include "sim/model_params.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -37,7 +37,7 @@ void applyParams(mjModel* m, const rp::Params& p) {
 
 void expectMatchesClosedForm(const mjModel* m, const char* point, const rp::Params& p, std::mt19937& rng) {
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), length(0.3, 6.0), rate(-3, 3);
-  sim::ModelTerms terms(m, point);
+  test::PointTerms terms(m, point);
   for (int k = 0; k < 120; ++k) {
     const Vector2d q(angle(rng), length(rng)), qd(rate(rng), rate(rng));
     terms.evaluate(q, qd);
@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(MjcfAndUrdf, RpPlanarModel,
 TEST(RpPlanarTwins, MjcfAndUrdfAgree) {
   auto a = sim::loadModel("models/rp_planar.xml");
   auto b = sim::loadModel("models/rp_planar.urdf");
-  sim::ModelTerms ta(a.get(), "ee"), tb(b.get(), "ee");
+  test::PointTerms ta(a.get(), "ee"), tb(b.get(), "ee");
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-2, 2);
   for (int k = 0; k < 100; ++k) {

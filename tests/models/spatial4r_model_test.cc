@@ -12,7 +12,7 @@
 #include "scenarios/reference/polar2r.h"
 #include "sim/model_loader.h"
 #include "tests/support/compare.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -80,7 +80,7 @@ TEST_P(Spatial4R, DynamicsPoseAndJacobianMatchTheReference) {
   auto m = sim::loadModel(GetParam());
   ASSERT_EQ(m->nv, 4);
   const auto links = spatial4r();
-  sim::ModelTerms tcp(m.get(), "tcp");
+  test::PointTerms tcp(m.get(), "tcp");
   sim::DataPtr d(mj_makeData(m.get()));
   const bool urdf = std::string(GetParam()).find(".urdf") != std::string::npos;
   std::mt19937 rng(12);

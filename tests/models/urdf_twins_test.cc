@@ -7,7 +7,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include "sim/model_loader.h"
-#include "sim/model_terms.h"
+#include "tests/support/point_terms.h"
 
 namespace robosim {
 namespace {
@@ -43,7 +43,7 @@ TEST_P(UrdfTwin, JointsAndDynamicsAgree) {
   }
   EXPECT_EQ(moving, mj->njnt);
 
-  sim::ModelTerms a(mj.get(), GetParam().point), b(ur.get(), GetParam().point);
+  test::PointTerms a(mj.get(), GetParam().point), b(ur.get(), GetParam().point);
   sim::DataPtr da(mj_makeData(mj.get())), db(mj_makeData(ur.get()));
   const int site = mj_name2id(mj.get(), mjOBJ_SITE, GetParam().point);
   const int body = mj_name2id(ur.get(), mjOBJ_BODY, GetParam().point);

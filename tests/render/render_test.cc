@@ -55,6 +55,23 @@ TEST(LinePlot, WritesAPngOfTheRequestedSize) {
   EXPECT_THROW(writeLinePlot("/nonexistent/dir/p.png", spec), std::runtime_error);
 }
 
+TEST(LinePlot, LogarithmicAxisLeavesZerosOut) {
+  PlotSpec spec;
+  spec.title = "decay";
+  spec.xlabel = "t [s]";
+  spec.ylabel = "|e| [m]";
+  spec.log_y = true;
+  PlotSeries s{"exp", {}, {}, PlotSeries::Style::kDotted};
+  for (int i = 0; i < 100; ++i) {
+    s.x.push_back(i * 0.1);
+    s.y.push_back(i == 50 ? 0.0 : -std::exp(-i * 0.1));
+  }
+  spec.series = {s};
+  writeLinePlot(tmp("log.png"), spec);
+  int w, h;
+  EXPECT_FALSE(readPng(tmp("log.png"), w, h).empty());
+}
+
 TEST(SceneRenderer, DrawsTheModelAndLines) {
   auto m = sim::loadModel("models/rp_planar.xml");
   SceneRenderer r(m.get(), 320, 240);
@@ -68,6 +85,16 @@ TEST(SceneRenderer, DrawsTheModelAndLines) {
   size_t green = 0;
   for (size_t i = 0; i < rgb.size(); i += 3) green += rgb[i + 1] > 150 && rgb[i] < 100 && rgb[i + 2] < 100;
   EXPECT_GT(green, 100u) << "the green path is visible";
+  // A marker (the moving reference) from the front view.
+  r.frame({Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)}, View::kFront);
+  Marker mk;
+  mk.p_W = Eigen::Vector3d(0, 0, 0.5);
+  mk.rgba = {1.0f, 0.0f, 1.0f, 1.0f};
+  mk.radius_m = 0.3;
+  r.render(q, {}, {mk}, "", "", "", rgb);
+  size_t magenta = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) magenta += rgb[i] > 150 && rgb[i + 1] < 100 && rgb[i + 2] > 150;
+  EXPECT_GT(magenta, 50u) << "the marker is visible";
 }
 
 TEST(Mp4Writer, ProducesH264Yuv420pWithEveryFrame) {

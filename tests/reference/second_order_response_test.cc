@@ -1,10 +1,10 @@
-#include "sim/second_order_response.h"
+#include "scenarios/reference/second_order_response.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace robosim::sim {
+namespace robosim::reference {
 namespace {
 
 struct Case {
@@ -49,4 +49,4 @@ INSTANTIATE_TEST_SUITE_P(Regimes, SecondOrder,
                                            Case{9, 0, SecondOrderResponse::Regime::kUnderdamped}));
 
 }  // namespace
-}  // namespace robosim::sim
+}  // namespace robosim::reference

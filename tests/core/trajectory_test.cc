@@ -1,10 +1,10 @@
-#include "sim/trajectory.h"
+#include "core/trajectory.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace robosim::sim {
+namespace robosim::core {
 namespace {
 
 // sigma_dot and sigma_ddot of a law against central differences of sigma itself.
@@ -83,4 +83,4 @@ TEST(LinearPath, FollowsTheSegment) {
 }
 
 }  // namespace
-}  // namespace robosim::sim
+}  // namespace robosim::core

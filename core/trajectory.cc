@@ -1,9 +1,9 @@
-#include "sim/trajectory.h"
+#include "core/trajectory.h"
 
 #include <cmath>
 #include <string>
 
-namespace robosim::sim {
+namespace robosim::core {
 
 namespace {
 std::string num(double v) {
@@ -89,4 +89,4 @@ void LinearPath::evaluate(double t_s, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<
   xdd = sdd * t_;
 }
 
-}  // namespace robosim::sim
+}  // namespace robosim::core

@@ -3,7 +3,7 @@
 // prediction of what an exactly linearized closed loop must do.
 #pragma once
 
-namespace robosim::sim {
+namespace robosim::reference {
 
 class SecondOrderResponse {
  public:
@@ -12,6 +12,7 @@ class SecondOrderResponse {
   SecondOrderResponse(double kp, double kd, double e0, double ed0);
   double value(double t_s) const;  // e(t)
   double rate(double t_s) const;   // e'(t)
+  double acceleration(double t_s) const;  // e''(t), differentiated from the solution itself
   Regime regime() const { return regime_; }
   const char* regimeName() const;
 
@@ -23,4 +24,4 @@ class SecondOrderResponse {
   double sigma_ = 0, omega_ = 0, B_ = 0;      // underdamped: e^{sigma t}(e0 cos wt + B sin wt)
 };
 
-}  // namespace robosim::sim
+}  // namespace robosim::reference

@@ -1,9 +1,9 @@
-#include "sim/second_order_response.h"
+#include "scenarios/reference/second_order_response.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace robosim::sim {
+namespace robosim::reference {
 
 SecondOrderResponse::SecondOrderResponse(double kp, double kd, double e0, double ed0) : e0_(e0), ed0_(ed0) {
   const double disc = kd * kd - 4 * kp;
@@ -54,6 +54,22 @@ double SecondOrderResponse::rate(double t) const {
   return 0;
 }
 
+double SecondOrderResponse::acceleration(double t) const {
+  switch (regime_) {
+    case Regime::kOverdamped:
+      return c1_ * r1_ * r1_ * std::exp(r1_ * t) + c2_ * r2_ * r2_ * std::exp(r2_ * t);
+    case Regime::kCritical:
+      return (2 * r_ * b_ + r_ * r_ * (e0_ + b_ * t)) * std::exp(r_ * t);
+    case Regime::kUnderdamped: {
+      // P = e0 cos + B sin, Q = -e0 sin + B cos: P' = w Q, Q' = -w P.
+      const double c = std::cos(omega_ * t), s = std::sin(omega_ * t);
+      const double P = e0_ * c + B_ * s, Q = -e0_ * s + B_ * c;
+      return std::exp(sigma_ * t) * ((sigma_ * sigma_ - omega_ * omega_) * P + 2 * sigma_ * omega_ * Q);
+    }
+  }
+  return 0;
+}
+
 const char* SecondOrderResponse::regimeName() const {
   switch (regime_) {
     case Regime::kOverdamped: return "overdamped";
@@ -63,4 +79,4 @@ const char* SecondOrderResponse::regimeName() const {
   return "";
 }
 
-}  // namespace robosim::sim
+}  // namespace robosim::reference

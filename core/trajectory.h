@@ -1,4 +1,5 @@
-// Reference trajectories: timing laws sigma(t) on a path, and the linear Cartesian path.
+// Cartesian reference trajectories: rest-to-rest timing laws sigma(t) on a path, and the
+// straight path from Pi to Pf.
 #pragma once
 
 #include <memory>
@@ -7,7 +8,9 @@
 
 #include <Eigen/Dense>
 
-namespace robosim::sim {
+#include "core/reference.h"
+
+namespace robosim::core {
 
 // Invalid trajectory data from the user (exit code 2 in scenarios).
 class TrajectoryError : public std::invalid_argument {
@@ -23,7 +26,7 @@ class TimingLaw {
   virtual void evaluate(double t_s, double& s, double& sd, double& sdd) const = 0;
   virtual double duration() const = 0;  // T [s]
   virtual double length() const = 0;    // L [m]
-  // Times where sigma_ddot jumps; integrators step onto them (Simulation::setBreakpoints).
+  // Times where sigma_ddot jumps.
   virtual std::vector<double> breakpoints() const { return {duration()}; }
 };
 
@@ -36,9 +39,9 @@ class BangCoastBang final : public TimingLaw {
   double duration() const override { return T_; }
   double length() const override { return L_; }
   std::vector<double> breakpoints() const override { return {Ts_, T_ - Ts_, T_}; }
-  double acceleration() const { return A_; }   // A [m/s^2]
-  double rampTime() const { return Ts_; }      // Ts [s]
-  double cruiseSpeed() const { return V_; }    // V [m/s]
+  double acceleration() const { return A_; }  // A [m/s^2]
+  double rampTime() const { return Ts_; }     // Ts [s]
+  double cruiseSpeed() const { return V_; }   // V [m/s]
 
  private:
   double L_, V_, T_, A_, Ts_;
@@ -56,20 +59,8 @@ class Quintic final : public TimingLaw {
   double L_, T_;
 };
 
-// A desired task trajectory x_d(t) with derivatives, dimension dim().
-class TaskReference {
- public:
-  virtual ~TaskReference() = default;
-  virtual int dim() const = 0;
-  // Writes x_d, xd_d, xdd_d (each dim()) at t_s. Allocates nothing.
-  virtual void evaluate(double t_s, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd,
-                        Eigen::Ref<Eigen::VectorXd> xdd) const = 0;
-  // Times where xdd_d jumps (see TimingLaw::breakpoints).
-  virtual std::vector<double> breakpoints() const { return {}; }
-};
-
 // Straight segment from Pi to Pf traversed with a timing law on its arc length.
-class LinearPath final : public TaskReference {
+class LinearPath final : public Reference {
  public:
   // Pi, Pf: end points (any dimension); the timing law's length must equal |Pf - Pi|.
   LinearPath(const Eigen::VectorXd& Pi, const Eigen::VectorXd& Pf, std::shared_ptr<const TimingLaw> law);
@@ -87,4 +78,4 @@ class LinearPath final : public TaskReference {
   std::shared_ptr<const TimingLaw> law_;
 };
 
-}  // namespace robosim::sim
+}  // namespace robosim::core

@@ -1,0 +1,245 @@
+#include "app/cli.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "core/errors.h"
+#include "core/trajectory.h"
+#include "render/run_renderer.h"
+#include "scenarios/catalog.h"
+#include "scenarios/runner.h"
+
+namespace robosim::app {
+
+namespace fs = std::filesystem;
+using scenarios::ParamError;
+
+namespace {
+
+struct Options {
+  std::string out;
+  std::vector<std::string> sets;
+  std::string config;
+  bool list_params = false;
+  double duration_s = NAN;
+  double dt_s = NAN;
+  std::string render = "png";
+  int width = 1280, height = 720, fps = 30;
+  bool check = false;
+  bool quiet = false;
+};
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+void validateOptions(const Options& o, const scenarios::ScenarioInfo& info, double& duration, double& dt) {
+  duration = std::isnan(o.duration_s) ? info.duration_s : o.duration_s;
+  dt = std::isnan(o.dt_s) ? info.dt_s : o.dt_s;
+  auto bad = [](const std::string& what) { throw ParamError(what); };
+  if (!std::isfinite(duration) || !(duration > 0)) bad("--duration must be a finite number > 0 s");
+  if (!std::isfinite(dt) || !(dt > 0)) bad("--dt must be a finite number > 0 s, got " + std::to_string(dt));
+  if (dt > duration) bad("--dt (" + std::to_string(dt) + " s) exceeds --duration (" + std::to_string(duration) + " s)");
+  if (duration / dt > 5e7) bad("--duration / --dt exceeds 5e7 steps");
+  if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) bad("--width and --height must be within 16..7680 x 16..4320");
+  if (o.width % 2 || o.height % 2) bad("--width and --height must be even (H.264 yuv420p video)");
+  if (o.fps < 1 || o.fps > 240) bad("--fps must be within 1..240");
+}
+
+// Creates the output folder and proves it writable, before anything is computed.
+void prepareOutDir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw ParamError("cannot create output folder '" + dir.string() + "': " + (ec ? ec.message() : "not a directory"));
+  }
+  const fs::path probe = dir / ".robosim-write-probe";
+  {
+    std::ofstream f(probe);
+    if (!f || !(f << "x") || !(f.flush())) throw ParamError("output folder '" + dir.string() + "' is not writable");
+  }
+  fs::remove(probe, ec);
+}
+
+// Removes outputs of an earlier run that this run does not rewrite, so a folder never mixes two runs.
+void removeStaleOutputs(const fs::path& dir) {
+  std::error_code ec;
+  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4"}) fs::remove(dir / f, ec);
+  if (fs::is_directory(dir / "plots")) {
+    for (const auto& e : fs::directory_iterator(dir / "plots", ec)) {
+      if (e.path().extension() == ".png") fs::remove(e.path(), ec);
+    }
+  }
+}
+
+void writeTextAtomically(const fs::path& path, const std::string& text) {
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << text;
+    f.flush();
+    if (!f) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + path.string());
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+}  // namespace
+
+int runScenarioCli(const std::string& name, int argc, char** argv) {
+  const scenarios::ScenarioEntry& entry = scenarios::findScenario(name);
+  const std::unique_ptr<scenarios::Scenario> probe = entry.make();
+  const scenarios::ScenarioInfo info = probe->info();
+  Options o;
+  CLI::App app(info.description + "\n(seed " + info.seed + "; robot: " + info.robot + ")", info.name);
+  app.add_option("--out", o.out, "output folder (default: out/" + info.name + ")");
+  app.add_option("--set", o.sets, "override a parameter, KEY=VALUE; vectors as comma lists (--set q0=0,2); repeatable");
+  app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it");
+  app.add_flag("--list-params", o.list_params, "print every parameter: key, default, unit, meaning; then exit");
+  app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default " + fmt("%g", info.duration_s) + ")");
+  app.add_option("--dt", o.dt_s, "integration step [s] (default " + fmt("%g", info.dt_s) + ")");
+  app.add_option("--render", o.render, "none | png (final.png + plots/*.png) | mp4 (rollout.mp4) | all")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"none", "png", "mp4", "all"}));
+  app.add_option("--width", o.width, "image width [px], even")->capture_default_str();
+  app.add_option("--height", o.height, "image height [px], even")->capture_default_str();
+  app.add_option("--fps", o.fps, "video frame rate [1/s]")->capture_default_str();
+  app.add_flag("--check", o.check, "exit 1 if a check fails, or if a check the defaults evaluate had to be skipped");
+  app.add_flag("--quiet", o.quiet, "no progress output");
+  app.footer(
+      "Outputs in the folder: summary.json, log.csv, final.png, plots/*.png, rollout.mp4.\n"
+      "Exit codes: 0 ok; 1 a check failed (with --check); 2 bad input (usage, parameter, model file,\n"
+      "controller configuration, unwritable output folder: nothing is written); 3 simulation failure\n"
+      "(divergence, a singularity the controller cannot handle: what was computed is written);\n"
+      "4 an output could not be written.\n"
+      "Parameters: see --list-params.");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << info.name << ": " << e.what() << "\nRun with --help for usage.\n";
+    return kExitBadInput;
+  }
+
+  scenarios::ParamSet params = scenarios::makeParamSet(*probe);
+  if (o.list_params) {
+    params.print(std::cout);
+    return kExitOk;
+  }
+
+  const fs::path out_dir = o.out.empty() ? fs::path("out") / info.name : fs::path(o.out);
+  std::unique_ptr<scenarios::Runner> runner;
+  try {
+    double duration = 0, dt = 0;
+    validateOptions(o, info, duration, dt);
+    if (!o.config.empty()) params.loadYaml(o.config);
+    for (const auto& s : o.sets) params.setAssignment(s);
+    runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt);
+    runner->prepare();
+    prepareOutDir(out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << info.name << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  const scenarios::Run& run = runner->run();
+  if (!o.quiet) {
+    std::cout << info.name << ": simulating " << run.trials() << (run.trials() > 1 ? " trials of " : " trial of ")
+              << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s\n";
+  }
+  scenarios::Report report;
+  std::string eval_error;
+  try {
+    runner->simulate();
+    runner->evaluate(report);
+  } catch (const core::ConfigError& e) {
+    std::cerr << info.name << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    eval_error = std::string("evaluation failed: ") + e.what();
+  }
+
+  int code = kExitOk;
+  nlohmann::json summary = scenarios::summaryJson(*runner, report);
+  std::vector<std::string> written;
+  std::string output_error;
+  removeStaleOutputs(out_dir);
+  try {
+    run.log().writeCsv((out_dir / "log.csv").string());
+    written.push_back("log.csv");
+  } catch (const std::exception& e) {
+    output_error = e.what();
+  }
+  if (o.render != "none" && output_error.empty()) {
+    render::RunRenderOptions ro;
+    ro.png = o.render == "png" || o.render == "all";
+    ro.mp4 = o.render == "mp4" || o.render == "all";
+    ro.width = o.width;
+    ro.height = o.height;
+    ro.fps = o.fps;
+    try {
+      render::renderRun(run, runner->visuals(), info.name, ro, out_dir.string(), written);
+    } catch (const std::exception& e) {
+      output_error = std::string("render: ") + e.what();
+    }
+  }
+  const std::string sim_error = !run.completed() ? run.failure() : eval_error;
+  if (!sim_error.empty()) {
+    summary["status"] = "simulation_failed";
+    summary["error"] = sim_error;
+    std::cerr << info.name << ": error: " << sim_error << "\n";
+    code = kExitSimulationFailed;
+  } else if (!output_error.empty()) {
+    summary["status"] = "output_failed";
+  } else {
+    summary["status"] = report.failed() > 0 ? "checks_failed" : "ok";
+  }
+  if (!output_error.empty()) {
+    summary["output_error"] = output_error;
+    std::cerr << info.name << ": error while writing outputs: " << output_error << "\n";
+    code = kExitOutputFailed;
+  }
+  written.insert(written.begin(), "summary.json");
+  summary["outputs"] = written;
+  try {
+    writeTextAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
+    return kExitOutputFailed;
+  }
+
+  if (!o.quiet) {
+    for (const auto& c : report.checks()) {
+      if (c.skippedCheck()) {
+        std::cout << "  [" << (c.required ? "SKIP" : "n/a ") << "] " << c.name << "  " << c.reason << "\n";
+      } else {
+        std::cout << "  [" << (c.passed() ? "pass" : "FAIL") << "] " << c.name << "  err " << fmt("%.3g", c.error())
+                  << " <= tol " << fmt("%.3g", c.tol) << "\n";
+      }
+    }
+    std::cout << info.name << ": " << report.passed() << " passed, " << report.failed() << " failed, "
+              << report.skipped() << " skipped; wrote " << out_dir.string() << "/ (" << fmt("%.2f", runner->wallSeconds())
+              << " s of simulation)\n";
+  }
+  if (code == kExitOk && o.check && (report.failed() > 0 || report.requiredSkipped() > 0)) {
+    if (report.requiredSkipped() > 0) {
+      std::cerr << info.name << ": " << report.requiredSkipped()
+                << " check(s) that the default settings evaluate were skipped (see summary.json)\n";
+    }
+    code = kExitCheckFailed;
+  }
+  return code;
+}
+
+}  // namespace robosim::app

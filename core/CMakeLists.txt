@@ -1,0 +1,10 @@
+# The controller contract and the model view: MuJoCo + Eigen only; every other layer builds on it.
+add_library(robosim_core STATIC
+  model_terms.cc
+  trajectory.cc
+  joint_references.cc
+)
+target_link_libraries(robosim_core
+  PUBLIC mujoco::mujoco Eigen3::Eigen
+  PRIVATE robosim_warnings)
+robosim_layer(robosim_core core)

@@ -1,0 +1,68 @@
+// The controller contract (v2). A controller is a plug-in that knows nothing of the scenario
+// running it. Its lifecycle:
+//
+//   construct(params)   validates its parameters struct; throws ConfigError (expected vs got)
+//   request()           the frames, sensors and model products its observation must carry
+//   configure(model)    once, before the first trial: checks the model (sizes, joints, actuated
+//                       dofs) and allocates; throws ConfigError
+//   reset(first, x0)    at the start of each trial: sets the initial continuous state x_c(0)
+//   compute(obs, x, out) at every control evaluation (every RK4 stage in continuous timing):
+//                       the command, ẋ_c = f(t, obs, x_c) and the published signals; must not allocate
+//   endTrial(last, x)   at the end of each trial (iterative schemes update their memory here)
+//
+// The simulation integrates [q, q̇, x_c] together with the same scheme (Euler or RK4), so every
+// stage sees a consistent x_c and a stateful controller keeps the integrator's order.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "core/command.h"
+#include "core/model_terms.h"
+#include "core/observation.h"
+
+namespace robosim::core {
+
+// A named quantity a controller publishes or integrates; logged as a column.
+struct SignalSpec {
+  std::string name;     // column name, e.g. "e_theta"
+  std::string unit;     // e.g. "m", "N", "rad/s"
+  std::string meaning;  // one line
+};
+
+// Everything one compute() writes. Sized by the simulation after configure().
+struct ControllerOutput {
+  Command command;            // (nv)
+  Eigen::VectorXd state_dot;  // (state().size()) ẋ_c
+  Eigen::VectorXd signals;    // (signals().size()) published values, in signals() order
+  // Non-null when the controller cannot act (e.g. a singular Jacobian): a static string, so that
+  // compute() need not allocate. The simulation stops with a simulation failure (exit code 3).
+  const char* failure = nullptr;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string name() const = 0;
+  virtual CommandKind commandKind() const = 0;
+  virtual ObservationRequest request() const { return {}; }
+  virtual void configure(const ModelTerms& model) = 0;
+  // The continuous state x_c, one entry each (empty: stateless).
+  virtual std::vector<SignalSpec> state() const { return {}; }
+  virtual std::vector<SignalSpec> signals() const { return {}; }
+  // Times [s] where the controller's reference jumps in acceleration (see Reference::breakpoints).
+  virtual std::vector<double> breakpoints() const { return {}; }
+  virtual void reset(const Observation& first, Eigen::Ref<Eigen::VectorXd> x0) {
+    (void)first;
+    x0.setZero();
+  }
+  virtual void compute(const Observation& obs, const Eigen::VectorXd& x, ControllerOutput& out) = 0;
+  virtual void endTrial(const Observation& last, const Eigen::VectorXd& x) {
+    (void)last;
+    (void)x;
+  }
+};
+
+}  // namespace robosim::core

@@ -1,0 +1,189 @@
+#include "render/run_renderer.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "render/line_plot.h"
+#include "render/mp4_writer.h"
+#include "render/png_writer.h"
+#include "render/scene_renderer.h"
+
+namespace robosim::render {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+
+View viewOf(scenarios::View v) {
+  switch (v) {
+    case scenarios::View::kTopDown: return View::kTopDown;
+    case scenarios::View::kFront: return View::kFront;
+    default: return View::kOblique;
+  }
+}
+
+class Frames {
+ public:
+  Frames(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption, int width, int height)
+      : run_(run), v_(v), caption_(caption), log_(run.log()), renderer_(run.plant(), width, height) {
+    for (const auto& c : run.qColumns()) q_cols_.push_back(log_.column(c));
+    if (!v.trace.empty()) {
+      for (const char* a : {"_x", "_y", "_z"}) trace_cols_.push_back(log_.column(v.trace + a));
+    }
+    for (int i = 0; i < 3; ++i) marker_cols_[i] = v.marker_columns[i].empty() ? -1 : long(log_.column(v.marker_columns[i]));
+    for (const auto& h : v.hud) hud_cols_.push_back(log_.column(h.column));
+    for (const auto& l : v.lines) lines_.push_back({l.points_W, l.rgba, l.width_m});
+    std::vector<Eigen::Vector3d> framing = v.frame_points;
+    const size_t rows = log_.rows();
+    if (!trace_cols_.empty()) {
+      for (size_t r = 0; r < rows; r += std::max<size_t>(1, rows / 400)) framing.push_back(tracePoint(r));
+      framing.push_back(tracePoint(rows - 1));
+    }
+    renderer_.frame(framing, viewOf(v.view));
+  }
+
+  // The frame at a logged row: robot, lines, the trace of its trial so far, the marker, the HUD.
+  void draw(size_t row, std::vector<unsigned char>& rgb) {
+    qpos_.resize(q_cols_.size());
+    for (size_t i = 0; i < q_cols_.size(); ++i) qpos_[i] = log_.at(row, q_cols_[i]);
+    std::vector<Polyline> lines = lines_;
+    const int trial = scenarios::Row(log_, row).trial();
+    if (!trace_cols_.empty()) {
+      Polyline trace;
+      trace.rgba = {0.85f, 0.1f, 0.1f, 1.0f};
+      trace.width_m = 0.025;
+      size_t from = run_.rowsOf(trial).first;
+      if (v_.trace_window_s > 0) {
+        const size_t t_col = log_.column("t");
+        while (from < row && log_.at(from, t_col) < log_.at(row, t_col) - v_.trace_window_s) ++from;
+      }
+      for (size_t r = from; r <= row; ++r) trace.points_W.push_back(tracePoint(r));
+      lines.push_back(std::move(trace));
+    }
+    std::vector<Marker> markers;
+    if (marker_cols_[0] >= 0 || marker_cols_[1] >= 0 || marker_cols_[2] >= 0) {
+      Marker m;
+      for (int i = 0; i < 3; ++i) m.p_W[i] = marker_cols_[i] >= 0 ? log_.at(row, marker_cols_[i]) : 0.0;
+      markers.push_back(m);
+    }
+    std::string labels = "t", values = fmt("%.3f s", log_.at(row, log_.column("t")));
+    if (run_.trials() > 1) {
+      labels += "\ntrial";
+      values += "\n" + std::to_string(trial + 1) + " / " + std::to_string(run_.trials());
+    }
+    for (size_t i = 0; i < hud_cols_.size(); ++i) {
+      labels += "\n" + v_.hud[i].label;
+      values += "\n" + fmt("%+.5g", log_.at(row, hud_cols_[i]));
+    }
+    renderer_.render(qpos_.data(), lines, markers, labels, values, caption_, rgb);
+  }
+
+ private:
+  Eigen::Vector3d tracePoint(size_t r) const {
+    return {log_.at(r, trace_cols_[0]), log_.at(r, trace_cols_[1]), log_.at(r, trace_cols_[2])};
+  }
+
+  const scenarios::Run& run_;
+  const scenarios::Visuals& v_;
+  std::string caption_;
+  const sim::Recorder& log_;
+  SceneRenderer renderer_;
+  std::vector<size_t> q_cols_, trace_cols_, hud_cols_;
+  long marker_cols_[3] = {-1, -1, -1};
+  std::vector<Polyline> lines_;
+  std::vector<double> qpos_;
+};
+
+void writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOptions& o, const std::string& path) {
+  const auto t = run.series("t");
+  Mp4Writer video(path, o.width, o.height, o.fps);
+  std::vector<unsigned char> rgb;
+  // Each trial at its own pace: frame k of a trial shows the last row at or before k / fps.
+  for (int trial = 0; trial < run.trials(); ++trial) {
+    const auto [b, e] = run.rowsOf(trial);
+    if (b == e) break;
+    const long n = std::max(1L, std::lround(std::floor(t[e - 1] * o.fps + 1e-9)));
+    size_t row = b;
+    for (long k = 0; k < n; ++k) {
+      const double tk = static_cast<double>(k) / o.fps;
+      while (row + 1 < e && t[row + 1] <= tk + 1e-9) ++row;
+      frames.draw(row, rgb);
+      video.addFrame(rgb);
+    }
+  }
+  video.finalize();
+}
+
+void writePlots(const scenarios::Run& run, const scenarios::Visuals& v, const fs::path& dir, std::vector<std::string>& written) {
+  if (run.log().rows() < 2 || v.plots.empty()) return;
+  fs::create_directories(dir / "plots");
+  // The time axis over the whole run: trials one after another.
+  std::vector<double> t_run = run.series("t");
+  if (run.trials() > 1) {
+    double offset = 0;
+    for (int trial = 0; trial < run.trials(); ++trial) {
+      const auto [b, e] = run.rowsOf(trial);
+      if (b == e) break;
+      const double len = t_run[e - 1];
+      for (size_t r = b; r < e; ++r) t_run[r] += offset;
+      offset += len;
+    }
+  }
+  for (const auto& p : v.plots) {
+    PlotSpec spec;
+    spec.title = p.title;
+    spec.xlabel = p.xlabel;
+    spec.ylabel = p.ylabel;
+    spec.log_y = p.log_y;
+    for (const auto& s : p.series) {
+      using In = scenarios::PlotSeries::Style;
+      using Out = PlotSeries::Style;
+      const Out style = s.style == In::kDesired ? Out::kDashed : s.style == In::kClosedForm ? Out::kDotted : Out::kSolid;
+      if (s.column.empty()) {
+        spec.series.push_back({s.label, s.x, s.y, style, s.colour});
+      } else if (s.per_trial) {
+        for (int trial = 0; trial < run.trials(); ++trial) {
+          if (run.rowsOf(trial).first == run.rowsOf(trial).second) break;
+          spec.series.push_back({s.label + " " + std::to_string(trial + 1), run.series("t", trial),
+                                 run.series(s.column, trial), style, s.colour >= 0 ? s.colour : trial});
+        }
+      } else {
+        spec.series.push_back({s.label, t_run, run.series(s.column), style, s.colour});
+      }
+    }
+    const std::string file = "plots/" + p.file;
+    writeLinePlot((dir / file).string(), spec);
+    written.push_back(file);
+  }
+}
+
+}  // namespace
+
+void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption,
+               const RunRenderOptions& o, const std::string& dir, std::vector<std::string>& written) {
+  if (run.empty()) return;
+  const fs::path d(dir);
+  if (o.png || o.mp4) {
+    Frames frames(run, v, caption, o.width, o.height);
+    if (o.mp4) {
+      writeVideo(run, frames, o, (d / "rollout.mp4").string());
+      written.push_back("rollout.mp4");
+    }
+    if (o.png) {
+      std::vector<unsigned char> rgb;
+      frames.draw(run.log().rows() - 1, rgb);
+      writePng((d / "final.png").string(), rgb, o.width, o.height);
+      written.push_back("final.png");
+    }
+  }
+  if (o.png) writePlots(run, v, d, written);
+}
+
+}  // namespace robosim::render

@@ -1,0 +1,50 @@
+// Bindings of scenario parameters to model quantities: applied to the plant and to the
+// controller model alike (a controller of a robot with m2 = 12 kg knows m2 = 12 kg), except for
+// plant-only quantities (an unknown payload), which only the plant carries.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Dense>
+#include <mujoco/mujoco.h>
+
+#include "scenarios/params.h"
+
+namespace robosim::scenarios {
+
+struct Binding {
+  enum class Target { kBodyMass, kBodyCom, kBodyInertia, kTendonStiffness, kGravity };
+  std::string key;      // parameter
+  Target target;
+  std::string element;  // body or tendon name
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // kBodyCom: com = value * direction
+  bool plant_only = false;
+
+  static Binding bodyMass(std::string key, std::string body) { return {std::move(key), Target::kBodyMass, std::move(body)}; }
+  // The centre of mass at value * direction in the body frame.
+  static Binding bodyCom(std::string key, std::string body, Eigen::Vector3d direction) {
+    Binding b{std::move(key), Target::kBodyCom, std::move(body)};
+    b.direction = direction;
+    return b;
+  }
+  // Principal inertia about the centre of mass, body axes: a number (isotropic) or a 3-vector.
+  static Binding bodyInertia(std::string key, std::string body) {
+    return {std::move(key), Target::kBodyInertia, std::move(body)};
+  }
+  static Binding tendonStiffness(std::string key, std::string tendon) {
+    return {std::move(key), Target::kTendonStiffness, std::move(tendon)};
+  }
+  static Binding gravity(std::string key) { return {std::move(key), Target::kGravity, ""}; }
+  Binding& plantOnly() {
+    plant_only = true;
+    return *this;
+  }
+  // "mass of body 'link2'" etc., for --list-params and summary.json.
+  std::string describe() const;
+};
+
+// Writes the bound parameter values into m (then mj_setConst). Throws core::ModelError naming the
+// binding when m lacks the element.
+void applyBindings(mjModel* m, const std::vector<Binding>& bindings, const ParamSet& params, bool is_plant);
+
+}  // namespace robosim::scenarios

@@ -1,0 +1,26 @@
+#include "scenarios/catalog.h"
+
+#include <stdexcept>
+
+namespace robosim::scenarios {
+
+const std::vector<ScenarioEntry>& scenarioCatalog() {
+  static const std::vector<ScenarioEntry> entries = {
+      {"rp_task_frame_fl", makeRpTaskFrameFL},
+      {"mass_pulley_pid", makeMassPulleyPid},
+      {"mass_pulley_ilc", makeMassPulleyIlc},
+      {"polar2r_adaptive", makePolar2rAdaptive},
+  };
+  return entries;
+}
+
+const ScenarioEntry& findScenario(const std::string& name) {
+  std::string names;
+  for (const auto& e : scenarioCatalog()) {
+    if (e.name == name) return e;
+    names += (names.empty() ? "" : ", ") + e.name;
+  }
+  throw std::invalid_argument("unknown scenario '" + name + "' (scenarios: " + names + ")");
+}
+
+}  // namespace robosim::scenarios

@@ -1,0 +1,27 @@
+// Every scenario, by name: the one list the binaries, the run command and the tests use.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+
+namespace robosim::scenarios {
+
+struct ScenarioEntry {
+  std::string name;
+  std::unique_ptr<Scenario> (*make)();
+};
+
+const std::vector<ScenarioEntry>& scenarioCatalog();
+// Throws std::invalid_argument listing the catalog if the name is unknown.
+const ScenarioEntry& findScenario(const std::string& name);
+
+// One factory per scenario file.
+std::unique_ptr<Scenario> makeRpTaskFrameFL();
+std::unique_ptr<Scenario> makeMassPulleyPid();
+std::unique_ptr<Scenario> makeMassPulleyIlc();
+std::unique_ptr<Scenario> makePolar2rAdaptive();
+
+}  // namespace robosim::scenarios

@@ -1,0 +1,190 @@
+// Scenario mass_pulley_ilc (seed 000 ex. 3, learning part): PD with a feedforward learned over
+// trials, v_i = v_{i-1} + KP (theta_d - theta_i), each trial restarting from the same state, on
+// the rigid cable or (cable=elastic) the elastic one, whose load side is passive. The seed claims
+// convergence in two iterations; the simulation and the closed-form response of each finite
+// trial decide it.
+#include <cmath>
+#include <cstdio>
+
+#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "scenarios/catalog.h"
+#include "scenarios/reference/linear_system.h"
+#include "scenarios/reference/mass_pulley.h"
+#include "scenarios/rigid_cable.h"
+
+namespace robosim::scenarios {
+namespace {
+
+namespace mp = reference::mass_pulley;
+using Eigen::VectorXd;
+
+class MassPulleyIlc final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"mass_pulley_ilc", "000 ex. 3", "mass-pulley, rigid or elastic cable", "models/mass_pulley_rigid.xml",
+            "plant",
+            "Mass B pulled by a hanging mass M over a pulley, driven by F = KP (theta_d - theta) - KD theta' + v_{i-1}\n"
+            "with the feedforward updated at the end of each trial, v_i = v_{i-1} + KP (theta_d - theta_i), v_0 = 0\n"
+            "(seed 000 ex. 3). Every trial restarts from q0; --duration is the length of one trial. cable=elastic\n"
+            "uses the elastic cable of stiffness K (the load side passive).",
+            5.0, 1e-3, {0, 0}, {0, 0}};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::choice("cable", "rigid", {"rigid", "elastic"}, "cable model (models/mass_pulley_<cable>.xml)"),
+        ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
+        ParamSpec::number("M", 1, "kg", "hanging mass").positive(),
+        ParamSpec::number("g0", 9.81, "m/s^2", "gravity").nonNegative(),
+        ParamSpec::number("K", 200, "N/m", "stiffness of the elastic cable").positive(),
+        ParamSpec::number("theta_d", 0.5, "m", "set point of theta"),
+        ParamSpec::number("KP", 50, "N/m", "proportional gain, also the learning gain").positive(),
+        ParamSpec::number("KD", 20, "N s/m", "derivative gain").positive(),
+        ParamSpec::number("iterations", 4, "", "number of trials").positive(),
+        ParamSpec::number("converge_tol", 1e-5, "m", "|theta_i - theta_d| below which a trial counts as converged")
+            .positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet& p) const override {
+    std::vector<Binding> b = {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M"), Binding::gravity("g0")};
+    if (p.text("cable") == "elastic") b.push_back(Binding::tendonStiffness("K", "stretch"));
+    return b;
+  }
+
+  std::string defaultModel(const ParamSet& p) const override {
+    return p.text("cable") == "elastic" ? "models/mass_pulley_elastic.xml" : info().model;
+  }
+
+  Plan plan(const Setup& s) override {
+    const ParamSet& p = s.params;
+    elastic_ = p.text("cable") == "elastic";
+    s.requireJoints({{"theta", mjJNT_SLIDE}, {elastic_ ? "q" : "drop", mjJNT_SLIDE}});
+    plant_ = {p.number("B"), p.number("M"), p.number("g0"), elastic_ ? p.number("K") : 0};
+    KP_ = p.number("KP");
+    KD_ = p.number("KD");
+    theta_d_ = p.number("theta_d");
+    tol_ = p.number("converge_tol");
+    trials_ = static_cast<int>(p.number("iterations"));
+    if (trials_ != p.number("iterations") || trials_ > 1000) throw ParamError("parameter 'iterations' must be a whole number 1..1000");
+    duration_ = s.duration_s;
+    const VectorXd q0 = p.vector("q0"), qd0 = p.vector("qd0");
+    if (elastic_) {
+      x0_ = Eigen::Vector4d(q0[0], q0[1], qd0[0], qd0[1]);
+    } else {
+      if (q0[1] != q0[0] || qd0[1] != qd0[0]) throw ParamError("the rigid cable needs drop = theta: q0 and qd0 must have equal entries");
+      x0_ = Eigen::Vector2d(q0[0], qd0[0]);
+    }
+
+    cf_ = mp::ilcTrials(plant_, KP_, KD_, KP_, theta_d_, duration_, x0_, trials_);
+
+    controllers::PdIterativeFeedforwardParams c;
+    c.joints = {"theta"};
+    c.kp = VectorXd::Constant(1, KP_);
+    c.kd = VectorXd::Constant(1, KD_);
+    c.reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, theta_d_));
+    Plan plan;
+    plan.controller = controllers::makeController("pd_iterative_feedforward", c);
+    plan.trials = trials_;
+    plan.actuated_joints = {"theta"};
+    plan.traced = {"B", "M"};
+    plan.derived = {closedFormColumn("theta_cf", "m", [this](double t, int trial) { return closedForm(t, trial)[0]; })};
+    return plan;
+  }
+
+  void evaluate(const Run& run, Report& r) override {
+    const mp::IlcSequence& cf = cf_;
+    const mp::IlcSequence ideal = mp::ilcSteadyStates(plant_, KP_, KP_, theta_d_, trials_);
+    VectorXd theta(trials_), v(trials_);
+    for (int i = 0; i < trials_; ++i) {
+      theta[i] = run.lastOf(i)["theta"];
+      // v_i is the feedforward of trial i + 1; the last one is never applied, so it follows from the
+      // update with the simulated theta_N.
+      v[i] = i + 1 < trials_ ? run.first(i + 1)["v_theta"] : run.lastOf(i)["v_theta"] + KP_ * (theta_d_ - theta[i]);
+    }
+    r.value("theta_iter", theta);
+    r.value("v_iter", v);
+    const int n_sim = firstConverged(theta), n_cf = firstConverged(Eigen::Map<const VectorXd>(cf.theta.data(), trials_));
+    const int n_ideal = firstConverged(Eigen::Map<const VectorXd>(ideal.theta.data(), trials_));
+    r.value("iterations_to_converge", n_sim > 0 ? nlohmann::json(n_sim) : nlohmann::json(nullptr));
+    r.value("iterations_ideal", n_ideal > 0 ? nlohmann::json(n_ideal) : nlohmann::json(nullptr));
+    r.value("theta_iter_ideal", Eigen::Map<const VectorXd>(ideal.theta.data(), trials_).eval());
+
+    const RigidCableTolerance cable = rigidCableTolerance(run);
+    const auto ends = [this](const Run& x) {
+      VectorXd th(trials_);
+      for (int i = 0; i < trials_; ++i) th[i] = x.lastOf(i)["theta"];
+      return th;
+    };
+    const Run::Tolerance tol = run.tolerance(ends, cable.tol + 1e-9 * (1 + std::abs(theta_d_)));
+    const VectorXd theta_cf = Eigen::Map<const VectorXd>(cf.theta.data(), trials_);
+    r.check("theta_iter", theta_cf, theta, tol.tol,
+            "closed-form end of each finite trial (matrix exponential of the linear loop, v updated between trials); " +
+                cable.how + "; " + tol.how);
+    r.check("v_iter", Eigen::Map<const VectorXd>(cf.v.data(), trials_), v, KP_ * tol.tol * trials_,
+            "the same closed form, v_i = v_{i-1} + KP (theta_d - theta_i)");
+    r.check("iterations_to_converge", n_cf, n_sim, 0,
+            "first trial with |theta_i - theta_d| <= converge_tol in the closed-form sequence of the finite trials");
+    // The seed's argument assumes every trial ends at its steady state; it applies where the closed
+    // form says the trials settle to within converge_tol.
+    const double unsettled = (theta_cf - Eigen::Map<const VectorXd>(ideal.theta.data(), trials_)).cwiseAbs().maxCoeff();
+    r.value("seed_claim_two_iterations", n_sim == 2);
+    if (unsettled <= tol_) {
+      r.check("steady_state_iterations", n_ideal, n_sim, 0,
+              "the seed's steady-state argument: theta_i = theta_d + (v_{i-1} + M g0) / KP gives theta_2 = theta_d (two "
+              "iterations) for any gains; the simulated trials decide it");
+    } else {
+      char why[200];
+      std::snprintf(why, sizeof(why),
+                    "trials of %g s end up to %.3g m away from their steady states (more than converge_tol): the "
+                    "seed's steady-state argument does not apply",
+                    duration_, unsettled);
+      r.notApplicable("steady_state_iterations", why);
+    }
+  }
+
+  Visuals visuals(const Run&) const override {
+    using S = PlotSeries::Style;
+    Visuals v;
+    v.hud = {{"theta [m]", "theta"}, {"v [N]", "v_theta"}, {"F [N]", "u_theta"}};
+    v.view = View::kFront;
+    v.frame_points = {Eigen::Vector3d(-0.4, 0, 0.3), Eigen::Vector3d(1.5, 0, -1.9)};
+    v.plots = {
+        {"theta_trials.png", "theta(t) in each trial (seed 000 ex. 3, ILC)", "theta [m]",
+         {{"trial", "theta", S::kMeasured, -1, true}, {"theta_d", "", S::kDesired, 5, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
+        {"theta_trials_closed_form.png", "theta(t) per trial: simulated and closed form", "theta [m]",
+         {{"simulated", "theta", S::kMeasured, -1, true}, {"closed form", "theta_cf", S::kClosedForm, -1, true}}},
+        {"force.png", "Force on B and the learned feedforward", "F [N]",
+         {{"F", "u_theta", S::kMeasured, 0}, {"v", "v_theta", S::kDesired, 1}}, "t (trials one after another) [s]"},
+    };
+    return v;
+  }
+
+ private:
+  VectorXd closedForm(double t, int trial) const {
+    // v of the trial, from the closed-form sequence of the trials before it.
+    const double v = trial == 0 ? 0.0 : cf_.v[trial - 1];
+    const mp::LinearLoop L = mp::pdFeedforward(plant_, KP_, KD_, theta_d_, v);
+    return reference::affineResponse(L.A, L.b, x0_, t);
+  }
+  int firstConverged(const VectorXd& theta) const {
+    for (Eigen::Index i = 0; i < theta.size(); ++i) {
+      if (std::abs(theta[i] - theta_d_) <= tol_) return static_cast<int>(i) + 1;
+    }
+    return -1;
+  }
+
+  bool elastic_ = false;
+  mp::Plant plant_;
+  double KP_ = 0, KD_ = 0, theta_d_ = 0, tol_ = 0, duration_ = 0;
+  int trials_ = 1;
+  VectorXd x0_;
+  mp::IlcSequence cf_;  // closed-form theta_i, v_i of the finite trials
+};
+
+}  // namespace
+
+std::unique_ptr<Scenario> makeMassPulleyIlc() { return std::make_unique<MassPulleyIlc>(); }
+
+}  // namespace robosim::scenarios

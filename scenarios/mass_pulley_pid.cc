@@ -1,0 +1,189 @@
+// Scenario mass_pulley_pid (seed 000 ex. 3, PID part): a mass B on a table, tied by a rigid cable
+// over a pulley to a hanging mass M, regulated to theta_d by a PID whose integral is controller
+// state. The Routh margin KP - (B + M) KI / KD decides stability; the simulation decides it again
+// from the growth of its own error envelope, and its trajectory is checked against the
+// closed-form response of the linear closed loop.
+#include <cmath>
+
+#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "scenarios/catalog.h"
+#include "scenarios/envelope.h"
+#include "scenarios/modes.h"
+#include "scenarios/rigid_cable.h"
+#include "scenarios/reference/linear_system.h"
+#include "scenarios/reference/mass_pulley.h"
+
+namespace robosim::scenarios {
+namespace {
+
+namespace mp = reference::mass_pulley;
+using Eigen::VectorXd;
+
+class MassPulleyPid final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"mass_pulley_pid", "000 ex. 3", "mass-pulley, rigid cable", "models/mass_pulley_rigid.xml", "plant",
+            "Mass B on a frictionless table pulled by a hanging mass M over a pulley (rigid cable), driven by F =\n"
+            "KP (theta_d - theta) - KD theta' + KI z, z' = theta_d - theta (seed 000 ex. 3). Stable iff the Routh margin\n"
+            "KP - (B + M) KI / KD > 0; then theta -> theta_d and the integral force -> the gravity load -M g0.",
+            20.0, 1e-3, {0, 0}, {0, 0}};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
+        ParamSpec::number("M", 1, "kg", "hanging mass").positive(),
+        ParamSpec::number("g0", 9.81, "m/s^2", "gravity").nonNegative(),
+        ParamSpec::number("theta_d", 0.5, "m", "set point of theta"),
+        ParamSpec::number("KP", 60, "N/m", "proportional gain"),
+        ParamSpec::number("KD", 20, "N s/m", "derivative gain").positive(),
+        ParamSpec::number("KI", 30, "N/(m s)", "integral gain").nonNegative(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M"), Binding::gravity("g0")};
+  }
+
+  Plan plan(const Setup& s) override {
+    s.requireJoints({{"theta", mjJNT_SLIDE}, {"drop", mjJNT_SLIDE}});
+    const ParamSet& p = s.params;
+    plant_ = {p.number("B"), p.number("M"), p.number("g0"), 0};
+    KP_ = p.number("KP");
+    KD_ = p.number("KD");
+    KI_ = p.number("KI");
+    theta_d_ = p.number("theta_d");
+    duration_ = s.duration_s;
+    const VectorXd q0 = p.vector("q0"), qd0 = p.vector("qd0");
+    if (q0[1] != q0[0] || qd0[1] != qd0[0]) throw ParamError("the rigid cable needs drop = theta: q0 and qd0 must have equal entries");
+    x0_ = Eigen::Vector3d(q0[0], qd0[0], 0);
+    loop_ = mp::pidRigid(plant_, KP_, KD_, KI_, theta_d_);
+
+    controllers::PidParams c;
+    c.joints = {"theta"};
+    c.kp = VectorXd::Constant(1, KP_);
+    c.kd = VectorXd::Constant(1, KD_);
+    c.ki = VectorXd::Constant(1, KI_);
+    c.reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, theta_d_));
+    Plan plan;
+    plan.controller = controllers::makeController("pid", c);
+    plan.actuated_joints = {"theta"};
+    plan.traced = {"B", "M"};
+    plan.derived = {closedFormColumn("theta_cf", "m", [this](double t, int) { return closedForm(t)[0]; }),
+                    closedFormColumn("gravity_load", "N", [this](double, int) { return -plant_.M * plant_.g0; })};
+    return plan;
+  }
+
+  void evaluate(const Run& run, Report& r) override {
+    const Row end = run.last();
+    const double t_end = end.t();
+    const VectorXd x_cf = closedForm(t_end);  // (theta, theta', z)
+    const double F_cf = KP_ * (theta_d_ - x_cf[0]) - KD_ * x_cf[1] + KI_ * x_cf[2];
+    const double margin = mp::routhMargin(plant_, KP_, KD_, KI_);
+    const Eigen::VectorXcd poles = reference::polynomialRoots(mp::pidCharacteristic(plant_, KP_, KD_, KI_));
+    r.value("theta_final", end["theta"]);
+    r.value("F_final", end["u_theta"]);
+    r.value("F_integral_final", end["u_i_theta"]);
+    r.value("routh_margin", margin);
+    r.value("poles", interleaved(poles));
+
+    // Stability from the simulation alone: the error envelope over the second half of the run
+    // shrinks (growth rate below -1e-3 1/s; a constant error is not asymptotic stability).
+    const double rate = envelopeRate(run.series("t"), run.series("e_theta"), t_end / 2);
+    const bool stable = rate < -1e-3;
+    r.value("stable", stable);
+    r.value("envelope_rate", rate);
+    r.check("stable", margin > 0 && KI_ > 0 ? 1.0 : 0.0, stable ? 1.0 : 0.0, 0,
+            "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI: KD, KI > 0 and margin KP - (B + M) KI / KD > 0, vs "
+            "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
+
+    // The loop's poles identified from the logged error (Prony, order 3; the gains are not used).
+    const auto identified = [&poles](const Run& x) {
+      const auto e = x.series("e_theta");
+      const size_t stride = std::max<size_t>(1, std::lround(0.05 / x.settings().dt_s));
+      std::vector<double> y;
+      for (size_t k = 0; k < e.size(); k += stride) y.push_back(e[k]);
+      return interleaved(matchRoots(poles, identifyModes(y, stride * x.settings().dt_s, 3)));
+    };
+    const size_t samples = run.series("t").size() / std::max<long>(1, std::lround(0.05 / run.settings().dt_s));
+    if (samples >= 12) {
+      const VectorXd p_id = identified(run);
+      r.value("poles_identified", p_id);
+      const Run::Tolerance tp = run.tolerance(identified, 1e-5 * (1 + poles.cwiseAbs().maxCoeff()));
+      r.check("poles", interleaved(poles), p_id, tp.tol,
+              "roots of the characteristic polynomial (B + M) s^3 + KD s^2 + KP s + KI vs the modes identified from "
+              "the logged error (Prony's method, samples every 50 ms); " + tp.how);
+    } else {
+      r.value("poles_identified", nullptr);
+      r.skip("poles", "the run is too short to identify three modes from samples every 50 ms (needs 0.6 s)");
+    }
+
+    const RigidCableTolerance cable = rigidCableTolerance(run);
+    const double tol_theta = cable.tol + 1e-12;
+    const auto deviation = [this](const Run& x) {
+      double dev = 0;
+      const auto t = x.series("t"), th = x.series("theta");
+      for (size_t k = 0; k < t.size(); ++k) dev = std::max(dev, std::abs(th[k] - closedForm(t[k])[0]));
+      return VectorXd::Constant(1, dev);
+    };
+    const double dev = deviation(run)[0];
+    const Run::Tolerance tol = run.tolerance(deviation, tol_theta);
+    r.value("theta_max_dev", dev);
+    r.check("theta_max_dev", 0.0, dev, tol.tol,
+            "max over the run of |theta - closed-form theta(t)| (matrix exponential of the linear loop); " + cable.how +
+                "; " + tol.how);
+    r.check("F_final", F_cf, end["u_theta"], (KP_ + KD_ / run.settings().dt_s) * tol.tol + 1e-9 * std::abs(F_cf),
+            "the PID law on the closed-form state at the end");
+
+    if (margin > 0 && KI_ > 0) {
+      // Steady state of the loop: theta = theta_d, and the integral action holds the gravity load.
+      const double residual = std::abs(x_cf[0] - theta_d_);
+      r.value("theta_steady", theta_d_);
+      r.check("theta_to_theta_d", theta_d_, end["theta"], residual + tol.tol,
+              "closed-form steady state theta_d; tolerance: the closed form's own transient left at the end, and the "
+              "above");
+      const double F_res = std::abs(KI_ * x_cf[2] + plant_.M * plant_.g0);
+      r.check("integral_force_to_gravity", -plant_.M * plant_.g0, end["u_i_theta"], F_res + KI_ * t_end * tol.tol,
+              "closed-form steady state KI z = -M g0 (the integral balances gravity); tolerance: the closed form's "
+              "transient left at the end, and the above");
+    } else {
+      const std::string why = KI_ > 0 ? "the gains violate the Routh condition: no steady state"
+                                      : "KI = 0: no integral action to balance gravity";
+      r.notApplicable("theta_to_theta_d", why);
+      r.notApplicable("integral_force_to_gravity", why);
+    }
+  }
+
+  Visuals visuals(const Run&) const override {
+    using S = PlotSeries::Style;
+    Visuals v;
+    v.hud = {{"theta [m]", "theta"}, {"F [N]", "u_theta"}, {"KI z [N]", "u_i_theta"}};
+    v.view = View::kFront;
+    v.frame_points = {Eigen::Vector3d(-0.4, 0, 0.3), Eigen::Vector3d(1.5, 0, -1.9)};
+    v.plots = {
+        {"theta.png", "Position of B (seed 000 ex. 3, PID)", "theta [m]",
+         {{"theta", "theta", S::kMeasured, 0}, {"closed form", "theta_cf", S::kClosedForm, 2},
+          {"theta_d", "", S::kDesired, 1, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
+        {"force.png", "Force on B and its integral part", "F [N]",
+         {{"F", "u_theta", S::kMeasured, 0}, {"KI z", "u_i_theta", S::kMeasured, 3},
+          {"-M g0", "gravity_load", S::kDesired, 1}}},
+        {"error.png", "Error envelope |theta_d - theta|", "|e| [m]", {{"|e|", "e_theta", S::kMeasured, 0}}, "t [s]", true},
+    };
+    return v;
+  }
+
+ private:
+  VectorXd closedForm(double t) const { return reference::affineResponse(loop_.A, loop_.b, x0_, t); }
+
+  mp::Plant plant_;
+  double KP_ = 0, KD_ = 0, KI_ = 0, theta_d_ = 0, duration_ = 0;
+  VectorXd x0_;
+  mp::LinearLoop loop_;
+};
+
+}  // namespace
+
+std::unique_ptr<Scenario> makeMassPulleyPid() { return std::make_unique<MassPulleyPid>(); }
+
+}  // namespace robosim::scenarios

@@ -1,0 +1,114 @@
+#include "scenarios/run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <cstdio>
+#include <stdexcept>
+
+namespace robosim::scenarios {
+
+namespace {
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), f, v);
+  return buf;
+}
+}  // namespace
+
+double Row::t() const { return log_->at(index_, log_->column("t")); }
+int Row::trial() const { return static_cast<int>(log_->at(index_, log_->column("trial"))) - 1; }
+double Row::operator[](const std::string& column) const { return log_->at(index_, log_->column(column)); }
+Eigen::VectorXd Row::get(const std::vector<std::string>& columns) const {
+  Eigen::VectorXd v(columns.size());
+  for (size_t i = 0; i < columns.size(); ++i) v[i] = (*this)[columns[i]];
+  return v;
+}
+
+bool Run::exact() const {
+  return settings_.integrator == sim::Integrator::kRK4 && settings_.timing == sim::ControlTiming::kContinuous;
+}
+
+std::pair<size_t, size_t> Run::rowsOf(int trial) const {
+  size_t begin = log_.rows(), end = log_.rows();
+  for (size_t r = 0; r < log_.rows(); ++r) {
+    const int k = static_cast<int>(log_.at(r, trial_col_)) - 1;
+    if (k == trial && begin == log_.rows()) begin = r;
+    if (k > trial) {
+      end = r;
+      break;
+    }
+  }
+  if (begin == log_.rows()) return {begin, begin};
+  return {begin, end};
+}
+
+Row Run::first(int trial) const {
+  const auto [b, e] = rowsOf(trial);
+  if (b == e) throw std::out_of_range("trial " + std::to_string(trial + 1) + " has no logged rows");
+  return Row(log_, b);
+}
+
+Row Run::last() const {
+  if (log_.rows() == 0) throw std::out_of_range("the run has no logged rows");
+  return Row(log_, log_.rows() - 1);
+}
+
+Row Run::lastOf(int trial) const {
+  const auto [b, e] = rowsOf(trial);
+  if (b == e) throw std::out_of_range("trial " + std::to_string(trial + 1) + " has no logged rows");
+  return Row(log_, e - 1);
+}
+
+std::optional<Row> Run::at(double t_s, int trial) const {
+  const auto [b, e] = rowsOf(trial);
+  if (b == e) return std::nullopt;
+  // Rows lie on the grid k dt from the trial's start.
+  const long k = std::lround(t_s / settings_.dt_s);
+  if (k < 0) return std::nullopt;
+  const size_t r = b + static_cast<size_t>(k);
+  if (r >= e) return std::nullopt;
+  if (std::abs(log_.at(r, t_col_) - t_s) > 0.5 * settings_.dt_s + 1e-12) return std::nullopt;
+  return Row(log_, r);
+}
+
+std::vector<double> Run::series(const std::string& column, int trial) const {
+  const size_t c = log_.column(column);
+  size_t b = 0, e = log_.rows();
+  if (trial >= 0) std::tie(b, e) = rowsOf(trial);
+  std::vector<double> out;
+  out.reserve(e - b);
+  for (size_t r = b; r < e; ++r) out.push_back(log_.at(r, c));
+  return out;
+}
+
+const Run* Run::refined(int level) const {
+  auto it = refined_.find(level);
+  if (it != refined_.end()) return it->second.get();
+  if (!refine_) return nullptr;
+  auto run = refine_(level);
+  const Run* p = run.get();
+  refined_[level] = std::move(run);
+  return p;
+}
+
+Run::Tolerance Run::tolerance(const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol) const {
+  if (exact()) return {exact_tol, "RK4, continuous control: exact to round-off"};
+  const Run* r1 = refined(1);
+  const Run* r2 = refined(2);
+  if (!r1 || !r2 || !r1->completed() || !r2->completed()) {
+    return {exact_tol, "the reruns at dt/2 and dt/4 that measure the discretization error failed: tolerance not widened"};
+  }
+  const Eigen::VectorXd a0 = quantity(*this), a1 = quantity(*r1), a2 = quantity(*r2);
+  const double d1 = (a0 - a1).lpNorm<Eigen::Infinity>(), d2 = (a1 - a2).lpNorm<Eigen::Infinity>();
+  // Observed order from the two differences; bounded to the plausible range of the schemes.
+  double p = (d1 > 0 && d2 > 0) ? std::log2(d1 / d2) : 1.0;
+  if (!std::isfinite(p)) p = 1.0;
+  p = std::clamp(p, 0.5, 5.0);
+  const double err = d1 / (1 - std::pow(2.0, -p));
+  return {exact_tol + 2 * err, "tolerance: 2x the Richardson estimate " + fmt("%.3g", err) +
+                                   " of the discretization error, observed order " + fmt("%.2f", p) +
+                                   " from reruns at dt/2 and dt/4"};
+}
+
+}  // namespace robosim::scenarios

@@ -1,0 +1,60 @@
+// What a scenario asks to be drawn: overlays in the 3D scene, the HUD and the time plots.
+// Pure data; the render layer draws it.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace robosim::scenarios {
+
+// A polyline drawn in the scene (e.g. the desired path), world coordinates.
+struct Line {
+  std::vector<Eigen::Vector3d> points_W;
+  std::array<float, 4> rgba{0.1f, 0.65f, 0.2f, 1.0f};
+  double width_m = 0.03;
+};
+
+struct HudItem {
+  std::string label;   // with unit, e.g. "e_t [m]"
+  std::string column;  // logged column shown at each frame
+};
+
+enum class View { kTopDown, kOblique, kFront };
+
+// One curve of a plot: a logged column against the log's time (per_trial: one curve per
+// trial, against the time within it), or explicit x/y data when column is empty.
+struct PlotSeries {
+  enum class Style { kMeasured, kDesired, kClosedForm };  // solid, dashed, dotted (DESIGN.md)
+  std::string label;
+  std::string column;
+  Style style = Style::kMeasured;
+  int colour = -1;  // palette slot (blue, red, green, orange, purple, grey); -1 = by order
+  bool per_trial = false;
+  std::vector<double> x, y;
+};
+
+struct PlotRequest {
+  std::string file;    // under plots/, e.g. "task_error.png"
+  std::string title;
+  std::string ylabel;  // with unit
+  std::vector<PlotSeries> series;
+  std::string xlabel = "t [s]";
+  bool log_y = false;  // logarithmic y axis (|y| is plotted)
+};
+
+struct Visuals {
+  std::vector<Line> lines;
+  std::string trace;  // a traced plant frame (Plan::traced): its path is drawn in red
+  double trace_window_s = 0;  // > 0: only the last trace_window_s of the path (a fast, repetitive motion)
+  // Columns (x, y, z; "" = 0) of a moving marker, e.g. the reference point p_d(t).
+  std::array<std::string, 3> marker_columns;
+  std::vector<HudItem> hud;
+  std::vector<Eigen::Vector3d> frame_points;  // the camera keeps these (and the trace) in view
+  View view = View::kOblique;
+  std::vector<PlotRequest> plots;
+};
+
+}  // namespace robosim::scenarios

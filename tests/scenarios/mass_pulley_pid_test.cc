@@ -1,0 +1,63 @@
+// mass_pulley_pid (seed 000 ex. 3) beyond the defaults: gains that violate the Routh condition
+// are found unstable from the simulated response alone, the run still writes every output, and
+// the checks hold for other masses, gains and integrators.
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/run_binary.h"
+
+namespace robosim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::freshDir;
+using test::readSummary;
+
+test::Result run(const std::string& args) { return test::runBinary("mass_pulley_pid", args); }
+
+TEST(MassPulleyPid, DefaultValues) {
+  const std::string dir = freshDir(test::testName());
+  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const auto v = readSummary(dir)["values"];
+  for (const char* key : {"theta_final", "F_final", "routh_margin", "stable", "poles", "poles_identified"}) {
+    EXPECT_TRUE(v.contains(key)) << key;
+  }
+  EXPECT_TRUE(v["stable"].get<bool>());
+  EXPECT_GT(v["routh_margin"].get<double>(), 0);
+}
+
+TEST(MassPulleyPid, UnstableGainsAreDetectedFromTheResponseAndStillWriteEverything) {
+  const std::string dir = freshDir(test::testName());
+  const test::Result r = run("--check --quiet --render all --width 160 --height 120 --fps 5 --set KP=2 --out " + dir);
+  ASSERT_EQ(r.code, 0) << "the simulation agrees with Routh: both say unstable\n" << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_FALSE(s["values"]["stable"].get<bool>());
+  EXPECT_LT(s["values"]["routh_margin"].get<double>(), 0);
+  EXPECT_GT(s["values"]["envelope_rate"].get<double>(), 0) << "the error envelope grows";
+  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4", "plots/theta.png"}) {
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  }
+}
+
+class Variants : public ::testing::TestWithParam<const char*> {};
+TEST_P(Variants, ChecksPass) {
+  const std::string dir = freshDir(test::testName());
+  const test::Result r = run(std::string("--check --quiet --render none --out ") + dir + " " + GetParam());
+  EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
+}
+INSTANTIATE_TEST_SUITE_P(Settings, Variants,
+                         ::testing::Values("--set KP=5", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
+                                           "--set B=4 --set M=2 --set theta_d=-0.3", "--set g0=1.62",
+                                           "--set integrator=euler", "--set timing=sampled --set control_period=0.01",
+                                           "--set q0=0.2,0.2 --set qd0=-1,-1"),
+                         [](const auto& info) { return "v" + std::to_string(info.index); });
+
+TEST(MassPulleyPid, RefusesAnInconsistentRigidCableStart) {
+  const test::Result r = run("--quiet --render none --set q0=0,0.1 --out " + freshDir(test::testName()));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("drop = theta"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace robosim

@@ -1,0 +1,163 @@
+// The runner and the Run query API in-process, on a small scenario defined here: common
+// parameters, bindings (both models, plant-only), trials and the log, derived columns, queries
+// at a time, and the tolerance measured by reruns at dt/2 and dt/4.
+#include "scenarios/runner.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "controllers/registry.h"
+#include "core/joint_references.h"
+
+namespace robosim::scenarios {
+namespace {
+
+using Eigen::VectorXd;
+
+// The rigid mass-pulley under a PID, with a binding of each kind.
+class Tiny final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"tiny", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a test scenario", 0.5, 1e-3, {0, 0}, {0, 0}};
+  }
+  std::vector<ParamSpec> params() const override {
+    return {ParamSpec::number("B", 2, "kg", "driven mass").positive(), ParamSpec::number("M", 1, "kg", "hanging").positive(),
+            ParamSpec::number("trials", 2, "", "trials")};
+  }
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M").plantOnly()};
+  }
+  Plan plan(const Setup& s) override {
+    s.requireJoints({{"theta", mjJNT_SLIDE}, {"drop", mjJNT_SLIDE}});
+    plant_B = s.plant->body_mass[1];
+    plant_M = s.plant->body_mass[2];
+    controller_M = s.controller_model->body_mass[2];
+    controllers::PidParams c;
+    c.joints = {"theta"};
+    c.kp = VectorXd::Constant(1, 60);
+    c.kd = VectorXd::Constant(1, 20);
+    c.ki = VectorXd::Constant(1, 30);
+    c.reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, 0.5));
+    Plan p;
+    p.controller = controllers::makeController("pid", c);
+    p.trials = static_cast<int>(s.params.number("trials"));
+    p.actuated_joints = {"theta"};
+    p.traced = {"B"};
+    p.derived = {closedFormColumn("twice_t", "s", [](double t, int trial) { return 2 * t + 100 * trial; })};
+    return p;
+  }
+  void evaluate(const Run& run, Report& r) override {
+    const auto theta_half = [](const Run& x) { return VectorXd::Constant(1, x.at(0.25)->operator[]("theta")); };
+    const Run::Tolerance tol = run.tolerance(theta_half, 1e-12);
+    last_tol = tol.tol;
+    last_how = tol.how;
+    r.value("theta_half", theta_half(run)[0]);
+  }
+  Visuals visuals(const Run&) const override { return {}; }
+
+  double plant_B = 0, plant_M = 0, controller_M = 0, last_tol = 0;
+  std::string last_how;
+};
+
+Tiny* g_last = nullptr;
+std::unique_ptr<Scenario> makeTiny() {
+  auto s = std::make_unique<Tiny>();
+  g_last = s.get();
+  return s;
+}
+
+TEST(Runner, TrialsLogQueriesAndBindings) {
+  Tiny probe;
+  ParamSet p = makeParamSet(probe);
+  p.setAssignment("B=3");
+  p.setAssignment("M=1.5");
+  p.setAssignment("controller_model=models/mass_pulley_rigid.xml");
+  Runner runner(makeTiny, p, 0.5, 1e-3);
+  runner.prepare();
+  Tiny* sc = g_last;
+  EXPECT_EQ(sc->plant_B, 3);
+  EXPECT_EQ(sc->plant_M, 1.5);
+  EXPECT_EQ(sc->controller_M, 1.0) << "a plant-only binding leaves the controller model as loaded";
+  runner.simulate();
+  const scenarios::Run& run = runner.run();
+  ASSERT_TRUE(run.completed()) << run.failure();
+  EXPECT_EQ(run.trials(), 2);
+  EXPECT_EQ(run.log().rows(), 2u * 501u);
+  for (const char* c : {"t", "trial", "theta", "drop", "theta_dot", "drop_dot", "u_theta", "e_theta", "u_i_theta",
+                        "z_theta", "B_x", "B_y", "B_z", "twice_t"}) {
+    EXPECT_TRUE(run.log().hasColumn(c)) << c;
+  }
+  EXPECT_FALSE(run.log().hasColumn("u_drop")) << "no command column for the passive dof";
+  EXPECT_EQ(run.units().at("u_theta"), "N");
+  EXPECT_EQ(run.units().at("z_theta"), "m s");
+  const auto [b1, e1] = run.rowsOf(1);
+  EXPECT_EQ(b1, 501u);
+  EXPECT_EQ(e1, 1002u);
+  EXPECT_EQ(run.first(1).trial(), 1);
+  EXPECT_EQ(run.first(1).t(), 0.0);
+  EXPECT_DOUBLE_EQ(run.lastOf(0).t(), 0.5);
+  const auto row = run.at(0.25, 1);
+  ASSERT_TRUE(row.has_value());
+  EXPECT_DOUBLE_EQ((*row)["twice_t"], 0.5 + 100);
+  EXPECT_FALSE(run.at(0.75).has_value()) << "beyond the trial";
+  // Same start, same controller memory (a PID has none across trials): the trials are identical.
+  EXPECT_EQ(run.lastOf(0)["theta"], run.lastOf(1)["theta"]);
+  EXPECT_TRUE(run.exact());
+  Report report;
+  runner.evaluate(report);
+  EXPECT_EQ(g_last->last_tol, 1e-12) << "an exact run is not rerun";
+}
+
+TEST(Runner, ToleranceOfAnEulerRunFromItsMeasuredOrder) {
+  Tiny probe;
+  ParamSet p = makeParamSet(probe);
+  p.setAssignment("integrator=euler");
+  p.setAssignment("trials=1");
+  Runner runner(makeTiny, p, 0.5, 1e-3);
+  runner.prepare();
+  Tiny* sc = g_last;
+  runner.simulate();
+  Report report;
+  runner.evaluate(report);
+  EXPECT_GT(sc->last_tol, 1e-7) << "widened by the measured discretization error";
+  EXPECT_NE(sc->last_how.find("observed order 1."), std::string::npos) << sc->last_how;
+  ASSERT_NE(runner.run().refined(1), nullptr);
+  EXPECT_DOUBLE_EQ(runner.run().refined(1)->settings().dt_s, 5e-4);
+  EXPECT_EQ(runner.run().refined(1)->log().rows(), 1001u);
+}
+
+TEST(Runner, BadInputIsRefusedBeforeAnythingRuns) {
+  Tiny probe;
+  ParamSet p = makeParamSet(probe);
+  p.setAssignment("model=models/rp_planar.xml");
+  Runner runner(makeTiny, p, 0.5, 1e-3);
+  try {
+    runner.prepare();
+    FAIL();
+  } catch (const core::ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("no body 'B'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Report, CountsAndJson) {
+  Report r;
+  r.check("a", 1.0, 1.0, 0, "exact");
+  r.check("b", Eigen::Vector2d(1, 2), Eigen::Vector2d(1, 2.5), 0.1, "off");
+  r.skip("c", "too short");
+  r.notApplicable("d", "variant");
+  EXPECT_EQ(r.passed(), 1);
+  EXPECT_EQ(r.failed(), 1);
+  EXPECT_EQ(r.skipped(), 2);
+  EXPECT_EQ(r.requiredSkipped(), 1);
+  const auto j = r.checks()[2].toJson();
+  EXPECT_TRUE(j["pass"].is_null());
+  EXPECT_EQ(j["reason"], "too short");
+  EXPECT_TRUE(j["required"].get<bool>());
+  EXPECT_EQ(r.checks()[1].toJson()["error"], 0.5);
+  r.value("nan", NAN);
+  EXPECT_TRUE(r.values()["nan"].is_null());
+}
+
+}  // namespace
+}  // namespace robosim::scenarios

@@ -1,0 +1,160 @@
+// Every scenario binary of the catalog, end to end, as a user runs it: the defaults pass every
+// check, the final state matches the golden file, --help and --list-params work, renders are
+// written, and bad input is refused with exit code 2 and nothing written.
+//
+// Golden files: tests/golden/<scenario>.json (final t, q, qd of the default run). Regenerate
+// after an intended change with  ROBOSIM_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "scenarios/catalog.h"
+#include "tests/support/run_binary.h"
+
+namespace robosim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::freshDir;
+using test::readSummary;
+using test::runBinary;
+
+std::vector<std::string> names() {
+  std::vector<std::string> n;
+  for (const auto& e : scenarios::scenarioCatalog()) n.push_back(e.name);
+  return n;
+}
+
+class Each : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Each, DefaultsPassEveryCheckWithHonestCounts) {
+  const std::string dir = freshDir(test::testName() + GetParam());
+  const test::Result r = runBinary(GetParam(), "--check --quiet --render none --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["scenario"], GetParam());
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_GE(s["checks"].size(), 4u);
+  int passed = 0;
+  for (const auto& c : s["checks"]) {
+    EXPECT_FALSE(c["skipped"].get<bool>()) << "the defaults evaluate every check: " << c.dump();
+    EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+    EXPECT_FALSE(c["source"].get<std::string>().empty()) << c.dump();
+    passed += c["pass"].get<bool>();
+  }
+  EXPECT_EQ(s["counts"]["passed"], passed);
+  EXPECT_EQ(s["counts"]["failed"], 0);
+  EXPECT_EQ(s["counts"]["skipped"], 0);
+  EXPECT_FALSE(s["values"].empty());
+  EXPECT_TRUE(fs::exists(dir + "/log.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/final.png")) << "--render none draws nothing";
+}
+
+TEST_P(Each, GoldenFinalState) {
+  const std::string dir = freshDir(test::testName() + GetParam());
+  ASSERT_EQ(runBinary(GetParam(), "--quiet --render none --out " + dir).code, 0);
+  const auto fin = readSummary(dir)["final"];
+  const std::string golden = std::string(ROBOSIM_GOLDEN_DIR) + "/" + GetParam() + ".json";
+  if (std::getenv("ROBOSIM_UPDATE_GOLDEN")) {
+    std::ofstream(golden) << fin.dump(2) << "\n";
+    GTEST_SKIP() << "golden file rewritten: " << golden;
+  }
+  std::ifstream f(golden);
+  ASSERT_TRUE(f) << "missing " << golden;
+  const auto ref = nlohmann::json::parse(f);
+  // Same code and libraries give the same bits; 1e-9 leaves room for another compiler's
+  // floating-point contraction, far below any behavioural change.
+  EXPECT_NEAR(fin["t"].get<double>(), ref["t"].get<double>(), 1e-12);
+  for (const char* k : {"q", "qd"}) {
+    ASSERT_EQ(fin[k].size(), ref[k].size());
+    for (size_t i = 0; i < fin[k].size(); ++i) EXPECT_NEAR(fin[k][i].get<double>(), ref[k][i].get<double>(), 1e-9) << k;
+  }
+}
+
+TEST_P(Each, HelpAndListParams) {
+  const test::Result help = runBinary(GetParam(), "--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* s : {"--render", "--check", "Exit codes", "4 an output"}) EXPECT_NE(help.output.find(s), std::string::npos) << s;
+  const test::Result list = runBinary(GetParam(), "--list-params");
+  EXPECT_EQ(list.code, 0);
+  for (const char* key : {"model", "controller_model", "q0", "qd0", "integrator", "timing", "control_period"}) {
+    EXPECT_NE(list.output.find(key), std::string::npos) << key;
+  }
+}
+
+TEST_P(Each, RendersPngPlotsAndMp4) {
+  const std::string dir = freshDir(test::testName() + GetParam());
+  const test::Result r = runBinary(GetParam(), "--quiet --render all --duration 0.3 --width 160 --height 120 --fps 10 --out " + dir);
+  ASSERT_TRUE(r.code == 0) << r.output;
+  const auto s = readSummary(dir);
+  ASSERT_TRUE(s["outputs"].is_array());
+  int plots = 0;
+  for (const auto& f : s["outputs"]) {
+    const std::string path = dir + "/" + f.get<std::string>();
+    EXPECT_TRUE(fs::exists(path)) << path;
+    EXPECT_GT(fs::file_size(path), 200u) << path;
+    plots += f.get<std::string>().rfind("plots/", 0) == 0;
+  }
+  EXPECT_GE(plots, 2);
+  for (const char* f : {"final.png", "rollout.mp4", "log.csv"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+}
+
+struct BadInput {
+  const char* name;
+  std::string args;
+  const char* message;  // must appear in the output
+};
+
+class BadInputs : public ::testing::TestWithParam<std::tuple<std::string, BadInput>> {};
+
+std::string brokenXml() {
+  const std::string path = ::testing::TempDir() + "/robosim_broken.xml";
+  std::ofstream(path) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
+  return path;
+}
+
+TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
+  const auto& [scenario, bad] = GetParam();
+  const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
+  const test::Result r = runBinary(scenario, bad.args + " --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(bad.message), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << "crashed: " << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "nothing may be written for bad input";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Catalog, BadInputs,
+    ::testing::Combine(
+        ::testing::ValuesIn(names()),
+        ::testing::Values(BadInput{"missing_model", "--set model=models/nope.xml", "model file not found: 'models/nope.xml'"},
+                          BadInput{"malformed_xml", "--set model=" + brokenXml(), "Line number=3"},
+                          BadInput{"wrong_robot", "--set model=models/spatial4r.xml", "has nq = 4"},
+                          BadInput{"unknown_key", "--set kp=3", "unknown parameter 'kp'; valid keys:"},
+                          BadInput{"non_numeric", "--set q0=fast,0", "'fast' is not a number"},
+                          BadInput{"nan", "--set qd0=nan,0", "must be finite"},
+                          BadInput{"wrong_length", "--set q0=1,2,3", "parameter 'q0' needs 2 numbers"},
+                          BadInput{"negative_dt", "--dt -0.001", "--dt must be a finite number > 0"},
+                          BadInput{"bad_render", "--render gif", "--render"},
+                          BadInput{"odd_width", "--width 641", "even"},
+                          BadInput{"unknown_flag", "--frobnicate", "frobnicate"},
+                          BadInput{"period_not_multiple", "--set timing=sampled --set control_period=0.0025",
+                                   "must be a whole multiple of dt"},
+                          BadInput{"bad_integrator", "--set integrator=leapfrog", "is not one of rk4, euler"},
+                          BadInput{"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"})),
+    [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
+
+INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
+
+TEST(Scenarios, UnwritableOutIsExitTwo) {
+  const fs::path base = freshDir("unwritable");
+  fs::create_directories(base);
+  std::ofstream(base / "file") << "x";
+  const test::Result r = runBinary("mass_pulley_pid", "--quiet --render none --out " + (base / "file" / "sub").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("cannot create output folder"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace robosim
