@@ -52,7 +52,7 @@ add_subdirectory(scenarios)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(tools)
-#add_subdirectory(bench)
+add_subdirectory(bench)
 
 enable_testing()
 add_subdirectory(tests)

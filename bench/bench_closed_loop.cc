@@ -1,10 +1,12 @@
-// Benchmark: cost of closing the loop and of encoding video.
-//   1. steps/s of bare mj_step on the RP model vs the closed loop with task_frame_fl
-//      (continuous control, so RK4 evaluates the controller at all four stages), for
-//      Euler and RK4, and their ratio (target: closed loop <= 1.15x bare).
-//   2. frames/s of offscreen rendering alone vs rendering + in-process H.264 encoding
-//      (target: >= 0.9x the render-only rate).
-// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --video-only]
+// Benchmark: the cost of closing the loop, for every registered controller on the model of its
+// own scenario, and of encoding video.
+//   1. Per controller and integrator: steps/s of bare mj_step (replaying the closed loop's
+//      torques open loop, so the robot moves the same way) against the closed loop (continuous
+//      control: RK4 evaluates the controller at all four stages); ns per compute() alone and per
+//      observation (the controller model's terms at a state); compute() against the model's
+//      Euler mj_step (target: <= 15 %).
+//   2. frames/s of offscreen rendering alone vs rendering + in-process H.264 encoding.
+// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,16 +16,17 @@
 #include <thread>
 
 #include "controllers/registry.h"
+#include "core/model_terms.h"
 #include "render/mp4_writer.h"
 #include "render/scene_renderer.h"
 #include "sim/model_loader.h"
 #include "sim/simulation.h"
-#include "sim/trajectory.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace robosim;
+using Eigen::VectorXd;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -36,91 +39,160 @@ std::string cpuName() {
   return "unknown CPU";
 }
 
-// Best of `reps` timings of `steps` steps, as steps per second.
+// Seconds of the fastest of `reps` runs of f().
 template <class F>
-double stepsPerSecond(F&& step, long steps, int reps) {
-  double best = 1e30;
+double best(F&& f, int reps) {
+  double b = 1e30;
   for (int r = 0; r < reps; ++r) {
     const auto t0 = Clock::now();
-    step(steps);
-    best = std::min(best, seconds(t0, Clock::now()));
+    f();
+    b = std::min(b, seconds(t0, Clock::now()));
   }
-  return steps / best;
+  return b;
 }
 
-std::unique_ptr<controllers::Controller> makeTaskFrameFL() {
-  controllers::ControllerConfig c;
-  c.values["task_axes"] = {0, 1};
-  c.values["R"] = {-0.8, 0.6, -0.6, -0.8};
-  c.values["kp"] = {4, 16};
-  c.values["kd"] = {4, 8};
-  auto law = std::make_shared<sim::BangCoastBang>(5, 3, 2);
-  c.reference = std::make_shared<sim::LinearPath>(Eigen::Vector2d(2, 3), Eigen::Vector2d(-2, 0), law);
-  return controllers::makeController("task_frame_fl", c);
+struct Row {
+  double bare_sps = 0, closed_sps = 0;
+};
+
+constexpr long kEpisode = 2000;  // steps of one episode, restarted from the entry's start state
+
+Row closedVsBare(const controllers::ControllerEntry& e, sim::Integrator integ, long steps, int reps) {
+  auto plant = sim::loadModel(e.example_model);
+  sim::ModelPtr cm;
+  if (!e.example_controller_model.empty()) cm = sim::loadModel(e.example_controller_model);
+  auto controller = controllers::makeController(e.name, e.example());
+  sim::SimulationOptions o;
+  o.integrator = integ;
+  o.actuated_joints = e.example_actuated;
+  sim::Simulation s(plant.get(), cm.get(), *controller, o);
+  const VectorXd q0 = Eigen::Map<const VectorXd>(e.example_q0.data(), e.example_q0.size());
+  const VectorXd qd0 = VectorXd::Zero(plant->nv);
+  std::vector<VectorXd> torques;
+  s.setHook([&](const sim::Sample& x) { torques.push_back(x.command.value); });
+  s.startTrial(q0, qd0);
+  for (long k = 0; k < kEpisode; ++k) s.step();
+  s.endTrial();
+  s.setHook(nullptr);
+  auto closed_loop = [&] {
+    for (long k = 0; k < steps; ++k) {
+      if (k % kEpisode == 0) {
+        if (k) s.endTrial();
+        s.startTrial(q0, qd0);
+      }
+      s.step();
+    }
+    s.endTrial();
+  };
+  // Bare: MuJoCo's own mj_step with the recorded torques as generalized forces.
+  sim::DataPtr d(mj_makeData(plant.get()));
+  plant->opt.integrator = integ == sim::Integrator::kRK4 ? mjINT_RK4 : mjINT_EULER;
+  auto bare_loop = [&] {
+    for (long k = 0; k < steps; ++k) {
+      const long i = k % kEpisode;
+      if (i == 0) {
+        mj_resetData(plant.get(), d.get());
+        for (int j = 0; j < plant->nq; ++j) d->qpos[j] = q0[j];
+      }
+      for (int j = 0; j < plant->nv; ++j) d->qfrc_applied[j] = torques[i][j];
+      mj_step(plant.get(), d.get());
+    }
+  };
+  // Interleaved repetitions, best of each, so drifting machine load hits both alike.
+  Row r;
+  for (int k = 0; k < reps; ++k) {
+    r.bare_sps = std::max(r.bare_sps, steps / best(bare_loop, 1));
+    r.closed_sps = std::max(r.closed_sps, steps / best(closed_loop, 1));
+  }
+  return r;
+}
+
+struct EvalCost {
+  double compute_ns = 0, observe_ns = 0, mj_step_euler_ns = 0;
+};
+
+// compute() alone at a state of the example, the observation (controller-model terms) alone,
+// and one Euler mj_step of the plant.
+EvalCost evaluationCost(const controllers::ControllerEntry& e, int reps) {
+  auto plant = sim::loadModel(e.example_model);
+  sim::ModelPtr cm;
+  if (!e.example_controller_model.empty()) cm = sim::loadModel(e.example_controller_model);
+  const mjModel* model = cm ? cm.get() : plant.get();
+  auto c = controllers::makeController(e.name, e.example());
+  sim::SimulationOptions o;
+  o.actuated_joints = e.example_actuated;
+  sim::Simulation s(plant.get(), cm.get(), *c, o);  // configures c and gives the actuated mask
+  core::ModelTerms terms(model, c->request().frames);
+  terms.setActuated(s.actuated());
+  core::Observation obs;
+  obs.q = Eigen::Map<const VectorXd>(e.example_q0.data(), e.example_q0.size());
+  obs.qd = VectorXd::Constant(plant->nv, 0.3);
+  obs.t = 0.4;
+  obs.model = &terms;
+  core::ControllerOutput out;
+  out.command.value.setZero(plant->nv);
+  out.state_dot.setZero(static_cast<Eigen::Index>(c->state().size()));
+  out.signals.setZero(static_cast<Eigen::Index>(c->signals().size()));
+  const VectorXd x = VectorXd::Constant(out.state_dot.size(), 0.1);
+  terms.evaluate(obs.q.data(), obs.qd.data());
+  const long n = 200000;
+  EvalCost cost;
+  cost.compute_ns = 1e9 * best([&] { for (long k = 0; k < n; ++k) c->compute(obs, x, out); }, reps) / n;
+  // The observation as the simulation builds it: read from the plant's data when the controller
+  // model is the plant's own (and no Christoffel products are asked for), else evaluated on its own.
+  sim::DataPtr d(mj_makeData(plant.get()));
+  for (int j = 0; j < plant->nq; ++j) d->qpos[j] = obs.q[j];
+  for (int j = 0; j < plant->nv; ++j) d->qvel[j] = obs.qd[j];
+  mj_forward(plant.get(), d.get());
+  const bool shared = !cm && !c->request().coriolis_products;
+  cost.observe_ns = 1e9 * best([&] {
+    for (long k = 0; k < n / 10; ++k) {
+      if (shared) terms.extract(d.get());
+      else terms.evaluate(obs.q.data(), obs.qd.data());
+    }
+  }, reps) / (n / 10);
+  plant->opt.integrator = mjINT_EULER;
+  cost.mj_step_euler_ns = 1e9 * best([&] {
+    for (long k = 0; k < n / 10; ++k) mj_step(plant.get(), d.get());
+  }, reps) / (n / 10);
+  return cost;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, steps_only = false, video_only = false;
+  bool quick = false, steps_only = false, video_only = false, costs_only = false;
   for (int i = 1; i < argc; ++i) {
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     steps_only = steps_only || std::strcmp(argv[i], "--steps-only") == 0;
     video_only = video_only || std::strcmp(argv[i], "--video-only") == 0;
+    costs_only = costs_only || std::strcmp(argv[i], "--costs-only") == 0;
   }
   const long steps = quick ? 20000 : 200000;
-  const int reps = quick ? 2 : 7;
+  const int reps = quick ? 2 : 5;
   std::printf("machine: %s, %u hardware threads\n\n", cpuName().c_str(), std::thread::hardware_concurrency());
 
-  auto m = sim::loadModel("models/rp_planar.xml");
-  // mjcb_control is installed by the first Simulation; the bare loop then only pays its
-  // (no-op) dispatch, as any program using robosim would.
-  if (!video_only) std::printf("%-8s %16s %20s %8s\n", "integr.", "bare steps/s", "closed-loop steps/s", "ratio");
-  for (auto integ : {sim::Integrator::kEuler, sim::Integrator::kRK4}) {
-    if (video_only) break;
-    // The closed loop: one 2 s episode of the exercise (2000 steps), restarted from the
-    // initial state until `steps` steps are done.
-    auto controller = makeTaskFrameFL();
-    sim::SimulationOptions o;
-    o.integrator = integ;
-    sim::Simulation s(m.get(), nullptr, "ee", *controller, o);
-    std::vector<Eigen::Vector2d> torques;
-    s.setStepHook([&](const mjModel*, const mjData*, const controllers::Command& c) { torques.push_back(c.value); });
-    s.reset(Eigen::Vector2d(0, 2), Eigen::Vector2d::Zero());
-    for (int k = 0; k < 2000; ++k) s.step();
-    s.setStepHook(nullptr);
-    auto closed_loop = [&](long n) {
-      for (long k = 0; k < n; ++k) {
-        if (k % 2000 == 0) s.reset(Eigen::Vector2d(0, 2), Eigen::Vector2d::Zero());
-        s.step();
+  if (!video_only) {
+    if (!costs_only) std::printf("%-26s %-28s %-6s %12s %12s %7s\n", "controller", "model", "integr", "bare st/s", "closed st/s", "ratio");
+    for (const auto& e : controllers::controllerRegistry()) {
+      if (costs_only) break;
+      for (auto integ : {sim::Integrator::kEuler, sim::Integrator::kRK4}) {
+        const Row r = closedVsBare(e, integ, steps, reps);
+        std::printf("%-26s %-28s %-6s %12.0f %12.0f %6.2fx\n", e.name.c_str(), e.example_model.c_str(),
+                    integ == sim::Integrator::kRK4 ? "RK4" : "Euler", r.bare_sps, r.closed_sps, r.bare_sps / r.closed_sps);
       }
-    };
-    // Bare: the same motion by replaying the recorded torques open loop (a robot at rest
-    // steps faster than a moving one, so the baseline must move the same way).
-    sim::DataPtr d(mj_makeData(m.get()));
-    auto bare_loop = [&](long n) {
-      for (long k = 0; k < n; ++k) {
-        const long i = k % 2000;
-        if (i == 0) {
-          mj_resetData(m.get(), d.get());
-          d->qpos[1] = 2;
-        }
-        d->qfrc_applied[0] = torques[i][0];
-        d->qfrc_applied[1] = torques[i][1];
-        mj_step(m.get(), d.get());
-      }
-    };
-    // Interleaved repetitions, best of each, so drifting machine load hits both alike.
-    double bare = 0, closed = 0;
-    for (int r = 0; r < reps; ++r) {
-      bare = std::max(bare, stepsPerSecond(bare_loop, steps, 1));
-      closed = std::max(closed, stepsPerSecond(closed_loop, steps, 1));
     }
-    std::printf("%-8s %16.0f %20.0f %7.2fx\n", integ == sim::Integrator::kRK4 ? "RK4" : "Euler", bare, closed,
-                bare / closed);
+    std::printf("\n%-26s %12s %14s %16s %18s\n", "controller", "compute ns", "observation ns", "mj_step ns (Eul)",
+                "compute / mj_step");
+    for (const auto& e : controllers::controllerRegistry()) {
+      const EvalCost c = evaluationCost(e, reps);
+      std::printf("%-26s %12.0f %14.0f %16.0f %17.1f%%\n", e.name.c_str(), c.compute_ns, c.observe_ns,
+                  c.mj_step_euler_ns, 100 * c.compute_ns / c.mj_step_euler_ns);
+    }
   }
 
-  if (steps_only) return 0;
+  if (steps_only || costs_only) return 0;
+  auto m = sim::loadModel("models/rp_planar.xml");
   const int width = 1280, height = 720, frames = quick ? 20 : 90;
   render::SceneRenderer r(m.get(), width, height);
   r.frame({Eigen::Vector3d(2, 3, 0), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Zero()}, true);
@@ -130,16 +202,15 @@ int main(int argc, char** argv) {
     const auto t0 = Clock::now();
     for (int k = 0; k < frames; ++k) {
       q[0] = 0.02 * k;
-      r.render(q, {}, "t", "0", "bench", rgb);
+      r.render(q, std::vector<render::Polyline>{}, "t", "0", "bench", rgb);
       if (video) video->addFrame(rgb);
     }
     if (video) video->finalize();
     return frames / seconds(t0, Clock::now());
   };
   renderAll(nullptr);  // warm-up
-  // Interleaved repetitions, best of each (the machine's load drifts between runs).
   double render_only = 0, with_video = 0;
-  for (int r = 0; r < (quick ? 1 : 3); ++r) {
+  for (int k = 0; k < (quick ? 1 : 3); ++k) {
     render_only = std::max(render_only, renderAll(nullptr));
     render::Mp4Writer video("/tmp/robosim_bench.mp4", width, height, 30);
     with_video = std::max(with_video, renderAll(&video));

@@ -1,5 +1,6 @@
 #include "core/model_terms.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -28,7 +29,13 @@ ModelTerms::ModelTerms(const mjModel* m, const std::vector<std::string>& frames)
       passive_(Eigen::VectorXd::Zero(m->nv)),
       qd_(Eigen::VectorXd::Zero(m->nv)),
       plus_(Eigen::VectorXd::Zero(m->nv)),
-      minus_(Eigen::VectorXd::Zero(m->nv)) {
+      minus_(Eigen::VectorXd::Zero(m->nv)),
+      vel_v_(6 * m->nbody, 0.0),
+      acc_(6 * m->nbody, 0.0),
+      frc_(6 * m->nbody, 0.0) {
+  for (int j = 0; j < m->njnt; ++j) {
+    hinges_and_slides_ = hinges_and_slides_ && (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE);
+  }
   for (const std::string& name : frames) {
     FrameSlot f;
     f.frame.name = name;
@@ -53,8 +60,20 @@ void ModelTerms::evaluate(const double* q, const double* qd) {
   mjData* d = own_.get();
   for (int i = 0; i < m_->nq; ++i) d->qpos[i] = q[i];
   for (int i = 0; i < m_->nv; ++i) d->qvel[i] = qd[i];
-  mj_fwdPosition(m_, d);
-  mj_fwdVelocity(m_, d);
+  if (m_->ntendon > 0) {
+    // Tendon lengths and velocities feed the passive forces: MuJoCo's full stages.
+    mj_fwdPosition(m_, d);
+    mj_fwdVelocity(m_, d);
+  } else {
+    // The smooth-dynamics part of the position and velocity stages: no collision, constraints
+    // or factorization, which the terms do not use (half the cost of the full stages).
+    mj_kinematics(m_, d);
+    mj_comPos(m_, d);
+    mj_crb(m_, d);
+    mj_comVel(m_, d);
+    mj_passive(m_, d);
+    mj_rne(m_, d, 0, d->qfrc_bias);
+  }
   readFrom(d);
   own_valid_ = true;
 }
@@ -135,9 +154,82 @@ void ModelTerms::computeFrame(const mjData* d, FrameSlot& f) {
   }
 }
 
+// Spatial algebra in MuJoCo's convention (6-vectors rotation first, com-based frame; cinert as
+// (Ixx, Iyy, Izz, Ixy, Ixz, Iyz, m c, m)), for the one-pass Coriolis product.
+namespace {
+void crossMotion(double res[6], const double* a, const double* b) {  // motion a x motion b
+  res[0] = a[1] * b[2] - a[2] * b[1];
+  res[1] = a[2] * b[0] - a[0] * b[2];
+  res[2] = a[0] * b[1] - a[1] * b[0];
+  res[3] = a[1] * b[5] - a[2] * b[4] + a[4] * b[2] - a[5] * b[1];
+  res[4] = a[2] * b[3] - a[0] * b[5] + a[5] * b[0] - a[3] * b[2];
+  res[5] = a[0] * b[4] - a[1] * b[3] + a[3] * b[1] - a[4] * b[0];
+}
+void addCrossForce(double res[6], const double* a, const double* f, double scale) {  // += scale (a x* f)
+  res[0] += scale * (a[1] * f[2] - a[2] * f[1] + a[4] * f[5] - a[5] * f[4]);
+  res[1] += scale * (a[2] * f[0] - a[0] * f[2] + a[5] * f[3] - a[3] * f[5]);
+  res[2] += scale * (a[0] * f[1] - a[1] * f[0] + a[3] * f[4] - a[4] * f[3]);
+  res[3] += scale * (a[1] * f[5] - a[2] * f[4]);
+  res[4] += scale * (a[2] * f[3] - a[0] * f[5]);
+  res[5] += scale * (a[0] * f[4] - a[1] * f[3]);
+}
+void mulInert(double res[6], const double* i, const double* v) {
+  res[0] = i[0] * v[0] + i[3] * v[1] + i[4] * v[2] - i[8] * v[4] + i[7] * v[5];
+  res[1] = i[3] * v[0] + i[1] * v[1] + i[5] * v[2] + i[8] * v[3] - i[6] * v[5];
+  res[2] = i[4] * v[0] + i[5] * v[1] + i[2] * v[2] - i[7] * v[3] + i[6] * v[4];
+  res[3] = i[8] * v[1] - i[7] * v[2] + i[9] * v[3];
+  res[4] = i[6] * v[2] - i[8] * v[0] + i[9] * v[4];
+  res[5] = i[7] * v[0] - i[6] * v[1] + i[9] * v[5];
+}
+}  // namespace
+
 void ModelTerms::coriolisTimes(const Eigen::VectorXd& v, Eigen::VectorXd& out) const {
   if (!own_valid_) throw std::logic_error("ModelTerms::coriolisTimes needs evaluate() (own data), not extract()");
   mjData* d = own_.get();
+  if (hinges_and_slides_) {
+    // RNE without gravity or acceleration, every quadratic velocity product replaced by its
+    // symmetric bilinear form in (q̇, v): body velocities u (of v) beside d->cvel (of q̇), bias
+    // accelerations 1/2 (cdof_dot(q̇) v + cdof_dot(v) q̇), forces I a + 1/2 (w x* I u + u x* I w).
+    const int nb = m_->nbody;
+    std::fill(vel_v_.begin(), vel_v_.begin() + 6, 0.0);
+    std::fill(acc_.begin(), acc_.begin() + 6, 0.0);
+    double u[6], dot_v[6], Iu[6], Iw[6];
+    for (int b = 1; b < nb; ++b) {
+      const int parent = m_->body_parentid[b], adr = m_->body_dofadr[b];
+      for (int k = 0; k < 6; ++k) {
+        u[k] = vel_v_[6 * parent + k];
+        acc_[6 * b + k] = acc_[6 * parent + k];
+      }
+      for (int j = adr; j < adr + m_->body_dofnum[b]; ++j) {
+        const double* s = d->cdof + 6 * j;
+        crossMotion(dot_v, u, s);  // cdof_dot of v: the velocity before this dof, as mj_comVel does
+        for (int k = 0; k < 6; ++k) {
+          acc_[6 * b + k] += 0.5 * (d->cdof_dot[6 * j + k] * v[j] + dot_v[k] * qd_[j]);
+          u[k] += s[k] * v[j];
+        }
+      }
+      for (int k = 0; k < 6; ++k) vel_v_[6 * b + k] = u[k];
+      const double* I = d->cinert + 10 * b;
+      const double* w = d->cvel + 6 * b;
+      mulInert(frc_.data() + 6 * b, I, acc_.data() + 6 * b);
+      mulInert(Iu, I, u);
+      mulInert(Iw, I, w);
+      addCrossForce(frc_.data() + 6 * b, w, Iu, 0.5);
+      addCrossForce(frc_.data() + 6 * b, u, Iw, 0.5);
+    }
+    for (int b = nb - 1; b > 0; --b) {
+      const int parent = m_->body_parentid[b];
+      if (parent > 0) {
+        for (int k = 0; k < 6; ++k) frc_[6 * parent + k] += frc_[6 * b + k];
+      }
+    }
+    for (int j = 0; j < m_->nv; ++j) {
+      const double* s = d->cdof + 6 * j;
+      const double* f = frc_.data() + 6 * m_->dof_bodyid[j];
+      out[j] = s[0] * f[0] + s[1] * f[1] + s[2] * f[2] + s[3] * f[3] + s[4] * f[4] + s[5] * f[5];
+    }
+    return;
+  }
   for (int i = 0; i < m_->nv; ++i) d->qvel[i] = qd_[i] + v[i];
   mj_comVel(m_, d);
   mj_rne(m_, d, 0, plus_.data());

@@ -33,8 +33,9 @@ class ModelTerms {
   // setActuated() says otherwise.
   ModelTerms(const mjModel* m, const std::vector<std::string>& frames);
 
-  // Every term at q (nq), qd (nv), on this object's own data: MuJoCo's full position and
-  // velocity stages of the model. Allocates nothing.
+  // Every term at q (nq), qd (nv), on this object's own data: the kinematics, inertia, velocity
+  // and bias stages of MuJoCo (the full position and velocity stages for models with tendons).
+  // Allocates nothing.
   void evaluate(const double* q, const double* qd);
   // Reads the terms from d, data of the same model on which the position and velocity stages
   // have run (mj_fwdPosition, mj_fwdVelocity). Cheaper than evaluate(); coriolisTimes() is
@@ -54,9 +55,11 @@ class ModelTerms {
   int frameCount() const { return static_cast<int>(frames_.size()); }
   const Frame& frame(int i) const { return frames_[i].frame; }
 
-  // out (nv) = C(q, q̇) v for the Christoffel factorization of c (so that Ṁ - 2C is skew-symmetric),
-  // by polarization of MuJoCo's bias forces: C(q, q̇) v = (c(q, q̇ + v) - c(q, q̇ - v)) / 4, exact
-  // because c is quadratic in the velocity. Needs evaluate() (own data). Allocates nothing.
+  // out (nv) = C(q, q̇) v for the Christoffel factorization of c (so that Ṁ - 2C is skew-symmetric):
+  // the symmetric bilinear form B(q̇, v) with B(q̇, q̇) = c, by one pass of MuJoCo's recursive
+  // Newton-Euler terms over the tree with the velocities of q̇ and of v (trees of hinge and slide
+  // joints); for ball and free joints by polarization of MuJoCo's bias forces,
+  // (c(q, q̇ + v) - c(q, q̇ - v)) / 4. Needs evaluate() (own data). Allocates nothing.
   void coriolisTimes(const Eigen::VectorXd& v, Eigen::VectorXd& out) const;
 
   // Which dofs the plant can actuate (nv); commands on the others must be 0.
@@ -86,7 +89,9 @@ class ModelTerms {
   std::vector<bool> actuated_;
   Eigen::MatrixXd M_;
   Eigen::VectorXd g_, c_, bias_, passive_, qd_;
+  bool hinges_and_slides_ = true;  // every joint: coriolisTimes() takes the one-pass route
   mutable Eigen::VectorXd plus_, minus_;  // coriolisTimes scratch (nv)
+  mutable std::vector<double> vel_v_, acc_, frc_;  // (nbody x 6) coriolisTimes scratch
 };
 
 }  // namespace robosim::core

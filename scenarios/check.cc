@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "scenarios/run.h"
+
 namespace robosim::scenarios {
 
 namespace {
@@ -83,6 +85,15 @@ void Report::value(const std::string& key, const Eigen::VectorXd& v) {
   nlohmann::json a = nlohmann::json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(num(v[i]));
   values_[key] = a;
+}
+
+void Report::compare(const Run& run, std::string name, const Eigen::VectorXd& expected,
+                     const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol,
+                     const std::string& source) {
+  const Run::Tolerance tol = run.tolerance(quantity, exact_tol);
+  Check c = Check::near(std::move(name), expected, quantity(run), tol.tol, source + "; " + tol.how);
+  c.scalar = expected.size() == 1;
+  check(std::move(c));
 }
 
 int Report::passed() const {

@@ -7,10 +7,14 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
 namespace robosim::scenarios {
+
+class Run;
 
 struct Check {
   enum class Status { kPass, kFail, kSkipped };
@@ -54,6 +58,11 @@ class Report {
              std::string source) {
     check(Check::near(std::move(name), expected, actual, tol, std::move(source)));
   }
+  // A quantity of the run against its exact value: actual = quantity(run), and the tolerance
+  // exact_tol widened by the measured discretization error where the run is not exact
+  // (Run::tolerance); the source says which.
+  void compare(const Run& run, std::string name, const Eigen::VectorXd& expected,
+               const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol, const std::string& source);
   // This run cannot evaluate the check (too short, no matched start) though the defaults do:
   // listed as skipped, and --check fails.
   void skip(std::string name, std::string reason) { checks_.push_back(Check::skipped(std::move(name), std::move(reason), true)); }

@@ -11,7 +11,7 @@
 #include "scenarios/catalog.h"
 #include "scenarios/reference/linear_system.h"
 #include "scenarios/reference/mass_pulley.h"
-#include "scenarios/rigid_cable.h"
+#include "scenarios/mass_pulley_common.h"
 
 namespace robosim::scenarios {
 namespace {
@@ -146,10 +146,7 @@ class MassPulleyIlc final : public Scenario {
 
   Visuals visuals(const Run&) const override {
     using S = PlotSeries::Style;
-    Visuals v;
-    v.hud = {{"theta [m]", "theta"}, {"v [N]", "v_theta"}, {"F [N]", "u_theta"}};
-    v.view = View::kFront;
-    v.frame_points = {Eigen::Vector3d(-0.4, 0, 0.3), Eigen::Vector3d(1.5, 0, -1.9)};
+    Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"v [N]", "v_theta"}, {"F [N]", "u_theta"}});
     v.plots = {
         {"theta_trials.png", "theta(t) in each trial (seed 000 ex. 3, ILC)", "theta [m]",
          {{"trial", "theta", S::kMeasured, -1, true}, {"theta_d", "", S::kDesired, 5, false, {0.0, duration_}, {theta_d_, theta_d_}}}},

@@ -10,7 +10,7 @@
 #include "scenarios/catalog.h"
 #include "scenarios/envelope.h"
 #include "scenarios/modes.h"
-#include "scenarios/rigid_cable.h"
+#include "scenarios/mass_pulley_common.h"
 #include "scenarios/reference/linear_system.h"
 #include "scenarios/reference/mass_pulley.h"
 
@@ -157,10 +157,7 @@ class MassPulleyPid final : public Scenario {
 
   Visuals visuals(const Run&) const override {
     using S = PlotSeries::Style;
-    Visuals v;
-    v.hud = {{"theta [m]", "theta"}, {"F [N]", "u_theta"}, {"KI z [N]", "u_i_theta"}};
-    v.view = View::kFront;
-    v.frame_points = {Eigen::Vector3d(-0.4, 0, 0.3), Eigen::Vector3d(1.5, 0, -1.9)};
+    Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"F [N]", "u_theta"}, {"KI z [N]", "u_i_theta"}});
     v.plots = {
         {"theta.png", "Position of B (seed 000 ex. 3, PID)", "theta [m]",
          {{"theta", "theta", S::kMeasured, 0}, {"closed form", "theta_cf", S::kClosedForm, 2},

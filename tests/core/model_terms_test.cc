@@ -178,6 +178,27 @@ TEST(ModelTerms, CoriolisProductsAreTheChristoffelFactorization) {
   EXPECT_LT((cv - reference::polar2r::coriolisMatrix(p, q, qd) * v).norm(), 1e-9);
 }
 
+// With a ball joint the products come from the polarization of MuJoCo's bias forces: C(q, q̇) q̇
+// is c, and B(x, y) = C(q, x) y is symmetric.
+TEST(ModelTerms, CoriolisProductsWithABallJoint) {
+  auto m = sim::loadModelFromString(R"(<mujoco><worldbody><body pos="0 0 1">
+      <joint name="ball" type="ball"/><geom type="capsule" fromto="0 0 0 0.3 0.1 -0.4" size="0.05"/>
+      <body pos="0.3 0.1 -0.4"><joint name="elbow" type="hinge" axis="0 1 0"/>
+      <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.04"/></body></body></worldbody></mujoco>)");
+  ModelTerms terms(m.get(), {});
+  Vec q(5), x(4), y(4), cx(4), cy(4), out(4);
+  q << std::cos(0.4), std::sin(0.4) * 0.6, std::sin(0.4) * 0.8, 0, 0.7;
+  x << 0.3, -1.1, 0.5, 0.9;
+  y << -0.7, 0.2, 1.3, -0.4;
+  terms.evaluate(q.data(), x.data());
+  terms.coriolisTimes(x, out);
+  EXPECT_LT((out - terms.coriolis()).norm(), 1e-12 * (1 + out.norm()));
+  terms.coriolisTimes(y, cx);
+  terms.evaluate(q.data(), y.data());
+  terms.coriolisTimes(x, cy);
+  EXPECT_LT((cx - cy).norm(), 1e-12 * (1 + cx.norm())) << "C(q, x) y = C(q, y) x";
+}
+
 TEST(ModelTerms, EvaluateAndCoriolisProductsDoNotAllocate) {
   auto m = sim::loadModelFromString(kSpatial);
   ModelTerms terms(m.get(), {"tip", "c"});

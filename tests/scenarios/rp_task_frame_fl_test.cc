@@ -54,7 +54,7 @@ TEST(RpTaskFrameFL, AShortRunListsTheChecksItSkippedAndFailsCheck) {
   const test::Result r = run("--check --quiet --render none --duration 0.5 --out " + dir);
   EXPECT_EQ(r.code, 1) << "a check the defaults evaluate was skipped\n" << r.output;
   const auto s = readSummary(dir);
-  EXPECT_EQ(s["counts"]["skipped"], 2);
+  EXPECT_EQ(s["counts"]["skipped"], 1);
   for (const auto& c : s["checks"]) {
     if (c["name"] == "p_half") {
       EXPECT_TRUE(c["skipped"].get<bool>());

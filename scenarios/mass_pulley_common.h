@@ -1,6 +1,7 @@
-// The rigid cable of models/mass_pulley_rigid.xml is a stiff but soft equality drop = theta: the
-// ideal rigid motion of seed 000 ex. 3 holds to the order of the cable's own violation, which each
-// run measures. Shared by the mass-pulley scenarios.
+// What the two mass-pulley scenarios (seed 000 ex. 3) share: the tolerance the rigid cable allows,
+// and the scene. The rigid cable of models/mass_pulley_rigid.xml is a stiff but soft equality
+// drop = theta: the ideal rigid motion holds to the order of the cable's own violation, which each
+// run measures.
 #pragma once
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "scenarios/run.h"
+#include "scenarios/visuals.h"
 
 namespace robosim::scenarios {
 
@@ -26,6 +28,17 @@ inline RigidCableTolerance rigidCableTolerance(const Run& run) {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.3g", violation);
   return {10 * violation, std::string("tolerance: 10x the rigid cable's largest violation |drop - theta| = ") + buf + " m"};
+}
+
+// The mass-pulley from the front, with a post where B's front face (0.15 m ahead of its centre,
+// which starts at x = 0) stands once theta = theta_d, and the HUD items of the scenario.
+inline Visuals massPulleyScene(double theta_d, std::vector<HudItem> hud) {
+  Visuals v;
+  v.lines = {{{Eigen::Vector3d(theta_d + 0.15, -0.14, 0.0), Eigen::Vector3d(theta_d + 0.15, -0.14, 0.32)}}};
+  v.hud = std::move(hud);
+  v.view = View::kFront;
+  v.frame_points = {Eigen::Vector3d(-0.4, 0, 0.3), Eigen::Vector3d(1.5, 0, -1.9)};
+  return v;
 }
 
 }  // namespace robosim::scenarios
