@@ -135,6 +135,11 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   scenarios::ParamSet params = scenarios::makeParamSet(*probe);
   if (o.list_params) {
     params.print(std::cout);
+    const auto bindings = probe->bindings(params);
+    if (!bindings.empty()) {
+      std::cout << "\nModel quantities set by parameters (on the plant and the controller model, unless plant only):\n";
+      for (const auto& b : bindings) std::cout << "  " << b.key << " -> " << b.describe() << "\n";
+    }
     return kExitOk;
   }
 

@@ -6,7 +6,7 @@
 //      observation (the controller model's terms at a state); compute() against the model's
 //      Euler mj_step (target: <= 15 %).
 //   2. frames/s of offscreen rendering alone vs rendering + in-process H.264 encoding.
-// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only]
+// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only] [--controller NAME]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -162,7 +162,9 @@ EvalCost evaluationCost(const controllers::ControllerEntry& e, int reps) {
 
 int main(int argc, char** argv) {
   bool quick = false, steps_only = false, video_only = false, costs_only = false;
+  std::string only;  // --controller NAME: that controller alone
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--controller") == 0 && i + 1 < argc) only = argv[++i];
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     steps_only = steps_only || std::strcmp(argv[i], "--steps-only") == 0;
     video_only = video_only || std::strcmp(argv[i], "--video-only") == 0;
@@ -176,6 +178,7 @@ int main(int argc, char** argv) {
     if (!costs_only) std::printf("%-26s %-28s %-6s %12s %12s %7s\n", "controller", "model", "integr", "bare st/s", "closed st/s", "ratio");
     for (const auto& e : controllers::controllerRegistry()) {
       if (costs_only) break;
+      if (!only.empty() && e.name != only) continue;
       for (auto integ : {sim::Integrator::kEuler, sim::Integrator::kRK4}) {
         const Row r = closedVsBare(e, integ, steps, reps);
         std::printf("%-26s %-28s %-6s %12.0f %12.0f %6.2fx\n", e.name.c_str(), e.example_model.c_str(),
@@ -185,6 +188,7 @@ int main(int argc, char** argv) {
     std::printf("\n%-26s %12s %14s %16s %18s\n", "controller", "compute ns", "observation ns", "mj_step ns (Eul)",
                 "compute / mj_step");
     for (const auto& e : controllers::controllerRegistry()) {
+      if (!only.empty() && e.name != only) continue;
       const EvalCost c = evaluationCost(e, reps);
       std::printf("%-26s %12.0f %14.0f %16.0f %17.1f%%\n", e.name.c_str(), c.compute_ns, c.observe_ns,
                   c.mj_step_euler_ns, 100 * c.compute_ns / c.mj_step_euler_ns);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/errors.h"
+#include "core/model_terms.h"
 #include "sim/model_loader.h"
 
 namespace robosim::scenarios {
@@ -125,7 +126,11 @@ void Runner::prepare() {
   plan_ = scenario_->plan(setup);
   run_->trials_ = plan_.trials;
   if (plan_.trials < 1) throw std::invalid_argument("a scenario needs at least one trial");
-  if (!plan_.controller) return;
+  if (!plan_.controller) {  // a static scenario: one logged row, the plant at q0
+    run_->trials_ = 1;
+    buildLog();
+    return;
+  }
 
   sim::SimulationOptions o;
   o.dt_s = s.dt_s;
@@ -140,6 +145,8 @@ void Runner::prepare() {
 
 void Runner::buildLog() {
   const mjModel* m = run_->plant();
+  const core::ModelTerms names(m, {});  // dof names and units
+  const std::vector<bool> actuated = sim_ ? sim_->actuated() : std::vector<bool>(m->nv, false);
   std::vector<std::string> cols = {"t", "trial"};
   auto& units = run_->units_;
   units["t"] = "s";
@@ -150,30 +157,32 @@ void Runner::buildLog() {
       const std::string c = nq == 1 ? name : name + "_" + std::to_string(k);
       cols.push_back(c);
       run_->q_columns_.push_back(c);
-      units[c] = sim_->controllerTerms().dofUnit(m->jnt_dofadr[j]);
+      units[c] = names.dofUnit(m->jnt_dofadr[j]);
     }
   }
   for (int i = 0; i < m->nv; ++i) {
-    const std::string c = sim_->controllerTerms().dofName(i) + "_dot";
+    const std::string c = names.dofName(i) + "_dot";
     cols.push_back(c);
     run_->qd_columns_.push_back(c);
-    units[c] = std::string(sim_->controllerTerms().dofUnit(i)) + "/s";
+    units[c] = std::string(names.dofUnit(i)) + "/s";
   }
-  const bool torque = plan_.controller->commandKind() == core::CommandKind::kTorque;
+  const bool torque = !plan_.controller || plan_.controller->commandKind() == core::CommandKind::kTorque;
   for (int i = 0; i < m->nv; ++i) {
-    if (!sim_->actuated()[i]) continue;
-    const std::string c = "u_" + sim_->controllerTerms().dofName(i);
+    if (!actuated[i]) continue;
+    const std::string c = "u_" + names.dofName(i);
     cols.push_back(c);
-    const std::string unit = sim_->controllerTerms().dofUnit(i);
+    const std::string unit = names.dofUnit(i);
     units[c] = torque ? (unit == "m" ? "N" : "N m") : unit + "/s";
   }
-  for (const auto& s : plan_.controller->signals()) {
-    cols.push_back(s.name);
-    units[s.name] = s.unit;
-  }
-  for (const auto& s : plan_.controller->state()) {
-    cols.push_back(s.name);
-    units[s.name] = s.unit;
+  if (plan_.controller) {
+    for (const auto& s : plan_.controller->signals()) {
+      cols.push_back(s.name);
+      units[s.name] = s.unit;
+    }
+    for (const auto& s : plan_.controller->state()) {
+      cols.push_back(s.name);
+      units[s.name] = s.unit;
+    }
   }
   for (const std::string& f : plan_.traced) {
     const int site = mj_name2id(m, mjOBJ_SITE, f.c_str());
@@ -196,6 +205,7 @@ void Runner::buildLog() {
   run_->t_col_ = 0;
   row_.assign(cols.size(), 0.0);
 
+  if (!sim_) return;
   sim_->setHook([this](const sim::Sample& s) {
     size_t c = 0;
     const mjModel* m = s.plant;
@@ -217,7 +227,24 @@ void Runner::buildLog() {
 }
 
 void Runner::simulate() {
-  if (!sim_) return;
+  if (!sim_) {
+    // A static scenario: the plant at (q0, qd0), one row, for the queries and the picture.
+    mjData* d = mj_makeData(run_->plant_.get());
+    const core::DataPtr guard(d);
+    for (int i = 0; i < run_->plant()->nq; ++i) d->qpos[i] = q0_[i];
+    for (int i = 0; i < run_->plant()->nv; ++i) d->qvel[i] = qd0_[i];
+    mj_forward(run_->plant(), d);
+    std::vector<double> row = {0.0, 1.0};
+    for (int i = 0; i < run_->plant()->nq; ++i) row.push_back(q0_[i]);
+    for (int i = 0; i < run_->plant()->nv; ++i) row.push_back(qd0_[i]);
+    for (size_t f = 0; f < traced_site_.size(); ++f) {
+      const mjtNum* p = traced_site_[f] >= 0 ? d->site_xpos + 3 * traced_site_[f] : d->xpos + 3 * traced_body_[f];
+      row.insert(row.end(), p, p + 3);
+    }
+    run_->log_.addRow(row);
+    appendDerived();
+    return;
+  }
   const long n = std::lround(duration_s_ / run_->settings_.dt_s);
   run_->log_.reserve(static_cast<size_t>(plan_.trials) * (n + 1));
   const auto t0 = std::chrono::steady_clock::now();
@@ -239,6 +266,10 @@ void Runner::simulate() {
   }
   wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  appendDerived();
+}
+
+void Runner::appendDerived() {
   for (const DerivedColumn& d : plan_.derived) {
     run_->log_.appendColumn(d.name, d.values(*run_));
     run_->units_[d.name] = d.unit;

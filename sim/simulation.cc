@@ -184,13 +184,13 @@ void Simulation::actuate() {
 
 void Simulation::evaluateStage(double t, bool controller_due, bool dynamics) {
   mjData* d = d_.get();
-  const bool energy = m_->opt.enableflags & mjENBL_ENERGY;
+  const bool energy = m_->opt.enableflags & mjENBL_ENERGY, sensors = m_->nsensor > 0;
   d->time = t;
   mj_fwdPosition(m_, d);
-  mj_sensorPos(m_, d);
+  if (sensors) mj_sensorPos(m_, d);
   if (energy) mj_energyPos(m_, d);
   mj_fwdVelocity(m_, d);
-  mj_sensorVel(m_, d);
+  if (sensors) mj_sensorVel(m_, d);
   if (energy) mj_energyVel(m_, d);
   if (controller_due) runController(t);
   if (!dynamics) return;
@@ -198,7 +198,7 @@ void Simulation::evaluateStage(double t, bool controller_due, bool dynamics) {
   mj_fwdActuation(m_, d);
   mj_fwdAcceleration(m_, d);
   mj_fwdConstraint(m_, d);
-  mj_sensorAcc(m_, d);
+  if (sensors) mj_sensorAcc(m_, d);
 }
 
 void Simulation::record() {

@@ -140,6 +140,34 @@ TEST(Runner, BadInputIsRefusedBeforeAnythingRuns) {
   }
 }
 
+// A static scenario (pure kinematics): no controller, no rollout, one logged row at q0.
+class Still final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"still", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a static scenario", 1, 1e-3, {0.2, 0.2}, {0, 0}};
+  }
+  std::vector<ParamSpec> params() const override { return {}; }
+  Plan plan(const Setup&) override {
+    Plan p;
+    p.traced = {"B"};
+    return p;
+  }
+  void evaluate(const Run& run, Report& r) override { r.check("B_x", 0.2, run.first()["B_x"], 1e-12, "q0"); }
+  Visuals visuals(const Run&) const override { return {}; }
+};
+
+TEST(Runner, StaticScenariosNeedNoRollout) {
+  Still probe;
+  Runner runner([] { return std::unique_ptr<Scenario>(new Still); }, makeParamSet(probe), 1, 1e-3);
+  runner.prepare();
+  runner.simulate();
+  EXPECT_EQ(runner.run().log().rows(), 1u);
+  Report report;
+  runner.evaluate(report);
+  EXPECT_EQ(report.passed(), 1);
+  EXPECT_EQ(runner.controllerName(), "none");
+}
+
 TEST(Report, CountsAndJson) {
   Report r;
   r.check("a", 1.0, 1.0, 0, "exact");
