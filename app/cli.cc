@@ -26,13 +26,15 @@ struct Options {
   std::vector<std::string> sets;
   std::string config;
   bool list_params = false;
-  double duration_s = NAN;
-  double dt_s = NAN;
+  std::string duration_s;  // empty: the scenario's default
+  std::string dt_s;
   std::string render = "png";
   int width = 1280, height = 720, fps = 30;
   bool check = false;
   bool quiet = false;
 };
+
+constexpr double kMaxVideoFrames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -40,14 +42,25 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// A time option: a finite number > 0 in decimal notation, or the default when not given.
+double timeOption(const std::string& name, const std::string& text, double def) {
+  if (text.empty()) return def;
+  double v = 0;
+  if (!scenarios::parseNumber(text, v)) throw ParamError(name + " must be a number of seconds, got '" + text + "'");
+  if (!std::isfinite(v) || !(v > 0)) throw ParamError(name + " must be a finite number > 0 s, got " + text);
+  return v;
+}
+
 void validateOptions(const Options& o, const scenarios::ScenarioInfo& info, double& duration, double& dt) {
-  duration = std::isnan(o.duration_s) ? info.duration_s : o.duration_s;
-  dt = std::isnan(o.dt_s) ? info.dt_s : o.dt_s;
+  duration = timeOption("--duration", o.duration_s, info.duration_s);
+  dt = timeOption("--dt", o.dt_s, info.dt_s);
   auto bad = [](const std::string& what) { throw ParamError(what); };
-  if (!std::isfinite(duration) || !(duration > 0)) bad("--duration must be a finite number > 0 s");
-  if (!std::isfinite(dt) || !(dt > 0)) bad("--dt must be a finite number > 0 s, got " + std::to_string(dt));
-  if (dt > duration) bad("--dt (" + std::to_string(dt) + " s) exceeds --duration (" + std::to_string(duration) + " s)");
-  if (duration / dt > 5e7) bad("--duration / --dt exceeds 5e7 steps");
+  if (dt > duration) bad("--dt (" + fmt("%g", dt) + " s) exceeds --duration (" + fmt("%g", duration) + " s)");
+  const double steps = duration / dt;
+  if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+    bad("--duration (" + fmt("%g", duration) + " s) must be a whole multiple of --dt (" + fmt("%g", dt) + " s): " +
+        fmt("%.6g", steps) + " steps");
+  }
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) bad("--width and --height must be within 16..7680 x 16..4320");
   if (o.width % 2 || o.height % 2) bad("--width and --height must be even (H.264 yuv420p video)");
   if (o.fps < 1 || o.fps > 240) bad("--fps must be within 1..240");
@@ -102,7 +115,8 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   const scenarios::ScenarioInfo info = probe->info();
   Options o;
   CLI::App app(info.description + "\n(seed " + info.seed + "; robot: " + info.robot + ")", info.name);
-  app.add_option("--out", o.out, "output folder (default: out/" + info.name + ")");
+  bool out_given = false;
+  app.add_option("--out", o.out, "output folder (default: out/" + info.name + ")")->each([&](const std::string&) { out_given = true; });
   app.add_option("--set", o.sets, "override a parameter, KEY=VALUE; vectors as comma lists (--set q0=0,2); repeatable");
   app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it");
   app.add_flag("--list-params", o.list_params, "print every parameter: key, default, unit, meaning; then exit");
@@ -143,6 +157,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     return kExitOk;
   }
 
+  if (out_given && o.out.empty()) {
+    std::cerr << info.name << ": error: --out must name a folder, got an empty string\n";
+    return kExitBadInput;
+  }
   const fs::path out_dir = o.out.empty() ? fs::path("out") / info.name : fs::path(o.out);
   std::unique_ptr<scenarios::Runner> runner;
   try {
@@ -152,6 +170,11 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     for (const auto& s : o.sets) params.setAssignment(s);
     runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt);
     runner->prepare();
+    const double frames = runner->run().trials() * std::floor(duration * o.fps + 1e-9);
+    if ((o.render == "mp4" || o.render == "all") && frames > kMaxVideoFrames) {
+      throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
+                       fmt("%.0f", kMaxVideoFrames) + " the renderer allows: lower --fps or --duration, or --render png");
+    }
     prepareOutDir(out_dir);
   } catch (const std::exception& e) {
     std::cerr << info.name << ": error: " << e.what() << "\n";
@@ -161,7 +184,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   const scenarios::Run& run = runner->run();
   if (!o.quiet) {
     std::cout << info.name << ": simulating " << run.trials() << (run.trials() > 1 ? " trials of " : " trial of ")
-              << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s\n";
+              << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s" << std::endl;
   }
   scenarios::Report report;
   std::string eval_error;
@@ -193,10 +216,22 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     ro.width = o.width;
     ro.height = o.height;
     ro.fps = o.fps;
-    try {
-      render::renderRun(run, runner->visuals(), info.name, ro, out_dir.string(), written);
-    } catch (const std::exception& e) {
-      output_error = std::string("render: ") + e.what();
+    if (!o.quiet && ro.mp4) {
+      std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps + 1e-9))
+                << " frames at " << o.width << " x " << o.height << ")" << std::endl;
+    }
+    // Each output on its own: one that cannot be written does not stop the others.
+    const scenarios::Visuals visuals = runner->visuals();
+    for (const auto& [png, mp4] : {std::pair<bool, bool>{false, ro.mp4}, std::pair<bool, bool>{ro.png, false}}) {
+      if (!png && !mp4) continue;
+      render::RunRenderOptions one = ro;
+      one.png = png;
+      one.mp4 = mp4;
+      try {
+        render::renderRun(run, visuals, info.name, one, out_dir.string(), written);
+      } catch (const std::exception& e) {
+        output_error += (output_error.empty() ? "" : "; ") + std::string("render: ") + e.what();
+      }
     }
   }
   const std::string sim_error = !run.completed() ? run.failure() : eval_error;
@@ -207,8 +242,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     code = kExitSimulationFailed;
   } else if (!output_error.empty()) {
     summary["status"] = "output_failed";
+    summary["error"] = output_error;
   } else {
-    summary["status"] = report.failed() > 0 ? "checks_failed" : "ok";
+    // A check the defaults evaluate but this run had to skip leaves the run unverified, like a failure.
+    summary["status"] = report.failed() > 0 || report.requiredSkipped() > 0 ? "checks_failed" : "ok";
   }
   if (!output_error.empty()) {
     summary["output_error"] = output_error;
@@ -230,9 +267,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
         std::cout << "  [" << (c.required ? "SKIP" : "n/a ") << "] " << c.name << "  " << c.reason << "\n";
       } else {
         std::cout << "  [" << (c.passed() ? "pass" : "FAIL") << "] " << c.name << "  err " << fmt("%.3g", c.error())
-                  << " <= tol " << fmt("%.3g", c.tol) << "\n";
+                  << (c.passed() ? " <= tol " : " > tol ") << fmt("%.3g", c.tol) << "\n";
       }
     }
+    for (const auto& n : report.notes()) std::cout << "  note: " << n << "\n";
     std::cout << info.name << ": " << report.passed() << " passed, " << report.failed() << " failed, "
               << report.skipped() << " skipped; wrote " << out_dir.string() << "/ (" << fmt("%.2f", runner->wallSeconds())
               << " s of simulation)\n";

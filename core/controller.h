@@ -10,8 +10,9 @@
 //                       the command, ẋ_c = f(t, obs, x_c) and the published signals; must not allocate
 //   endTrial(last, x)   at the end of each trial (iterative schemes update their memory here)
 //
-// The simulation integrates [q, q̇, x_c] together with the same scheme (Euler or RK4), so every
-// stage sees a consistent x_c and a stateful controller keeps the integrator's order.
+// The simulation integrates [q, q̇, act, x_c] together with the same scheme (Euler or RK4; act:
+// MuJoCo's actuator activations), so every stage sees a consistent x_c and a stateful controller
+// keeps the integrator's order.
 #pragma once
 
 #include <string>

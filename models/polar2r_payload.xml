@@ -35,7 +35,7 @@
         <site name="tip" pos="0.6 0 0" size="0.02"/>
         <body name="payload" pos="0.6 0 0">
           <inertial pos="0 0 0" mass="2" diaginertia="0.01 0.02 0.03"/>
-          <geom name="payload" type="box" size="0.06 0.05 0.04" rgba="0.7 0.2 0.2 1"/>
+          <geom name="payload" type="box" size="0.06 0.05 0.04" rgba="0.5 0.3 0.75 1"/>
         </body>
       </body>
     </body>

@@ -103,8 +103,9 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   pllab(escapeText(spec.xlabel).c_str(), escapeText(spec.ylabel).c_str(), escapeText(spec.title).c_str());
 
   const int n = static_cast<int>(spec.series.size());
-  std::vector<PLINT> opts(n, PL_LEGEND_LINE), colours(n), styles(n), text_colours(n, 1);
-  std::vector<PLFLT> widths(n, 2.0);
+  std::vector<PLINT> opts(n, PL_LEGEND_LINE), colours(n), styles(n), text_colours(n, 1), dot_numbers(n, 4);
+  std::vector<PLFLT> widths(n, 2.0), dot_scales(n, 1.0);
+  std::vector<const char*> dot_symbols(n, "•");
   std::vector<std::string> labels(n);
   std::vector<const char*> label_ptrs(n);
   for (int i = 0; i < n; ++i) {
@@ -113,6 +114,22 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
     colours[i] = kFirstSeriesColour + slot % (kPaletteSize - kFirstSeriesColour);
     styles[i] = s.style == PlotSeries::Style::kDashed ? 3 : s.style == PlotSeries::Style::kDotted ? 2 : 1;
     plcol0(colours[i]);
+    labels[i] = escapeText(s.label);
+    label_ptrs[i] = labels[i].c_str();
+    if (s.style == PlotSeries::Style::kDotted) {
+      // A dotted curve: a dot every 1/150 of the x range, the same dots in the legend.
+      opts[i] = PL_LEGEND_SYMBOL;
+      std::vector<PLFLT> dx, dy;
+      double last = -INFINITY;
+      for (size_t k = 0; k < s.x.size(); ++k) {
+        if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) || s.x[k] - last < (xmax - xmin) / 150) continue;
+        dx.push_back(s.x[k]);
+        dy.push_back(s.y[k]);
+        last = s.x[k];
+      }
+      if (!dx.empty()) plstring(static_cast<PLINT>(dx.size()), dx.data(), dy.data(), "•");
+      continue;
+    }
     pllsty(styles[i]);
     plwidth(widths[i]);
     // Draw the finite runs of points (a log axis leaves zeros out).
@@ -124,15 +141,14 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
       if (e > k) plline(static_cast<PLINT>(e - k), s.x.data() + k, s.y.data() + k);
       k = e;
     }
-    labels[i] = escapeText(s.label);
-    label_ptrs[i] = labels[i].c_str();
   }
   pllsty(1);
   PLFLT legend_w, legend_h;
   pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
            legendCorner(spec, xmin, xmax, ymin, ymax) | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opts.data(),
            1.0, 0.9, 1.8, 0.0, text_colours.data(), label_ptrs.data(), nullptr, nullptr, nullptr, nullptr,
-           colours.data(), styles.data(), widths.data(), nullptr, nullptr, nullptr, nullptr);
+           colours.data(), styles.data(), widths.data(), colours.data(), dot_scales.data(), dot_numbers.data(),
+           dot_symbols.data());
   plend1();
 }
 

@@ -42,9 +42,14 @@ class Frames {
     for (const auto& l : v.lines) lines_.push_back({l.points_W, l.rgba, l.width_m});
     std::vector<Eigen::Vector3d> framing = v.frame_points;
     const size_t rows = log_.rows();
-    if (!trace_cols_.empty()) {
-      for (size_t r = 0; r < rows; r += std::max<size_t>(1, rows / 400)) framing.push_back(tracePoint(r));
-      framing.push_back(tracePoint(rows - 1));
+    std::vector<std::string> framed = v.keep_in_view;
+    if (!v.trace.empty()) framed.push_back(v.trace);
+    for (const std::string& f : framed) {
+      const size_t cx = log_.column(f + "_x"), cy = log_.column(f + "_y"), cz = log_.column(f + "_z");
+      for (size_t r = 0; r < rows; r += std::max<size_t>(1, rows / 400)) {
+        framing.emplace_back(log_.at(r, cx), log_.at(r, cy), log_.at(r, cz));
+      }
+      framing.emplace_back(log_.at(rows - 1, cx), log_.at(rows - 1, cy), log_.at(rows - 1, cz));
     }
     renderer_.frame(framing, viewOf(v.view));
   }
@@ -183,6 +188,7 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
       written.push_back("final.png");
     }
   }
+  // Plots even when the picture failed (a full disk stops both; a blocked file only its own).
   if (o.png) writePlots(run, v, d, written);
 }
 

@@ -23,7 +23,9 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
   mjv_defaultOption(&opt_);
   mjr_defaultContext(&con_);
   mjv_makeScene(model_copy_.get(), &scn_, kMaxGeoms);
-  mjr_makeContext(model_copy_.get(), &con_, mjFONTSCALE_150);
+  // HUD text sized to the image: 150 % at 720 p, smaller below, so that it never hides the robot.
+  const int font = height >= 640 ? mjFONTSCALE_150 : height >= 400 ? mjFONTSCALE_100 : mjFONTSCALE_50;
+  mjr_makeContext(model_copy_.get(), &con_, font);
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
   if (con_.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&con_);

@@ -72,6 +72,11 @@ class Report {
     checks_.push_back(Check::skipped(std::move(name), std::move(reason), false));
   }
 
+  // Something a user should know about the run that no check expresses (a joint limit reached, a
+  // cable that would have gone slack): summary.json "notes", printed by the binary.
+  void note(std::string text) { notes_.push_back(std::move(text)); }
+  const std::vector<std::string>& notes() const { return notes_; }
+
   const nlohmann::json& values() const { return values_; }
   const std::vector<Check>& checks() const { return checks_; }
   int passed() const;
@@ -82,6 +87,7 @@ class Report {
  private:
   nlohmann::json values_ = nlohmann::json::object();
   std::vector<Check> checks_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace robosim::scenarios

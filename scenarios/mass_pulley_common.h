@@ -30,6 +30,19 @@ inline RigidCableTolerance rigidCableTolerance(const Run& run) {
   return {10 * violation, std::string("tolerance: 10x the rigid cable's largest violation |drop - theta| = ") + buf + " m"};
 }
 
+// The smallest tension of the rigid cable over the run, M (g0 - theta''), theta'' by central
+// differences of the logged velocity: negative where the bilateral cable of the exercise pushes.
+inline double minCableTension(const Run& run, double M, double g0) {
+  const auto v = run.series("theta_dot"), trial = run.series("trial");
+  const double h = run.settings().dt_s;
+  double T = INFINITY;
+  for (size_t k = 1; k + 1 < v.size(); ++k) {
+    if (trial[k - 1] != trial[k + 1]) continue;
+    T = std::min(T, M * (g0 - (v[k + 1] - v[k - 1]) / (2 * h)));
+  }
+  return T;
+}
+
 // The mass-pulley from the front, with a post where B's front face (0.15 m ahead of its centre,
 // which starts at x = 0) stands once theta = theta_d, and the HUD items of the scenario.
 inline Visuals massPulleyScene(double theta_d, std::vector<HudItem> hud) {

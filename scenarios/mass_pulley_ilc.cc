@@ -24,13 +24,12 @@ class MassPulleyIlc final : public Scenario {
   ScenarioInfo info() const override {
     return {"mass_pulley_ilc", "000 ex. 3", "mass-pulley, rigid or elastic cable", "models/mass_pulley_rigid.xml",
             "plant",
-            "Mass B pulled by a hanging mass M over a pulley, driven by F = KP (theta_d - theta) - KD theta' + v_{i-1}\n"
-            "with the feedforward updated at the end of each trial, v_i = v_{i-1} + KP (theta_d - theta_i), v_0 = 0\n"
-            "(seed 000 ex. 3). Every trial restarts from q0; --duration is the length of one trial. cable=elastic\n"
-            "uses the elastic cable of stiffness K (the load side passive).",
+            "Mass B pulled over a pulley by a hanging mass M under F = KP e - KD theta' + v_{i-1}, v_i = v_{i-1} + KP e_i\n"
+            "at the end of trial i (each restarts from q0; --duration is one trial); cable=elastic: the load side passive.",
             5.0, 1e-3, {0, 0}, {0, 0}};
   }
 
+  // The exercise's data: the cable model, the masses, the set point, the PD gains and the trials.
   std::vector<ParamSpec> params() const override {
     return {
         ParamSpec::choice("cable", "rigid", {"rigid", "elastic"}, "cable model (models/mass_pulley_<cable>.xml)"),
@@ -66,8 +65,17 @@ class MassPulleyIlc final : public Scenario {
     KD_ = p.number("KD");
     theta_d_ = p.number("theta_d");
     tol_ = p.number("converge_tol");
+    if (tol_ < 1e-12 * (1 + std::abs(theta_d_))) {
+      char msg[160];
+      std::snprintf(msg, sizeof(msg), "parameter 'converge_tol' must be >= 1e-12 (1 + |theta_d|) m, the round-off of theta, got %g", tol_);
+      throw ParamError(msg);
+    }
     trials_ = static_cast<int>(p.number("iterations"));
-    if (trials_ != p.number("iterations") || trials_ > 1000) throw ParamError("parameter 'iterations' must be a whole number 1..1000");
+    if (trials_ != p.number("iterations") || trials_ > 1000) {
+      char msg[120];
+      std::snprintf(msg, sizeof(msg), "parameter 'iterations' must be a whole number 1..1000, got %g", p.number("iterations"));
+      throw ParamError(msg);
+    }
     duration_ = s.duration_s;
     const VectorXd q0 = p.vector("q0"), qd0 = p.vector("qd0");
     if (elastic_) {
@@ -107,6 +115,7 @@ class MassPulleyIlc final : public Scenario {
     r.value("v_iter", v);
     const int n_sim = firstConverged(theta), n_cf = firstConverged(Eigen::Map<const VectorXd>(cf.theta.data(), trials_));
     const int n_ideal = firstConverged(Eigen::Map<const VectorXd>(ideal.theta.data(), trials_));
+    // 0: no trial within converge_tol (null in values).
     r.value("iterations_to_converge", n_sim > 0 ? nlohmann::json(n_sim) : nlohmann::json(nullptr));
     r.value("iterations_ideal", n_ideal > 0 ? nlohmann::json(n_ideal) : nlohmann::json(nullptr));
     r.value("theta_iter_ideal", Eigen::Map<const VectorXd>(ideal.theta.data(), trials_).eval());
@@ -125,11 +134,20 @@ class MassPulleyIlc final : public Scenario {
     r.check("v_iter", Eigen::Map<const VectorXd>(cf.v.data(), trials_), v, KP_ * tol.tol * trials_,
             "the same closed form, v_i = v_{i-1} + KP (theta_d - theta_i)");
     r.check("iterations_to_converge", n_cf, n_sim, 0,
-            "first trial with |theta_i - theta_d| <= converge_tol in the closed-form sequence of the finite trials");
+            "first trial with |theta_i - theta_d| <= converge_tol in the closed-form sequence of the finite trials (0: "
+            "none)");
     // The seed's argument assumes every trial ends at its steady state; it applies where the closed
     // form says the trials settle to within converge_tol.
     const double unsettled = (theta_cf - Eigen::Map<const VectorXd>(ideal.theta.data(), trials_)).cwiseAbs().maxCoeff();
     r.value("seed_claim_two_iterations", n_sim == 2);
+    if (!elastic_) {
+      const double tension = minCableTension(run, plant_.M, plant_.g0);
+      r.value("min_cable_tension", tension);
+      if (tension < 0) {
+        r.note("the rigid cable pushes the hanging mass (tension down to " + std::to_string(tension) +
+               " N): the exercise's cable is bilateral; a real one would go slack");
+      }
+    }
     if (unsettled <= tol_) {
       r.check("steady_state_iterations", n_ideal, n_sim, 0,
               "the seed's steady-state argument: theta_i = theta_d + (v_{i-1} + M g0) / KP gives theta_2 = theta_d (two "
@@ -144,16 +162,29 @@ class MassPulleyIlc final : public Scenario {
     }
   }
 
-  Visuals visuals(const Run&) const override {
-    using S = PlotSeries::Style;
+  Visuals visuals(const Run& run) const override {
     Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"v [N]", "v_theta"}, {"F [N]", "u_theta"}});
+    v.keep_in_view = {"B", "M"};
+    // The end of each trial: the simulated theta_i against the closed form of the finite trials.
+    std::vector<double> trial, sim_gap, cf_gap;
+    for (int i = 0; i < trials_ && i < static_cast<int>(cf_.theta.size()); ++i) {
+      if (run.rowsOf(i).first == run.rowsOf(i).second) break;
+      trial.push_back(i + 1);
+      // Floored at the round-off of theta, so that a trial ending exactly at theta_d stays on the log scale.
+      const double floor = 1e-16 * (1 + std::abs(theta_d_));
+      sim_gap.push_back(std::max(std::abs(run.lastOf(i)["theta"] - theta_d_), floor));
+      cf_gap.push_back(std::max(std::abs(cf_.theta[i] - theta_d_), floor));
+    }
     v.plots = {
         {"theta_trials.png", "theta(t) in each trial (seed 000 ex. 3, ILC)", "theta [m]",
-         {{"trial", "theta", S::kMeasured, -1, true}, {"theta_d", "", S::kDesired, 5, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
+         {{"trial", "theta", kMeasured, -1, true}, {"theta_d", "", kDesired, 5, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
         {"theta_trials_closed_form.png", "theta(t) per trial: simulated and closed form", "theta [m]",
-         {{"simulated", "theta", S::kMeasured, -1, true}, {"closed form", "theta_cf", S::kClosedForm, -1, true}}},
+         {{"simulated", "theta", kMeasured, -1, true}, {"closed form", "theta_cf", kClosedForm, -1, true}}},
+        {"trial_ends.png", "|theta_i - theta_d| at the end of each trial (log scale, floored at round-off)", "|theta_i - theta_d| [m]",
+         {{"simulated", "", kMeasured, 0, false, trial, sim_gap}, {"closed form", "", kClosedForm, 1, false, trial, cf_gap}},
+         "trial i", true},
         {"force.png", "Force on B and the learned feedforward", "F [N]",
-         {{"F", "u_theta", S::kMeasured, 0}, {"v", "v_theta", S::kDesired, 1}}, "t (trials one after another) [s]"},
+         {{"F", "u_theta", kMeasured, 0}, {"v", "v_theta", kDesired, 1}}, "t (trials one after another) [s]"},
     };
     return v;
   }
@@ -169,7 +200,7 @@ class MassPulleyIlc final : public Scenario {
     for (Eigen::Index i = 0; i < theta.size(); ++i) {
       if (std::abs(theta[i] - theta_d_) <= tol_) return static_cast<int>(i) + 1;
     }
-    return -1;
+    return 0;
   }
 
   bool elastic_ = false;

@@ -24,12 +24,12 @@ class MassPulleyPid final : public Scenario {
  public:
   ScenarioInfo info() const override {
     return {"mass_pulley_pid", "000 ex. 3", "mass-pulley, rigid cable", "models/mass_pulley_rigid.xml", "plant",
-            "Mass B on a frictionless table pulled by a hanging mass M over a pulley (rigid cable), driven by F =\n"
-            "KP (theta_d - theta) - KD theta' + KI z, z' = theta_d - theta (seed 000 ex. 3). Stable iff the Routh margin\n"
-            "KP - (B + M) KI / KD > 0; then theta -> theta_d and the integral force -> the gravity load -M g0.",
+            "Mass B pulled over a pulley by a hanging mass M (rigid cable) under F = KP e - KD theta' + KI z, z' = e:\n"
+            "stable iff KD > 0, KI > 0 and KP - (B + M) KI / KD > 0; then theta -> theta_d and KI z -> -M g0.",
             20.0, 1e-3, {0, 0}, {0, 0}};
   }
 
+  // The exercise's data: the two masses, gravity, the set point and the PID gains.
   std::vector<ParamSpec> params() const override {
     return {
         ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
@@ -71,15 +71,17 @@ class MassPulleyPid final : public Scenario {
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
     plan.derived = {closedFormColumn("theta_cf", "m", [this](double t, int) { return closedForm(t)[0]; }),
+                    closedFormColumn("e_cf", "m", [this](double t, int) { return theta_d_ - closedForm(t)[0]; }),
                     closedFormColumn("gravity_load", "N", [this](double, int) { return -plant_.M * plant_.g0; })};
     return plan;
   }
 
+  // A run that diverged is unstable for all to see: its values and the stability check still count.
+  bool evaluatesFailedRuns() const override { return true; }
+
   void evaluate(const Run& run, Report& r) override {
     const Row end = run.last();
     const double t_end = end.t();
-    const VectorXd x_cf = closedForm(t_end);  // (theta, theta', z)
-    const double F_cf = KP_ * (theta_d_ - x_cf[0]) - KD_ * x_cf[1] + KI_ * x_cf[2];
     const double margin = mp::routhMargin(plant_, KP_, KD_, KI_);
     const Eigen::VectorXcd poles = reference::polynomialRoots(mp::pidCharacteristic(plant_, KP_, KD_, KI_));
     r.value("theta_final", end["theta"]);
@@ -95,8 +97,12 @@ class MassPulleyPid final : public Scenario {
     r.value("stable", stable);
     r.value("envelope_rate", rate);
     r.check("stable", margin > 0 && KI_ > 0 ? 1.0 : 0.0, stable ? 1.0 : 0.0, 0,
-            "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI: KD, KI > 0 and margin KP - (B + M) KI / KD > 0, vs "
+            "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI (KD, KI > 0, KP - (B + M) KI / KD > 0; 1 = stable) vs "
             "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
+    if (!run.completed()) {
+      r.note("the run diverged at t = " + std::to_string(t_end) + " s: only the stability verdict is checked");
+      return;
+    }
 
     // The loop's poles identified from the logged error (Prony, order 3; the gains are not used).
     const auto identified = [&poles](const Run& x) {
@@ -108,64 +114,78 @@ class MassPulleyPid final : public Scenario {
     };
     const size_t samples = run.series("t").size() / std::max<long>(1, std::lround(0.05 / run.settings().dt_s));
     if (samples >= 12) {
-      const VectorXd p_id = identified(run);
-      r.value("poles_identified", p_id);
-      const Run::Tolerance tp = run.tolerance(identified, 1e-5 * (1 + poles.cwiseAbs().maxCoeff()));
-      r.check("poles", interleaved(poles), p_id, tp.tol,
-              "roots of the characteristic polynomial (B + M) s^3 + KD s^2 + KP s + KI vs the modes identified from "
-              "the logged error (Prony's method, samples every 50 ms); " + tp.how);
+      r.value("poles_identified", identified(run));
+      r.compare(run, "poles", interleaved(poles), identified, 1e-5 * (1 + poles.cwiseAbs().maxCoeff()),
+                "roots of the characteristic polynomial (B + M) s^3 + KD s^2 + KP s + KI vs the modes identified from "
+                "the logged error (Prony's method, samples every 50 ms)");
     } else {
       r.value("poles_identified", nullptr);
       r.skip("poles", "the run is too short to identify three modes from samples every 50 ms (needs 0.6 s)");
     }
 
+    // The whole motion against the closed-form response of the linear loop. The rigid cable is a
+    // stiff but soft equality: the ideal rigid motion holds to the order of the cable's own violation.
     const RigidCableTolerance cable = rigidCableTolerance(run);
-    const double tol_theta = cable.tol + 1e-12;
     const auto deviation = [this](const Run& x) {
       double dev = 0;
       const auto t = x.series("t"), th = x.series("theta");
       for (size_t k = 0; k < t.size(); ++k) dev = std::max(dev, std::abs(th[k] - closedForm(t[k])[0]));
       return VectorXd::Constant(1, dev);
     };
-    const double dev = deviation(run)[0];
-    const Run::Tolerance tol = run.tolerance(deviation, tol_theta);
-    r.value("theta_max_dev", dev);
-    r.check("theta_max_dev", 0.0, dev, tol.tol,
-            "max over the run of |theta - closed-form theta(t)| (matrix exponential of the linear loop); " + cable.how +
-                "; " + tol.how);
-    r.check("F_final", F_cf, end["u_theta"], (KP_ + KD_ / run.settings().dt_s) * tol.tol + 1e-9 * std::abs(F_cf),
-            "the PID law on the closed-form state at the end");
+    r.value("theta_max_dev", deviation(run)[0]);
+    r.compare(run, "theta_max_dev", VectorXd::Zero(1), deviation, cable.tol + 1e-12,
+              "max over the run of |theta - closed-form theta(t)| (matrix exponential of the linear loop); " + cable.how);
+    const VectorXd x_cf = closedForm(t_end);  // (theta, theta', z)
+    const double F_cf = KP_ * (theta_d_ - x_cf[0]) - KD_ * x_cf[1] + KI_ * x_cf[2];
+    const auto final_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_theta"]); };
+    r.compare(run, "F_final", VectorXd::Constant(1, F_cf), final_force,
+              (KP_ + KD_ + KI_ * t_end) * (cable.tol + 1e-12) + 1e-9 * (1 + std::abs(F_cf)),
+              "the PID law on the closed-form state at the end; the cable tolerance carried through the gains");
 
-    if (margin > 0 && KI_ > 0) {
-      // Steady state of the loop: theta = theta_d, and the integral action holds the gravity load.
-      const double residual = std::abs(x_cf[0] - theta_d_);
-      r.value("theta_steady", theta_d_);
-      r.check("theta_to_theta_d", theta_d_, end["theta"], residual + tol.tol,
-              "closed-form steady state theta_d; tolerance: the closed form's own transient left at the end, and the "
-              "above");
-      const double F_res = std::abs(KI_ * x_cf[2] + plant_.M * plant_.g0);
-      r.check("integral_force_to_gravity", -plant_.M * plant_.g0, end["u_i_theta"], F_res + KI_ * t_end * tol.tol,
-              "closed-form steady state KI z = -M g0 (the integral balances gravity); tolerance: the closed form's "
-              "transient left at the end, and the above");
-    } else {
+    // Steady state, where the closed form says the run has settled (to 1e-3 of the step it takes).
+    const double residual = std::abs(x_cf[0] - theta_d_), step = std::max(std::abs(theta_d_ - x0_[0]), 1e-3);
+    if (!(margin > 0 && KI_ > 0)) {
       const std::string why = KI_ > 0 ? "the gains violate the Routh condition: no steady state"
                                       : "KI = 0: no integral action to balance gravity";
       r.notApplicable("theta_to_theta_d", why);
       r.notApplicable("integral_force_to_gravity", why);
+    } else if (residual > 1e-3 * step) {
+      char why[200];
+      std::snprintf(why, sizeof(why), "the run ends before settling: the closed form is still %.3g m from theta_d", residual);
+      r.skip("theta_to_theta_d", why);
+      r.skip("integral_force_to_gravity", why);
+    } else {
+      r.value("theta_steady", theta_d_);
+      const auto final_theta = [](const Run& x) { return VectorXd::Constant(1, x.last()["theta"]); };
+      r.compare(run, "theta_to_theta_d", VectorXd::Constant(1, theta_d_), final_theta, residual + cable.tol + 1e-12,
+                "the closed-form steady state theta_d; tolerance: the closed form's transient left at the end (under 1e-3 "
+                "of the step) and the cable's");
+      const auto integral_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_i_theta"]); };
+      r.compare(run, "integral_force_to_gravity", VectorXd::Constant(1, -plant_.M * plant_.g0), integral_force,
+                std::abs(KI_ * x_cf[2] + plant_.M * plant_.g0) + KI_ * t_end * (cable.tol + 1e-12),
+                "the closed-form steady state KI z = -M g0 (the integral balances gravity); tolerance: the closed form's "
+                "transient left at the end and the cable's");
+    }
+    const double tension = minCableTension(run, plant_.M, plant_.g0);
+    r.value("min_cable_tension", tension);
+    if (tension < 0) {
+      r.note("the rigid cable pushes the hanging mass (tension down to " + std::to_string(tension) +
+             " N): the exercise's cable is bilateral; a real one would go slack");
     }
   }
 
   Visuals visuals(const Run&) const override {
-    using S = PlotSeries::Style;
     Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"F [N]", "u_theta"}, {"KI z [N]", "u_i_theta"}});
+    v.keep_in_view = {"B", "M"};
     v.plots = {
         {"theta.png", "Position of B (seed 000 ex. 3, PID)", "theta [m]",
-         {{"theta", "theta", S::kMeasured, 0}, {"closed form", "theta_cf", S::kClosedForm, 2},
-          {"theta_d", "", S::kDesired, 1, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
+         {{"theta", "theta", kMeasured, 0}, {"closed form", "theta_cf", kClosedForm, 2},
+          {"theta_d", "", kDesired, 1, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
         {"force.png", "Force on B and its integral part", "F [N]",
-         {{"F", "u_theta", S::kMeasured, 0}, {"KI z", "u_i_theta", S::kMeasured, 3},
-          {"-M g0", "gravity_load", S::kDesired, 1}}},
-        {"error.png", "Error envelope |theta_d - theta|", "|e| [m]", {{"|e|", "e_theta", S::kMeasured, 0}}, "t [s]", true},
+         {{"F", "u_theta", kMeasured, 0}, {"KI z", "u_i_theta", kMeasured, 3},
+          {"-M g0", "gravity_load", kDesired, 1}}},
+        {"error.png", "|theta_d - theta| on a log scale: the slowest pole's decay", "|e| [m]",
+         {{"|e|", "e_theta", kMeasured, 0}, {"closed form", "e_cf", kClosedForm, 2}}, "t [s]", true},
     };
     return v;
   }

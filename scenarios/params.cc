@@ -1,8 +1,12 @@
 #include "scenarios/params.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <map>
 #include <iomanip>
 #include <sstream>
 
@@ -25,17 +29,22 @@ std::string joined(const std::vector<double>& v) {
   return os.str();
 }
 
-// Parses one finite number; the whole token must be consumed.
+}  // namespace
+
 bool parseNumber(const std::string& token, double& out) {
   const std::string t = trim(token);
   if (t.empty()) return false;
+  std::string lower;
+  for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string bare = lower[0] == '+' || lower[0] == '-' ? lower.substr(1) : lower;
+  const bool special = bare == "nan" || bare == "inf" || bare == "infinity";
+  // Decimal notation only (no hexadecimal, no "nan(...)"); nan and inf parse, for "must be finite".
+  if (!special && lower.find_first_not_of("0123456789+-.e") != std::string::npos) return false;
   errno = 0;
   char* end = nullptr;
   out = std::strtod(t.c_str(), &end);
   return end && *end == '\0' && errno != ERANGE;
 }
-
-}  // namespace
 
 ParamSpec ParamSpec::number(std::string key, double def, std::string unit, std::string meaning) {
   ParamSpec s;
@@ -164,18 +173,28 @@ void ParamSet::setAssignment(const std::string& assignment) {
 }
 
 void ParamSet::loadYaml(const std::string& path) {
-  YAML::Node root;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ParamError("cannot read config file '" + path + "': it is a folder");
+  std::vector<YAML::Node> docs;
   try {
-    root = YAML::LoadFile(path);
+    docs = YAML::LoadAllFromFile(path);
   } catch (const YAML::BadFile&) {
     throw ParamError("cannot read config file '" + path + "'");
   } catch (const YAML::Exception& e) {
     throw ParamError("config file '" + path + "' is not valid YAML: " + e.what());
   }
-  if (root.IsNull()) return;
+  if (docs.size() > 1) {
+    throw ParamError("config file '" + path + "' holds " + std::to_string(docs.size()) + " YAML documents; give one");
+  }
+  if (docs.empty() || docs[0].IsNull()) return;
+  const YAML::Node& root = docs[0];
   if (!root.IsMap()) throw ParamError("config file '" + path + "' must be a mapping of KEY: VALUE");
+  std::map<std::string, bool> seen;
   for (const auto& kv : root) {
+    if (!kv.first.IsScalar()) throw ParamError("config '" + path + "': keys must be parameter names");
     const std::string key = kv.first.as<std::string>();
+    if (seen[key]) throw ParamError("config '" + path + "': key '" + key + "' appears twice");
+    seen[key] = true;
     const YAML::Node& v = kv.second;
     std::string text;
     if (v.IsSequence()) {
@@ -228,23 +247,28 @@ nlohmann::json ParamSet::toJson() const {
 }
 
 void ParamSet::print(std::ostream& os) const {
-  os << std::left << std::setw(18) << "key" << std::setw(26) << "default" << std::setw(12) << "unit"
+  // Columns as wide as their widest entry, two spaces apart.
+  size_t wk = 3, wd = 7, wu = 4;
+  auto defaultOf = [](const ParamSpec& s) {
+    return s.kind == ParamSpec::Kind::kNumber || s.kind == ParamSpec::Kind::kVector ? joined(s.number_default)
+                                                                                    : s.text_default;
+  };
+  for (const auto& s : specs_) {
+    wk = std::max(wk, s.key.size());
+    wd = std::max(wd, defaultOf(s).size());
+    wu = std::max(wu, s.unit.size());
+  }
+  os << std::left << std::setw(wk + 2) << "key" << std::setw(wd + 2) << "default" << std::setw(wu + 2) << "unit"
      << "meaning\n";
   for (const auto& s : specs_) {
-    std::string def;
-    if (s.kind == ParamSpec::Kind::kNumber || s.kind == ParamSpec::Kind::kVector) {
-      def = joined(s.number_default);
-    } else {
-      def = s.text_default;
-    }
     std::string meaning = s.meaning;
     if (s.kind == ParamSpec::Kind::kChoice) {
       std::string list;
       for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
       meaning += " (" + list + ")";
     }
-    os << std::left << std::setw(18) << s.key << std::setw(26) << def << std::setw(12) << (s.unit.empty() ? "-" : s.unit)
-       << meaning << "\n";
+    os << std::left << std::setw(wk + 2) << s.key << std::setw(wd + 2) << defaultOf(s) << std::setw(wu + 2)
+       << (s.unit.empty() ? "-" : s.unit) << meaning << "\n";
   }
 }
 

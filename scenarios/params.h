@@ -21,6 +21,10 @@ class ParamError : public std::invalid_argument {
   using std::invalid_argument::invalid_argument;
 };
 
+// Parses one number in decimal notation (nan and inf included, so that callers can say "must be
+// finite"); the whole token must be consumed. False for anything else, hexadecimal included.
+bool parseNumber(const std::string& token, double& out);
+
 struct ParamSpec {
   enum class Kind { kNumber, kVector, kChoice, kText };
   std::string key;

@@ -33,6 +33,7 @@ class Polar2rAdaptive final : public Scenario {
     return i;
   }
 
+  // The unknown payload (plant only), the Slotine-Li gains, the initial estimates and the excitation.
   std::vector<ParamSpec> params() const override {
     return {
         ParamSpec::number("m_p", 2, "kg", "payload mass (plant only: unknown to the controller)").positive(),
@@ -70,10 +71,12 @@ class Polar2rAdaptive final : public Scenario {
                                                                  {1, 0.7, 1.9, 0.2}, {1, 0.35, 4.3, 0}})
                        : std::make_shared<core::SinusoidReference>(Vector2d(0, 0.3), std::vector<Term>{{0, 1.5, 1.0, 0}});
 
-    // Known geometry of the controller's own model: a2 = the tip's distance from joint 2.
-    const int tip = mj_name2id(s.controller_model, mjOBJ_SITE, "tip");
-    if (tip < 0) throw core::ModelError("the controller model has no site 'tip' (DH frame 2)");
-    a2_ = Eigen::Map<const Eigen::Vector3d>(s.controller_model->site_pos + 3 * tip).norm();
+    // Known geometry of the controller's own model: a2 = the tip's distance from joint 2 (a site in
+    // the MJCF, a body in the URDF twin).
+    const mjModel* cm = s.controller_model;
+    const int site = mj_name2id(cm, mjOBJ_SITE, "tip"), body = mj_name2id(cm, mjOBJ_BODY, "tip");
+    if (site < 0 && body < 0) throw core::ModelError("the controller model has no site or body 'tip' (DH frame 2)");
+    a2_ = Eigen::Map<const Eigen::Vector3d>(site >= 0 ? cm->site_pos + 3 * site : cm->body_pos + 3 * body).norm();
     truth_.a2 = a2_;
     const double g0 = Eigen::Map<const Eigen::Vector3d>(s.controller_model->opt.gravity).norm();
     truth_.g0 = g0;
@@ -89,7 +92,13 @@ class Polar2rAdaptive final : public Scenario {
     plan.controller = controllers::makeController("slotine_li", c);
     plan.traced = {"tip"};
     plan.derived = {{"V", "J", [this](const Run& r) { return lyapunov(r); }},
-                    {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }}};
+                    {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }},
+                    {"V_residual", "J", [this](const Run& r) {
+                       auto a = lyapunov(r);
+                       const auto b = lyapunovIdentity(r);
+                       for (size_t k = 0; k < a.size(); ++k) a[k] -= b[k];
+                       return a;
+                     }}};
     for (int k = 0; k < 4; ++k) {
       const double rk = rho_[k];
       plan.derived.push_back(closedFormColumn("rho" + std::to_string(k + 1), "", [rk](double, int) { return rk; }));
@@ -165,7 +174,6 @@ class Polar2rAdaptive final : public Scenario {
   }
 
   Visuals visuals(const Run&) const override {
-    using S = PlotSeries::Style;
     Visuals v;
     v.trace = "tip";
     v.trace_window_s = 3;
@@ -174,14 +182,14 @@ class Polar2rAdaptive final : public Scenario {
     v.frame_points = {Eigen::Vector3d(-0.7, -0.7, 0), Eigen::Vector3d(0.7, 0.7, 1.1)};
     v.plots = {
         {"tracking_error.png", "Tracking error (seed 003 ex. 3)", "e [rad]",
-         {{"e_1", "e_q1", S::kMeasured, 0}, {"e_2", "e_q2", S::kMeasured, 1}}},
-        {"estimates.png", "Estimates rho_hat against the true rho", "rho",
-         {{"rho1_hat", "rho1_hat", S::kMeasured, 0}, {"rho2_hat", "rho2_hat", S::kMeasured, 1},
-          {"rho3_hat", "rho3_hat", S::kMeasured, 2}, {"rho4_hat", "rho4_hat", S::kMeasured, 3},
-          {"rho1", "rho1", S::kDesired, 0}, {"rho2", "rho2", S::kDesired, 1},
-          {"rho3", "rho3", S::kDesired, 2}, {"rho4", "rho4", S::kDesired, 3}}},
-        {"lyapunov.png", "Lyapunov function", "V [J]",
-         {{"V", "V", S::kMeasured, 0}, {"V(0) - int W", "V_identity", S::kClosedForm, 1}}, "t [s]", true},
+         {{"e_1", "e_q1", kMeasured, 0}, {"e_2", "e_q2", kMeasured, 1}}},
+        {"estimates.png", "Estimates rho_hat against the true rho", "rho [kg m^2 (1-3), kg (4)]",
+         {{"rho1_hat", "rho1_hat", kMeasured, 0}, {"rho2_hat", "rho2_hat", kMeasured, 1},
+          {"rho3_hat", "rho3_hat", kMeasured, 2}, {"rho4_hat", "rho4_hat", kMeasured, 3},
+          {"rho1", "rho1", kDesired, 0}, {"rho2", "rho2", kDesired, 1},
+          {"rho3", "rho3", kDesired, 2}, {"rho4", "rho4", kDesired, 3}}},
+        {"lyapunov.png", "Lyapunov function V and the residual of V(t) = V(0) - int W (log scale)", "V [J]",
+         {{"V", "V", kMeasured, 0}, {"|V - (V(0) - int W)|: quadrature error", "V_residual", kMeasured, 3}}, "t [s]", true},
     };
     return v;
   }

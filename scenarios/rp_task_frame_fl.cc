@@ -22,12 +22,12 @@ class RpTaskFrameFL final : public Scenario {
  public:
   ScenarioInfo info() const override {
     return {"rp_task_frame_fl", "000 ex. 2", "RP planar, horizontal plane", "models/rp_planar.xml", "plant",
-            "RP robot (seed 000 ex. 2) tracking a linear rest-to-rest path from Pi to Pf in T seconds under task-frame\n"
-            "feedback linearization: the tangential and normal errors obey e'' + kd e' + kp e = 0, decoupled. Checks\n"
-            "compare u(0), p(T/2) and the whole error history with the closed-form solution of those equations.",
+            "RP robot tracking a linear rest-to-rest path from Pi to Pf in T seconds under task-frame feedback\n"
+            "linearization: the tangential and normal errors obey e'' + kd e' + kp e = 0, decoupled, in closed form.",
             3.0, 1e-3, {0, 2}, {0, 0}};
   }
 
+  // The exercise's data: path and timing law, the task-frame gains of eq. (6), the RP dynamic parameters.
   std::vector<ParamSpec> params() const override {
     return {
         ParamSpec::vector("Pi", {2, 3}, "m", "path start point"),
@@ -152,7 +152,6 @@ class RpTaskFrameFL final : public Scenario {
   }
 
   Visuals visuals(const Run&) const override {
-    using S = PlotSeries::Style;
     Visuals v;
     const Eigen::Vector3d a(Pi_[0], Pi_[1], 0), b(Pf_[0], Pf_[1], 0);
     v.lines = {{{a, b}}};
@@ -162,16 +161,16 @@ class RpTaskFrameFL final : public Scenario {
     v.frame_points = {a, b, Eigen::Vector3d::Zero()};
     v.view = View::kTopDown;
     v.plots = {
-        {"task_error.png", "Task-frame errors (seed 000 Fig. 4 left)", "error [m]",
-         {{"e_t", "e_t", S::kMeasured, 0}, {"e_n", "e_n", S::kMeasured, 1},
-          {"e_t closed form", "e_t_cf", S::kClosedForm, 0}, {"e_n closed form", "e_n_cf", S::kClosedForm, 1}}},
-        {"cartesian_error.png", "Cartesian errors (Fig. 4 centre)", "error [m]",
-         {{"e_x", "e_x", S::kMeasured, 0}, {"e_y", "e_y", S::kMeasured, 1}}},
-        {"position.png", "End-effector position (Fig. 4 right)", "position [m]",
-         {{"p_x", "ee_x", S::kMeasured, 0}, {"p_y", "ee_y", S::kMeasured, 1},
-          {"p_d,x", "pd_x", S::kDesired, 0}, {"p_d,y", "pd_y", S::kDesired, 1}}},
+        {"task_error.png", "Task-frame errors (as seed 000 Figs. 4 and 5, left)", "error [m]",
+         {{"e_t", "e_t", kMeasured, 0}, {"e_n", "e_n", kMeasured, 1},
+          {"e_t closed form", "e_t_cf", kClosedForm, 0}, {"e_n closed form", "e_n_cf", kClosedForm, 1}}},
+        {"cartesian_error.png", "Cartesian errors (as Figs. 4 and 5, centre)", "error [m]",
+         {{"e_x", "e_x", kMeasured, 0}, {"e_y", "e_y", kMeasured, 1}}},
+        {"position.png", "End-effector position (as Figs. 4 and 5, right)", "position [m]",
+         {{"p_x", "ee_x", kMeasured, 0}, {"p_y", "ee_y", kMeasured, 1},
+          {"p_d,x", "pd_x", kDesired, 0}, {"p_d,y", "pd_y", kDesired, 1}}},
         {"command.png", "Generalized force u = (tau, F)", "tau [N m], F [N]",
-         {{"tau", "u_q1", S::kMeasured, 0}, {"F", "u_q2", S::kMeasured, 1}}},
+         {{"tau", "u_q1", kMeasured, 0}, {"F", "u_q2", kMeasured, 1}}},
     };
     return v;
   }

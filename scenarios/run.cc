@@ -93,7 +93,7 @@ const Run* Run::refined(int level) const {
 }
 
 Run::Tolerance Run::tolerance(const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol) const {
-  if (exact()) return {exact_tol, "RK4, continuous control: exact to round-off"};
+  if (exact()) return {exact_tol, "RK4 with continuous control: no discretization allowance"};
   const Run* r1 = refined(1);
   const Run* r2 = refined(2);
   if (!r1 || !r2 || !r1->completed() || !r2->completed()) {

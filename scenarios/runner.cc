@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "core/errors.h"
 #include "core/model_terms.h"
@@ -10,6 +11,8 @@
 namespace robosim::scenarios {
 
 namespace {
+
+constexpr double kMaxSteps = 1e7;  // per run, all trials: a few GB of log at most
 
 sim::Integrator integratorFrom(const std::string& s) { return s == "euler" ? sim::Integrator::kEuler : sim::Integrator::kRK4; }
 sim::ControlTiming timingFrom(const std::string& s) {
@@ -119,6 +122,17 @@ void Runner::prepare() {
                            std::to_string(plant->nv) + ", but this scenario's q0, qd0 have " +
                            std::to_string(q0_.size()) + " and " + std::to_string(qd0_.size()) + " entries");
   }
+  for (int j = 0; j < plant->njnt; ++j) {
+    const int type = plant->jnt_type[j];
+    if (!plant->jnt_limited[j] || (type != mjJNT_HINGE && type != mjJNT_SLIDE)) continue;
+    const double q = q0_[plant->jnt_qposadr[j]], lo = plant->jnt_range[2 * j], hi = plant->jnt_range[2 * j + 1];
+    if (q < lo || q > hi) {
+      char msg[256];
+      std::snprintf(msg, sizeof(msg), "q0 puts joint '%s' at %g, outside its range [%g, %g] in '%s'",
+                    jointColumn(plant, j).c_str(), q, lo, hi, model.c_str());
+      throw ParamError(msg);
+    }
+  }
   const std::vector<Binding> bindings = scenario_->bindings(p);
   applyBindings(run_->plant_.get(), bindings, p, true);
   if (run_->controller_model_) applyBindings(run_->controller_model_.get(), bindings, p, false);
@@ -126,6 +140,21 @@ void Runner::prepare() {
   plan_ = scenario_->plan(setup);
   run_->trials_ = plan_.trials;
   if (plan_.trials < 1) throw std::invalid_argument("a scenario needs at least one trial");
+  // The cost limit: the log keeps every step in memory (tens of bytes a column).
+  const double total_steps = plan_.trials * std::round(duration_s_ / s.dt_s);
+  if (refine_level_ == 0 && total_steps > kMaxSteps) {
+    char msg[256];
+    std::snprintf(msg, sizeof(msg),
+                  "the run would take %.4g steps (trials x duration / dt), above the limit of %.0e: raise --dt or "
+                  "lower --duration",
+                  total_steps, kMaxSteps);
+    throw ParamError(msg);
+  }
+  if (s.timing == sim::ControlTiming::kSampled && s.control_period_s > duration_s_ * std::ldexp(1.0, -refine_level_)) {
+    char msg[160];
+    std::snprintf(msg, sizeof(msg), "control_period (%g s) exceeds --duration (%g s)", period, duration_s_);
+    throw ParamError(msg);
+  }
   if (!plan_.controller) {  // a static scenario: one logged row, the plant at q0
     run_->trials_ = 1;
     buildLog();
@@ -277,8 +306,34 @@ void Runner::appendDerived() {
 }
 
 void Runner::evaluate(Report& report) {
-  if (!run_->completed()) return;
+  noteJointLimits(report);
+  if (!run_->completed() && !scenario_->evaluatesFailedRuns()) return;
   scenario_->evaluate(*run_, report);
+}
+
+// A joint that reaches its range's end meets MuJoCo's limit constraint, a force no closed form of
+// the exercises has: say so, with the first time it happens.
+void Runner::noteJointLimits(Report& report) const {
+  const mjModel* m = run_->plant();
+  const sim::Recorder& log = run_->log_;
+  for (int j = 0; j < m->njnt; ++j) {
+    const int type = m->jnt_type[j];
+    if (!m->jnt_limited[j] || (type != mjJNT_HINGE && type != mjJNT_SLIDE)) continue;
+    const double lo = m->jnt_range[2 * j], hi = m->jnt_range[2 * j + 1], margin = 1e-6 * (hi - lo);
+    const size_t c = log.column(run_->q_columns_[m->jnt_qposadr[j]]);
+    for (size_t r = 0; r < log.rows(); ++r) {
+      const double q = log.at(r, c);
+      if (q <= lo + margin || q >= hi - margin) {
+        char msg[256];
+        std::snprintf(msg, sizeof(msg),
+                      "joint '%s' reaches the end of its range [%g, %g] at t = %g s (trial %d): from there a limit "
+                      "force acts that the exercise's closed forms do not include",
+                      jointColumn(m, j).c_str(), lo, hi, log.at(r, 0), static_cast<int>(log.at(r, 1)));
+        report.note(msg);
+        break;
+      }
+    }
+  }
 }
 
 Visuals Runner::visuals() const { return scenario_->visuals(*run_); }
@@ -286,7 +341,7 @@ Visuals Runner::visuals() const { return scenario_->visuals(*run_); }
 std::unique_ptr<Run> Runner::refinedRun(int level) const {
   // A fresh scenario instance: the one being evaluated keeps its state untouched.
   const double steps = duration_s_ / (dt_s_ * std::ldexp(1.0, -(refine_level_ + level))) * plan_.trials;
-  if (steps > 5e7) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
+  if (steps > kMaxSteps) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
   Runner r(factory_, *params_, duration_s_, dt_s_, refine_level_ + level);
   r.prepare();
   r.simulate();
@@ -311,7 +366,7 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   if (!run.empty()) {
     const Row last = run.last();
     f["t"] = last.t();
-    if (run.trials() > 1) f["trial"] = last.trial() + 1;
+    f["trial"] = last.trial() + 1;
     f["q"] = nlohmann::json::array();
     f["qd"] = nlohmann::json::array();
     for (const auto& c : run.qColumns()) f["q"].push_back(last[c]);
@@ -322,6 +377,7 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   s["checks"] = nlohmann::json::array();
   for (const Check& c : report.checks()) s["checks"].push_back(c.toJson());
   s["counts"] = {{"passed", report.passed()}, {"failed", report.failed()}, {"skipped", report.skipped()}};
+  s["notes"] = report.notes();
   s["units"] = run.units();
   return s;
 }

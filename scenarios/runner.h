@@ -47,6 +47,7 @@ class Runner {
 
  private:
   void buildLog();
+  void noteJointLimits(Report& report) const;
   void appendDerived();
   std::unique_ptr<Run> refinedRun(int level) const;
 

@@ -89,8 +89,10 @@ class Scenario {
   // the runs at dt/2, dt/4 that measure discretization errors). Throws ParamError,
   // core::ConfigError, core::ModelError or core::TrajectoryError for bad input (exit code 2).
   virtual Plan plan(const Setup& setup) = 0;
-  // The named values and checks of the completed run.
+  // The named values and checks of the completed run (of a failed one too if the next says so:
+  // run.completed() tells which).
   virtual void evaluate(const Run& run, Report& report) = 0;
+  virtual bool evaluatesFailedRuns() const { return false; }
   virtual Visuals visuals(const Run& run) const = 0;
 };
 

@@ -36,6 +36,11 @@ struct PlotSeries {
   std::vector<double> x, y;
 };
 
+// The styles by name, for short plot declarations.
+constexpr PlotSeries::Style kMeasured = PlotSeries::Style::kMeasured;
+constexpr PlotSeries::Style kDesired = PlotSeries::Style::kDesired;
+constexpr PlotSeries::Style kClosedForm = PlotSeries::Style::kClosedForm;
+
 struct PlotRequest {
   std::string file;    // under plots/, e.g. "task_error.png"
   std::string title;
@@ -49,6 +54,7 @@ struct Visuals {
   std::vector<Line> lines;
   std::string trace;  // a traced plant frame (Plan::traced): its path is drawn in red
   double trace_window_s = 0;  // > 0: only the last trace_window_s of the path (a fast, repetitive motion)
+  std::vector<std::string> keep_in_view;  // traced plant frames whose paths the camera keeps in view
   // Columns (x, y, z; "" = 0) of a moving marker, e.g. the reference point p_d(t).
   std::array<std::string, 3> marker_columns;
   std::vector<HudItem> hud;

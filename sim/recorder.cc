@@ -1,5 +1,6 @@
 #include "sim/recorder.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -62,7 +63,9 @@ void Recorder::writeCsv(const std::string& path) const {
   char buf[32];
   for (size_t r = 0; r < rows(); ++r) {
     for (size_t c = 0; c < columns_.size(); ++c) {
-      std::snprintf(buf, sizeof(buf), "%.17g", at(r, c));
+      const double v = at(r, c);
+      if (std::isnan(v)) std::snprintf(buf, sizeof(buf), "nan");  // not "-nan"
+      else std::snprintf(buf, sizeof(buf), "%.17g", v);
       f << (c ? "," : "") << buf;
     }
     f << "\n";

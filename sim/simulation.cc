@@ -163,10 +163,6 @@ void Simulation::runController(double t) {
     failure_ = "non-finite state derivative";
     failure_detail_ = "controller '" + controller_.name() + "' produced a non-finite state derivative at t = " + num(t) + " s";
   }
-  if (failure_) {
-    out_.command.value.setZero();
-    out_.state_dot.setZero();
-  }
 }
 
 void Simulation::actuate() {

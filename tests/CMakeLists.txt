@@ -18,6 +18,7 @@ target_include_directories(robosim_test_alloc PRIVATE ${CMAKE_SOURCE_DIR})
 robosim_test(model_terms_test core/model_terms_test.cc robosim_sim robosim_reference robosim_test_alloc)
 robosim_test(trajectory_test core/trajectory_test.cc robosim_core)
 robosim_test(joint_references_test core/joint_references_test.cc robosim_core)
+robosim_test(readme_example_test core/readme_example_test.cc robosim_sim)
 
 robosim_test(model_loader_test sim/model_loader_test.cc robosim_sim)
 robosim_test(simulation_test sim/simulation_test.cc robosim_sim robosim_reference Threads::Threads)

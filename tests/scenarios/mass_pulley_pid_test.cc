@@ -47,11 +47,30 @@ TEST_P(Variants, ChecksPass) {
   EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
 }
 INSTANTIATE_TEST_SUITE_P(Settings, Variants,
-                         ::testing::Values("--set KP=5", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
+                         ::testing::Values("--set KP=5 --duration 2000 --dt 0.002", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
                                            "--set B=4 --set M=2 --set theta_d=-0.3", "--set g0=1.62",
                                            "--set integrator=euler", "--set timing=sampled --set control_period=0.01",
                                            "--set q0=0.2,0.2 --set qd0=-1,-1"),
                          [](const auto& info) { return "v" + std::to_string(info.index); });
+
+TEST(MassPulleyPid, ADivergingRunStillSaysUnstable) {
+  const std::string dir = freshDir(test::testName());
+  const test::Result r = run("--quiet --render none --set KP=-60 --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "simulation_failed");
+  EXPECT_FALSE(s["values"]["stable"].get<bool>());
+  ASSERT_EQ(s["checks"].size(), 1u);
+  EXPECT_TRUE(s["checks"][0]["pass"].get<bool>()) << "Routh and the response agree: unstable";
+}
+
+TEST(MassPulleyPid, AShortRunDoesNotClaimTheSteadyState) {
+  const std::string dir = freshDir(test::testName());
+  EXPECT_EQ(run("--check --quiet --render none --duration 2 --out " + dir).code, 1);
+  for (const auto& c : readSummary(dir)["checks"]) {
+    if (c["name"] == "theta_to_theta_d") EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
+  }
+}
 
 TEST(MassPulleyPid, RefusesAnInconsistentRigidCableStart) {
   const test::Result r = run("--quiet --render none --set q0=0,0.1 --out " + freshDir(test::testName()));

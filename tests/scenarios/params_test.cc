@@ -38,6 +38,7 @@ TEST(Params, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_NE(errorOf(p, "m2=abc").find("'abc' is not a number"), std::string::npos);
   EXPECT_NE(errorOf(p, "m2=nan").find("must be finite"), std::string::npos);
   EXPECT_NE(errorOf(p, "m2=inf").find("must be finite"), std::string::npos);
+  EXPECT_NE(errorOf(p, "m2=0x10").find("'0x10' is not a number"), std::string::npos) << "decimal notation only";
   EXPECT_NE(errorOf(p, "q0=1,2,3").find("needs 2 numbers"), std::string::npos);
   EXPECT_NE(errorOf(p, "q0=").find("needs 2 numbers"), std::string::npos);
   EXPECT_NE(errorOf(p, "m2=-1").find("must be > 0"), std::string::npos);
@@ -64,6 +65,31 @@ TEST(Params, YamlConfig) {
   std::ofstream(path) << "q0: [1, 2\n";
   EXPECT_THROW(make().loadYaml(path), ParamError);
   EXPECT_THROW(make().loadYaml(path + ".missing"), ParamError);
+}
+
+std::string yamlError(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/robosim_params.yaml";
+  std::ofstream(path) << text;
+  ParamSet p = make();
+  try {
+    p.loadYaml(path);
+  } catch (const ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Params, YamlDuplicatesDocumentsAndFolders) {
+  EXPECT_NE(yamlError("m2: 3\nm2: 4\n").find("key 'm2' appears twice"), std::string::npos);
+  EXPECT_NE(yamlError("m2: 3\n---\nm2: 4\n").find("2 YAML documents"), std::string::npos);
+  EXPECT_EQ(yamlError("m2: 3\nq0: [1, 2]\n"), "");
+  ParamSet p = make();
+  try {
+    p.loadYaml(::testing::TempDir());
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("it is a folder"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -32,7 +32,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "--set model=models/rp_planar.urdf", "--set m2=3 --set dc2=1 --set I1=5 --set I2=1",
                       "--set controller_model=models/rp_planar.urdf --set m2=12",
                       "--set integrator=euler", "--set timing=sampled --set control_period=0.002",
-                      "--dt 0.0007 --duration 2.5"),
+                      "--dt 0.0007 --duration 2.45"),
     [](const auto& info) { return "v" + std::to_string(info.index); });
 
 TEST(RpTaskFrameFL, SeedValuesAndAnIndependentU0) {
@@ -55,6 +55,7 @@ TEST(RpTaskFrameFL, AShortRunListsTheChecksItSkippedAndFailsCheck) {
   EXPECT_EQ(r.code, 1) << "a check the defaults evaluate was skipped\n" << r.output;
   const auto s = readSummary(dir);
   EXPECT_EQ(s["counts"]["skipped"], 1);
+  EXPECT_EQ(s["status"], "checks_failed") << "an unverified run is not ok";
   for (const auto& c : s["checks"]) {
     if (c["name"] == "p_half") {
       EXPECT_TRUE(c["skipped"].get<bool>());
@@ -87,10 +88,33 @@ TEST(RpTaskFrameFL, ParametersReachTheControllerModelAndAWrongOneFailsHonestly) 
   EXPECT_GT(s["counts"]["failed"].get<int>(), 0);
 }
 
-TEST(RpTaskFrameFL, SingularityIsExitThreeWithLogsKept) {
-  // Starting on axis 1 (q2 = 0) the task Jacobian is singular at once.
+TEST(RpTaskFrameFL, AJointLimitIsNotedAndTheChecksFailHonestly) {
+  // A path through the origin drives the prismatic joint onto its lower limit (0.1 m).
   const std::string dir = freshDir(test::testName());
-  const test::Result r = run("--quiet --render png --width 320 --height 240 --set q0=0,0 --out " + dir);
+  const test::Result r = run("--check --quiet --render none --set Pi=1,1 --set Pf=-1,-1 --set q0=0.785398,1.414214 "
+                             "--set timing_law=quintic --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "checks_failed");
+  ASSERT_EQ(s["notes"].size(), 1u);
+  EXPECT_NE(s["notes"][0].get<std::string>().find("joint 'q2' reaches the end of its range"), std::string::npos);
+}
+
+TEST(RpTaskFrameFL, SingularityIsExitThreeWithLogsKept) {
+  // Starting on axis 1 (q2 = 0) the task Jacobian is singular at once; the model's range keeps
+  // q2 >= 0.1 m, so the test takes a copy without it.
+  const std::string dir = freshDir(test::testName());
+  const std::string unlimited = ::testing::TempDir() + "/rp_unlimited.xml";
+  {
+    std::ifstream in(std::string(ROBOSIM_SOURCE_DIR) + "/models/rp_planar.xml");
+    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string range = "range=\"0.1 8\"";
+    ASSERT_NE(xml.find(range), std::string::npos);
+    xml.replace(xml.find(range), range.size(), "");
+    std::ofstream(unlimited) << xml;
+  }
+  const test::Result r = run("--quiet --render png --width 320 --height 240 --set q0=0,0 --set model=" + unlimited +
+                             " --out " + dir);
   EXPECT_EQ(r.code, 3) << r.output;
   EXPECT_NE(r.output.find("singular"), std::string::npos) << r.output;
   const auto s = readSummary(dir);
@@ -144,7 +168,9 @@ INSTANTIATE_TEST_SUITE_P(Cases, BadInputs,
                                            BadInput{"infeasible_speed", "--set V=1", "cruise speed V=1 m/s is too low"},
                                            BadInput{"same_points", "--set Pf=2,3", "zero length"},
                                            BadInput{"prismatic_first", "--set model=models/polar2r.xml",
-                                                    "joint 'q2' is not a slide"}),
+                                                    "joint 'q2' is not a slide"},
+                                           BadInput{"outside_range", "--set q0=0,-2",
+                                                    "q0 puts joint 'q2' at -2, outside its range [0.1, 8]"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -130,7 +130,7 @@ TEST(Runner, ToleranceOfAnEulerRunFromItsMeasuredOrder) {
 TEST(Runner, BadInputIsRefusedBeforeAnythingRuns) {
   Tiny probe;
   ParamSet p = makeParamSet(probe);
-  p.setAssignment("model=models/rp_planar.xml");
+  p.setAssignment("model=models/polar2r.xml");
   Runner runner(makeTiny, p, 0.5, 1e-3);
   try {
     runner.prepare();

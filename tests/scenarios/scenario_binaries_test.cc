@@ -142,10 +142,22 @@ INSTANTIATE_TEST_SUITE_P(
                           BadInput{"period_not_multiple", "--set timing=sampled --set control_period=0.0025",
                                    "must be a whole multiple of dt"},
                           BadInput{"bad_integrator", "--set integrator=leapfrog", "is not one of rk4, euler"},
-                          BadInput{"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"})),
+                          BadInput{"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"},
+                          BadInput{"nan_duration", "--duration nan", "--duration must be a finite number > 0 s"},
+                          BadInput{"hex_dt", "--dt 0x10", "--dt must be a number of seconds"},
+                          BadInput{"fractional_steps", "--duration 1.0005", "must be a whole multiple of --dt"},
+                          BadInput{"too_many_steps", "--duration 20000", "above the limit of 1e+07"},
+                          BadInput{"too_many_frames", "--render mp4 --duration 600 --fps 240", "frames"},
+                          BadInput{"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"})),
     [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
 
 INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
+
+TEST(Scenarios, AnEmptyOutIsRefused) {
+  const test::Result r = runBinary("mass_pulley_pid", "--quiet --render none --out ''");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out must name a folder"), std::string::npos) << r.output;
+}
 
 TEST(Scenarios, UnwritableOutIsExitTwo) {
   const fs::path base = freshDir("unwritable");
