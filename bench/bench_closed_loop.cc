@@ -164,6 +164,14 @@ int main(int argc, char** argv) {
   bool quick = false, steps_only = false, video_only = false, costs_only = false;
   std::string only;  // --controller NAME: that controller alone
   for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf(
+          "usage: bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only] [--controller NAME]\n"
+          "Closed loop against bare mj_step for every registered controller (Euler, RK4), the cost of one\n"
+          "compute() and one observation, and render / render + MP4 frame rates. Takes about 2 minutes;\n"
+          "run it on an otherwise idle machine.\n");
+      return 0;
+    }
     if (std::strcmp(argv[i], "--controller") == 0 && i + 1 < argc) only = argv[++i];
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
     steps_only = steps_only || std::strcmp(argv[i], "--steps-only") == 0;

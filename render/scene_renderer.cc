@@ -9,7 +9,7 @@ namespace robosim::render {
 
 namespace {
 constexpr int kMaxGeoms = 6000;
-constexpr int kMaxLineSegments = 150;  // per polyline; longer ones are subsampled (capsules are costly in llvmpipe)
+constexpr int kMaxLineSegments = 60;  // per polyline; longer ones are subsampled (each geom costs ~0.5 ms in llvmpipe)
 }  // namespace
 
 SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
