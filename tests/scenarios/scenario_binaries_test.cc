@@ -108,16 +108,19 @@ struct BadInput {
 
 class BadInputs : public ::testing::TestWithParam<std::tuple<std::string, BadInput>> {};
 
-std::string brokenXml() {
-  const std::string path = ::testing::TempDir() + "/robosim_broken.xml";
-  std::ofstream(path) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
-  return path;
-}
-
+// "{broken}" in a case's arguments stands for a malformed model file, written by the test itself
+// (test processes run in parallel: each writes its own).
 TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   const auto& [scenario, bad] = GetParam();
   const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
-  const test::Result r = runBinary(scenario, bad.args + " --out " + dir);
+  std::string args = bad.args;
+  const auto at = args.find("{broken}");
+  if (at != std::string::npos) {
+    const std::string path = ::testing::TempDir() + "/robosim_broken_" + scenario + ".xml";
+    std::ofstream(path) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
+    args.replace(at, 8, path);
+  }
+  const test::Result r = runBinary(scenario, args + " --out " + dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(bad.message), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << "crashed: " << r.output;
@@ -129,7 +132,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Combine(
         ::testing::ValuesIn(names()),
         ::testing::Values(BadInput{"missing_model", "--set model=models/nope.xml", "model file not found: 'models/nope.xml'"},
-                          BadInput{"malformed_xml", "--set model=" + brokenXml(), "Line number=3"},
+                          BadInput{"malformed_xml", "--set model={broken}", "Line number=3"},
                           BadInput{"wrong_robot", "--set model=models/spatial4r.xml", "has nq = 4"},
                           BadInput{"unknown_key", "--set kp=3", "unknown parameter 'kp'; valid keys:"},
                           BadInput{"non_numeric", "--set q0=fast,0", "'fast' is not a number"},
