@@ -17,6 +17,18 @@ using test::readSummary;
 
 test::Result run(const std::string& args) { return test::runBinary("rp_task_frame_fl", args); }
 
+// A copy of models/rp_planar.xml with one piece of text replaced, under the test temp dir.
+std::string modifiedModel(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(std::string(ROBOSIM_SOURCE_DIR) + "/models/rp_planar.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto at = xml.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) xml.replace(at, from.size(), to);
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << xml;
+  return path;
+}
+
 class Variants : public ::testing::TestWithParam<const char*> {};
 TEST_P(Variants, ChecksPass) {
   const std::string dir = freshDir(test::testName());
@@ -74,13 +86,7 @@ TEST(RpTaskFrameFL, ParametersReachTheControllerModelAndAWrongOneFailsHonestly) 
   EXPECT_EQ(run("--check --quiet --render none --set controller_model=models/rp_planar.urdf --set m2=12 --out " + dir).code, 0);
   // A controller model whose end effector sits 5 cm off (a geometry no parameter binds): the
   // closed form no longer holds, and the summary says so.
-  const std::string wrong = ::testing::TempDir() + "/rp_offset_ee.xml";
-  std::ifstream in(std::string(ROBOSIM_SOURCE_DIR) + "/models/rp_planar.xml");
-  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::string from = "<site name=\"ee\" pos=\"0 0 0\"";
-  ASSERT_NE(xml.find(from), std::string::npos);
-  xml.replace(xml.find(from), from.size(), "<site name=\"ee\" pos=\"0.05 0 0\"");
-  std::ofstream(wrong) << xml;
+  const std::string wrong = modifiedModel("rp_offset_ee.xml", "<site name=\"ee\" pos=\"0 0 0\"", "<site name=\"ee\" pos=\"0.05 0 0\"");
   const test::Result r = run("--check --quiet --render none --set controller_model=" + wrong + " --out " + dir);
   EXPECT_EQ(r.code, 1) << r.output;
   const auto s = readSummary(dir);
@@ -104,15 +110,7 @@ TEST(RpTaskFrameFL, SingularityIsExitThreeWithLogsKept) {
   // Starting on axis 1 (q2 = 0) the task Jacobian is singular at once; the model's range keeps
   // q2 >= 0.1 m, so the test takes a copy without it.
   const std::string dir = freshDir(test::testName());
-  const std::string unlimited = ::testing::TempDir() + "/rp_unlimited.xml";
-  {
-    std::ifstream in(std::string(ROBOSIM_SOURCE_DIR) + "/models/rp_planar.xml");
-    std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string range = "range=\"0.1 8\"";
-    ASSERT_NE(xml.find(range), std::string::npos);
-    xml.replace(xml.find(range), range.size(), "");
-    std::ofstream(unlimited) << xml;
-  }
+  const std::string unlimited = modifiedModel("rp_unlimited.xml", "range=\"0.1 8\"", "");
   const test::Result r = run("--quiet --render png --width 320 --height 240 --set q0=0,0 --set model=" + unlimited +
                              " --out " + dir);
   EXPECT_EQ(r.code, 3) << r.output;
