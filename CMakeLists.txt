@@ -25,7 +25,9 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 # Warnings for our code only (third-party headers are included as SYSTEM by their targets).
 add_library(robosim_warnings INTERFACE)
-target_compile_options(robosim_warnings INTERFACE -Wall -Wextra)
+# Partial aggregate initialization (plot series, scenario info) is idiomatic here, so that one
+# -Wextra warning is off; everything else of -Wall -Wextra stays on.
+target_compile_options(robosim_warnings INTERFACE -Wall -Wextra -Wno-missing-field-initializers)
 
 # Model files are found relative to the working directory first, then to the source tree.
 add_compile_definitions(ROBOSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -49,7 +49,9 @@ TEST_P(Conformance, NameSizesFinitenessAndPassiveDofs) {
     ASSERT_EQ(x.command.value.size(), s.plant->nv);
     EXPECT_TRUE(x.command.value.allFinite());
     for (int i = 0; i < s.plant->nv; ++i) {
-      if (!s.sim->actuated()[i]) EXPECT_EQ(x.command.value[i], 0.0) << "command on passive dof " << i;
+      if (!s.sim->actuated()[i]) {
+        EXPECT_EQ(x.command.value[i], 0.0) << "command on passive dof " << i;
+      }
     }
     EXPECT_EQ(x.signals.size(), static_cast<Eigen::Index>(s.controller->signals().size()));
     EXPECT_EQ(x.state.size(), static_cast<Eigen::Index>(s.controller->state().size()));

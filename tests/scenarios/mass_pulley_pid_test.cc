@@ -68,7 +68,9 @@ TEST(MassPulleyPid, AShortRunDoesNotClaimTheSteadyState) {
   const std::string dir = freshDir(test::testName());
   EXPECT_EQ(run("--check --quiet --render none --duration 2 --out " + dir).code, 1);
   for (const auto& c : readSummary(dir)["checks"]) {
-    if (c["name"] == "theta_to_theta_d") EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
+    if (c["name"] == "theta_to_theta_d") {
+      EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
+    }
   }
 }
 

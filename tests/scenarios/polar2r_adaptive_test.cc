@@ -36,7 +36,9 @@ TEST(Polar2rAdaptive, ASingleSinusoidTracksButNeedNotIdentify) {
       EXPECT_TRUE(c["skipped"].get<bool>());
       EXPECT_FALSE(c["required"].get<bool>());
     }
-    if (c["name"] == "tracking_converges") EXPECT_TRUE(c["pass"].get<bool>());
+    if (c["name"] == "tracking_converges") {
+      EXPECT_TRUE(c["pass"].get<bool>());
+    }
   }
   EXPECT_TRUE(seen);
 }
