@@ -220,18 +220,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
       std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps + 1e-9))
                 << " frames at " << o.width << " x " << o.height << ")" << std::endl;
     }
-    // Each output on its own: one that cannot be written does not stop the others.
-    const scenarios::Visuals visuals = runner->visuals();
-    for (const auto& [png, mp4] : {std::pair<bool, bool>{false, ro.mp4}, std::pair<bool, bool>{ro.png, false}}) {
-      if (!png && !mp4) continue;
-      render::RunRenderOptions one = ro;
-      one.png = png;
-      one.mp4 = mp4;
-      try {
-        render::renderRun(run, visuals, info.name, one, out_dir.string(), written);
-      } catch (const std::exception& e) {
-        output_error += (output_error.empty() ? "" : "; ") + std::string("render: ") + e.what();
-      }
+    try {
+      render::renderRun(run, runner->visuals(), info.name, ro, out_dir.string(), written);
+    } catch (const std::exception& e) {
+      output_error = std::string("render: ") + e.what();
     }
   }
   const std::string sim_error = !run.completed() ? run.failure() : eval_error;

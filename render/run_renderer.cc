@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <stdexcept>
 
 #include "render/line_plot.h"
 #include "render/mp4_writer.h"
@@ -175,21 +177,35 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
                const RunRenderOptions& o, const std::string& dir, std::vector<std::string>& written) {
   if (run.empty()) return;
   const fs::path d(dir);
+  // Each output on its own, so that one that cannot be written does not cost the others; the
+  // errors are reported together at the end.
+  std::string errors;
+  auto attempt = [&errors](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      errors += (errors.empty() ? "" : "; ") + std::string(e.what());
+    }
+  };
   if (o.png || o.mp4) {
     Frames frames(run, v, caption, o.width, o.height);
     if (o.mp4) {
-      writeVideo(run, frames, o, (d / "rollout.mp4").string());
-      written.push_back("rollout.mp4");
+      attempt([&] {
+        writeVideo(run, frames, o, (d / "rollout.mp4").string());
+        written.push_back("rollout.mp4");
+      });
     }
     if (o.png) {
-      std::vector<unsigned char> rgb;
-      frames.draw(run.log().rows() - 1, rgb);
-      writePng((d / "final.png").string(), rgb, o.width, o.height);
-      written.push_back("final.png");
+      attempt([&] {
+        std::vector<unsigned char> rgb;
+        frames.draw(run.log().rows() - 1, rgb);
+        writePng((d / "final.png").string(), rgb, o.width, o.height);
+        written.push_back("final.png");
+      });
     }
   }
-  // Plots even when the picture failed (a full disk stops both; a blocked file only its own).
-  if (o.png) writePlots(run, v, d, written);
+  if (o.png) attempt([&] { writePlots(run, v, d, written); });
+  if (!errors.empty()) throw std::runtime_error(errors);
 }
 
 }  // namespace robosim::render

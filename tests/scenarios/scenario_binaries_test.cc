@@ -156,6 +156,20 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
 
+TEST(Scenarios, AnOutputThatCannotBeWrittenIsExitFourAndTheRestIsKept) {
+  // final.png is taken by a folder: the picture fails, the plots, log and summary are written.
+  const std::string dir = freshDir("blocked_png");
+  fs::create_directories(dir + "/final.png/keep");
+  const test::Result r = runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --out " + dir);
+  EXPECT_EQ(r.code, 4) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "output_failed");
+  EXPECT_NE(s["error"].get<std::string>().find("final.png"), std::string::npos) << s["error"];
+  EXPECT_EQ(s["counts"]["failed"], 0) << "the checks were still evaluated";
+  EXPECT_TRUE(fs::exists(dir + "/plots/theta.png"));
+  EXPECT_TRUE(fs::exists(dir + "/log.csv"));
+}
+
 TEST(Scenarios, AnEmptyOutIsRefused) {
   const test::Result r = runBinary("mass_pulley_pid", "--quiet --render none --out ''");
   EXPECT_EQ(r.code, 2) << r.output;
