@@ -96,25 +96,16 @@ void Report::compare(const Run& run, std::string name, const Eigen::VectorXd& ex
   check(std::move(c));
 }
 
-int Report::passed() const {
+int Report::count(const std::function<bool(const Check&)>& which) const {
   int n = 0;
-  for (const auto& c : checks_) n += c.status == Check::Status::kPass;
+  for (const auto& c : checks_) n += which(c);
   return n;
 }
-int Report::failed() const {
-  int n = 0;
-  for (const auto& c : checks_) n += c.status == Check::Status::kFail;
-  return n;
-}
-int Report::skipped() const {
-  int n = 0;
-  for (const auto& c : checks_) n += c.status == Check::Status::kSkipped;
-  return n;
-}
+int Report::passed() const { return count([](const Check& c) { return c.status == Check::Status::kPass; }); }
+int Report::failed() const { return count([](const Check& c) { return c.status == Check::Status::kFail; }); }
+int Report::skipped() const { return count([](const Check& c) { return c.status == Check::Status::kSkipped; }); }
 int Report::requiredSkipped() const {
-  int n = 0;
-  for (const auto& c : checks_) n += c.status == Check::Status::kSkipped && c.required;
-  return n;
+  return count([](const Check& c) { return c.status == Check::Status::kSkipped && c.required; });
 }
 
 }  // namespace robosim::scenarios

@@ -85,6 +85,7 @@ class Report {
   int requiredSkipped() const;
 
  private:
+  int count(const std::function<bool(const Check&)>& which) const;
   nlohmann::json values_ = nlohmann::json::object();
   std::vector<Check> checks_;
   std::vector<std::string> notes_;

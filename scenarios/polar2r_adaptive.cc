@@ -93,9 +93,10 @@ class Polar2rAdaptive final : public Scenario {
     plan.traced = {"tip"};
     plan.derived = {{"V", "J", [this](const Run& r) { return lyapunov(r); }},
                     {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }},
-                    {"V_residual", "J", [this](const Run& r) {
-                       auto a = lyapunov(r);
-                       const auto b = lyapunovIdentity(r);
+                    // Derived columns are added in order: V and V_identity are in the log by now.
+                    {"V_residual", "J", [](const Run& r) {
+                       auto a = r.series("V");
+                       const auto b = r.series("V_identity");
                        for (size_t k = 0; k < a.size(); ++k) a[k] -= b[k];
                        return a;
                      }}};
