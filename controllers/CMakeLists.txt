@@ -7,6 +7,11 @@ add_library(robosim_controllers STATIC
   pd_iterative_feedforward.cc
   slotine_li.cc
   polar2r_payload_regressor.cc
+  task_jacobian.cc
+  kinematic_task_frame.cc
+  null_space_gradient.cc
+  min_norm_velocity.cc
+  joint_velocity_tracking.cc
 )
 target_link_libraries(robosim_controllers
   PUBLIC robosim_core

@@ -1,8 +1,12 @@
 #include "controllers/registry.h"
 
+#include <cmath>
+
 #include "controllers/polar2r_payload_regressor.h"
 #include "core/errors.h"
 #include "core/joint_references.h"
+#include "core/min_time_trajectory.h"
+#include "core/task_frame.h"
 #include "core/trajectory.h"
 
 namespace robosim::controllers {
@@ -62,6 +66,45 @@ ControllerParams exampleSlotineLi() {
   return p;
 }
 
+ControllerParams exampleKinematicTaskFrame() {
+  KinematicTaskFrameParams p;
+  p.task_axes = {0, 1};
+  p.k = Eigen::Vector2d(10, 20);
+  auto circle = std::make_shared<core::CirclePath>(Eigen::Vector2d(0.9, 0.6), 0.3, 1.0, true);
+  p.reference = circle;
+  p.task_frame = std::make_shared<core::PlanarTangentFrame>(circle);
+  p.axis_names = {"rx", "ry"};
+  return p;
+}
+
+ControllerParams exampleNullSpaceGradient() {
+  NullSpaceGradientParams p;
+  p.task_axes = {0, 1};
+  p.reference = std::make_shared<core::ConstantReference>(Eigen::Vector2d::Zero());
+  p.q_min = Eigen::Vector3d::Constant(-3 * M_PI / 4);
+  p.q_max = Eigen::Vector3d::Constant(3 * M_PI / 4);
+  p.alpha = 100;
+  return p;
+}
+
+ControllerParams exampleMinNormVelocity() {
+  MinNormVelocityParams p;
+  p.frame = "frame4";
+  p.task_axes = {0, 1, 2};
+  p.task_velocity = std::make_shared<core::BlendedVelocityReference>(Eigen::Vector3d(1, 0, 1), Eigen::Vector3d::Zero(), 0.1, 0.1);
+  p.null_velocity = std::make_shared<core::BlendedVelocityReference>(Eigen::Vector4d::Zero(), Eigen::Vector4d(0, 0, 0, 1), 0.1, 0.1);
+  return p;
+}
+
+ControllerParams exampleJointVelocityTracking() {
+  JointVelocityTrackingParams p;
+  p.joints = {"q1", "q2"};
+  p.k = Eigen::Vector2d(5, 5);
+  p.reference = std::make_shared<core::MinTimeJointTrajectory>(Eigen::Vector2d(0.6435, 5), Eigen::Vector2d(2.3562, 1.4142),
+                                                                Eigen::Vector2d(2, 2.5), Eigen::Vector2d(3, 1.5));
+  return p;
+}
+
 }  // namespace
 
 const std::vector<ControllerEntry>& controllerRegistry() {
@@ -79,6 +122,18 @@ const std::vector<ControllerEntry>& controllerRegistry() {
       {"slotine_li", "Slotine-Li adaptive tracking with a regressor of the unknown part (seed 003 ex. 3)",
        builder<SlotineLi, SlotineLiParams>("slotine_li", "SlotineLiParams"), "polar2r_adaptive", exampleSlotineLi,
        "models/polar2r_payload.xml", "models/polar2r.xml", {}, {0.3, 0.2}},
+      {"kinematic_task_frame", "joint velocities J# (p_d' + (R K R^T - Omega) e) in a fixed or rotating task frame (002 ex. 3, 004 ex. 3)",
+       builder<KinematicTaskFrame, KinematicTaskFrameParams>("kinematic_task_frame", "KinematicTaskFrameParams"),
+       "planar2r_circle", exampleKinematicTaskFrame, "models/planar2r.xml", "", {}, {0.2, 1.6}},
+      {"null_space_gradient", "joint velocities -alpha (I - J# J) grad H: joint-range optimisation in the null space (000 ex. 1)",
+       builder<NullSpaceGradient, NullSpaceGradientParams>("null_space_gradient", "NullSpaceGradientParams"),
+       "planar3r_joint_range", exampleNullSpaceGradient, "models/planar3r.xml", "", {}, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}},
+      {"min_norm_velocity", "joint velocities J# v + (I - J# J) z: minimum-norm task velocity plus null-space motion (004 ex. 2)",
+       builder<MinNormVelocity, MinNormVelocityParams>("min_norm_velocity", "MinNormVelocityParams"),
+       "spatial4r_kinematics", exampleMinNormVelocity, "models/spatial4r.xml", "", {}, {0.1, -0.2, -0.3, 0.1}},
+      {"joint_velocity_tracking", "joint velocities q_d' + K (q_d - q) along a planned joint trajectory (002 ex. 1, 2)",
+       builder<JointVelocityTracking, JointVelocityTrackingParams>("joint_velocity_tracking", "JointVelocityTrackingParams"),
+       "rp_min_time", exampleJointVelocityTracking, "models/rp_planar.xml", "", {}, {0.6435, 5.0}},
   };
   return entries;
 }

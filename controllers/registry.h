@@ -10,6 +10,10 @@
 
 #include <Eigen/Dense>
 
+#include "controllers/joint_velocity_tracking.h"
+#include "controllers/kinematic_task_frame.h"
+#include "controllers/min_norm_velocity.h"
+#include "controllers/null_space_gradient.h"
 #include "controllers/pd_iterative_feedforward.h"
 #include "controllers/pid.h"
 #include "controllers/slotine_li.h"
@@ -18,7 +22,9 @@
 
 namespace robosim::controllers {
 
-using ControllerParams = std::variant<TaskFrameFLParams, PidParams, PdIterativeFeedforwardParams, SlotineLiParams>;
+using ControllerParams = std::variant<TaskFrameFLParams, PidParams, PdIterativeFeedforwardParams, SlotineLiParams,
+                                      KinematicTaskFrameParams, NullSpaceGradientParams, MinNormVelocityParams,
+                                      JointVelocityTrackingParams>;
 
 struct ControllerEntry {
   std::string name;

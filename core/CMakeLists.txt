@@ -3,6 +3,8 @@ add_library(robosim_core STATIC
   model_terms.cc
   trajectory.cc
   joint_references.cc
+  task_frame.cc
+  min_time_trajectory.cc
 )
 target_link_libraries(robosim_core
   PUBLIC mujoco::mujoco Eigen3::Eigen

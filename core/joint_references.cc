@@ -34,4 +34,31 @@ void SinusoidReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> x, Eigen:
   }
 }
 
+BlendedVelocityReference::BlendedVelocityReference(Eigen::VectorXd v_first, Eigen::VectorXd v_second, double t_switch,
+                                                   double t_blend)
+    : v1_(std::move(v_first)), v2_(std::move(v_second)), ts_(t_switch), tb_(t_blend) {
+  if (v1_.size() != v2_.size() || v1_.size() == 0) throw TrajectoryError("blended velocity: both velocities need the same size");
+  if (!v1_.allFinite() || !v2_.allFinite()) throw TrajectoryError("blended velocity: velocities must be finite");
+  if (!(t_switch >= 0) || !std::isfinite(t_switch)) throw TrajectoryError("blended velocity: t_switch must be >= 0");
+  if (!(t_blend > 0) || !std::isfinite(t_blend)) throw TrajectoryError("blended velocity: t_blend must be > 0");
+}
+
+void BlendedVelocityReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd,
+                                        Eigen::Ref<Eigen::VectorXd> xdd) const {
+  // s(u) = 6u^5 - 15u^4 + 10u^3 on u = (t - ts)/tb in [0, 1]; its integral u^6 - 3u^5 + 2.5u^4 (1/2 at u = 1).
+  double s = 0, sd = 0, integral = 0;
+  if (t >= ts_ + tb_) {
+    s = 1;
+    integral = 0.5 * tb_ + (t - ts_ - tb_);
+  } else if (t > ts_) {
+    const double u = (t - ts_) / tb_, u2 = u * u, u3 = u2 * u;
+    s = u3 * (10 - 15 * u + 6 * u2);
+    sd = 30 * u2 * (1 - 2 * u + u2) / tb_;
+    integral = tb_ * u2 * u2 * (2.5 - 3 * u + u2);
+  }
+  x = v1_ * t + (v2_ - v1_) * integral;
+  xd = v1_ + (v2_ - v1_) * s;
+  xdd = (v2_ - v1_) * sd;
+}
+
 }  // namespace robosim::core

@@ -89,4 +89,22 @@ void LinearPath::evaluate(double t_s, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<
   xdd = sdd * t_;
 }
 
+CirclePath::CirclePath(const Eigen::Vector2d& C, double R, double v, bool clockwise)
+    : C_(C), R_(R), v_(v), sign_(clockwise ? -1 : 1) {
+  if (!(R > 0) || !std::isfinite(R)) throw TrajectoryError("circle: radius must be > 0, got " + num(R));
+  if (!(v > 0) || !std::isfinite(v)) throw TrajectoryError("circle: speed must be > 0, got " + num(v));
+  if (!C.allFinite()) throw TrajectoryError("circle: centre must be finite");
+}
+
+void CirclePath::evaluate(double t, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd,
+                          Eigen::Ref<Eigen::VectorXd> xdd) const {
+  const double w = v_ / R_, c = std::cos(w * t), s = std::sin(w * t);
+  x[0] = C_[0] + R_ * c;
+  x[1] = C_[1] + sign_ * R_ * s;
+  xd[0] = -v_ * s;
+  xd[1] = sign_ * v_ * c;
+  xdd[0] = -v_ * w * c;
+  xdd[1] = -sign_ * v_ * w * s;
+}
+
 }  // namespace robosim::core

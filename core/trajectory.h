@@ -78,4 +78,19 @@ class LinearPath final : public Reference {
   std::shared_ptr<const TimingLaw> law_;
 };
 
+// Circle of radius R about C traversed at constant speed v from C + (R, 0), clockwise or counter-
+// clockwise: p(t) = C + R (cos(s/R), -+sin(s/R)), s = v t.
+class CirclePath final : public Reference {
+ public:
+  // Throws TrajectoryError unless R > 0, v > 0 (finite) and C is planar.
+  CirclePath(const Eigen::Vector2d& C, double R_m, double v_mps, bool clockwise);
+  int dim() const override { return 2; }
+  void evaluate(double t_s, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd,
+                Eigen::Ref<Eigen::VectorXd> xdd) const override;
+
+ private:
+  Eigen::Vector2d C_;
+  double R_, v_, sign_;
+};
+
 }  // namespace robosim::core
