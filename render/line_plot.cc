@@ -25,15 +25,17 @@ std::string escapeText(const std::string& s) {
   }
   return out;
 }
-// The inside corner of the plot that the data crosses least, for the legend.
+// The inside corner of the plot whose legend-sized box the data crosses least; -1 when every
+// corner is crossed (the caller then makes room above the data).
 PLINT legendCorner(const PlotSpec& spec, double xmin, double xmax, double ymin, double ymax) {
   const PLINT corners[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
                             PL_POSITION_TOP | PL_POSITION_LEFT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
+  const double box_h = std::min(0.9, 0.08 * static_cast<double>(spec.series.size()) + 0.06);
   long hits[4] = {0, 0, 0, 0};
   for (const auto& s : spec.series) {
     for (size_t i = 0; i < s.x.size(); ++i) {
       const double u = (s.x[i] - xmin) / (xmax - xmin), v = (s.y[i] - ymin) / (ymax - ymin);
-      const bool right = u > 0.55, left = u < 0.45, top = v > 0.6, bottom = v < 0.4;
+      const bool right = u > 0.55, left = u < 0.45, top = v > 1 - box_h, bottom = v < box_h;
       hits[0] += right && top;
       hits[1] += right && bottom;
       hits[2] += left && top;
@@ -44,7 +46,7 @@ PLINT legendCorner(const PlotSpec& spec, double xmin, double xmax, double ymin, 
   for (int i = 1; i < 4; ++i) {
     if (hits[i] < hits[best]) best = i;
   }
-  return corners[best];
+  return hits[best] == 0 ? corners[best] : -1;
 }
 
 }  // namespace
@@ -74,6 +76,13 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   const double pad = (ymax > ymin ? 0.06 * (ymax - ymin) : std::max(1e-9, 0.1 * std::abs(ymax)) + 1e-9);
   ymin -= pad;
   ymax += pad;
+  // The legend goes into a corner free of data, or above the data in added headroom.
+  PLINT corner = legendCorner(spec, xmin, xmax, ymin, ymax);
+  if (corner < 0) {
+    const double box_h = std::min(0.9, 0.08 * static_cast<double>(spec.series.size()) + 0.06);
+    ymax += (ymax - ymin) * box_h / (1 - box_h);
+    corner = PL_POSITION_TOP | PL_POSITION_RIGHT;
+  }
 
   {  // PLplot reports a bad output path only by exiting: check first.
     std::ofstream probe(path);
@@ -145,7 +154,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   pllsty(1);
   PLFLT legend_w, legend_h;
   pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           legendCorner(spec, xmin, xmax, ymin, ymax) | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opts.data(),
+           corner | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opts.data(),
            1.0, 0.9, 1.8, 0.0, text_colours.data(), label_ptrs.data(), nullptr, nullptr, nullptr, nullptr,
            colours.data(), styles.data(), widths.data(), colours.data(), dot_scales.data(), dot_numbers.data(),
            dot_symbols.data());

@@ -14,6 +14,7 @@ add_library(robosim_scenarios STATIC
   mass_pulley_pid.cc
   mass_pulley_ilc.cc
   polar2r_adaptive.cc
+  planar3r_joint_range.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

@@ -13,6 +13,8 @@ std::string Binding::describe() const {
     case Target::kBodyInertia: what = "inertia of body '" + element + "'"; break;
     case Target::kTendonStiffness: what = "stiffness of tendon '" + element + "'"; break;
     case Target::kGravity: what = "gravity magnitude"; break;
+    case Target::kPlanarLinkLength: what = "length of planar link '" + element + "'"; break;
+    case Target::kJointRange: what = "range [-value, value] of joint '" + element + "'"; break;
   }
   return what + (plant_only ? " (plant only)" : "");
 }
@@ -30,6 +32,13 @@ void applyBindings(mjModel* m, const std::vector<Binding>& bindings, const Param
           break;
         case Binding::Target::kTendonStiffness: sim::setTendonStiffness(m, b.element, v[0]); break;
         case Binding::Target::kGravity: sim::setGravityMagnitude(m, v[0]); break;
+        case Binding::Target::kPlanarLinkLength: {
+          const int body = mj_name2id(m, mjOBJ_BODY, b.element.c_str());
+          if (body < 0) throw core::ModelError("model has no body '" + b.element + "'");
+          sim::setPlanarLinkLength(m, std::stoi(b.element.substr(4)), v[0], m->body_mass[body]);
+          break;
+        }
+        case Binding::Target::kJointRange: sim::setSymmetricJointRange(m, b.element, v[0]); break;
       }
     } catch (const core::ModelError& e) {
       throw core::ModelError("parameter '" + b.key + "' (" + b.describe() + ") on the " +

@@ -13,7 +13,7 @@
 namespace robosim::scenarios {
 
 struct Binding {
-  enum class Target { kBodyMass, kBodyCom, kBodyInertia, kTendonStiffness, kGravity };
+  enum class Target { kBodyMass, kBodyCom, kBodyInertia, kTendonStiffness, kGravity, kPlanarLinkLength, kJointRange };
   std::string key;      // parameter
   Target target;
   std::string element;  // body or tendon name
@@ -35,6 +35,14 @@ struct Binding {
     return {std::move(key), Target::kTendonStiffness, std::move(tendon)};
   }
   static Binding gravity(std::string key) { return {std::move(key), Target::kGravity, ""}; }
+  // The length of planar link body 'link<i>' (its rod, mass kept: sim::setPlanarLinkLength).
+  static Binding planarLinkLength(std::string key, int i) {
+    return {std::move(key), Target::kPlanarLinkLength, "link" + std::to_string(i)};
+  }
+  // The joint's range [-value, value] (and the joint limited).
+  static Binding symmetricJointRange(std::string key, std::string joint) {
+    return {std::move(key), Target::kJointRange, std::move(joint)};
+  }
   Binding& plantOnly() {
     plant_only = true;
     return *this;

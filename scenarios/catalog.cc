@@ -10,6 +10,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"mass_pulley_pid", makeMassPulleyPid},
       {"mass_pulley_ilc", makeMassPulleyIlc},
       {"polar2r_adaptive", makePolar2rAdaptive},
+      {"planar3r_joint_range", makePlanar3rJointRange},
   };
   return entries;
 }

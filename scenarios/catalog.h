@@ -23,5 +23,6 @@ std::unique_ptr<Scenario> makeRpTaskFrameFL();
 std::unique_ptr<Scenario> makeMassPulleyPid();
 std::unique_ptr<Scenario> makeMassPulleyIlc();
 std::unique_ptr<Scenario> makePolar2rAdaptive();
+std::unique_ptr<Scenario> makePlanar3rJointRange();
 
 }  // namespace robosim::scenarios

@@ -122,17 +122,6 @@ void Runner::prepare() {
                            std::to_string(plant->nv) + ", but this scenario's q0, qd0 have " +
                            std::to_string(q0_.size()) + " and " + std::to_string(qd0_.size()) + " entries");
   }
-  for (int j = 0; j < plant->njnt; ++j) {
-    const int type = plant->jnt_type[j];
-    if (!plant->jnt_limited[j] || (type != mjJNT_HINGE && type != mjJNT_SLIDE)) continue;
-    const double q = q0_[plant->jnt_qposadr[j]], lo = plant->jnt_range[2 * j], hi = plant->jnt_range[2 * j + 1];
-    if (q < lo || q > hi) {
-      char msg[256];
-      std::snprintf(msg, sizeof(msg), "q0 puts joint '%s' at %g, outside its range [%g, %g] in '%s'",
-                    jointColumn(plant, j).c_str(), q, lo, hi, model.c_str());
-      throw ParamError(msg);
-    }
-  }
   const std::vector<Binding> bindings = scenario_->bindings(p);
   applyBindings(run_->plant_.get(), bindings, p, true);
   if (run_->controller_model_) applyBindings(run_->controller_model_.get(), bindings, p, false);
@@ -140,6 +129,16 @@ void Runner::prepare() {
   plan_ = scenario_->plan(setup);
   run_->trials_ = plan_.trials;
   if (plan_.trials < 1) throw std::invalid_argument("a scenario needs at least one trial");
+  if (!plan_.starts.empty() && static_cast<int>(plan_.starts.size()) != plan_.trials) {
+    throw std::logic_error("a scenario's plan needs one start per trial");
+  }
+  if (plan_.starts.empty()) {
+    checkStart(q0_, qd0_, "q0", model);
+  } else {
+    for (size_t k = 0; k < plan_.starts.size(); ++k) {
+      checkStart(plan_.starts[k].q0, plan_.starts[k].qd0, "the start of trial " + std::to_string(k + 1), model);
+    }
+  }
   // The cost limit: the log keeps every step in memory (tens of bytes a column).
   const double total_steps = plan_.trials * std::round(duration_s_ / s.dt_s);
   if (refine_level_ == 0 && total_steps > kMaxSteps) {
@@ -170,6 +169,28 @@ void Runner::prepare() {
   o.actuated_joints = plan_.actuated_joints;
   sim_ = std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *plan_.controller, o);
   buildLog();
+}
+
+// Sizes, and every limited joint inside its range (of the bound model: a range may be a parameter).
+void Runner::checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const std::string& what,
+                        const std::string& model) const {
+  const mjModel* plant = run_->plant();
+  if (q.size() != plant->nq || qd.size() != plant->nv) {
+    throw core::ModelError("model '" + model + "' has nq = " + std::to_string(plant->nq) + ", nv = " +
+                           std::to_string(plant->nv) + ", but " + what + " has " + std::to_string(q.size()) +
+                           " and " + std::to_string(qd.size()) + " entries");
+  }
+  for (int j = 0; j < plant->njnt; ++j) {
+    const int type = plant->jnt_type[j];
+    if (!plant->jnt_limited[j] || (type != mjJNT_HINGE && type != mjJNT_SLIDE)) continue;
+    const double v = q[plant->jnt_qposadr[j]], lo = plant->jnt_range[2 * j], hi = plant->jnt_range[2 * j + 1];
+    if (!(v >= lo && v <= hi)) {
+      char msg[320];
+      std::snprintf(msg, sizeof(msg), "%s puts joint '%s' at %g, outside its range [%g, %g] in '%s'", what.c_str(),
+                    jointColumn(plant, j).c_str(), v, lo, hi, model.c_str());
+      throw ParamError(msg);
+    }
+  }
 }
 
 void Runner::buildLog() {
@@ -279,7 +300,8 @@ void Runner::simulate() {
   const auto t0 = std::chrono::steady_clock::now();
   try {
     for (int trial = 0; trial < plan_.trials; ++trial) {
-      sim_->startTrial(q0_, qd0_);
+      if (plan_.starts.empty()) sim_->startTrial(q0_, qd0_);
+      else sim_->startTrial(plan_.starts[trial].q0, plan_.starts[trial].qd0);
       for (long k = 0; k < n; ++k) {
         sim_->step();
         ++steps_;

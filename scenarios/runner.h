@@ -47,6 +47,8 @@ class Runner {
 
  private:
   void buildLog();
+  void checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const std::string& what,
+                  const std::string& model) const;
   void noteJointLimits(Report& report) const;
   void appendDerived();
   std::unique_ptr<Run> refinedRun(int level) const;

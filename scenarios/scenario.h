@@ -60,9 +60,15 @@ struct DerivedColumn {
 // A derived column that is a function of (t, trial) alone.
 DerivedColumn closedFormColumn(std::string name, std::string unit, std::function<double(double t_s, int trial)> f);
 
+// The initial state of one trial.
+struct TrialStart {
+  Eigen::VectorXd q0, qd0;  // (nq), (nv)
+};
+
 struct Plan {
   std::unique_ptr<core::Controller> controller;  // nullptr: a static scenario, no rollout
   int trials = 1;
+  std::vector<TrialStart> starts;  // one per trial; empty: every trial from the q0, qd0 parameters
   std::vector<std::string> actuated_joints;  // empty: the motors' dofs, or every dof
   std::vector<std::string> traced;           // plant sites/bodies logged as <name>_x, _y, _z
   std::vector<DerivedColumn> derived;

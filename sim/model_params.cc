@@ -77,6 +77,15 @@ void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {
   m->geom_rbound[geom] = L / 2 + m->geom_size[3 * geom];
 }
 
+void setSymmetricJointRange(mjModel* m, const std::string& joint, double half) {
+  const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
+  if (j < 0) throw ModelError("model has no joint '" + joint + "'");
+  if (!(half > 0) || !std::isfinite(half)) throw ModelError("range of joint '" + joint + "' must be > 0, got " + std::to_string(half));
+  m->jnt_range[2 * j] = -half;
+  m->jnt_range[2 * j + 1] = half;
+  m->jnt_limited[j] = 1;
+}
+
 void finalizeParams(mjModel* m) {
   DataPtr d(mj_makeData(m));
   mj_setConst(m, d.get());

@@ -34,6 +34,9 @@ void setGravityMagnitude(mjModel* m, double g0);
 // moves the next joint (body "link<i+1>") or the tip site "ee", the centre of mass and
 // the inertia, and stretches the drawn capsule. Throws ModelError if the model lacks them.
 void setPlanarLinkLength(mjModel* m, int i, double length_m, double mass_kg);
+// Joint range [-half_range, half_range] [rad | m], the joint limited. Throws ModelError for an
+// unknown joint or half_range <= 0.
+void setSymmetricJointRange(mjModel* m, const std::string& joint, double half_range);
 
 // Recomputes the model constants derived from masses (mj_setConst). Call once after
 // edits: constraint regularization (e.g. a rigid cable's equality) scales with them.

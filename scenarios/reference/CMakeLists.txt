@@ -9,6 +9,8 @@ add_library(robosim_reference SHARED
   second_order_response.cc
   linear_system.cc
   mass_pulley.cc
+  planar_chain.cc
+  min_time.cc
 )
 target_link_libraries(robosim_reference PUBLIC Eigen3::Eigen PRIVATE robosim_warnings)
 target_link_options(robosim_reference PRIVATE -Wl,--no-undefined)
