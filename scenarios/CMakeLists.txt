@@ -9,12 +9,14 @@ add_library(robosim_scenarios STATIC
   runner.cc
   envelope.cc
   modes.cc
+  planar_task_error.cc
   catalog.cc
   rp_task_frame_fl.cc
   mass_pulley_pid.cc
   mass_pulley_ilc.cc
   polar2r_adaptive.cc
   planar3r_joint_range.cc
+  planar3r_task_frame.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

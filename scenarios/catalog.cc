@@ -11,6 +11,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"mass_pulley_ilc", makeMassPulleyIlc},
       {"polar2r_adaptive", makePolar2rAdaptive},
       {"planar3r_joint_range", makePlanar3rJointRange},
+      {"planar3r_task_frame", makePlanar3rTaskFrame},
   };
   return entries;
 }

@@ -24,5 +24,6 @@ std::unique_ptr<Scenario> makeMassPulleyPid();
 std::unique_ptr<Scenario> makeMassPulleyIlc();
 std::unique_ptr<Scenario> makePolar2rAdaptive();
 std::unique_ptr<Scenario> makePlanar3rJointRange();
+std::unique_ptr<Scenario> makePlanar3rTaskFrame();
 
 }  // namespace robosim::scenarios

@@ -1,6 +1,7 @@
 #include "scenarios/check.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "scenarios/run.h"
@@ -94,6 +95,19 @@ void Report::compare(const Run& run, std::string name, const Eigen::VectorXd& ex
   Check c = Check::near(std::move(name), expected, quantity(run), tol.tol, source + "; " + tol.how);
   c.scalar = expected.size() == 1;
   check(std::move(c));
+}
+
+void Report::compareIdealVelocity(const Run& run, std::string name, const Eigen::VectorXd& expected,
+                                  const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol,
+                                  const std::string& source) {
+  if (run.settings().velocity == sim::VelocityRealization::kIdeal) {
+    compare(run, std::move(name), expected, quantity, exact_tol, source);
+    return;
+  }
+  char dev[64];
+  std::snprintf(dev, sizeof(dev), "%.3g", (quantity(run) - expected).cwiseAbs().maxCoeff());
+  notApplicable(std::move(name), std::string("velocity=servo: the closed form (") + source +
+                                     ") assumes ideally realized joint velocities; measured deviation " + dev);
 }
 
 int Report::count(const std::function<bool(const Check&)>& which) const {

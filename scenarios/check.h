@@ -63,6 +63,12 @@ class Report {
   // (Run::tolerance); the source says which.
   void compare(const Run& run, std::string name, const Eigen::VectorXd& expected,
                const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol, const std::string& source);
+  // A claim of a kinematic closed loop, exact when joint velocities are realized ideally: as
+  // compare(), but under velocity=servo not applicable (the inner loop's lag of about 1/Kv is in no
+  // closed form), with the measured deviation in the reason.
+  void compareIdealVelocity(const Run& run, std::string name, const Eigen::VectorXd& expected,
+                            const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol,
+                            const std::string& source);
   // This run cannot evaluate the check (too short, no matched start) though the defaults do:
   // listed as skipped, and --check fails.
   void skip(std::string name, std::string reason) { checks_.push_back(Check::skipped(std::move(name), std::move(reason), true)); }

@@ -97,21 +97,21 @@ class Planar3rJointRange final : public Scenario {
     const std::string manifold =
         "on the manifold p = 0 the projector is P = diag(1, 0, 0), so q1' = -alpha q1 / (12 Delta^2): "
         "q1 = q1(0) exp(-t alpha / (12 Delta^2)), q2, q3 constant";
-    r.compare(run, "q_final", q_cf, [](const Run& x) { return x.last().get({"q1", "q2", "q3"}); }, 1e-9, manifold);
-    r.compare(run, "q1_history", VectorXd::Zero(1), [this](const Run& x) {
+    r.compareIdealVelocity(run, "q_final", q_cf, [](const Run& x) { return x.last().get({"q1", "q2", "q3"}); }, 1e-9, manifold);
+    r.compareIdealVelocity(run, "q1_history", VectorXd::Zero(1), [this](const Run& x) {
       const auto t = x.series("t"), q = x.series("q1");
       double dev = 0;
       for (size_t k = 0; k < t.size(); ++k) dev = std::max(dev, std::abs(q[k] - q1(t[k])));
       return VectorXd::Constant(1, dev);
     }, 1e-9, "max over the run of |q1 - q1(0) exp(-t alpha / (12 Delta^2))|");
-    r.compare(run, "H_final", VectorXd::Constant(1, H_cf), [](const Run& x) { return VectorXd::Constant(1, x.last()["H"]); },
+    r.compareIdealVelocity(run, "H_final", VectorXd::Constant(1, H_cf), [](const Run& x) { return VectorXd::Constant(1, x.last()["H"]); },
               1e-9, "H = |q|^2 / (24 Delta^2) at the closed-form final state (the controller's logged H)");
-    r.compare(run, "gradH_final", grad_cf, [this](const Run& x) {
+    r.compareIdealVelocity(run, "gradH_final", grad_cf, [this](const Run& x) {
       return VectorXd(x.last().get({"q1", "q2", "q3"}) / (12 * Delta_ * Delta_));
     }, 1e-9, "grad H = q / (12 Delta^2) at the closed-form final state");
     // Stopped with grad H != 0: the projected gradient is grad H's first entry, which decays with q1.
     r.value("proj_gradH_final", run.last()["proj_grad_norm"]);
-    r.compare(run, "proj_gradH_final", VectorXd::Constant(1, std::abs(grad_cf[0])),
+    r.compareIdealVelocity(run, "proj_gradH_final", VectorXd::Constant(1, std::abs(grad_cf[0])),
               [](const Run& x) { return VectorXd::Constant(1, x.last()["proj_grad_norm"]); }, 1e-9,
               "|P grad H| = |q1| / (12 Delta^2) with P = diag(1, 0, 0): the motion stops while |grad H| stays "
               "|(0, q2, q3)| / (12 Delta^2)");

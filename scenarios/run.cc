@@ -111,4 +111,11 @@ Run::Tolerance Run::tolerance(const std::function<Eigen::VectorXd(const Run&)>& 
                                    " from reruns at dt/2 and dt/4"};
 }
 
+PlotSeries trialSeries(const Run& run, std::string label, const std::string& column, PlotSeries::Style style,
+                       int colour, int trial) {
+  if (trial < 0) trial = run.trials() - 1;
+  PlotSeries s{std::move(label), "", style, colour, false, run.series("t", trial), run.series(column, trial)};
+  return s;
+}
+
 }  // namespace robosim::scenarios

@@ -14,6 +14,7 @@
 
 #include "core/mujoco_handles.h"
 #include "scenarios/params.h"
+#include "scenarios/visuals.h"
 #include "sim/recorder.h"
 #include "sim/simulation.h"
 
@@ -102,5 +103,9 @@ class Run {
   std::function<std::unique_ptr<Run>(int level)> refine_;
   mutable std::map<int, std::unique_ptr<Run>> refined_;
 };
+
+// A logged column of one trial against the time within it (trial -1: the last trial), for a plot.
+PlotSeries trialSeries(const Run& run, std::string label, const std::string& column, PlotSeries::Style style,
+                       int colour, int trial = -1);
 
 }  // namespace robosim::scenarios

@@ -1,0 +1,179 @@
+// Scenario planar3r_task_frame (seed 002 ex. 3): the planar 3R tracks a linear path with a quintic
+// timing law under kinematic control in the path's frame, q̇ = J# (ṗ_d + R K R^T e): the tangent
+// and normal errors decay as e(0) exp(-k t), decoupled, with k_t from "||e|| reduced to one tenth
+// within T/2" and k_n = 3 k_t. Trial 1 starts at a matched start found by Newton's method from q0,
+// where the error stays zero; trial 2 at q0 (an offset start).
+#include <cmath>
+#include <cstdio>
+
+#include "controllers/registry.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
+#include "scenarios/catalog.h"
+#include "scenarios/planar_task_error.h"
+#include "scenarios/reference/planar_chain.h"
+
+namespace robosim::scenarios {
+namespace {
+
+namespace chain = reference::planar_chain;
+using Eigen::Matrix2d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+using Eigen::VectorXd;
+
+class Planar3rTaskFrame final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"planar3r_task_frame", "002 ex. 3", "3R planar, equal links, horizontal plane", "models/planar3r.xml", "plant",
+            "Planar 3R tracking a linear rest-to-rest path (quintic timing) by joint velocities\n"
+            "q' = J# (pd' + R K R^T e) in the path frame: e_t, e_n decay as exp(-k_t t), exp(-k_n t) with\n"
+            "k_t = ln(reduction) / (T/2) and k_n = k_ratio k_t. Trial 1 from a matched start, trial 2 from q0.",
+            4.0, 1e-3, {-M_PI / 2, 0, M_PI / 2}, {0, 0, 0}, true};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("l", 2, "m", "length of each link").positive(),
+        ParamSpec::vector("Pi", {4, 2}, "m", "path start point"),
+        ParamSpec::vector("Pf", {-2, 4}, "m", "path end point"),
+        ParamSpec::number("T", 4, "s", "motion time").positive(),
+        ParamSpec::number("reduction", 10, "", "||e|| must fall to 1/reduction of ||e(0)|| within T/2 (> 1)"),
+        ParamSpec::number("k_ratio", 3, "", "k_n / k_t: the normal error decays this many times faster (>= 1)"),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::planarLinkLength("l", 1), Binding::planarLinkLength("l", 2), Binding::planarLinkLength("l", 3)};
+  }
+
+  Plan plan(const Setup& s) override {
+    s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
+    const ParamSet& p = s.params;
+    l_ = VectorXd::Constant(3, p.number("l"));
+    Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), T_ = p.number("T"), q0_ = p.vector("q0");
+    const double reduction = p.number("reduction"), ratio = p.number("k_ratio");
+    if (!(reduction > 1)) throw ParamError("reduction must be > 1 (the error norm must shrink), got " + std::to_string(reduction));
+    if (!(ratio >= 1)) throw ParamError("k_ratio must be >= 1 (k_n >= k_t), got " + std::to_string(ratio));
+    const double len = (Pf_ - Pi_).norm();
+    if (!(len > 0)) throw ParamError("Pi and Pf coincide: the path has zero length");
+    // With k_n >= k_t, ||e(t)|| <= exp(-k_t t) ||e(0)||, equal for a purely tangential e(0):
+    // exp(-k_t T/2) = 1/reduction is the smallest gain meeting the requirement for every start.
+    k_t_ = std::log(reduction) / (T_ / 2);
+    k_n_ = ratio * k_t_;
+    const Vector2d t = (Pf_ - Pi_) / len;
+    R_ << t[0], -t[1], t[1], t[0];
+    // The matched start: Newton from q0 (then from a few other guesses).
+    std::optional<VectorXd> q_m;
+    for (const Vector3d guess : {Vector3d(q0_), Vector3d(0.3, 0.6, 0.9), Vector3d(-0.5, 1.0, 1.0), Vector3d(1.0, -1.0, -1.0)}) {
+      if ((q_m = chain::inverseNewton(l_, Pi_, guess))) break;
+    }
+    if (!q_m) throw ParamError("Pi is out of reach of the 3R (|Pi| must be <= 3 l): no matched start exists");
+    q_matched_ = *q_m;
+    for (double& v : q_matched_) v = std::remainder(v, 2 * M_PI);
+    e0_ = R_.transpose() * (Pi_ - chain::position(l_, q0_));
+
+    controllers::KinematicTaskFrameParams c;
+    c.task_axes = {0, 1};
+    c.k = Vector2d(k_t_, k_n_);
+    c.reference = std::make_shared<core::LinearPath>(Pi_, Pf_, std::make_shared<core::Quintic>(len, T_));
+    c.task_frame = std::make_shared<core::ConstantTaskFrame>(R_);
+    c.axis_names = {"t", "n"};
+    Plan plan;
+    plan.controller = controllers::makeController("kinematic_task_frame", c);
+    plan.trials = 2;
+    plan.starts = {{q_matched_, VectorXd::Zero(3)}, {q0_, VectorXd::Zero(3)}};
+    plan.traced = {"ee"};
+    plan.derived = {closedFormColumn("e_t_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),
+                    closedFormColumn("e_n_cf", "m", [this](double t, int trial) { return expected(t, trial)[1]; })};
+    task_ = {"ee", [this](double t) { return pd(t); }, [this](double) { return R_; }};
+    return plan;
+  }
+
+  void evaluate(const Run& run, Report& r) override {
+    r.value("k_t", k_t_);
+    r.value("k_n", k_n_);
+    r.value("R", VectorXd(Eigen::Map<const VectorXd>(R_.data(), 4)));
+    r.value("e0_task", e0_);
+    // q̇(0) of trial 2 (the offset start) from the hand-written Jacobian: J#(q0) (ṗ_d(0) + R K R^T e(0)), ṗ_d(0) = 0.
+    const Vector3d qd0 = run.first(1).get({"u_q1", "u_q2", "u_q3"});
+    const Vector3d qd0_cf = chain::pseudoInverse(chain::jacobian(l_, q0_)) * (R_ * Vector2d(k_t_, k_n_).asDiagonal() * e0_);
+    r.value("qd0", qd0);
+    r.check("qd0", qd0_cf, qd0, 1e-9 * (1 + qd0_cf.norm()),
+            "J#(q0) R K R^T (Pi - f(q0)) with J, f of the planar 3R written by hand (J# = J^T (J J^T)^-1)");
+
+    const double half = T_ / 2;
+    if (const auto row = run.at(half, 1)) {
+      const auto ratio = [this, half](const Run& x) {
+        return VectorXd::Constant(1, taskError(*x.at(half, 1), task_).norm() / taskError(x.first(1), task_).norm());
+      };
+      const double ratio_cf = expected(row->t(), 1).norm() / e0_.norm();
+      r.value("err_ratio_half", ratio(run)[0]);
+      r.compareIdealVelocity(run, "err_ratio_half", VectorXd::Constant(1, ratio_cf), ratio, 1e-9,
+                "sqrt(e_t(0)^2 exp(-2 k_t T/2) + e_n(0)^2 exp(-2 k_n T/2)) / ||e(0)|| (<= 1/reduction by design)");
+      r.check("err_ratio_half_bound", 0.0, std::max(0.0, ratio(run)[0] - 1 / std::exp(k_t_ * half)), 1e-9,
+              "requirement 4: ||e(T/2)|| / ||e(0)|| <= 1/reduction (check value: the excess, 0 when met)");
+    } else {
+      r.value("err_ratio_half", nullptr);
+      r.skip("err_ratio_half", "the run ends before T/2");
+    }
+    r.compareIdealVelocity(run, "task_error_history", VectorXd::Zero(1), [this](const Run& x) {
+      return VectorXd::Constant(1, maxTaskErrorDeviation(x, 1, task_, [this](double t) { return expected(t, 1); }));
+    }, 1e-9, "max over trial 2 of |R^T (p_d - p) - e(0) exp(-k t)| per axis (p: the plant's site, p_d: the quintic path)");
+
+    r.value("q0_matched", q_matched_);
+    const auto matched = [this](const Run& x) { return VectorXd::Constant(1, maxTrackingError(x, 0, task_)); };
+    r.value("max_err_matched", matched(run)[0]);
+    r.compareIdealVelocity(run, "max_err_matched", VectorXd::Zero(1), matched, 1e-9,
+              "e(0) = 0 at the matched start (Newton on the hand-written f), so e(t) = 0 for all t");
+  }
+
+  Visuals visuals(const Run& run) const override {
+    Visuals v;
+    v.lines = {{{Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0)}}};
+    v.trace = "ee";
+    v.marker_columns = {"pd_x", "pd_y", ""};
+    v.hud = {{"e_t [m]", "e_t"}, {"e_n [m]", "e_n"}};
+    v.frame_points = {Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0), Vector3d::Zero()};
+    v.view = View::kTopDown;
+    v.plots = {
+        {"task_error.png", "Task-frame errors from the offset start q0 (trial 2)", "error [m]",
+         {trialSeries(run, "e_t", "e_t", kMeasured, 0), trialSeries(run, "e_n", "e_n", kMeasured, 1),
+          trialSeries(run, "e_t closed form", "e_t_cf", kClosedForm, 0),
+          trialSeries(run, "e_n closed form", "e_n_cf", kClosedForm, 1)}},
+        {"matched_error.png", "Task-frame errors from the matched start (trial 1)", "error [m]",
+         {trialSeries(run, "e_t", "e_t", kMeasured, 0, 0), trialSeries(run, "e_n", "e_n", kMeasured, 1, 0)}},
+        {"joint_velocity.png", "Joint velocity commands from the offset start (trial 2)", "q' [rad/s]",
+         {trialSeries(run, "q1'", "u_q1", kMeasured, 0), trialSeries(run, "q2'", "u_q2", kMeasured, 1),
+          trialSeries(run, "q3'", "u_q3", kMeasured, 2)}},
+        {"position.png", "End-effector position and the path (trial 2)", "position [m]",
+         {trialSeries(run, "p_x", "ee_x", kMeasured, 0), trialSeries(run, "p_y", "ee_y", kMeasured, 1),
+          trialSeries(run, "p_d,x", "pd_x", kDesired, 0), trialSeries(run, "p_d,y", "pd_y", kDesired, 1)}},
+    };
+    return v;
+  }
+
+ private:
+  // The exercise's own path, eq. (2): p_d = Pi + s(t) (Pf - Pi), s = 6 tau^5 - 15 tau^4 + 10 tau^3.
+  Vector2d pd(double t) const {
+    const double tau = std::clamp(t / T_, 0.0, 1.0);
+    return Pi_ + tau * tau * tau * (10 - 15 * tau + 6 * tau * tau) * (Pf_ - Pi_);
+  }
+  // e_R(t) = diag(exp(-k_t t), exp(-k_n t)) e_R(0); zero from the matched start.
+  Vector2d expected(double t, int trial) const {
+    if (trial == 0) return Vector2d::Zero();
+    return Vector2d(e0_[0] * std::exp(-k_t_ * t), e0_[1] * std::exp(-k_n_ * t));
+  }
+
+  VectorXd l_, q0_, q_matched_;
+  Vector2d Pi_, Pf_, e0_;
+  double T_ = 1, k_t_ = 0, k_n_ = 0;
+  Matrix2d R_;
+  PlanarTask task_;
+};
+
+}  // namespace
+
+std::unique_ptr<Scenario> makePlanar3rTaskFrame() { return std::make_unique<Planar3rTaskFrame>(); }
+
+}  // namespace robosim::scenarios

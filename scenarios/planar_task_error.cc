@@ -1,0 +1,30 @@
+#include "scenarios/planar_task_error.h"
+
+#include <algorithm>
+
+namespace robosim::scenarios {
+
+Eigen::Vector2d taskError(const Row& row, const PlanarTask& task) {
+  const Eigen::Vector2d p(row[task.point + "_x"], row[task.point + "_y"]);
+  return task.R(row.t()).transpose() * (task.pd(row.t()) - p);
+}
+
+double maxTaskErrorDeviation(const Run& run, int trial, const PlanarTask& task,
+                             const std::function<Eigen::Vector2d(double)>& expected) {
+  const auto [b, e] = run.rowsOf(trial);
+  double dev = 0;
+  for (size_t k = b; k < e; ++k) {
+    const Row row(run.log(), k);
+    dev = std::max(dev, (taskError(row, task) - expected(row.t())).cwiseAbs().maxCoeff());
+  }
+  return dev;
+}
+
+double maxTrackingError(const Run& run, int trial, const PlanarTask& task) {
+  const auto [b, e] = run.rowsOf(trial);
+  double err = 0;
+  for (size_t k = b; k < e; ++k) err = std::max(err, taskError(Row(run.log(), k), task).norm());
+  return err;
+}
+
+}  // namespace robosim::scenarios
