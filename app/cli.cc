@@ -170,7 +170,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     for (const auto& s : o.sets) params.setAssignment(s);
     runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt);
     runner->prepare();
-    const double frames = runner->run().trials() * std::floor(duration * o.fps + 1e-9);
+    const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
     if ((o.render == "mp4" || o.render == "all") && frames > kMaxVideoFrames) {
       throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
                        fmt("%.0f", kMaxVideoFrames) + " the renderer allows: lower --fps or --duration, or --render png");
@@ -216,8 +216,9 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     ro.width = o.width;
     ro.height = o.height;
     ro.fps = o.fps;
+    ro.time_scale = info.video_time_scale;
     if (!o.quiet && ro.mp4) {
-      std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps + 1e-9))
+      std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps * info.video_time_scale + 1e-9))
                 << " frames at " << o.width << " x " << o.height << ")" << std::endl;
     }
     try {

@@ -1,5 +1,6 @@
 #include "render/run_renderer.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,6 +42,14 @@ class Frames {
     }
     for (int i = 0; i < 3; ++i) marker_cols_[i] = v.marker_columns[i].empty() ? -1 : long(log_.column(v.marker_columns[i]));
     for (const auto& h : v.hud) hud_cols_.push_back(log_.column(h.column));
+    for (const auto& s : v.segments) {
+      std::array<long, 6> c;
+      for (int i = 0; i < 3; ++i) {
+        c[i] = s.origin[i].empty() ? -1 : long(log_.column(s.origin[i]));
+        c[3 + i] = s.direction[i].empty() ? -1 : long(log_.column(s.direction[i]));
+      }
+      segment_cols_.push_back(c);
+    }
     for (const auto& l : v.lines) lines_.push_back({l.points_W, l.rgba, l.width_m});
     std::vector<Eigen::Vector3d> framing = v.frame_points;
     const size_t rows = log_.rows();
@@ -65,7 +74,7 @@ class Frames {
     if (!trace_cols_.empty()) {
       Polyline trace;
       trace.rgba = {0.85f, 0.1f, 0.1f, 1.0f};
-      trace.width_m = 0.025;
+      trace.width_m = v_.trace_width_m;
       size_t from = run_.rowsOf(trial).first;
       if (v_.trace_window_s > 0) {
         const size_t t_col = log_.column("t");
@@ -74,9 +83,21 @@ class Frames {
       for (size_t r = from; r <= row; ++r) trace.points_W.push_back(tracePoint(r));
       lines.push_back(std::move(trace));
     }
+    for (size_t k = 0; k < segment_cols_.size(); ++k) {
+      const auto& c = segment_cols_[k];
+      const auto& s = v_.segments[k];
+      Eigen::Vector3d o, d;
+      for (int i = 0; i < 3; ++i) {
+        o[i] = c[i] >= 0 ? log_.at(row, c[i]) : 0.0;
+        d[i] = c[3 + i] >= 0 ? log_.at(row, c[3 + i]) : 0.0;
+      }
+      o.z() += s.lift_m;
+      lines.push_back({{o, o + s.length_m * d}, s.rgba, s.width_m});
+    }
     std::vector<Marker> markers;
     if (marker_cols_[0] >= 0 || marker_cols_[1] >= 0 || marker_cols_[2] >= 0) {
       Marker m;
+      m.radius_m = v_.marker_radius_m;
       for (int i = 0; i < 3; ++i) m.p_W[i] = marker_cols_[i] >= 0 ? log_.at(row, marker_cols_[i]) : 0.0;
       markers.push_back(m);
     }
@@ -104,6 +125,7 @@ class Frames {
   SceneRenderer renderer_;
   std::vector<size_t> q_cols_, trace_cols_, hud_cols_;
   long marker_cols_[3] = {-1, -1, -1};
+  std::vector<std::array<long, 6>> segment_cols_;
   std::vector<Polyline> lines_;
   std::vector<double> qpos_;
 };
@@ -116,10 +138,11 @@ void writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
   for (int trial = 0; trial < run.trials(); ++trial) {
     const auto [b, e] = run.rowsOf(trial);
     if (b == e) break;
-    const long n = std::max(1L, std::lround(std::floor(t[e - 1] * o.fps + 1e-9)));
+    const double fps_sim = o.fps * o.time_scale;  // frames per simulated second
+    const long n = std::max(1L, std::lround(std::floor(t[e - 1] * fps_sim + 1e-9)));
     size_t row = b;
     for (long k = 0; k < n; ++k) {
-      const double tk = static_cast<double>(k) / o.fps;
+      const double tk = static_cast<double>(k) / fps_sim;
       while (row + 1 < e && t[row + 1] <= tk + 1e-9) ++row;
       frames.draw(row, rgb);
       video.addFrame(rgb);

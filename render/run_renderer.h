@@ -14,6 +14,7 @@ struct RunRenderOptions {
   bool png = true;   // final.png and plots/*.png
   bool mp4 = false;  // rollout.mp4
   int width = 1280, height = 720, fps = 30;
+  double time_scale = 1;  // video seconds per simulated second (slow motion > 1)
 };
 
 // Writes into dir; appends each file written (relative to dir) to `written`. Throws

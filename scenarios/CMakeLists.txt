@@ -17,6 +17,7 @@ add_library(robosim_scenarios STATIC
   polar2r_adaptive.cc
   planar3r_joint_range.cc
   planar3r_task_frame.cc
+  planar2r_circle.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

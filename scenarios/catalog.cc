@@ -12,6 +12,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"polar2r_adaptive", makePolar2rAdaptive},
       {"planar3r_joint_range", makePlanar3rJointRange},
       {"planar3r_task_frame", makePlanar3rTaskFrame},
+      {"planar2r_circle", makePlanar2rCircle},
   };
   return entries;
 }

@@ -25,5 +25,6 @@ std::unique_ptr<Scenario> makeMassPulleyIlc();
 std::unique_ptr<Scenario> makePolar2rAdaptive();
 std::unique_ptr<Scenario> makePlanar3rJointRange();
 std::unique_ptr<Scenario> makePlanar3rTaskFrame();
+std::unique_ptr<Scenario> makePlanar2rCircle();
 
 }  // namespace robosim::scenarios

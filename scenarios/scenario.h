@@ -32,6 +32,7 @@ struct ScenarioInfo {
   double dt_s = 1e-3;       // default --dt [s]
   std::vector<double> q0, qd0;  // default initial state of every trial
   bool velocity_commands = false;  // adds the common parameter 'velocity' (ideal | servo)
+  double video_time_scale = 1;     // seconds of rollout.mp4 per simulated second (4: quarter speed)
 };
 
 // A joint the scenario's models must have, in this order of dofs.

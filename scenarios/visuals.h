@@ -50,13 +50,26 @@ struct PlotRequest {
   bool log_y = false;  // logarithmic y axis (|y| is plotted)
 };
 
+// A segment drawn at every frame from a logged point along a logged direction (e.g. the axes of a
+// task frame moving with the reference): columns x, y, z ("" = 0).
+struct MovingSegment {
+  std::array<std::string, 3> origin, direction;
+  double length_m = 0.1;
+  std::array<float, 4> rgba{0.1f, 0.3f, 0.9f, 1.0f};
+  double width_m = 0.01;
+  double lift_m = 0;  // drawn this far above the logged point (+z), clear of the links
+};
+
 struct Visuals {
   std::vector<Line> lines;
   std::string trace;  // a traced plant frame (Plan::traced): its path is drawn in red
-  double trace_window_s = 0;  // > 0: only the last trace_window_s of the path (a fast, repetitive motion)
+  double trace_window_s = 0;
+  double trace_width_m = 0.025;   // of the trace line
+  double marker_radius_m = 0.06;  // of the moving marker  // > 0: only the last trace_window_s of the path (a fast, repetitive motion)
   std::vector<std::string> keep_in_view;  // traced plant frames whose paths the camera keeps in view
   // Columns (x, y, z; "" = 0) of a moving marker, e.g. the reference point p_d(t).
   std::array<std::string, 3> marker_columns;
+  std::vector<MovingSegment> segments;
   std::vector<HudItem> hud;
   std::vector<Eigen::Vector3d> frame_points;  // the camera keeps these (and the trace) in view
   View view = View::kOblique;
