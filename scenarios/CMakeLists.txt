@@ -18,6 +18,7 @@ add_library(robosim_scenarios STATIC
   planar3r_joint_range.cc
   planar3r_task_frame.cc
   planar2r_circle.cc
+  rp_min_time.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

@@ -13,6 +13,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"planar3r_joint_range", makePlanar3rJointRange},
       {"planar3r_task_frame", makePlanar3rTaskFrame},
       {"planar2r_circle", makePlanar2rCircle},
+      {"rp_min_time", makeRpMinTime},
   };
   return entries;
 }

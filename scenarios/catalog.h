@@ -26,5 +26,6 @@ std::unique_ptr<Scenario> makePolar2rAdaptive();
 std::unique_ptr<Scenario> makePlanar3rJointRange();
 std::unique_ptr<Scenario> makePlanar3rTaskFrame();
 std::unique_ptr<Scenario> makePlanar2rCircle();
+std::unique_ptr<Scenario> makeRpMinTime();
 
 }  // namespace robosim::scenarios
