@@ -23,7 +23,9 @@
   </asset>
   <worldbody>
     <light pos="1 1 3" dir="-0.3 -0.3 -1" directional="true" diffuse="0.4 0.4 0.4" castshadow="false"/>
-    <geom name="floor" type="plane" size="2 2 0.1" material="grid"/>
+    <!-- The floor below the reach at q = 0 (O4 at z = d1 - d4 < 0): the arm hangs over a pedestal. -->
+    <geom name="floor" type="plane" pos="0 0 -0.45" size="2 2 0.1" material="grid"/>
+    <geom name="pedestal" type="cylinder" fromto="0 0 -0.45 0 0 0" size="0.08" rgba="0.45 0.45 0.48 1"/>
     <body name="link1" pos="0 0 0" quat="1 0 0 0">
       <joint name="q1" type="hinge" axis="0 0 1"/>
       <inertial pos="0 0 0.1665" mass="4.0" diaginertia="0.04 0.04 0.01"/>

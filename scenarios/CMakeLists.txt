@@ -19,6 +19,7 @@ add_library(robosim_scenarios STATIC
   planar3r_task_frame.cc
   planar2r_circle.cc
   rp_min_time.cc
+  spatial4r_kinematics.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

@@ -14,6 +14,7 @@ std::string Binding::describe() const {
     case Target::kTendonStiffness: what = "stiffness of tendon '" + element + "'"; break;
     case Target::kGravity: what = "gravity magnitude"; break;
     case Target::kPlanarLinkLength: what = "length of planar link '" + element + "'"; break;
+    case Target::kLinkOffset: what = "position of '" + element + "' in its parent link"; break;
     case Target::kJointRange: what = "range [-value, value] of joint '" + element + "'"; break;
   }
   return what + (plant_only ? " (plant only)" : "");
@@ -39,6 +40,7 @@ void applyBindings(mjModel* m, const std::vector<Binding>& bindings, const Param
           break;
         }
         case Binding::Target::kJointRange: sim::setSymmetricJointRange(m, b.element, v[0]); break;
+        case Binding::Target::kLinkOffset: sim::setLinkOffset(m, b.element, b.direction, v[0], b.offset); break;
       }
     } catch (const core::ModelError& e) {
       throw core::ModelError("parameter '" + b.key + "' (" + b.describe() + ") on the " +

@@ -13,11 +13,12 @@
 namespace robosim::scenarios {
 
 struct Binding {
-  enum class Target { kBodyMass, kBodyCom, kBodyInertia, kTendonStiffness, kGravity, kPlanarLinkLength, kJointRange };
+  enum class Target { kBodyMass, kBodyCom, kBodyInertia, kTendonStiffness, kGravity, kPlanarLinkLength, kJointRange, kLinkOffset };
   std::string key;      // parameter
   Target target;
   std::string element;  // body or tendon name
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // kBodyCom: com = value * direction
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();     // kLinkOffset: pos = value * direction + offset
   bool plant_only = false;
 
   static Binding bodyMass(std::string key, std::string body) { return {std::move(key), Target::kBodyMass, std::move(body)}; }
@@ -38,6 +39,15 @@ struct Binding {
   // The length of planar link body 'link<i>' (its rod, mass kept: sim::setPlanarLinkLength).
   static Binding planarLinkLength(std::string key, int i) {
     return {std::move(key), Target::kPlanarLinkLength, "link" + std::to_string(i)};
+  }
+  // A body or site at value * direction + offset in its parent's frame (a DH length), the parent's
+  // link geom stretched to it (sim::setLinkOffset).
+  static Binding linkOffset(std::string key, std::string element, Eigen::Vector3d direction,
+                            Eigen::Vector3d offset = Eigen::Vector3d::Zero()) {
+    Binding b{std::move(key), Target::kLinkOffset, std::move(element)};
+    b.direction = direction;
+    b.offset = offset;
+    return b;
   }
   // The joint's range [-value, value] (and the joint limited).
   static Binding symmetricJointRange(std::string key, std::string joint) {

@@ -14,6 +14,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"planar3r_task_frame", makePlanar3rTaskFrame},
       {"planar2r_circle", makePlanar2rCircle},
       {"rp_min_time", makeRpMinTime},
+      {"spatial4r_kinematics", makeSpatial4rKinematics},
   };
   return entries;
 }

@@ -27,5 +27,6 @@ std::unique_ptr<Scenario> makePlanar3rJointRange();
 std::unique_ptr<Scenario> makePlanar3rTaskFrame();
 std::unique_ptr<Scenario> makePlanar2rCircle();
 std::unique_ptr<Scenario> makeRpMinTime();
+std::unique_ptr<Scenario> makeSpatial4rKinematics();
 
 }  // namespace robosim::scenarios

@@ -77,6 +77,31 @@ void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {
   m->geom_rbound[geom] = L / 2 + m->geom_size[3 * geom];
 }
 
+void setLinkOffset(mjModel* m, const std::string& name, const Eigen::Vector3d& dir, double value,
+                   const Eigen::Vector3d& offset) {
+  if (!(value > 0) || !std::isfinite(value)) throw ModelError("offset of '" + name + "' must be > 0, got " + std::to_string(value));
+  const int site = mj_name2id(m, mjOBJ_SITE, name.c_str());
+  const int body = site >= 0 ? -1 : mj_name2id(m, mjOBJ_BODY, name.c_str());
+  if (site < 0 && body < 0) throw ModelError("model has no site or body '" + name + "'");
+  const Eigen::Vector3d pos = value * dir + offset;
+  mjtNum* target = site >= 0 ? m->site_pos + 3 * site : m->body_pos + 3 * body;
+  for (int i = 0; i < 3; ++i) target[i] = pos[i];
+  if (offset.norm() > 0) return;
+  const int parent = site >= 0 ? m->site_bodyid[site] : m->body_parentid[body];
+  const char* parent_name = mj_id2name(m, mjOBJ_BODY, parent);
+  const int geom = parent_name ? mj_name2id(m, mjOBJ_GEOM, parent_name) : -1;
+  if (geom < 0 || (m->geom_type[geom] != mjGEOM_CAPSULE && m->geom_type[geom] != mjGEOM_CYLINDER)) return;
+  // The geom's axis is its local z; stretch it only if it runs along dir from the origin.
+  mjtNum z[3], ez[3] = {0, 0, 1};
+  mju_rotVecQuat(z, ez, m->geom_quat + 4 * geom);
+  const Eigen::Vector3d axis(z[0], z[1], z[2]), centre(m->geom_pos[3 * geom], m->geom_pos[3 * geom + 1], m->geom_pos[3 * geom + 2]);
+  const double half = m->geom_size[3 * geom + 1];
+  if (std::abs(std::abs(axis.dot(dir.normalized())) - 1) > 1e-9 || (centre - half * dir.normalized()).norm() > 1e-9) return;
+  for (int i = 0; i < 3; ++i) m->geom_pos[3 * geom + i] = 0.5 * pos[i];
+  m->geom_size[3 * geom + 1] = 0.5 * value * dir.norm();
+  m->geom_rbound[geom] = m->geom_size[3 * geom + 1] + m->geom_size[3 * geom];
+}
+
 void setSymmetricJointRange(mjModel* m, const std::string& joint, double half) {
   const int j = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
   if (j < 0) throw ModelError("model has no joint '" + joint + "'");

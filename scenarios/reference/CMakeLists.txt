@@ -11,6 +11,7 @@ add_library(robosim_reference SHARED
   mass_pulley.cc
   planar_chain.cc
   min_time.cc
+  spatial4r.cc
 )
 target_link_libraries(robosim_reference PUBLIC Eigen3::Eigen PRIVATE robosim_warnings)
 target_link_options(robosim_reference PRIVATE -Wl,--no-undefined)
