@@ -28,6 +28,7 @@ View viewOf(scenarios::View v) {
   switch (v) {
     case scenarios::View::kTopDown: return View::kTopDown;
     case scenarios::View::kFront: return View::kFront;
+    case scenarios::View::kObliqueLeft: return View::kObliqueLeft;
     default: return View::kOblique;
   }
 }

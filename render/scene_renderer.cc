@@ -69,6 +69,11 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view)
     cam_.azimuth = 90;
     cam_.elevation = -12;
     cam_.distance = half / std::tan(half_fovy) + extent.y();
+  } else if (view == View::kObliqueLeft) {
+    const double half = 0.5 * extent.norm() * 1.1;
+    cam_.azimuth = 240;
+    cam_.elevation = -20;
+    cam_.distance = half / std::tan(half_fovy);
   } else {
     const double half = 0.5 * extent.norm() * 1.1;
     cam_.azimuth = 135;

@@ -15,7 +15,7 @@
 
 namespace robosim::render {
 
-enum class View { kTopDown, kOblique, kFront };
+enum class View { kTopDown, kOblique, kFront, kObliqueLeft };
 
 // A sphere drawn at a point (e.g. the moving reference p_d(t)).
 struct Marker {
@@ -40,6 +40,7 @@ class SceneRenderer {
 
   // Sets a free camera that keeps every point in view: from above (kTopDown) for planar robots
   // moving on a horizontal plane, from the front (kFront: x right, z up) for systems in the x-z
+  // plane, from the front-left (kObliqueLeft) for a left arm reaching forward (+x) beside a body at -y,
   // plane, else from an oblique angle.
   void frame(const std::vector<Eigen::Vector3d>& points_W, View view);
   void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down) {

@@ -20,6 +20,7 @@ add_library(robosim_scenarios STATIC
   planar2r_circle.cc
   rp_min_time.cc
   spatial4r_kinematics.cc
+  nao_left_arm.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

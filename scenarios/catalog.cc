@@ -15,6 +15,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"planar2r_circle", makePlanar2rCircle},
       {"rp_min_time", makeRpMinTime},
       {"spatial4r_kinematics", makeSpatial4rKinematics},
+      {"nao_left_arm", makeNaoLeftArm},
   };
   return entries;
 }

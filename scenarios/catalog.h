@@ -28,5 +28,6 @@ std::unique_ptr<Scenario> makePlanar3rTaskFrame();
 std::unique_ptr<Scenario> makePlanar2rCircle();
 std::unique_ptr<Scenario> makeRpMinTime();
 std::unique_ptr<Scenario> makeSpatial4rKinematics();
+std::unique_ptr<Scenario> makeNaoLeftArm();
 
 }  // namespace robosim::scenarios

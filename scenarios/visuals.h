@@ -22,7 +22,7 @@ struct HudItem {
   std::string column;  // logged column shown at each frame
 };
 
-enum class View { kTopDown, kOblique, kFront };
+enum class View { kTopDown, kOblique, kFront, kObliqueLeft };  // kObliqueLeft: from front-left
 
 // One curve of a plot: a logged column against the log's time (per_trial: one curve per
 // trial, against the time within it), or explicit x/y data when column is empty.
