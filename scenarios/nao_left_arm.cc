@@ -59,7 +59,6 @@ class NaoLeftArm final : public Scenario {
         throw ParamError(msg);
       }
     }
-    if (T_ > s.duration_s) throw ParamError("the motion time T exceeds --duration");
     controllers::JointVelocityTrackingParams c;
     c.joints = kJoints;
     c.k = Vector4d::Constant(p.number("k"));
@@ -134,8 +133,12 @@ class NaoLeftArm final : public Scenario {
     // The motion: reaches the target within the limits, on the planned quintic.
     const Vector4d q_end = run.last().get(kColumns);
     r.value("q_final", q_end);
-    r.compareIdealVelocity(run, "q_final", target_, [](const Run& x) { return VectorXd(x.last().get(kColumns)); }, 1e-9,
-                           "q_target: the quintic ends at rest there at T");
+    if (run.last().t() < T_) {
+      r.skip("q_final", "the run ends at " + std::to_string(run.last().t()) + " s, before the motion's end T = " + std::to_string(T_) + " s");
+    } else {
+      r.compareIdealVelocity(run, "q_final", target_, [](const Run& x) { return VectorXd(x.last().get(kColumns)); }, 1e-9,
+                             "q_target: the quintic ends at rest there at T");
+    }
     r.compareIdealVelocity(run, "tracking", VectorXd::Zero(1), [](const Run& x) {
       double e = 0;
       for (const auto& j : kColumns) {
@@ -159,8 +162,8 @@ class NaoLeftArm final : public Scenario {
     if (!target_.isZero()) {
       char msg[200];
       std::snprintf(msg, sizeof(msg),
-                    "the datasheet's LElbowRoll range ends at -0.0349 rad, short of straight: the motion ends %.3g mm from "
-                    "the stretched hand position",
+                    "the datasheet's LElbowRoll range ends at -0.0349 rad, short of straight: the target pose puts the hand "
+                    "%.3g mm from the stretched hand position",
                     1e3 * (hand_end - hand_sheet).norm());
       r.note(msg);
     }

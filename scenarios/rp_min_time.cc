@@ -51,10 +51,6 @@ class RpMinTime final : public Scenario {
     qi_ = Vector2d(std::atan2(Pi_[1], Pi_[0]), Pi_.norm());
     qf_ = Vector2d(std::atan2(Pf_[1], Pf_[0]), Pf_.norm());
     traj_ = std::make_shared<core::MinTimeJointTrajectory>(qi_, qf_, V_, A_);
-    if (traj_->duration() > s.duration_s) {
-      throw ParamError("the motion takes T = " + std::to_string(traj_->duration()) + " s, longer than --duration " +
-                       std::to_string(s.duration_s) + " s: raise --duration");
-    }
     controllers::JointVelocityTrackingParams c;
     c.joints = {"q1", "q2"};
     c.k = Vector2d::Constant(p.number("k"));
@@ -120,7 +116,13 @@ class RpMinTime final : public Scenario {
     r.value("V1_bar", v_meas[0]);
     r.value("A1_bar", a_meas[0]);
     const bool offset = run.first().get({"q1", "q2"}).isApprox(qi_, 1e-12) == false;
-    if (offset) {
+    const bool complete = run.last().t() >= T;
+    const std::string short_run =
+        "the run ends at " + std::to_string(run.last().t()) + " s, before the motion's end T = " + std::to_string(T) + " s";
+    if (!complete) {
+      r.skip("V_bar", short_run);
+      r.skip("A_bar", short_run);
+    } else if (offset) {
       r.notApplicable("V_bar", "q0 is an offset start: the feedback adds to the planned velocity");
       r.notApplicable("A_bar", "q0 is an offset start");
     } else {
@@ -133,13 +135,17 @@ class RpMinTime final : public Scenario {
                              1e-6, "A_max,j / k_j^2: max |q_j''| over the run (finite differences of the logged q')");
     }
     const Vector2d V = V_, A = A_;
-    r.compareIdealVelocity(run, "limits_respected", Vector2d::Zero(), [peaks, V, A](const Run& x) {
+    if (offset) r.notApplicable("limits_respected", "q0 is an offset start: the feedback's velocity jumps at t = 0");
+    else r.compareIdealVelocity(run, "limits_respected", Vector2d::Zero(), [peaks, V, A](const Run& x) {
       const Vector2d v = peaks(x, "q1_dot", "q2_dot"), a = peaks(x, "q1_ddot", "q2_ddot");
       return VectorXd(Vector2d(std::max(0.0, (v - V).maxCoeff()), std::max(0.0, (a - A).maxCoeff() - 1e-9)));
     }, 1e-9, "max(|q'| - V_max, |q''| - A_max) clipped at 0 over the run: the bounds are never exceeded");
     // The midpoint: every rest-to-rest profile is symmetric about (T/2, dq/2), so q(T/2) = (q_i + q_f)/2.
     const Vector2d q_m = (qi_ + qf_) / 2, p_m = rp::position(q_m);
-    if (const auto row = run.at(T / 2)) {
+    if (offset) {
+      r.notApplicable("p_mid", "q0 is an offset start: the path differs from the planned one while the error decays");
+      r.notApplicable("line_residual_mid", "q0 is an offset start");
+    } else if (const auto row = run.at(T / 2)) {
       // The logged row nearest T/2: within |t - T/2| the tip moves at most |p'| |t - T/2|.
       const double q2 = (*row)["q2"], speed = std::hypot(q2 * (*row)["q1_dot"], (*row)["q2_dot"]);
       r.value("t_mid", row->t());
@@ -164,7 +170,9 @@ class RpMinTime final : public Scenario {
     r.value("manip_min", *std::min_element(w.begin(), w.end()));
     r.value("manip_max", *std::max_element(w.begin(), w.end()));
     r.check("manipulability", 0.0, dev, 1e-9, "max over the run of |sqrt(det(J J^T)) - |q2||, J from MuJoCo (mj_jacSite), det J = -q2 by hand");
-    if (!offset) {
+    if (!complete) {
+      r.skip("manip_range", short_run);
+    } else if (!offset) {
       r.compareIdealVelocity(run, "manip_range", Vector2d(std::min(qi_[1], qf_[1]), std::max(qi_[1], qf_[1])),
                              [](const Run& x) {
                                const auto v = x.series("w");
@@ -173,6 +181,10 @@ class RpMinTime final : public Scenario {
                              1e-9, "w = q2 moves monotonically from q2,i to q2,f: its extremes are the end values");
     }
     r.value("p_final", run.last().get({"ee_x", "ee_y"}));
+    if (!complete) {
+      r.skip("p_final", short_run);
+      return;
+    }
     r.compareIdealVelocity(run, "p_final", Pf_, [](const Run& x) { return VectorXd(x.last().get({"ee_x", "ee_y"})); }, 1e-8,
                            "Pf: the trajectory ends at q_f at T and rests there");
   }

@@ -67,11 +67,16 @@ TEST(MassPulleyPid, ADivergingRunStillSaysUnstable) {
 TEST(MassPulleyPid, AShortRunDoesNotClaimTheSteadyState) {
   const std::string dir = freshDir(test::testName());
   EXPECT_EQ(run("--check --quiet --render none --duration 2 --out " + dir).code, 1);
-  for (const auto& c : readSummary(dir)["checks"]) {
+  // The summary outlives the loop: iterating a member of a temporary would read freed memory.
+  const auto summary = readSummary(dir);
+  bool seen = false;
+  for (const auto& c : summary["checks"]) {
     if (c["name"] == "theta_to_theta_d") {
+      seen = true;
       EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
     }
   }
+  EXPECT_TRUE(seen);
 }
 
 TEST(MassPulleyPid, RefusesAnInconsistentRigidCableStart) {

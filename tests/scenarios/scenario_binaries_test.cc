@@ -108,21 +108,33 @@ struct BadInput {
 
 class BadInputs : public ::testing::TestWithParam<std::tuple<std::string, BadInput>> {};
 
-// "{broken}" in a case's arguments stands for a malformed model file, written by the test itself
-// (test processes run in parallel: each writes its own).
+void replaceAll(std::string& s, const std::string& what, const std::string& with) {
+  for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + with.size())) s.replace(at, what.size(), with);
+}
+
+// Placeholders in a case's arguments and message, per scenario: {broken} a malformed model file,
+// written by the test itself (test processes run in parallel: each writes its own); {other_model}
+// a model with another number of joints; {q0_long} a q0 one entry too long, {nq} its right length.
 TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   const auto& [scenario, bad] = GetParam();
   const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
-  std::string args = bad.args;
+  std::string args = bad.args, message = bad.message;
   const auto at = args.find("{broken}");
   if (at != std::string::npos) {
     const std::string path = ::testing::TempDir() + "/robosim_broken_" + scenario + ".xml";
     std::ofstream(path) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
     args.replace(at, 8, path);
   }
+  const size_t nq = scenarios::findScenario(scenario).make()->info().q0.size();
+  replaceAll(args, "{other_model}", nq == 4 ? "models/rp_planar.xml" : "models/spatial4r.xml");
+  replaceAll(message, "{other_nq}", nq == 4 ? "2" : "4");
+  std::string q0_long = "0";
+  for (size_t i = 0; i < nq; ++i) q0_long += ",0";
+  replaceAll(args, "{q0_long}", q0_long);
+  replaceAll(message, "{nq}", std::to_string(nq));
   const test::Result r = runBinary(scenario, args + " --out " + dir);
   EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(bad.message), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("terminate"), std::string::npos) << "crashed: " << r.output;
   EXPECT_FALSE(fs::exists(dir)) << "nothing may be written for bad input";
 }
@@ -133,24 +145,24 @@ INSTANTIATE_TEST_SUITE_P(
         ::testing::ValuesIn(names()),
         ::testing::Values(BadInput{"missing_model", "--set model=models/nope.xml", "model file not found: 'models/nope.xml'"},
                           BadInput{"malformed_xml", "--set model={broken}", "Line number=3"},
-                          BadInput{"wrong_robot", "--set model=models/spatial4r.xml", "has nq = 4"},
+                          BadInput{"wrong_robot", "--set model={other_model}", "has nq = {other_nq}"},
                           BadInput{"unknown_key", "--set kp=3", "unknown parameter 'kp'; valid keys:"},
                           BadInput{"non_numeric", "--set q0=fast,0", "'fast' is not a number"},
                           BadInput{"nan", "--set qd0=nan,0", "must be finite"},
-                          BadInput{"wrong_length", "--set q0=1,2,3", "parameter 'q0' needs 2 numbers"},
+                          BadInput{"wrong_length", "--set q0={q0_long}", "parameter 'q0' needs {nq} numbers"},
                           BadInput{"negative_dt", "--dt -0.001", "--dt must be a finite number > 0"},
                           BadInput{"bad_render", "--render gif", "--render"},
                           BadInput{"odd_width", "--width 641", "even"},
                           BadInput{"unknown_flag", "--frobnicate", "frobnicate"},
-                          BadInput{"period_not_multiple", "--set timing=sampled --set control_period=0.0025",
+                          BadInput{"period_not_multiple", "--dt 0.001 --set timing=sampled --set control_period=0.0025",
                                    "must be a whole multiple of dt"},
                           BadInput{"bad_integrator", "--set integrator=leapfrog", "is not one of rk4, euler"},
                           BadInput{"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"},
                           BadInput{"nan_duration", "--duration nan", "--duration must be a finite number > 0 s"},
                           BadInput{"hex_dt", "--dt 0x10", "--dt must be a number of seconds"},
-                          BadInput{"fractional_steps", "--duration 1.0005", "must be a whole multiple of --dt"},
-                          BadInput{"too_many_steps", "--duration 20000", "above the limit of 1e+07"},
-                          BadInput{"too_many_frames", "--render mp4 --duration 600 --fps 240", "frames"},
+                          BadInput{"fractional_steps", "--dt 0.001 --duration 1.0005", "must be a whole multiple of --dt"},
+                          BadInput{"too_many_steps", "--dt 0.001 --duration 20000", "above the limit of 1e+07"},
+                          BadInput{"too_many_frames", "--dt 0.001 --render mp4 --duration 600 --fps 240", "frames"},
                           BadInput{"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"})),
     [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
 
