@@ -5,33 +5,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "controllers/task_jacobian.h"
 #include "core/errors.h"
 
 namespace robosim::controllers {
 
 namespace {
 std::string sz(long v) { return std::to_string(v); }
-
-// Smallest eigenvalue of a symmetric positive semi-definite matrix of size 1..3, in
-// closed form (a general eigensolver costs more than the rest of compute()).
-double smallestEigenvalue(const Eigen::Matrix<double, 1, 1>& A) { return A(0, 0); }
-
-double smallestEigenvalue(const Eigen::Matrix2d& A) {
-  const double tr = A.trace(), det = A.determinant();
-  return 0.5 * (tr - std::sqrt(std::max(0.0, tr * tr - 4 * det)));
-}
-
-// Trigonometric solution of the characteristic cubic.
-double smallestEigenvalue(const Eigen::Matrix3d& A) {
-  const double p1 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
-  const double q = A.trace() / 3;
-  const double p2 = (A(0, 0) - q) * (A(0, 0) - q) + (A(1, 1) - q) * (A(1, 1) - q) + (A(2, 2) - q) * (A(2, 2) - q) + 2 * p1;
-  const double p = std::sqrt(p2 / 6);
-  if (p == 0) return q;
-  const Eigen::Matrix3d B = (A - q * Eigen::Matrix3d::Identity()) / p;
-  const double r = std::clamp(B.determinant() / 2, -1.0, 1.0);
-  return q + 2 * p * std::cos(std::acos(r) / 3 + 2 * M_PI / 3);
-}
 }  // namespace
 
 TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {

@@ -26,6 +26,12 @@ void validateTaskAxes(const std::vector<int>& axes, int max_axis, const std::str
 // "x", "y", "z", "wx", "wy", "wz"
 const char* taskAxisName(int axis);
 
+// Smallest eigenvalue of a symmetric positive semi-definite matrix of size 1..3, in closed form
+// (a general eigensolver costs more than the rest of a kinematic controller's compute()).
+double smallestEigenvalue(const Eigen::Matrix<double, 1, 1>& A);
+double smallestEigenvalue(const Eigen::Matrix2d& A);
+double smallestEigenvalue(const Eigen::Matrix3d& A);
+
 class MinNormInverse {
  public:
   // The task rows of frame F's Jacobian, then J J^T factored. Returns false (and leaves the
@@ -39,8 +45,11 @@ class MinNormInverse {
   void project(const DofVector& z, DofVector& out) const;
 
  private:
+  template <int M>
+  void factorFixed();
+
   TaskMatrix J_;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskDim, kMaxTaskDim> JJt_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskDim, kMaxTaskDim> JJt_, JJt_inv_;  // m <= 3: the inverse
   Eigen::LDLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskDim, kMaxTaskDim>> ldlt_;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskDim, kMaxTaskDim>> eig_;
   double sigma_min_ = 0;

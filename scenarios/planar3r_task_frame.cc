@@ -65,7 +65,7 @@ class Planar3rTaskFrame final : public Scenario {
     R_ << t[0], -t[1], t[1], t[0];
     // The matched start: Newton from q0 (then from a few other guesses).
     std::optional<VectorXd> q_m;
-    for (const Vector3d guess : {Vector3d(q0_), Vector3d(0.3, 0.6, 0.9), Vector3d(-0.5, 1.0, 1.0), Vector3d(1.0, -1.0, -1.0)}) {
+    for (const Vector3d& guess : {Vector3d(q0_), Vector3d(0.3, 0.6, 0.9), Vector3d(-0.5, 1.0, 1.0), Vector3d(1.0, -1.0, -1.0)}) {
       if ((q_m = chain::inverseNewton(l_, Pi_, guess))) break;
     }
     if (!q_m) throw ParamError("Pi is out of reach of the 3R (|Pi| must be <= 3 l): no matched start exists");
