@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include <plplot/plplot.h>
 
@@ -25,12 +26,19 @@ std::string escapeText(const std::string& s) {
   }
   return out;
 }
+// The legend's height as a fraction of the plot's: one line per labelled series.
+double legendHeight(const PlotSpec& spec) {
+  int labelled = 0;
+  for (const auto& s : spec.series) labelled += !s.label.empty();
+  return std::min(0.9, 0.08 * labelled + 0.06);
+}
+
 // The inside corner of the plot whose legend-sized box the data crosses least; -1 when every
 // corner is crossed (the caller then makes room above the data).
 PLINT legendCorner(const PlotSpec& spec, double xmin, double xmax, double ymin, double ymax) {
   const PLINT corners[4] = {PL_POSITION_TOP | PL_POSITION_RIGHT, PL_POSITION_BOTTOM | PL_POSITION_RIGHT,
                             PL_POSITION_TOP | PL_POSITION_LEFT, PL_POSITION_BOTTOM | PL_POSITION_LEFT};
-  const double box_h = std::min(0.9, 0.08 * static_cast<double>(spec.series.size()) + 0.06);
+  const double box_h = legendHeight(spec);
   long hits[4] = {0, 0, 0, 0};
   for (const auto& s : spec.series) {
     for (size_t i = 0; i < s.x.size(); ++i) {
@@ -79,7 +87,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   // The legend goes into a corner free of data, or above the data in added headroom.
   PLINT corner = legendCorner(spec, xmin, xmax, ymin, ymax);
   if (corner < 0) {
-    const double box_h = std::min(0.9, 0.08 * static_cast<double>(spec.series.size()) + 0.06);
+    const double box_h = legendHeight(spec);
     ymax += (ymax - ymin) * box_h / (1 - box_h);
     corner = PL_POSITION_TOP | PL_POSITION_RIGHT;
   }
@@ -152,12 +160,27 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
     }
   }
   pllsty(1);
+  // Only labelled series enter the legend (an unlabelled one shares a labelled one's style).
+  std::vector<int> shown;
+  for (int i = 0; i < n; ++i) {
+    if (!spec.series[i].label.empty()) shown.push_back(i);
+  }
+  const auto pick = [&shown](const auto& v) {
+    std::remove_const_t<std::remove_reference_t<decltype(v)>> out;
+    for (int i : shown) out.push_back(v[i]);
+    return out;
+  };
+  auto l_opts = pick(opts), l_colours = pick(colours), l_styles = pick(styles), l_text = pick(text_colours),
+       l_dot_numbers = pick(dot_numbers);
+  auto l_widths = pick(widths), l_dot_scales = pick(dot_scales);
+  auto l_symbols = pick(dot_symbols), l_labels = pick(label_ptrs);
   PLFLT legend_w, legend_h;
-  pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           corner | PL_POSITION_INSIDE, 0.02, 0.02, 0.08, 0, 1, 1, 0, 0, n, opts.data(),
-           1.0, 0.9, 1.8, 0.0, text_colours.data(), label_ptrs.data(), nullptr, nullptr, nullptr, nullptr,
-           colours.data(), styles.data(), widths.data(), colours.data(), dot_scales.data(), dot_numbers.data(),
-           dot_symbols.data());
+  if (!shown.empty()) {
+    pllegend(&legend_w, &legend_h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, corner | PL_POSITION_INSIDE, 0.02, 0.02,
+             0.08, 0, 1, 1, 0, 0, static_cast<PLINT>(shown.size()), l_opts.data(), 1.0, 0.9, 1.8, 0.0, l_text.data(),
+             l_labels.data(), nullptr, nullptr, nullptr, nullptr, l_colours.data(), l_styles.data(), l_widths.data(),
+             l_colours.data(), l_dot_scales.data(), l_dot_numbers.data(), l_symbols.data());
+  }
   plend1();
 }
 
