@@ -5,10 +5,10 @@
 
 namespace robosim::controllers {
 
-KinematicTaskFrame::KinematicTaskFrame(KinematicTaskFrameParams params) : p_(std::move(params)) {
-  const std::string who = "kinematic_task_frame";
-  validateTaskAxes(p_.task_axes, 2, who);
-  m_ = static_cast<int>(p_.task_axes.size());
+KinematicTaskFrame::KinematicTaskFrame(KinematicTaskFrameParams params)
+    : KinematicTaskController("kinematic_task_frame", params.frame, params.task_axes, 2, params.min_singular_value),
+      p_(std::move(params)) {
+  const std::string& who = who_;
   requireGain(who, "k", p_.k, m_);
   if (!p_.reference || p_.reference->dim() != m_) throw core::ConfigError(who + ": needs a reference of the task dimension " + std::to_string(m_));
   if (!p_.task_frame || p_.task_frame->dim() != m_) throw core::ConfigError(who + ": needs a task frame of the task dimension " + std::to_string(m_));
@@ -16,21 +16,9 @@ KinematicTaskFrame::KinematicTaskFrame(KinematicTaskFrameParams params) : p_(std
     for (int i = 0; i < m_; ++i) p_.axis_names.push_back(std::to_string(i + 1));
   }
   if (static_cast<int>(p_.axis_names.size()) != m_) throw core::ConfigError(who + ": axis_names must have the task dimension");
-  if (!(p_.min_singular_value > 0)) throw core::ConfigError(who + ": min_singular_value must be > 0");
   for (auto* v : {&pd_, &vd_, &ad_}) v->setZero(m_);
   R_.setIdentity(m_, m_);
   Omega_.setZero(m_, m_);
-}
-
-void KinematicTaskFrame::configure(const core::ModelTerms& model) {
-  n_ = model.nv();
-  if (n_ < m_ || n_ > kMaxDofs) {
-    throw core::ConfigError("kinematic_task_frame needs m <= n <= " + std::to_string(kMaxDofs) + ": task dimension " +
-                            std::to_string(m_) + ", robot nv = " + std::to_string(n_));
-  }
-  for (int i = 0; i < n_; ++i) {
-    if (!model.actuated()[i]) throw core::ConfigError("kinematic_task_frame needs every dof actuated; '" + model.dofName(i) + "' is passive");
-  }
 }
 
 std::vector<core::SignalSpec> KinematicTaskFrame::signals() const {
@@ -50,7 +38,7 @@ void KinematicTaskFrame::compute(const core::Observation& obs, const Eigen::Vect
   TaskVector e(m_), eR(m_), v(m_);
   for (int i = 0; i < m_; ++i) e[i] = pd_[i] - F.p[p_.task_axes[i]];
   eR.noalias() = R_.transpose() * e;
-  const bool regular = inv_.compute(F, p_.task_axes, n_, p_.min_singular_value);
+  const bool regular = factor(obs);
   for (int i = 0; i < m_; ++i) {
     out.signals[i] = F.p[p_.task_axes[i]];
     out.signals[m_ + i] = pd_[i];

@@ -28,22 +28,17 @@ struct KinematicTaskFrameParams {
   double min_singular_value = 1e-6;  // [m/rad]: below it compute() reports a singularity
 };
 
-class KinematicTaskFrame final : public core::Controller {
+class KinematicTaskFrame final : public KinematicTaskController {
  public:
   // Throws core::ConfigError naming inconsistent sizes or values.
   explicit KinematicTaskFrame(KinematicTaskFrameParams params);
   std::string name() const override { return "kinematic_task_frame"; }
-  core::CommandKind commandKind() const override { return core::CommandKind::kJointVelocity; }
-  core::ObservationRequest request() const override { return {{p_.frame}, {}, false}; }
-  void configure(const core::ModelTerms& model) override;
   // p_<x|y|z>, pd_<x|y|z>, e_<x|y|z> (world), e_<axis name> (task frame), sigma_min (of J)
   std::vector<core::SignalSpec> signals() const override;
   void compute(const core::Observation& obs, const Eigen::VectorXd& x, core::ControllerOutput& out) override;
 
  private:
   KinematicTaskFrameParams p_;
-  int m_ = 0, n_ = 0;
-  MinNormInverse inv_;
   Eigen::VectorXd pd_, vd_, ad_;  // reference outputs (m)
   Eigen::MatrixXd R_, Omega_;     // task frame (m x m)
 };

@@ -24,12 +24,10 @@ struct MinNormVelocityParams {
   double min_singular_value = 1e-6;
 };
 
-class MinNormVelocity final : public core::Controller {
+class MinNormVelocity final : public KinematicTaskController {
  public:
   explicit MinNormVelocity(MinNormVelocityParams params);
   std::string name() const override { return "min_norm_velocity"; }
-  core::CommandKind commandKind() const override { return core::CommandKind::kJointVelocity; }
-  core::ObservationRequest request() const override { return {{p_.frame}, {}, false}; }
   void configure(const core::ModelTerms& model) override;
   // v_<axis> (commanded task velocity), sigma_min
   std::vector<core::SignalSpec> signals() const override;
@@ -37,8 +35,6 @@ class MinNormVelocity final : public core::Controller {
 
  private:
   MinNormVelocityParams p_;
-  int m_ = 0, n_ = 0;
-  MinNormInverse inv_;
   Eigen::VectorXd x_, v_, a_;      // task reference outputs (m)
   Eigen::VectorXd zx_, z_, za_;    // null-space reference outputs (n)
 };

@@ -16,10 +16,10 @@ Eigen::VectorXd jointRangeGradient(const Eigen::VectorXd& q, const Eigen::Vector
   return ((q.array() - 0.5 * (q_min + q_max).array()) / (span.square() * static_cast<double>(q.size()))).matrix();
 }
 
-NullSpaceGradient::NullSpaceGradient(NullSpaceGradientParams params) : p_(std::move(params)) {
-  const std::string who = "null_space_gradient";
-  validateTaskAxes(p_.task_axes, 2, who);
-  m_ = static_cast<int>(p_.task_axes.size());
+NullSpaceGradient::NullSpaceGradient(NullSpaceGradientParams params)
+    : KinematicTaskController("null_space_gradient", params.frame, params.task_axes, 2, params.min_singular_value),
+      p_(std::move(params)) {
+  const std::string& who = who_;
   if (!p_.reference || p_.reference->dim() != m_) throw core::ConfigError(who + ": needs a reference of the task dimension " + std::to_string(m_));
   if (p_.q_min.size() != p_.q_max.size() || p_.q_min.size() == 0) throw core::ConfigError(who + ": q_min and q_max need one entry per dof");
   if (!p_.q_min.allFinite() || !p_.q_max.allFinite() || !((p_.q_max - p_.q_min).minCoeff() > 0)) {
@@ -27,20 +27,16 @@ NullSpaceGradient::NullSpaceGradient(NullSpaceGradientParams params) : p_(std::m
   }
   if (!(p_.alpha >= 0) || !std::isfinite(p_.alpha)) throw core::ConfigError(who + ": alpha must be finite and >= 0");
   if (!(p_.k_task >= 0) || !std::isfinite(p_.k_task)) throw core::ConfigError(who + ": k_task must be finite and >= 0");
-  if (!(p_.min_singular_value > 0)) throw core::ConfigError(who + ": min_singular_value must be > 0");
   for (auto* v : {&pd_, &vd_, &ad_}) v->setZero(m_);
 }
 
 void NullSpaceGradient::configure(const core::ModelTerms& model) {
-  n_ = model.nv();
-  if (n_ != p_.q_min.size() || n_ < m_ || n_ > kMaxDofs || model.nq() != n_) {
+  KinematicTaskController::configure(model);
+  if (n_ != p_.q_min.size() || model.nq() != n_) {
     throw core::ConfigError("null_space_gradient: the robot has nq = " + std::to_string(model.nq()) + ", nv = " +
                             std::to_string(n_) + "; the joint ranges have " + std::to_string(p_.q_min.size()) +
                             " entries and the task " + std::to_string(m_) + " (needs m <= n = nq <= " +
                             std::to_string(kMaxDofs) + ")");
-  }
-  for (int i = 0; i < n_; ++i) {
-    if (!model.actuated()[i]) throw core::ConfigError("null_space_gradient needs every dof actuated; '" + model.dofName(i) + "' is passive");
   }
 }
 
@@ -66,7 +62,7 @@ void NullSpaceGradient::compute(const core::Observation& obs, const Eigen::Vecto
   H /= 2.0 * n_;
   TaskVector e(m_), v(m_);
   for (int i = 0; i < m_; ++i) e[i] = pd_[i] - F.p[p_.task_axes[i]];
-  const bool regular = inv_.compute(F, p_.task_axes, n_, p_.min_singular_value);
+  const bool regular = factor(obs);
   out.signals[0] = H;
   for (int i = 0; i < m_; ++i) out.signals[1 + i] = e[i];
   out.signals[1 + m_] = grad.norm();

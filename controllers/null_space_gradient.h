@@ -32,12 +32,10 @@ struct NullSpaceGradientParams {
 double jointRangeFunction(const Eigen::VectorXd& q, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max);
 Eigen::VectorXd jointRangeGradient(const Eigen::VectorXd& q, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max);
 
-class NullSpaceGradient final : public core::Controller {
+class NullSpaceGradient final : public KinematicTaskController {
  public:
   explicit NullSpaceGradient(NullSpaceGradientParams params);
   std::string name() const override { return "null_space_gradient"; }
-  core::CommandKind commandKind() const override { return core::CommandKind::kJointVelocity; }
-  core::ObservationRequest request() const override { return {{p_.frame}, {}, false}; }
   void configure(const core::ModelTerms& model) override;
   // H, e_<x|y|z> (task error, world), grad_norm |∇H|, proj_grad_norm |P ∇H|, sigma_min
   std::vector<core::SignalSpec> signals() const override;
@@ -45,8 +43,6 @@ class NullSpaceGradient final : public core::Controller {
 
  private:
   NullSpaceGradientParams p_;
-  int m_ = 0, n_ = 0;
-  MinNormInverse inv_;
   Eigen::VectorXd pd_, vd_, ad_;
 };
 

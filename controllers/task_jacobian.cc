@@ -87,4 +87,23 @@ void MinNormInverse::project(const DofVector& z, DofVector& out) const {
   out = z - back;
 }
 
+KinematicTaskController::KinematicTaskController(std::string who, std::string frame, std::vector<int> task_axes,
+                                                 int max_axis, double min_singular_value)
+    : who_(std::move(who)), frame_(std::move(frame)), axes_(std::move(task_axes)), min_sv_(min_singular_value) {
+  validateTaskAxes(axes_, max_axis, who_);
+  m_ = static_cast<int>(axes_.size());
+  if (!(min_sv_ > 0)) throw core::ConfigError(who_ + ": min_singular_value must be > 0");
+}
+
+void KinematicTaskController::configure(const core::ModelTerms& model) {
+  n_ = model.nv();
+  if (n_ < m_ || n_ > kMaxDofs) {
+    throw core::ConfigError(who_ + " needs m <= n <= " + std::to_string(kMaxDofs) + ": task dimension " +
+                            std::to_string(m_) + ", robot nv = " + std::to_string(n_));
+  }
+  for (int i = 0; i < n_; ++i) {
+    if (!model.actuated()[i]) throw core::ConfigError(who_ + " needs every dof actuated; '" + model.dofName(i) + "' is passive");
+  }
+}
+
 }  // namespace robosim::controllers

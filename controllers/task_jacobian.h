@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/controller.h"
 #include "core/model_terms.h"
 
 namespace robosim::controllers {
@@ -53,6 +54,30 @@ class MinNormInverse {
   Eigen::LDLT<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskDim, kMaxTaskDim>> ldlt_;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxTaskDim, kMaxTaskDim>> eig_;
   double sigma_min_ = 0;
+};
+
+// The common part of the kinematic task controllers: joint-velocity commands from one frame's
+// task rows, the robot checked in configure() (m <= n <= kMaxDofs, every dof actuated) and the
+// minimum-norm inverse of its Jacobian.
+class KinematicTaskController : public core::Controller {
+ public:
+  core::CommandKind commandKind() const final { return core::CommandKind::kJointVelocity; }
+  core::ObservationRequest request() const final { return {{frame_}, {}, false}; }
+  // Throws core::ConfigError (prefixed by the controller's name) for a robot that does not fit.
+  void configure(const core::ModelTerms& model) override;
+
+ protected:
+  // Validates the task axes (max_axis: 2 for position tasks, 5 with angular velocity).
+  KinematicTaskController(std::string who, std::string frame, std::vector<int> task_axes, int max_axis,
+                          double min_singular_value);
+  // The task rows of the frame's Jacobian factored; false where J is singular.
+  bool factor(const core::Observation& obs) { return inv_.compute(obs.model->frame(0), axes_, n_, min_sv_); }
+
+  std::string who_, frame_;
+  std::vector<int> axes_;
+  int m_ = 0, n_ = 0;
+  double min_sv_;
+  MinNormInverse inv_;
 };
 
 }  // namespace robosim::controllers

@@ -3,7 +3,7 @@
      d1 = 0.333, a2 = 0.45, a3 = 0.1, d4 = 0.5 m. Frame 0 = world (z0 up, gravity -z0). Body
      "link<i>" is DH frame i-1 rotated by q_i about z_{i-1}; the constant part of row i
      (Trans_z(d_i) Trans_x(a_i) Rot_x(alpha_i)) places the next body. Site "frame4" is DH
-     frame 4, site "tcp" the TCP (0, 0.1, 0.2) m in frame 4. Link masses 4, 3, 2, 1.5 kg
+     frame 4 (in body "frame4", fixed to link4), site "tcp" the TCP (0, 0.1, 0.2) m in frame 4. Link masses 4, 3, 2, 1.5 kg
      (inertial data in the body frames, as below). -->
 <mujoco model="spatial4r">
   <compiler angle="radian" autolimits="true"/>
@@ -42,9 +42,13 @@
             <joint name="q4" type="hinge" axis="0 0 1"/>
             <inertial pos="0 0 0.25" mass="1.5" diaginertia="0.03 0.03 0.003"/>
             <geom name="link4" type="capsule" fromto="0 0 0 0 0 0.5" size="0.04" rgba="0.85 0.55 0.2 1"/>
-            <site name="frame4" pos="0 0 0.5" quat="1.0 0.0 0 0" size="0.02"/>
-            <site name="tcp" pos="0 0.1 0.7" size="0.02" rgba="0.8 0.1 0.1 1"/>
-            <geom name="tool" type="capsule" fromto="0 0 0.5 0 0.1 0.7" size="0.015" rgba="0.3 0.3 0.3 1"/>
+            <!-- DH frame 4 as a massless child body (as in the URDF twin), so that moving it (d4)
+                 carries the TCP along. -->
+            <body name="frame4" pos="0 0 0.5">
+              <site name="frame4" size="0.02"/>
+              <site name="tcp" pos="0 0.1 0.2" size="0.02" rgba="0.8 0.1 0.1 1"/>
+              <geom name="tool" type="capsule" fromto="0 0 0 0 0.1 0.2" size="0.015" mass="0" rgba="0.3 0.3 0.3 1"/>
+            </body>
           </body>
         </body>
       </body>

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "controllers/registry.h"
+#include "core/errors.h"
 #include "core/mujoco_handles.h"
 #include "core/trajectory.h"
 #include "scenarios/catalog.h"
@@ -91,7 +92,12 @@ class NaoLeftArm final : public Scenario {
     const mjModel* m = run.plant();
     mjData* d = mj_makeData(m);
     const core::DataPtr guard(d);
-    const int hand = mj_name2id(m, mjOBJ_SITE, "hand_base");
+    // The hand base is a site of the MJCF and a body (link) of the URDF twin.
+    const int hand_site = mj_name2id(m, mjOBJ_SITE, "hand_base"), hand_body = mj_name2id(m, mjOBJ_BODY, "hand_base");
+    if (hand_site < 0 && hand_body < 0) throw core::ModelError("the plant has no site or body 'hand_base'");
+    const auto handPos = [&]() {
+      return hand_site >= 0 ? Vector3d(d->site_xpos + 3 * hand_site) : Vector3d(d->xpos + 3 * hand_body);
+    };
     const auto pose = [&](const Vector4d& q) {
       for (int j = 0; j < 4; ++j) d->qpos[m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, kJoints[j].c_str())]] = q[j];
       mj_kinematics(m, d);
@@ -107,7 +113,7 @@ class NaoLeftArm final : public Scenario {
       }
       pose(q);
       const auto frames = reference::dhFrames(table, q);
-      pos_err = std::max(pos_err, ((T0 * frames.back()).topRightCorner<3, 1>() - Vector3d(d->site_xpos + 3 * hand)).cwiseAbs().maxCoeff());
+      pos_err = std::max(pos_err, ((T0 * frames.back()).topRightCorner<3, 1>() - handPos()).cwiseAbs().maxCoeff());
       for (int j = 0; j < 4; ++j) {
         const Matrix4d F = j == 0 ? T0 : Matrix4d(T0 * frames[j - 1]);
         const int id = mj_name2id(m, mjOBJ_JOINT, kJoints[j].c_str());
@@ -128,7 +134,7 @@ class NaoLeftArm final : public Scenario {
     pose(Vector4d::Zero());
     r.value("hand_stretch", hand_dh);
     r.check("hand_stretch", hand_sheet, hand_dh, 1e-12, "(UpperArmLength + LowerArmLength, ShoulderOffsetY + ElbowOffsetY, ShoulderOffsetZ) of the sheet vs the DH chain at q_stretch");
-    r.check("hand_stretch_model", hand_sheet, Vector3d(d->site_xpos + 3 * hand), 1e-12, "the sheet's sums vs MuJoCo's hand_base at NAO angles 0");
+    r.check("hand_stretch_model", hand_sheet, handPos(), 1e-12, "the sheet's sums vs MuJoCo's hand_base at NAO angles 0");
 
     // The motion: reaches the target within the limits, on the planned quintic.
     const Vector4d q_end = run.last().get(kColumns);
@@ -147,16 +153,21 @@ class NaoLeftArm final : public Scenario {
       }
       return VectorXd::Constant(1, e);
     }, 1e-9, "max |q - q_d| from the matched start q0: the joints follow the quintic exactly");
-    double margin = INFINITY;
-    for (int j = 0; j < 4; ++j) {
-      const int id = mj_name2id(m, mjOBJ_JOINT, kJoints[j].c_str());
-      for (double q : run.series(kColumns[j])) margin = std::min({margin, q - m->jnt_range[2 * id], m->jnt_range[2 * id + 1] - q});
-    }
-    r.value("min_limit_margin", margin);
-    r.check("limits_respected", 0.0, std::max(0.0, -margin), 0.0,
-            "every joint inside its datasheet range over the run (a straight joint-space path between poses inside the box)");
+    const auto margin = [m](const Run& x) {
+      double v = INFINITY;
+      for (int j = 0; j < 4; ++j) {
+        const int id = mj_name2id(m, mjOBJ_JOINT, kJoints[j].c_str());
+        for (double q : x.series(kColumns[j])) v = std::min({v, q - m->jnt_range[2 * id], m->jnt_range[2 * id + 1] - q});
+      }
+      return v;
+    };
+    r.value("min_limit_margin", margin(run));
+    r.compareIdealVelocity(run, "limits_respected", VectorXd::Zero(1),
+                           [margin](const Run& x) { return VectorXd::Constant(1, std::max(0.0, -margin(x))); }, 1e-12,
+                           "every joint inside its datasheet range over the run (a straight joint-space path between "
+                           "poses inside the box): the excess beyond a limit, 0");
     pose(target_);
-    const Vector3d hand_end(d->site_xpos + 3 * hand);
+    const Vector3d hand_end = handPos();
     r.value("hand_final", run.last().get({"hand_base_x", "hand_base_y", "hand_base_z"}));
     r.value("hand_gap_to_stretch", (hand_end - hand_sheet).norm());
     if (!target_.isZero()) {

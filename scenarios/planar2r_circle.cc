@@ -79,7 +79,8 @@ class Planar2rCircle final : public Scenario {
     Plan plan;
     plan.controller = controllers::makeController("kinematic_task_frame", c);
     plan.trials = 3;
-    plan.starts = {{q_up_, Vector2d::Zero()}, {q_down_, Vector2d::Zero()}, {q_off_, Vector2d::Zero()}};
+    const VectorXd qd0 = p.vector("qd0");
+    plan.starts = {{q_up_, qd0}, {q_down_, qd0}, {q_off_, qd0}};
     plan.traced = {"ee", "link2"};
     const auto axis = [this](int col, int i) { return [this, col, i](double t, int) { return frame(t)(i, col); }; };
     plan.derived = {closedFormColumn("e_rx_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),

@@ -52,11 +52,12 @@ class Planar3rJointRange final : public Scenario {
     q0_ = p.vector("q0");
     // The task p = 0 is feasible only on the two triangle classes; a start off it is not the exercise.
     const double p0 = chain::position(VectorXd::Constant(3, L_), q0_).norm();
-    if (!(p0 <= 1e-3 * L_)) {
+    if (!(p0 <= 1e-9 * L_)) {
       char msg[320];
       std::snprintf(msg, sizeof(msg),
                     "q0 puts the end effector at |p| = %.3g m, not at the origin the task holds: feasible starts are "
-                    "(q1, 2.0943951, 2.0943951) (right arm) and (q1, -2.0943951, -2.0943951) (left arm)",
+                    "(q1, 2.0943951023931953, 2.0943951023931953) (right arm) and (q1, -2.0943951023931953, "
+                    "-2.0943951023931953) (left arm), 2pi/3 to 1e-9",
                     p0);
       throw ParamError(msg);
     }

@@ -69,6 +69,7 @@ class Planar3rTaskFrame final : public Scenario {
       if ((q_m = chain::inverseNewton(l_, Pi_, guess))) break;
     }
     if (!q_m) throw ParamError("Pi is out of reach of the 3R (|Pi| must be <= 3 l): no matched start exists");
+    if (!(Pf_.norm() < 3 * l_[0])) throw ParamError("Pf is out of reach of the 3R (|Pf| must be < 3 l)");
     q_matched_ = *q_m;
     for (double& v : q_matched_) v = std::remainder(v, 2 * M_PI);
     e0_ = R_.transpose() * (Pi_ - chain::position(l_, q0_));
@@ -82,7 +83,7 @@ class Planar3rTaskFrame final : public Scenario {
     Plan plan;
     plan.controller = controllers::makeController("kinematic_task_frame", c);
     plan.trials = 2;
-    plan.starts = {{q_matched_, VectorXd::Zero(3)}, {q0_, VectorXd::Zero(3)}};
+    plan.starts = {{q_matched_, p.vector("qd0")}, {q0_, p.vector("qd0")}};
     plan.traced = {"ee"};
     plan.derived = {closedFormColumn("e_t_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),
                     closedFormColumn("e_n_cf", "m", [this](double t, int trial) { return expected(t, trial)[1]; })};
@@ -103,7 +104,11 @@ class Planar3rTaskFrame final : public Scenario {
             "J#(q0) R K R^T (Pi - f(q0)) with J, f of the planar 3R written by hand (J# = J^T (J J^T)^-1)");
 
     const double half = T_ / 2;
-    if (const auto row = run.at(half, 1)) {
+    if (!(e0_.norm() > 1e-12)) {
+      r.value("err_ratio_half", nullptr);
+      r.notApplicable("err_ratio_half", "q0 is itself a matched start: there is no initial error to reduce");
+      r.notApplicable("err_ratio_half_bound", "q0 is itself a matched start");
+    } else if (const auto row = run.at(half, 1)) {
       const auto ratio = [this, half](const Run& x) {
         return VectorXd::Constant(1, taskError(*x.at(half, 1), task_).norm() / taskError(x.first(1), task_).norm());
       };
@@ -116,6 +121,7 @@ class Planar3rTaskFrame final : public Scenario {
     } else {
       r.value("err_ratio_half", nullptr);
       r.skip("err_ratio_half", "the run ends before T/2");
+      r.skip("err_ratio_half_bound", "the run ends before T/2");
     }
     r.compareIdealVelocity(run, "task_error_history", VectorXd::Zero(1), [this](const Run& x) {
       return VectorXd::Constant(1, maxTaskErrorDeviation(x, 1, task_, [this](double t) { return expected(t, 1); }));

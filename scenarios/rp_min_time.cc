@@ -5,6 +5,8 @@
 // manipulability w = |det J| = |q2| changes along it.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "controllers/registry.h"
 #include "core/min_time_trajectory.h"
@@ -49,7 +51,19 @@ class RpMinTime final : public Scenario {
     if (!(Pi_.norm() > 0) || !(Pf_.norm() > 0)) throw ParamError("Pi and Pf must differ from the origin (the RP's singularity, q2 = 0)");
     // Inverse kinematics with q2 > 0: q1 = atan2(py, px), q2 = |p|.
     qi_ = Vector2d(std::atan2(Pi_[1], Pi_[0]), Pi_.norm());
-    qf_ = Vector2d(std::atan2(Pf_[1], Pf_[0]), Pf_.norm());
+    // q1 the short way round: a rotation of more than pi would not be minimum time.
+    qf_ = Vector2d(qi_[0] + std::remainder(std::atan2(Pf_[1], Pf_[0]) - qi_[0], 2 * M_PI), Pf_.norm());
+    const int slide = mj_name2id(s.plant, mjOBJ_JOINT, "q2");
+    if (s.plant->jnt_limited[slide]) {
+      const double lo = s.plant->jnt_range[2 * slide], hi = s.plant->jnt_range[2 * slide + 1];
+      for (const auto& [what, q2] : {std::pair<const char*, double>{"Pi", qi_[1]}, {"Pf", qf_[1]}}) {
+        if (q2 < lo || q2 > hi) {
+          char msg[200];
+          std::snprintf(msg, sizeof(msg), "%s is %g m from the base, outside the prismatic joint's range [%g, %g] m", what, q2, lo, hi);
+          throw ParamError(msg);
+        }
+      }
+    }
     traj_ = std::make_shared<core::MinTimeJointTrajectory>(qi_, qf_, V_, A_);
     controllers::JointVelocityTrackingParams c;
     c.joints = {"q1", "q2"};
@@ -95,7 +109,7 @@ class RpMinTime final : public Scenario {
       Tj[j] = prof.T, Ta[j] = prof.Ta, Vp[j] = prof.V_peak;
     }
     const double T = Tj.maxCoeff();
-    const Vector2d k = Vector2d::Constant(T).cwiseQuotient(Tj);
+    const Vector2d k(Tj[0] > 0 ? T / Tj[0] : 1, Tj[1] > 0 ? T / Tj[1] : 1);
     r.value("T", traj_->duration());
     r.value("T_joint", traj_->jointTimes());
     r.value("profile", nlohmann::json({traj_->bangBang(0) ? "bang-bang" : "bang-coast-bang",
@@ -104,7 +118,9 @@ class RpMinTime final : public Scenario {
     r.check("T", T, traj_->duration(), 1e-12, "max_j T_j, T_j = (|dq| A + V^2)/(A V) with a cruise (|dq| > V^2/A), else 2 sqrt(|dq|/A)");
     r.check("T_joint", Tj, traj_->jointTimes(), 1e-12, "the same formulas per joint");
     // Peak speed and acceleration after scaling, measured on the plant (ideal: q̇ is the command).
-    const Vector2d V_bar(Vp[0] / k[0], Vp[1] / k[1]), A_bar(A_[0] / (k[0] * k[0]), A_[1] / (k[1] * k[1]));
+    // (a joint that does not move has neither).
+    const Vector2d V_bar(Vp[0] / k[0], Vp[1] / k[1]);
+    const Vector2d A_bar(Tj[0] > 0 ? A_[0] / (k[0] * k[0]) : 0.0, Tj[1] > 0 ? A_[1] / (k[1] * k[1]) : 0.0);
     const auto peaks = [](const Run& x, const char* a, const char* b) {
       const auto pa = x.series(a), pb = x.series(b);
       return Vector2d(std::abs(*std::max_element(pa.begin(), pa.end(), absLess)),

@@ -93,21 +93,31 @@ const Run* Run::refined(int level) const {
 }
 
 Run::Tolerance Run::tolerance(const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol) const {
-  if (exact()) return {exact_tol, "RK4 with continuous control: no discretization allowance"};
+  // Every scheme is measured, RK4 with continuous control too: it meets a closed form to
+  // round-off only while dt is small against the closed loop's time constants.
   const Run* r1 = refined(1);
-  const Run* r2 = refined(2);
-  if (!r1 || !r2 || !r1->completed() || !r2->completed()) {
-    return {exact_tol, "the reruns at dt/2 and dt/4 that measure the discretization error failed: tolerance not widened"};
+  if (!r1 || !r1->completed()) {
+    return {exact_tol, "the rerun at dt/2 that measures the discretization error failed: tolerance not widened"};
   }
-  const Eigen::VectorXd a0 = quantity(*this), a1 = quantity(*r1), a2 = quantity(*r2);
-  const double d1 = (a0 - a1).lpNorm<Eigen::Infinity>(), d2 = (a1 - a2).lpNorm<Eigen::Infinity>();
-  // Observed order from the two differences; bounded to the plausible range of the schemes.
-  double p = (d1 > 0 && d2 > 0) ? std::log2(d1 / d2) : 1.0;
-  if (!std::isfinite(p)) p = 1.0;
-  p = std::clamp(p, 0.5, 5.0);
-  const double err = d1 / (1 - std::pow(2.0, -p));
+  const Eigen::VectorXd a0 = quantity(*this), a1 = quantity(*r1);
+  const double d1 = (a0 - a1).lpNorm<Eigen::Infinity>();
+  if (!(d1 > exact_tol / 4)) return {exact_tol, "a rerun at dt/2 agrees to " + fmt("%.3g", d1) + ": no discretization allowance"};
+  const Run* r2 = refined(2);
+  if (!r2 || !r2->completed()) {
+    return {exact_tol, "the rerun at dt/4 that measures the discretization error failed: tolerance not widened"};
+  }
+  const double d2 = (a1 - quantity(*r2)).lpNorm<Eigen::Infinity>();
+  // The Richardson estimate needs differences that shrink as dt does: growing ones mean the runs
+  // are not in that regime, and nothing is widened. A slow order is bounded below by 0.5.
+  const double p = d2 > 0 ? std::log2(d1 / d2) : 5.0;
+  if (!(p > 0)) {
+    return {exact_tol, "reruns at dt/2 and dt/4 do not converge (differences " + fmt("%.3g", d1) + ", " + fmt("%.3g", d2) +
+                           "): dt is too coarse for a discretization estimate, tolerance not widened"};
+  }
+  const double q = std::clamp(p, 0.5, 5.0);
+  const double err = d1 / (1 - std::pow(2.0, -q));
   return {exact_tol + 2 * err, "tolerance: 2x the Richardson estimate " + fmt("%.3g", err) +
-                                   " of the discretization error, observed order " + fmt("%.2f", p) +
+                                   " of the discretization error, observed order " + fmt("%.2f", q) +
                                    " from reruns at dt/2 and dt/4"};
 }
 

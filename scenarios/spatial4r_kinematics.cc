@@ -48,8 +48,7 @@ class Spatial4rKinematics final : public Scenario {
 
   std::vector<Binding> bindings(const ParamSet&) const override {
     return {Binding::linkOffset("d1", "link2", Vector3d::UnitZ()), Binding::linkOffset("a2", "link3", Vector3d::UnitX()),
-            Binding::linkOffset("a3", "link4", Vector3d::UnitX()), Binding::linkOffset("d4", "frame4", Vector3d::UnitZ()),
-            Binding::linkOffset("d4", "tcp", Vector3d::UnitZ(), Vector3d(0, 0.1, 0.2))};
+            Binding::linkOffset("a3", "link4", Vector3d::UnitX()), Binding::linkOffset("d4", "frame4", Vector3d::UnitZ())};
   }
 
   Plan plan(const Setup& s) override {
@@ -60,6 +59,7 @@ class Spatial4rKinematics final : public Scenario {
     if (v_b_.size() != 3) throw ParamError("v_b needs 3 entries (a linear velocity)");
     t_vb_ = p.number("t_vb"), rho_ = p.number("rho"), q0_ = p.vector("q0");
     blend_s_ = std::min(0.1, s.duration_s / 4);
+    if (s.dt_s > t_vb_ / 10) throw ParamError("dt must resolve the v_b phase: dt <= t_vb / 10 = " + std::to_string(t_vb_ / 10) + " s");
     if (t_vb_ + blend_s_ > s.duration_s) throw ParamError("t_vb + the 0.1 s blend must end before --duration");
     controllers::MinNormVelocityParams c;
     c.frame = "frame4";

@@ -80,8 +80,9 @@ void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {
 void setLinkOffset(mjModel* m, const std::string& name, const Eigen::Vector3d& dir, double value,
                    const Eigen::Vector3d& offset) {
   if (!(value > 0) || !std::isfinite(value)) throw ModelError("offset of '" + name + "' must be > 0, got " + std::to_string(value));
-  const int site = mj_name2id(m, mjOBJ_SITE, name.c_str());
-  const int body = site >= 0 ? -1 : mj_name2id(m, mjOBJ_BODY, name.c_str());
+  // A body wins over a site of the same name: moving the body carries its sites along.
+  const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
+  const int site = body >= 0 ? -1 : mj_name2id(m, mjOBJ_SITE, name.c_str());
   if (site < 0 && body < 0) throw ModelError("model has no site or body '" + name + "'");
   const Eigen::Vector3d pos = value * dir + offset;
   mjtNum* target = site >= 0 ? m->site_pos + 3 * site : m->body_pos + 3 * body;

@@ -34,7 +34,8 @@ void setGravityMagnitude(mjModel* m, double g0);
 // moves the next joint (body "link<i+1>") or the tip site "ee", the centre of mass and
 // the inertia, and stretches the drawn capsule. Throws ModelError if the model lacks them.
 void setPlanarLinkLength(mjModel* m, int i, double length_m, double mass_kg);
-// Places a body or site at value * direction (+ offset) in its parent body's frame, the next
+// Places a body (or, if there is none of that name, a site) at value * direction (+ offset) in its
+// parent body's frame, the next
 // link of a chain: the parent's capsule or cylinder geom of the same name as the parent body,
 // if it runs from the parent's origin along direction, is stretched to reach it. Inertias stay.
 // Throws ModelError for an unknown name or a value <= 0.

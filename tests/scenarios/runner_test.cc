@@ -106,7 +106,10 @@ TEST(Runner, TrialsLogQueriesAndBindings) {
   EXPECT_TRUE(run.exact());
   Report report;
   runner.evaluate(report);
-  EXPECT_EQ(g_last->last_tol, 1e-12) << "an exact run is not rerun";
+  // RK4 with continuous control is measured too: its rerun at dt/2 agrees, nothing is widened
+  // (sc, not g_last: the reruns build scenarios of their own).
+  EXPECT_EQ(sc->last_tol, 1e-12) << sc->last_how;
+  EXPECT_NE(sc->last_how.find("agrees"), std::string::npos) << sc->last_how;
 }
 
 TEST(Runner, ToleranceOfAnEulerRunFromItsMeasuredOrder) {
