@@ -56,22 +56,27 @@ void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {
   if (!(L > 0)) throw ModelError("link length must be > 0, got " + std::to_string(L));
   const std::string name = "link" + std::to_string(i);
   const int body = bodyId(m, name);
+  // The drawn rod: a capsule geom of the link's name (the MJCF); a URDF twin may have none, and
+  // its link is then a thin rod (radius 0) for the inertia.
   const int geom = mj_name2id(m, mjOBJ_GEOM, name.c_str());
-  if (geom < 0 || m->geom_type[geom] != mjGEOM_CAPSULE) throw ModelError("model has no capsule geom '" + name + "'");
+  const bool capsule = geom >= 0 && m->geom_type[geom] == mjGEOM_CAPSULE;
   // The rod's end: the next link's joint, or the end-effector site on the last link.
   const int next = mj_name2id(m, mjOBJ_BODY, ("link" + std::to_string(i + 1)).c_str());
   if (next >= 0 && m->body_parentid[next] == body) {
     m->body_pos[3 * next] = L;
   } else {
     const int ee = mj_name2id(m, mjOBJ_SITE, "ee");
-    if (ee < 0 || m->site_bodyid[ee] != body) throw ModelError("'" + name + "' has neither a child link nor the site 'ee'");
-    m->site_pos[3 * ee] = L;
+    const int ee_body = mj_name2id(m, mjOBJ_BODY, "ee");
+    if (ee >= 0 && m->site_bodyid[ee] == body) m->site_pos[3 * ee] = L;
+    else if (ee_body >= 0 && m->body_parentid[ee_body] == body) m->body_pos[3 * ee_body] = L;
+    else throw ModelError("'" + name + "' has neither a child link nor the end effector 'ee'");
   }
-  const double r = 0.5 * m->geom_size[3 * geom];  // the drawn capsule is twice the rod's radius
+  const double r = capsule ? 0.5 * m->geom_size[3 * geom] : 0.0;  // the drawn capsule is twice the rod's radius
   setBodyMass(m, name, mass);
   setBodyCom(m, name, Eigen::Vector3d(L / 2, 0, 0));
   const double perp = mass * L * L / 12 + mass * r * r / 4;
-  setBodyInertia(m, name, Eigen::Vector3d(mass * r * r / 2, perp, perp));
+  setBodyInertia(m, name, Eigen::Vector3d(std::max(mass * r * r / 2, 1e-9 * perp), perp, perp));
+  if (!capsule) return;
   m->geom_pos[3 * geom] = L / 2;
   m->geom_size[3 * geom + 1] = L / 2;
   m->geom_rbound[geom] = L / 2 + m->geom_size[3 * geom];

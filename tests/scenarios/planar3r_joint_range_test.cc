@@ -64,6 +64,13 @@ TEST(Planar3rJointRange, ServoRunsReportTheIdealClaimsAsNotApplicable) {
   EXPECT_GE(na, 3);
 }
 
+TEST(Planar3rJointRange, TheUrdfTwinAsPlant) {
+  // The URDF has no capsule geoms: the link length still binds (a thin rod for the inertia).
+  const std::string dir = freshDir(test::testName());
+  const test::Result r = run("--check --quiet --render none --set model=models/planar3r.urdf --set L=0.8 --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+}
+
 TEST(Planar3rJointRange, AStartOffTheTaskIsRefused) {
   const test::Result r = run("--quiet --render none --set q0=1,1,1 --out " + freshDir(test::testName()));
   EXPECT_EQ(r.code, 2) << r.output;
