@@ -14,9 +14,9 @@ JointVelocityTracking::JointVelocityTracking(JointVelocityTrackingParams params)
   if (!p_.reference || p_.reference->dim() != n) {
     throw core::ConfigError(who + ": needs a reference with one coordinate per joint (" + std::to_string(n) + ")");
   }
-  qd_.setZero(n);
-  qdd_.setZero(n);
-  qddd_.setZero(n);
+  q_d_.setZero(n);
+  v_d_.setZero(n);
+  a_d_.setZero(n);
 }
 
 void JointVelocityTracking::configure(const core::ModelTerms& model) {
@@ -36,14 +36,14 @@ std::vector<core::SignalSpec> JointVelocityTracking::signals() const {
 }
 
 void JointVelocityTracking::compute(const core::Observation& obs, const Eigen::VectorXd&, core::ControllerOutput& out) {
-  p_.reference->evaluate(obs.t, qd_, qdd_, qddd_);
-  const Eigen::Index n = qd_.size();
+  p_.reference->evaluate(obs.t, q_d_, v_d_, a_d_);
+  const Eigen::Index n = q_d_.size();
   out.command.value.setZero();
   for (Eigen::Index j = 0; j < n; ++j) {
-    out.command.value[joints_.dofs[j]] = qdd_[j] + p_.k[j] * (qd_[j] - obs.q[joints_.qpos[j]]);
-    out.signals[j] = qd_[j];
-    out.signals[n + j] = qdd_[j];
-    out.signals[2 * n + j] = qddd_[j];
+    out.command.value[joints_.dofs[j]] = v_d_[j] + p_.k[j] * (q_d_[j] - obs.q[joints_.qpos[j]]);
+    out.signals[j] = q_d_[j];
+    out.signals[n + j] = v_d_[j];
+    out.signals[2 * n + j] = a_d_[j];
   }
 }
 

@@ -35,7 +35,7 @@ class JointVelocityTracking final : public core::Controller {
  private:
   JointVelocityTrackingParams p_;
   JointSet joints_;
-  Eigen::VectorXd qd_, qdd_, qddd_;  // reference outputs (n)
+  Eigen::VectorXd q_d_, v_d_, a_d_;  // reference outputs (n)
 };
 
 }  // namespace robosim::controllers

@@ -6,16 +6,6 @@
 
 namespace robosim::controllers {
 
-double jointRangeFunction(const Eigen::VectorXd& q, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max) {
-  const Eigen::ArrayXd r = (q.array() - 0.5 * (q_min + q_max).array()) / (q_max - q_min).array();
-  return r.square().sum() / (2.0 * static_cast<double>(q.size()));
-}
-
-Eigen::VectorXd jointRangeGradient(const Eigen::VectorXd& q, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max) {
-  const Eigen::ArrayXd span = (q_max - q_min).array();
-  return ((q.array() - 0.5 * (q_min + q_max).array()) / (span.square() * static_cast<double>(q.size()))).matrix();
-}
-
 NullSpaceGradient::NullSpaceGradient(NullSpaceGradientParams params)
     : KinematicTaskController("null_space_gradient", params.frame, params.task_axes, 2, params.min_singular_value),
       p_(std::move(params)) {

@@ -28,10 +28,6 @@ struct NullSpaceGradientParams {
   double min_singular_value = 1e-6;
 };
 
-// H and its gradient, for the controller and for checks.
-double jointRangeFunction(const Eigen::VectorXd& q, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max);
-Eigen::VectorXd jointRangeGradient(const Eigen::VectorXd& q, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max);
-
 class NullSpaceGradient final : public KinematicTaskController {
  public:
   explicit NullSpaceGradient(NullSpaceGradientParams params);

@@ -107,7 +107,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   for (int i = 0; i < kPaletteSize; ++i) plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
   plinit();
   pladv(0);
-  plvpor(0.11, 0.96, 0.11, 0.91);
+  plvpor(0.13, 0.96, 0.11, 0.91);
   plwind(xmin, xmax, ymin, ymax);
   plcol0(7);
   plwidth(0.5);
@@ -116,7 +116,15 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   pllsty(1);
   plcol0(1);
   plwidth(1.0);
-  plbox("bcnst", 0, 0, spec.log_y ? "bcnstvl" : "bcnstv", 0, 0);
+  // Linear y labels written in full by a label function ("%.4g"): PLplot's own put a common
+  // "(x10^k)" above the axis, outside the viewport, where it is cut off.
+  plslabelfunc(
+      [](PLINT, PLFLT value, char* label, PLINT length, PLPointer) {
+        std::snprintf(label, static_cast<size_t>(length), "%.4g", std::abs(value) < 1e-300 ? 0.0 : value);
+      },
+      nullptr);
+  plbox("bcnst", 0, 0, spec.log_y ? "bcnstvl" : "bcnstvo", 0, 0);
+  plslabelfunc(nullptr, nullptr);
   pllab(escapeText(spec.xlabel).c_str(), escapeText(spec.ylabel).c_str(), escapeText(spec.title).c_str());
 
   const int n = static_cast<int>(spec.series.size());

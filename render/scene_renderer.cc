@@ -59,7 +59,7 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view)
   for (int i = 0; i < 3; ++i) cam_.lookat[i] = centre[i];
   if (view == View::kTopDown) {
     // Looking straight down with world +y up in the image and +x to the right.
-    const double half = 0.5 * std::max(extent.y(), extent.x() / aspect) * 1.15;
+    const double half = 0.5 * std::max(extent.y(), extent.x() / aspect) * 1.25;
     cam_.azimuth = 90;
     cam_.elevation = -90;
     cam_.distance = half / std::tan(half_fovy) + extent.z();

@@ -24,8 +24,9 @@ using Eigen::Vector3d;
 using Eigen::Vector4d;
 using Eigen::VectorXd;
 
+// The joints, in NAO's order; the log names its columns after them.
 const std::vector<std::string> kJoints = {"LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll"};
-const std::vector<std::string> kColumns = {"LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll"};
+const std::vector<std::string>& kColumns = kJoints;
 
 class NaoLeftArm final : public Scenario {
  public:
@@ -170,11 +171,18 @@ class NaoLeftArm final : public Scenario {
     const Vector3d hand_end = handPos();
     r.value("hand_final", run.last().get({"hand_base_x", "hand_base_y", "hand_base_z"}));
     r.value("hand_gap_to_stretch", (hand_end - hand_sheet).norm());
-    if (!target_.isZero()) {
-      char msg[200];
+    // The stretched pose (NAO angles 0) may lie outside the model's ranges (the datasheet's LElbowRoll
+    // ends at -0.0349 rad): say how far the target leaves the hand from it.
+    bool stretch_outside = false;
+    for (int j = 0; j < 4; ++j) {
+      const int id = mj_name2id(m, mjOBJ_JOINT, kJoints[j].c_str());
+      stretch_outside |= m->jnt_limited[id] && (m->jnt_range[2 * id] > 0 || m->jnt_range[2 * id + 1] < 0);
+    }
+    if (stretch_outside) {
+      char msg[240];
       std::snprintf(msg, sizeof(msg),
-                    "the datasheet's LElbowRoll range ends at -0.0349 rad, short of straight: the target pose puts the hand "
-                    "%.3g mm from the stretched hand position",
+                    "the stretched pose (NAO angles 0) lies outside the model's joint ranges (LElbowRoll ends short of "
+                    "straight): the target pose puts the hand %.3g mm from the stretched hand position",
                     1e3 * (hand_end - hand_sheet).norm());
       r.note(msg);
     }

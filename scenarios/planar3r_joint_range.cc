@@ -95,6 +95,7 @@ class Planar3rJointRange final : public Scenario {
     r.value("gradH_final", Vector3d(q_T / (12 * Delta_ * Delta_)));
     r.value("q_bar", Vector3d(0, q0_[1], q0_[2]));
     r.value("H_bar", (q0_[1] * q0_[1] + q0_[2] * q0_[2]) / (24 * Delta_ * Delta_));
+    r.value("gradH_bar", Vector3d(Vector3d(0, q0_[1], q0_[2]) / (12 * Delta_ * Delta_)));
     const std::string manifold =
         "on the manifold p = 0 the projector is P = diag(1, 0, 0), so q1' = -alpha q1 / (12 Delta^2): "
         "q1 = q1(0) exp(-t alpha / (12 Delta^2)), q2, q3 constant";
@@ -126,8 +127,8 @@ class Planar3rJointRange final : public Scenario {
     };
     r.value("max_ee_drift", drift(run)[0]);
     r.check("max_ee_drift", 0.0, drift(run)[0], 1e-9 * L_,
-            "p' = J P (...) = 0 since J P = 0: the tip never leaves the origin (largest |p(t)| over the run; "
-            "bound 1e-9 L for rounding and integration)");
+            "p' = J P (...) = 0 since J P = 0: the tip never leaves where it starts, the origin (largest |p(t) - p(0)| "
+            "over the run; bound 1e-9 L for rounding and integration)");
     // The joint nearest its limit over the run: q1 decays monotonically, q2, q3 stay.
     double margin = INFINITY;
     for (const char* j : {"q1", "q2", "q3"}) {

@@ -52,7 +52,8 @@ class Planar3rTaskFrame final : public Scenario {
     const ParamSet& p = s.params;
     l_ = VectorXd::Constant(3, p.number("l"));
     Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), T_ = p.number("T"), q0_ = p.vector("q0");
-    const double reduction = p.number("reduction"), ratio = p.number("k_ratio");
+    reduction_ = p.number("reduction");
+    const double reduction = reduction_, ratio = p.number("k_ratio");
     if (!(reduction > 1)) throw ParamError("reduction must be > 1 (the error norm must shrink), got " + std::to_string(reduction));
     if (!(ratio >= 1)) throw ParamError("k_ratio must be >= 1 (k_n >= k_t), got " + std::to_string(ratio));
     const double len = (Pf_ - Pi_).norm();
@@ -116,7 +117,7 @@ class Planar3rTaskFrame final : public Scenario {
       r.value("err_ratio_half", ratio(run)[0]);
       r.compareIdealVelocity(run, "err_ratio_half", VectorXd::Constant(1, ratio_cf), ratio, 1e-9,
                 "sqrt(e_t(0)^2 exp(-2 k_t T/2) + e_n(0)^2 exp(-2 k_n T/2)) / ||e(0)|| (<= 1/reduction by design)");
-      r.check("err_ratio_half_bound", 0.0, std::max(0.0, ratio(run)[0] - 1 / std::exp(k_t_ * half)), 1e-9,
+      r.check("err_ratio_half_bound", 0.0, std::max(0.0, ratio(run)[0] - 1 / reduction_), 1e-9,
               "requirement 4: ||e(T/2)|| / ||e(0)|| <= 1/reduction (check value: the excess, 0 when met)");
     } else {
       r.value("err_ratio_half", nullptr);
@@ -173,7 +174,7 @@ class Planar3rTaskFrame final : public Scenario {
 
   VectorXd l_, q0_, q_matched_;
   Vector2d Pi_, Pf_, e0_;
-  double T_ = 1, k_t_ = 0, k_n_ = 0;
+  double T_ = 1, k_t_ = 0, k_n_ = 0, reduction_ = 10;
   Matrix2d R_;
   PlanarTask task_;
 };

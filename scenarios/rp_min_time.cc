@@ -110,13 +110,35 @@ class RpMinTime final : public Scenario {
     }
     const double T = Tj.maxCoeff();
     const Vector2d k(Tj[0] > 0 ? T / Tj[0] : 1, Tj[1] > 0 ? T / Tj[1] : 1);
+    const bool offset = run.first().get({"q1", "q2"}).isApprox(qi_, 1e-12) == false;
+    const bool complete = run.last().t() >= T;
     r.value("T", traj_->duration());
     r.value("T_joint", traj_->jointTimes());
     r.value("profile", nlohmann::json({traj_->bangBang(0) ? "bang-bang" : "bang-coast-bang",
                                        traj_->bangBang(1) ? "bang-bang" : "bang-coast-bang"}));
     r.value("scale", traj_->scale());
+    r.check("scale", k, traj_->scale(), 1e-12, "k_j = T / T_j from the textbook formulas vs the generator's");
     r.check("T", T, traj_->duration(), 1e-12, "max_j T_j, T_j = (|dq| A + V^2)/(A V) with a cruise (|dq| > V^2/A), else 2 sqrt(|dq|/A)");
     r.check("T_joint", Tj, traj_->jointTimes(), 1e-12, "the same formulas per joint");
+    // On the plant: the last logged time at which a joint still moves faster than 1e-3 of its peak
+    // speed (after T only the feedback's corrections of the integration error remain): before T by
+    // at most 1e-3 V_peak / A_bar (the deceleration's tail), plus a step.
+    if (!offset && complete) {
+      Vector2d v_peak, tail;
+      for (int j = 0; j < 2; ++j) {
+        v_peak[j] = std::max(Vp[j] / k[j], 1e-300);
+        tail[j] = Tj[j] > 0 ? 1e-3 * v_peak[j] / (A_[j] / (k[j] * k[j])) : 0;
+      }
+      const auto t = run.series("t"), v1 = run.series("q1_dot"), v2 = run.series("q2_dot");
+      double t_stop = 0;
+      for (size_t k = 0; k < t.size(); ++k) {
+        if (std::abs(v1[k]) > 1e-3 * v_peak[0] || std::abs(v2[k]) > 1e-3 * v_peak[1]) t_stop = t[k];
+      }
+      r.value("T_measured", t_stop);
+      r.check("T_measured", T, t_stop, run.settings().dt_s + tail.maxCoeff(),
+              "the formulas' T vs the last logged time with |q_j'| > 1e-3 of its peak on the plant (within a step "
+              "and the deceleration's tail)");
+    }
     // Peak speed and acceleration after scaling, measured on the plant (ideal: q̇ is the command).
     // (a joint that does not move has neither).
     const Vector2d V_bar(Vp[0] / k[0], Vp[1] / k[1]);
@@ -131,8 +153,6 @@ class RpMinTime final : public Scenario {
     r.value("A_bar", a_meas);
     r.value("V1_bar", v_meas[0]);
     r.value("A1_bar", a_meas[0]);
-    const bool offset = run.first().get({"q1", "q2"}).isApprox(qi_, 1e-12) == false;
-    const bool complete = run.last().t() >= T;
     const std::string short_run =
         "the run ends at " + std::to_string(run.last().t()) + " s, before the motion's end T = " + std::to_string(T) + " s";
     if (!complete) {
@@ -162,21 +182,37 @@ class RpMinTime final : public Scenario {
       r.notApplicable("p_mid", "q0 is an offset start: the path differs from the planned one while the error decays");
       r.notApplicable("line_residual_mid", "q0 is an offset start");
     } else if (const auto row = run.at(T / 2)) {
-      // The logged row nearest T/2: within |t - T/2| the tip moves at most |p'| |t - T/2|.
-      const double q2 = (*row)["q2"], speed = std::hypot(q2 * (*row)["q1_dot"], (*row)["q2_dot"]);
+      // At the logged row nearest T/2 (each rerun has its own): the plant's tip against f(q(t)) with
+      // q(t) from the textbook phase formulas (at t = T/2 exactly: the joint midpoint).
+      const auto expectedAt = [this, Tj, T](double t) {
+        Vector2d q;
+        for (int j = 0; j < 2; ++j) {
+          const auto prof = reference::min_time::minimumTime(qf_[j] - qi_[j], V_[j], A_[j]);
+          q[j] = qi_[j] + reference::min_time::displacement(prof, qf_[j] - qi_[j], A_[j], Tj[j] > 0 ? T / Tj[j] : 1, t);
+        }
+        return Vector2d(rp::position(q));
+      };
       r.value("t_mid", row->t());
       r.value("p_mid", row->get({"ee_x", "ee_y"}));
-      r.value("line_residual_mid", lineResidual(row->get({"ee_x", "ee_y"})));
-      r.compareIdealVelocity(run, "p_mid", p_m, [T](const Run& x) { return VectorXd(x.at(T / 2)->get({"ee_x", "ee_y"})); },
-                             1e-9 + 1.01 * speed * std::abs(row->t() - T / 2),
-                             "f((q_i + q_f)/2), f(q) = q2 (cos q1, sin q1) by hand (the logged row nearest T/2, tolerance "
-                             "|p'| |t - T/2|): the path's point at T/2 is off the segment");
-      const double tol_line = 1e-9 + 1.01 * speed * std::abs(row->t() - T / 2) * (Pf_ - Pi_).norm();
-      r.compareIdealVelocity(run, "line_residual_mid", VectorXd::Constant(1, lineResidual(p_m)),
-                             [this, T](const Run& x) { return VectorXd::Constant(1, lineResidual(x.at(T / 2)->get({"ee_x", "ee_y"}))); },
-                             tol_line,
-                             "(Pf - Pi) x (p - Pi) at f((q_i + q_f)/2): nonzero, the path is not the segment (2 px - 5 py + 7 "
-                             "for the seed's data)");
+      r.value("p_mid_cf", p_m);
+      r.value("line_residual_mid", lineResidual(p_m));
+      const auto at_mid = [T](const Run& x) { return x.at(T / 2); };
+      r.compareIdealVelocity(run, "p_mid", VectorXd::Zero(2),
+                             [at_mid, expectedAt](const Run& x) {
+                               const Row row = *at_mid(x);
+                               return VectorXd(row.get({"ee_x", "ee_y"}) - expectedAt(row.t()));
+                             },
+                             1e-9,
+                             "p(t) - f(q(t)) at the logged row nearest T/2, f(q) = q2 (cos q1, sin q1) and q(t) from "
+                             "the phase formulas by hand; at T/2 itself q = (q_i + q_f)/2, off the segment");
+      r.compareIdealVelocity(run, "line_residual_mid", VectorXd::Constant(1, 0.0),
+                             [this, at_mid, expectedAt](const Run& x) {
+                               const Row row = *at_mid(x);
+                               return VectorXd::Constant(1, lineResidual(row.get({"ee_x", "ee_y"})) - lineResidual(expectedAt(row.t())));
+                             },
+                             1e-9,
+                             "(Pf - Pi) x (p - Pi) of the plant's tip vs the same of f(q(t)) (2 px - 5 py + 7 for the "
+                             "seed's data; nonzero: the path is not the segment; value: at f((q_i + q_f)/2))");
     }
     const auto lines = run.series("line_dev");
     r.value("max_line_deviation", *std::max_element(lines.begin(), lines.end()));

@@ -58,6 +58,8 @@ class Spatial4rKinematics final : public Scenario {
     v_b_ = p.vector("v_b");
     if (v_b_.size() != 3) throw ParamError("v_b needs 3 entries (a linear velocity)");
     t_vb_ = p.number("t_vb"), rho_ = p.number("rho"), q0_ = p.vector("q0");
+    // The switch from v_b to the null-space motion is blended over 0.1 s (a quintic) so that the
+    // joint velocities stay smooth and RK4 keeps its order.
     blend_s_ = std::min(0.1, s.duration_s / 4);
     if (s.dt_s > t_vb_ / 10) throw ParamError("dt must resolve the v_b phase: dt <= t_vb / 10 = " + std::to_string(t_vb_ / 10) + " s");
     if (t_vb_ + blend_s_ > s.duration_s) throw ParamError("t_vb + the 0.1 s blend must end before --duration");
@@ -114,8 +116,14 @@ class Spatial4rKinematics final : public Scenario {
     // s23 = 0 drops the rank of J_A to 2.
     at(Vector4d(0.4, 0.7, -0.7, 0.2));
     sv_sing[2] = Eigen::JacobiSVD<J34>(J34(terms.frame(0).J.bottomRows(3))).singularValues()[2];
-    r.check("singular_ranks", Vector3d::Zero(), sv_sing, 1e-12,
-            "3rd singular value of MuJoCo's J_L at q3 = atan2(-d4, a3) (+ pi), and of J_A at q2 + q3 = 0 (eq. 6)");
+    // The shoulder factor r = a2 c2 + a3 c23 - d4 s23 = 0 (O4 on the axis z0): with q3 fixed,
+    // r = A c2 - B s2 with A = a2 + a3 c3 - d4 s3, B = a3 s3 + d4 c3, zero at q2 = atan2(A, B).
+    const double q3 = -0.3, A = l_.a2 + l_.a3 * std::cos(q3) - l_.d4 * std::sin(q3), B = l_.a3 * std::sin(q3) + l_.d4 * std::cos(q3);
+    at(Vector4d(0.4, std::atan2(A, B), q3, 0.2));
+    const double sv_shoulder = Eigen::JacobiSVD<J34>(J34(terms.frame(0).J.topRows(3))).singularValues()[2];
+    r.check("singular_ranks", Eigen::Vector4d::Zero(), Eigen::Vector4d(sv_sing[0], sv_sing[1], sv_sing[2], sv_shoulder), 1e-12,
+            "3rd singular value of MuJoCo's J_L at q3 = atan2(-d4, a3) (+ pi) and at r = 0 (eq. 5's two factors), and of "
+            "J_A at q2 + q3 = 0 (eq. 6)");
 
     at(Vector4d(0, -M_PI / 2, -M_PI / 2, 0));
     r.value("p_stretch", terms.frame(0).p);
@@ -163,13 +171,16 @@ class Spatial4rKinematics final : public Scenario {
     const Vector3d p0 = run.first().get({"frame4_x", "frame4_y", "frame4_z"});
     const double e = std::hypot(l_.a3, l_.d4), r_max = l_.a2 + e, r_min = std::abs(l_.a2 - e);
     double t_reg = t_vb_;
-    for (double t = 0; t <= t_vb_; t += 1e-5) {
+    for (int k = 0; k * 1e-5 <= t_vb_; ++k) {
+      const double t = k * 1e-5;
       const Vector3d p = p0 + v_b_ * t, d = p - Vector3d(0, 0, l_.d1);
       if (d.norm() >= r_max || d.norm() <= r_min || std::hypot(p[0], p[1]) <= 1e-9) {
         t_reg = t;
         break;
       }
     }
+    // Up to the singular instant the commanded joint speeds grow without bound: the line is checked
+    // up to 90 % of it, where the integration is still resolved.
     const double t_line = t_reg < t_vb_ ? 0.9 * t_reg : t_vb_;
     if (t_reg < t_vb_) {
       char msg[320];
@@ -200,15 +211,20 @@ class Spatial4rKinematics final : public Scenario {
       for (size_t k = k0; k < t.size(); ++k) d = std::max(d, (Vector3d(px[k] - px[k0], py[k] - py[k0], pz[k] - pz[k0])).norm());
       return VectorXd::Constant(1, d);
     };
-    const auto q4 = run.series("q4"), t = run.series("t");
-    const auto k2 = std::lower_bound(t.begin(), t.end(), t2 - 1e-12) - t.begin();
-    r.value("nullspace_q4_travel", q4.back() - q4[k2]);
+    // Joint 4's travel after the blend, each run from its own rows (the reruns log at dt/2, dt/4).
+    const auto travel = [t2](const Run& x) {
+      const auto q4 = x.series("q4"), t = x.series("t");
+      const auto k2 = std::lower_bound(t.begin(), t.end(), t2 - 1e-12) - t.begin();
+      return Eigen::Vector2d(q4.back() - q4[k2], t.back() - t[k2]);
+    };
+    const Eigen::Vector2d tr = travel(run);
+    r.value("nullspace_q4_travel", tr[0]);
     r.value("nullspace_ee_drift", still(run)[0]);
     r.compareIdealVelocity(run, "nullspace_ee_drift", VectorXd::Zero(1), still, 1e-9,
                            "max |p4(t) - p4(t_vb + blend)| after the blend: P z = rho e4 and J_L e4 = 0 (O4 on axis z3)");
-    r.compareIdealVelocity(run, "nullspace_q4_travel", VectorXd::Constant(1, rho_ * (run.last().t() - t[k2])),
-                           [k2](const Run& x) { const auto v = x.series("q4"); return VectorXd::Constant(1, v.back() - v[k2]); },
-                           1e-9, "rho (t_end - t_vb - blend): joint 4 turns at rho in the null space");
+    r.compareIdealVelocity(run, "nullspace_q4_travel", VectorXd::Constant(1, rho_ * tr[1]),
+                           [travel](const Run& x) { return VectorXd::Constant(1, travel(x)[0]); }, 1e-9,
+                           "rho (t_end - t_vb - blend): joint 4 turns at rho in the null space");
   }
 
   Visuals visuals(const Run& run) const override {

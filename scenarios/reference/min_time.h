@@ -13,4 +13,9 @@ struct Profile {
 
 Profile minimumTime(double dq, double V, double A);
 
+// The displacement at time t of the joint's profile stretched by k (k = 1: its own minimum time),
+// from the phase formulas: A' = A/k^2, Ta' = k Ta, T' = k T; s = A' t^2 / 2 while accelerating,
+// then cruising at V_peak/k, then s = |dq| - A' (T' - t)^2 / 2. Signed like dq.
+double displacement(const Profile& profile, double dq, double A, double k, double t_s);
+
 }  // namespace robosim::reference::min_time
