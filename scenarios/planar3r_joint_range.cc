@@ -25,7 +25,7 @@ class Planar3rJointRange final : public Scenario {
             "Planar 3R with its end effector held at the origin (the links form an equilateral triangle) minimizes\n"
             "the joint-range function H by the null-space gradient q' = -alpha P grad H: q1 -> 0 exponentially,\n"
             "q2 = q3 = +-2pi/3 stay, and the motion stops where grad H != 0 lies outside the null space.",
-            10.0, 1e-3, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}, {0, 0, 0}, true};
+            10.0, 1e-3, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}, {0, 0, 0}, true, 0.5};
   }
 
   std::vector<ParamSpec> params() const override {
