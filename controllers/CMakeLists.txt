@@ -12,6 +12,7 @@ add_library(robosim_controllers STATIC
   null_space_gradient.cc
   min_norm_velocity.cc
   joint_velocity_tracking.cc
+  energy_shaping.cc
 )
 target_link_libraries(robosim_controllers
   PUBLIC robosim_core

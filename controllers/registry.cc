@@ -105,6 +105,8 @@ ControllerParams exampleJointVelocityTracking() {
   return p;
 }
 
+ControllerParams exampleEnergyShaping() { return EnergyShapingParams{2.0}; }
+
 }  // namespace
 
 const std::vector<ControllerEntry>& controllerRegistry() {
@@ -134,6 +136,9 @@ const std::vector<ControllerEntry>& controllerRegistry() {
       {"joint_velocity_tracking", "joint velocities q_d' + K (q_d - q) along a planned joint trajectory (002 ex. 1, 2)",
        builder<JointVelocityTracking, JointVelocityTrackingParams>("joint_velocity_tracking", "JointVelocityTrackingParams"),
        "rp_min_time", exampleJointVelocityTracking, "models/rp_planar.xml", "", {}, {0.6435, 5.0}},
+      {"energy_shaping", "tau = g - (alpha/2) M q': the kinetic energy decays as exp(-alpha t) (003 ex. 2a)",
+       builder<EnergyShaping, EnergyShapingParams>("energy_shaping", "EnergyShapingParams"), "energy_decay",
+       exampleEnergyShaping, "models/planar3r_vertical.xml", "", {}, {0.3, -0.5, 0.8}},
   };
   return entries;
 }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "controllers/energy_shaping.h"
 #include "controllers/joint_velocity_tracking.h"
 #include "controllers/kinematic_task_frame.h"
 #include "controllers/min_norm_velocity.h"
@@ -24,7 +25,7 @@ namespace robosim::controllers {
 
 using ControllerParams = std::variant<TaskFrameFLParams, PidParams, PdIterativeFeedforwardParams, SlotineLiParams,
                                       KinematicTaskFrameParams, NullSpaceGradientParams, MinNormVelocityParams,
-                                      JointVelocityTrackingParams>;
+                                      JointVelocityTrackingParams, EnergyShapingParams>;
 
 struct ControllerEntry {
   std::string name;

@@ -21,6 +21,7 @@ add_library(robosim_scenarios STATIC
   rp_min_time.cc
   spatial4r_kinematics.cc
   nao_left_arm.cc
+  energy_decay.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

@@ -16,6 +16,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"rp_min_time", makeRpMinTime},
       {"spatial4r_kinematics", makeSpatial4rKinematics},
       {"nao_left_arm", makeNaoLeftArm},
+      {"energy_decay", makeEnergyDecay},
   };
   return entries;
 }

@@ -29,5 +29,6 @@ std::unique_ptr<Scenario> makePlanar2rCircle();
 std::unique_ptr<Scenario> makeRpMinTime();
 std::unique_ptr<Scenario> makeSpatial4rKinematics();
 std::unique_ptr<Scenario> makeNaoLeftArm();
+std::unique_ptr<Scenario> makeEnergyDecay();
 
 }  // namespace robosim::scenarios

@@ -58,6 +58,7 @@ robosim_test(planar2r_circle_test scenarios/planar2r_circle_test.cc robosim_scen
 robosim_test(rp_min_time_test scenarios/rp_min_time_test.cc robosim_scenarios)
 robosim_test(spatial4r_kinematics_test scenarios/spatial4r_kinematics_test.cc robosim_scenarios)
 robosim_test(nao_left_arm_test scenarios/nao_left_arm_test.cc robosim_scenarios)
+robosim_test(energy_decay_test scenarios/energy_decay_test.cc robosim_scenarios)
 foreach(t scenario_binaries_test rp_task_frame_fl_test mass_pulley_pid_test mass_pulley_ilc_test polar2r_adaptive_test)
   add_dependencies(${t} ${ROBOSIM_SCENARIOS})
 endforeach()

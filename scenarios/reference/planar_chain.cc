@@ -26,6 +26,22 @@ Eigen::MatrixXd jacobian(const Eigen::VectorXd& l, const Eigen::VectorXd& q) {
   return J;
 }
 
+double kineticEnergy(const Eigen::VectorXd& l, const Eigen::VectorXd& m, const Eigen::VectorXd& I, const Eigen::VectorXd& q,
+                     const Eigen::VectorXd& qd) {
+  // The velocity of each joint and centre, link by link.
+  Eigen::Vector2d v_joint = Eigen::Vector2d::Zero();
+  double phi = 0, omega = 0, T = 0;
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    phi += q[i];
+    omega += qd[i];
+    const Eigen::Vector2d dir(-std::sin(phi), std::cos(phi));  // d/dphi of (cos, sin)
+    const Eigen::Vector2d v_c = v_joint + 0.5 * l[i] * omega * dir;
+    T += 0.5 * m[i] * v_c.squaredNorm() + 0.5 * I[i] * omega * omega;
+    v_joint += l[i] * omega * dir;
+  }
+  return T;
+}
+
 Eigen::MatrixXd pseudoInverse(const Eigen::MatrixXd& J) {
   return J.transpose() * (J * J.transpose()).inverse();
 }
