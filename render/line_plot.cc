@@ -118,11 +118,14 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   plwidth(1.0);
   // Linear y labels written in full by a label function ("%.4g"): PLplot's own put a common
   // "(x10^k)" above the axis, outside the viewport, where it is cut off.
+  // A tick within 1e-9 of the axis span from zero is zero (the tick positions carry rounding).
+  double y_span = ymax - ymin;
   plslabelfunc(
-      [](PLINT, PLFLT value, char* label, PLINT length, PLPointer) {
-        std::snprintf(label, static_cast<size_t>(length), "%.4g", std::abs(value) < 1e-300 ? 0.0 : value);
+      [](PLINT, PLFLT value, char* label, PLINT length, PLPointer span) {
+        const double zero = 1e-9 * *static_cast<const double*>(span);
+        std::snprintf(label, static_cast<size_t>(length), "%.4g", std::abs(value) <= zero ? 0.0 : value);
       },
-      nullptr);
+      &y_span);
   plbox("bcnst", 0, 0, spec.log_y ? "bcnstvl" : "bcnstvo", 0, 0);
   plslabelfunc(nullptr, nullptr);
   pllab(escapeText(spec.xlabel).c_str(), escapeText(spec.ylabel).c_str(), escapeText(spec.title).c_str());

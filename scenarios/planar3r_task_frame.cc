@@ -2,7 +2,8 @@
 // timing law under kinematic control in the path's frame, q̇ = J# (ṗ_d + R K R^T e): the tangent
 // and normal errors decay as e(0) exp(-k t), decoupled, with k_t from "||e|| reduced to one tenth
 // within T/2" and k_n = 3 k_t. Trial 1 starts at a matched start found by Newton's method from q0,
-// where the error stays zero; trial 2 at q0 (an offset start).
+// where the error stays zero; trial 2 at a start off the path in both task directions (the matched
+// start turned by (0.3, -0.3, 0.2) rad), trial 3 at the exercise's q0 (an offset start).
 #include <cmath>
 #include <cstdio>
 
@@ -28,7 +29,8 @@ class Planar3rTaskFrame final : public Scenario {
     return {"planar3r_task_frame", "002 ex. 3", "3R planar, equal links, horizontal plane", "models/planar3r.xml", "plant",
             "Planar 3R tracking a linear rest-to-rest path (quintic timing) by joint velocities\n"
             "q' = J# (pd' + R K R^T e) in the path frame: e_t, e_n decay as exp(-k_t t), exp(-k_n t) with\n"
-            "k_t = ln(reduction) / (T/2) and k_n = k_ratio k_t. Trial 1 from a matched start, trial 2 from q0.",
+            "k_t = ln(reduction) / (T/2) and k_n = k_ratio k_t. Trials: a matched start, a start with tangential\n"
+            "and normal errors, and q0.",
             4.0, 1e-3, {-M_PI / 2, 0, M_PI / 2}, {0, 0, 0}, true};
   }
 
@@ -73,7 +75,10 @@ class Planar3rTaskFrame final : public Scenario {
     if (!(Pf_.norm() < 3 * l_[0])) throw ParamError("Pf is out of reach of the 3R (|Pf| must be < 3 l)");
     q_matched_ = *q_m;
     for (double& v : q_matched_) v = std::remainder(v, 2 * M_PI);
+    // Trial 2: the exercise's q0 starts with a purely normal error (e_t(0) = 0); this start has both.
+    q_mixed_ = q_matched_ + Vector3d(0.3, -0.3, 0.2);
     e0_ = R_.transpose() * (Pi_ - chain::position(l_, q0_));
+    e0_mixed_ = R_.transpose() * (Pi_ - chain::position(l_, q_mixed_));
 
     controllers::KinematicTaskFrameParams c;
     c.task_axes = {0, 1};
@@ -83,8 +88,8 @@ class Planar3rTaskFrame final : public Scenario {
     c.axis_names = {"t", "n"};
     Plan plan;
     plan.controller = controllers::makeController("kinematic_task_frame", c);
-    plan.trials = 2;
-    plan.starts = {{q_matched_, p.vector("qd0")}, {q0_, p.vector("qd0")}};
+    plan.trials = 3;
+    plan.starts = {{q_matched_, p.vector("qd0")}, {q_mixed_, p.vector("qd0")}, {q0_, p.vector("qd0")}};
     plan.traced = {"ee"};
     plan.derived = {closedFormColumn("e_t_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),
                     closedFormColumn("e_n_cf", "m", [this](double t, int trial) { return expected(t, trial)[1]; })};
@@ -97,8 +102,9 @@ class Planar3rTaskFrame final : public Scenario {
     r.value("k_n", k_n_);
     r.value("R", VectorXd(Eigen::Map<const VectorXd>(R_.data(), 4)));
     r.value("e0_task", e0_);
-    // q̇(0) of trial 2 (the offset start) from the hand-written Jacobian: J#(q0) (ṗ_d(0) + R K R^T e(0)), ṗ_d(0) = 0.
-    const Vector3d qd0 = run.first(1).get({"u_q1", "u_q2", "u_q3"});
+    r.value("e0_task_mixed", e0_mixed_);
+    // q̇(0) of trial 3 (the exercise's offset start) from the hand-written Jacobian: J#(q0) (ṗ_d(0) + R K R^T e(0)), ṗ_d(0) = 0.
+    const Vector3d qd0 = run.first(2).get({"u_q1", "u_q2", "u_q3"});
     const Vector3d qd0_cf = chain::pseudoInverse(chain::jacobian(l_, q0_)) * (R_ * Vector2d(k_t_, k_n_).asDiagonal() * e0_);
     r.value("qd0", qd0);
     r.check("qd0", qd0_cf, qd0, 1e-9 * (1 + qd0_cf.norm()),
@@ -109,11 +115,11 @@ class Planar3rTaskFrame final : public Scenario {
       r.value("err_ratio_half", nullptr);
       r.notApplicable("err_ratio_half", "q0 is itself a matched start: there is no initial error to reduce");
       r.notApplicable("err_ratio_half_bound", "q0 is itself a matched start");
-    } else if (const auto row = run.at(half, 1)) {
+    } else if (const auto row = run.at(half, 2)) {
       const auto ratio = [this, half](const Run& x) {
-        return VectorXd::Constant(1, taskError(*x.at(half, 1), task_).norm() / taskError(x.first(1), task_).norm());
+        return VectorXd::Constant(1, taskError(*x.at(half, 2), task_).norm() / taskError(x.first(2), task_).norm());
       };
-      const double ratio_cf = expected(row->t(), 1).norm() / e0_.norm();
+      const double ratio_cf = expected(row->t(), 2).norm() / e0_.norm();
       r.value("err_ratio_half", ratio(run)[0]);
       r.compareIdealVelocity(run, "err_ratio_half", VectorXd::Constant(1, ratio_cf), ratio, 1e-9,
                 "sqrt(e_t(0)^2 exp(-2 k_t T/2) + e_n(0)^2 exp(-2 k_n T/2)) / ||e(0)|| (<= 1/reduction by design)");
@@ -125,8 +131,10 @@ class Planar3rTaskFrame final : public Scenario {
       r.skip("err_ratio_half_bound", "the run ends before T/2");
     }
     r.compareIdealVelocity(run, "task_error_history", VectorXd::Zero(1), [this](const Run& x) {
-      return VectorXd::Constant(1, maxTaskErrorDeviation(x, 1, task_, [this](double t) { return expected(t, 1); }));
-    }, 1e-9, "max over trial 2 of |R^T (p_d - p) - e(0) exp(-k t)| per axis (p: the plant's site, p_d: the quintic path)");
+      return VectorXd::Constant(1, std::max(maxTaskErrorDeviation(x, 1, task_, [this](double t) { return expected(t, 1); }),
+                                            maxTaskErrorDeviation(x, 2, task_, [this](double t) { return expected(t, 2); })));
+    }, 1e-9, "max over trials 2 and 3 of |R^T (p_d - p) - diag(exp(-k_t t), exp(-k_n t)) e_R(0)| per axis (p: the "
+             "plant's site, p_d: the quintic path)");
 
     r.value("q0_matched", q_matched_);
     const auto matched = [this](const Run& x) { return VectorXd::Constant(1, maxTrackingError(x, 0, task_)); };
@@ -144,16 +152,20 @@ class Planar3rTaskFrame final : public Scenario {
     v.frame_points = {Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0), Vector3d::Zero()};
     v.view = View::kTopDown;
     v.plots = {
-        {"task_error.png", "Task-frame errors from the offset start q0 (trial 2)", "error [m]",
+        {"task_error.png", "Task-frame errors from the offset start q0 (trial 3)", "error [m]",
          {trialSeries(run, "e_t", "e_t", kMeasured, 0), trialSeries(run, "e_n", "e_n", kMeasured, 1),
           trialSeries(run, "e_t closed form", "e_t_cf", kClosedForm, 0),
           trialSeries(run, "e_n closed form", "e_n_cf", kClosedForm, 1)}},
+        {"mixed_error.png", "Task-frame errors from a start with both components (trial 2)", "error [m]",
+         {trialSeries(run, "e_t", "e_t", kMeasured, 0, 1), trialSeries(run, "e_n", "e_n", kMeasured, 1, 1),
+          trialSeries(run, "e_t closed form", "e_t_cf", kClosedForm, 0, 1),
+          trialSeries(run, "e_n closed form", "e_n_cf", kClosedForm, 1, 1)}},
         {"matched_error.png", "Task-frame errors from the matched start (trial 1)", "error [m]",
          {trialSeries(run, "e_t", "e_t", kMeasured, 0, 0), trialSeries(run, "e_n", "e_n", kMeasured, 1, 0)}},
-        {"joint_velocity.png", "Joint velocity commands from the offset start (trial 2)", "q' [rad/s]",
+        {"joint_velocity.png", "Joint velocity commands from the offset start (trial 3)", "q' [rad/s]",
          {trialSeries(run, "q1'", "u_q1", kMeasured, 0), trialSeries(run, "q2'", "u_q2", kMeasured, 1),
           trialSeries(run, "q3'", "u_q3", kMeasured, 2)}},
-        {"position.png", "End-effector position and the path (trial 2)", "position [m]",
+        {"position.png", "End-effector position and the path (trial 3)", "position [m]",
          {trialSeries(run, "p_x", "ee_x", kMeasured, 0), trialSeries(run, "p_y", "ee_y", kMeasured, 1),
           trialSeries(run, "p_d,x", "pd_x", kDesired, 0), trialSeries(run, "p_d,y", "pd_y", kDesired, 1)}},
     };
@@ -169,11 +181,12 @@ class Planar3rTaskFrame final : public Scenario {
   // e_R(t) = diag(exp(-k_t t), exp(-k_n t)) e_R(0); zero from the matched start.
   Vector2d expected(double t, int trial) const {
     if (trial == 0) return Vector2d::Zero();
-    return Vector2d(e0_[0] * std::exp(-k_t_ * t), e0_[1] * std::exp(-k_n_ * t));
+    const Vector2d& e0 = trial == 1 ? e0_mixed_ : e0_;
+    return Vector2d(e0[0] * std::exp(-k_t_ * t), e0[1] * std::exp(-k_n_ * t));
   }
 
-  VectorXd l_, q0_, q_matched_;
-  Vector2d Pi_, Pf_, e0_;
+  VectorXd l_, q0_, q_matched_, q_mixed_;
+  Vector2d Pi_, Pf_, e0_, e0_mixed_;
   double T_ = 1, k_t_ = 0, k_n_ = 0, reduction_ = 10;
   Matrix2d R_;
   PlanarTask task_;
