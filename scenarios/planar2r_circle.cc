@@ -205,10 +205,7 @@ class Planar2rCircle final : public Scenario {
     return (run.first(trial).get({"ee_x", "ee_y"}) - (C0_ + Vector2d(R_, 0))).norm();
   }
   PlotSeries matchedError(const Run& run, int trial, const char* label, int colour) const {
-    PlotSeries s{label, "", kMeasured, colour, false, run.series("t", trial), {}};
-    const auto [b, e] = run.rowsOf(trial);
-    for (size_t k = b; k < e; ++k) s.y.push_back(taskError(Row(run.log(), k), task_).norm());
-    return s;
+    return {label, "", kMeasured, colour, false, run.series("t", trial), trackingErrors(run, trial, task_)};
   }
 
   Vector2d l_, C0_, q_off_, q_up_, q_down_, k_, e0_;

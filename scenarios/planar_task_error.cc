@@ -20,11 +20,17 @@ double maxTaskErrorDeviation(const Run& run, int trial, const PlanarTask& task,
   return dev;
 }
 
-double maxTrackingError(const Run& run, int trial, const PlanarTask& task) {
+std::vector<double> trackingErrors(const Run& run, int trial, const PlanarTask& task) {
   const auto [b, e] = run.rowsOf(trial);
-  double err = 0;
-  for (size_t k = b; k < e; ++k) err = std::max(err, taskError(Row(run.log(), k), task).norm());
+  std::vector<double> err;
+  err.reserve(e - b);
+  for (size_t k = b; k < e; ++k) err.push_back(taskError(Row(run.log(), k), task).norm());
   return err;
+}
+
+double maxTrackingError(const Run& run, int trial, const PlanarTask& task) {
+  const std::vector<double> err = trackingErrors(run, trial, task);
+  return err.empty() ? 0.0 : *std::max_element(err.begin(), err.end());
 }
 
 }  // namespace robosim::scenarios

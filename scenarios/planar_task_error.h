@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Dense>
 
@@ -22,6 +23,8 @@ Eigen::Vector2d taskError(const Row& row, const PlanarTask& task);
 // max over the trial's rows of max_i |e_R,i(t) - expected_i(t)| [m]
 double maxTaskErrorDeviation(const Run& run, int trial, const PlanarTask& task,
                              const std::function<Eigen::Vector2d(double t_s)>& expected);
+// |p_d - p| [m] at every row of the trial
+std::vector<double> trackingErrors(const Run& run, int trial, const PlanarTask& task);
 // max over the trial's rows of |p_d - p| [m]
 double maxTrackingError(const Run& run, int trial, const PlanarTask& task);
 
