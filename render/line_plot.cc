@@ -107,7 +107,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   for (int i = 0; i < kPaletteSize; ++i) plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
   plinit();
   pladv(0);
-  plvpor(0.13, 0.96, 0.11, 0.91);
+  plvpor(0.14, 0.96, 0.11, 0.91);
   plwind(xmin, xmax, ymin, ymax);
   plcol0(7);
   plwidth(0.5);
@@ -128,7 +128,9 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
       &y_span);
   plbox("bcnst", 0, 0, spec.log_y ? "bcnstvl" : "bcnstvo", 0, 0);
   plslabelfunc(nullptr, nullptr);
-  pllab(escapeText(spec.xlabel).c_str(), escapeText(spec.ylabel).c_str(), escapeText(spec.title).c_str());
+  // The y label further out than pllab puts it: tick labels written in full ("1.5e-13") are wide.
+  pllab(escapeText(spec.xlabel).c_str(), "", escapeText(spec.title).c_str());
+  plmtex("l", 6.5, 0.5, 0.5, escapeText(spec.ylabel).c_str());
 
   const int n = static_cast<int>(spec.series.size());
   std::vector<PLINT> opts(n, PL_LEGEND_LINE), colours(n), styles(n), text_colours(n, 1), dot_numbers(n, 4);
