@@ -8,7 +8,8 @@ robosim_layer(robosim_app app)
 # One binary per scenario of the catalog; the list feeds scripts/robosim.sh run.
 set(ROBOSIM_SCENARIOS rp_task_frame_fl mass_pulley_pid mass_pulley_ilc polar2r_adaptive
   planar3r_joint_range planar3r_task_frame planar2r_circle
-  rp_min_time spatial4r_kinematics nao_left_arm energy_decay)
+  rp_min_time spatial4r_kinematics nao_left_arm energy_decay
+  task_priority_energy elastic_joint_energy ft_contact)
 foreach(name ${ROBOSIM_SCENARIOS})
   add_executable(${name} scenario_main.cc)
   target_compile_definitions(${name} PRIVATE ROBOSIM_SCENARIO_NAME="${name}")

@@ -13,6 +13,8 @@ add_library(robosim_controllers STATIC
   min_norm_velocity.cc
   joint_velocity_tracking.cc
   energy_shaping.cc
+  elastic_energy_shaping.cc
+  task_priority_energy.cc
 )
 target_link_libraries(robosim_controllers
   PUBLIC robosim_core

@@ -107,6 +107,19 @@ ControllerParams exampleJointVelocityTracking() {
 
 ControllerParams exampleEnergyShaping() { return EnergyShapingParams{2.0}; }
 
+ControllerParams exampleTaskPriorityEnergy() {
+  TaskPriorityEnergyParams p;
+  p.task_axes = {0, 2};
+  p.reference = std::make_shared<core::CirclePath>(Eigen::Vector2d(2.5, 0.66), 0.25, 0.5, false);
+  p.kp = Eigen::Vector2d(100, 100);
+  p.kd = Eigen::Vector2d(20, 20);
+  p.alpha = 2;
+  p.norm = TorqueNorm::kIdentity;
+  return p;
+}
+
+ControllerParams exampleElasticEnergyShaping() { return ElasticEnergyShapingParams{3.0, 1.0, 1.0}; }
+
 }  // namespace
 
 const std::vector<ControllerEntry>& controllerRegistry() {
@@ -139,6 +152,15 @@ const std::vector<ControllerEntry>& controllerRegistry() {
       {"energy_shaping", "tau = g - (alpha/2) M q': the kinetic energy decays as exp(-alpha t) (003 ex. 2a)",
        builder<EnergyShaping, EnergyShapingParams>("energy_shaping", "EnergyShapingParams"), "energy_decay",
        exampleEnergyShaping, "models/planar3r_vertical.xml", "", {}, {0.3, -0.5, 0.8}},
+      {"task_priority_energy",
+       "primary task acceleration realized exactly, torque closest to energy shaping in the I, M^-2 or M^-1 norm (003 ex. 2b)",
+       builder<TaskPriorityEnergy, TaskPriorityEnergyParams>("task_priority_energy", "TaskPriorityEnergyParams"),
+       "task_priority_energy", exampleTaskPriorityEnergy, "models/planar3r_vertical.xml", "", {}, {0.3, -0.5, 0.8}},
+      {"elastic_energy_shaping",
+       "motor torques giving the total kinetic energy of an elastic-joint robot Tdot = -beta T, DLS near zero motor speed (003 ex. 2c)",
+       builder<ElasticEnergyShaping, ElasticEnergyShapingParams>("elastic_energy_shaping", "ElasticEnergyShapingParams"),
+       "elastic_joint_energy", exampleElasticEnergyShaping, "models/elastic_joint_2r.xml", "", {"theta1", "theta2"},
+       {0.3, -0.5, 0.4, -0.4}},
   };
   return entries;
 }

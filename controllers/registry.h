@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "controllers/elastic_energy_shaping.h"
 #include "controllers/energy_shaping.h"
 #include "controllers/joint_velocity_tracking.h"
 #include "controllers/kinematic_task_frame.h"
@@ -19,13 +20,15 @@
 #include "controllers/pid.h"
 #include "controllers/slotine_li.h"
 #include "controllers/task_frame_fl.h"
+#include "controllers/task_priority_energy.h"
 #include "core/controller.h"
 
 namespace robosim::controllers {
 
 using ControllerParams = std::variant<TaskFrameFLParams, PidParams, PdIterativeFeedforwardParams, SlotineLiParams,
                                       KinematicTaskFrameParams, NullSpaceGradientParams, MinNormVelocityParams,
-                                      JointVelocityTrackingParams, EnergyShapingParams>;
+                                      JointVelocityTrackingParams, EnergyShapingParams,
+                                      TaskPriorityEnergyParams, ElasticEnergyShapingParams>;
 
 struct ControllerEntry {
   std::string name;

@@ -63,7 +63,7 @@ class Frames {
       }
       framing.emplace_back(log_.at(rows - 1, cx), log_.at(rows - 1, cy), log_.at(rows - 1, cz));
     }
-    renderer_.frame(framing, viewOf(v.view));
+    renderer_.frame(framing, viewOf(v.view), v.azimuth_deg);
   }
 
   // The frame at a logged row: robot, lines, the trace of its trial so far, the marker, the HUD.

@@ -41,7 +41,7 @@ SceneRenderer::~SceneRenderer() {
   mjv_freeScene(&scn_);
 }
 
-void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view) {
+void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view, double azimuth_deg) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(-0.5), hi = Eigen::Vector3d::Constant(0.5);
   if (!points.empty()) {
     lo = hi = points.front();
@@ -80,6 +80,7 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view)
     cam_.elevation = -25;
     cam_.distance = half / std::tan(half_fovy);
   }
+  if (std::isfinite(azimuth_deg) && (view == View::kOblique || view == View::kObliqueLeft)) cam_.azimuth = azimuth_deg;
 }
 
 void SceneRenderer::addLine(const Polyline& line) {

@@ -5,6 +5,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -41,8 +42,9 @@ class SceneRenderer {
   // Sets a free camera that keeps every point in view: from above (kTopDown) for planar robots
   // moving on a horizontal plane, from the front (kFront: x right, z up) for systems in the x-z
   // plane, from the front-left (kObliqueLeft) for a left arm reaching forward (+x) beside a body at -y,
-  // plane, else from an oblique angle.
-  void frame(const std::vector<Eigen::Vector3d>& points_W, View view);
+  // plane, else from an oblique angle. azimuth_deg (finite) turns an oblique view's camera to that
+  // heading (MuJoCo's azimuth: the horizontal direction the camera looks along).
+  void frame(const std::vector<Eigen::Vector3d>& points_W, View view, double azimuth_deg = NAN);
   void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down) {
     frame(points_W, top_down ? View::kTopDown : View::kOblique);
   }

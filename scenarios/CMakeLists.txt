@@ -22,6 +22,9 @@ add_library(robosim_scenarios STATIC
   spatial4r_kinematics.cc
   nao_left_arm.cc
   energy_decay.cc
+  task_priority_energy.cc
+  elastic_joint_energy.cc
+  ft_contact.cc
 )
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

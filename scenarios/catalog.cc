@@ -17,6 +17,9 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
       {"spatial4r_kinematics", makeSpatial4rKinematics},
       {"nao_left_arm", makeNaoLeftArm},
       {"energy_decay", makeEnergyDecay},
+      {"task_priority_energy", makeTaskPriorityEnergy},
+      {"elastic_joint_energy", makeElasticJointEnergy},
+      {"ft_contact", makeFtContact},
   };
   return entries;
 }

@@ -30,5 +30,8 @@ std::unique_ptr<Scenario> makeRpMinTime();
 std::unique_ptr<Scenario> makeSpatial4rKinematics();
 std::unique_ptr<Scenario> makeNaoLeftArm();
 std::unique_ptr<Scenario> makeEnergyDecay();
+std::unique_ptr<Scenario> makeTaskPriorityEnergy();
+std::unique_ptr<Scenario> makeElasticJointEnergy();
+std::unique_ptr<Scenario> makeFtContact();
 
 }  // namespace robosim::scenarios

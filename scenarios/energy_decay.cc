@@ -51,26 +51,7 @@ class EnergyDecay final : public Scenario {
     Plan plan;
     plan.controller = controllers::makeController("energy_shaping", controllers::EnergyShapingParams{alpha_});
     plan.traced = {"ee"};
-    plan.derived = {{"T", "J", [plant](const Run& r) {
-                       // MuJoCo's kinetic energy at every logged state (its energy stage runs only
-                       // with the energy flag: a copy of the plant has it set).
-                       mjModel* m = mj_copyModel(nullptr, plant);
-                       const core::ModelPtr model_guard(m);
-                       m->opt.enableflags |= mjENBL_ENERGY;
-                       mjData* d = mj_makeData(m);
-                       const core::DataPtr guard(d);
-                       std::vector<double> T(r.log().rows());
-                       const auto q = r.qColumns(), qd = r.qdColumns();
-                       for (size_t k = 0; k < T.size(); ++k) {
-                         const Row row(r.log(), k);
-                         for (int i = 0; i < plant->nq; ++i) d->qpos[i] = row[q[i]];
-                         for (int i = 0; i < plant->nv; ++i) d->qvel[i] = row[qd[i]];
-                         mj_fwdPosition(m, d);
-                         mj_energyVel(m, d);
-                         T[k] = d->energy[1];
-                       }
-                       return T;
-                     }},
+    plan.derived = {kineticEnergyColumn("T", plant),
                     closedFormColumn("g_z", "m/s^2", [plant](double, int) { return plant->opt.gravity[2]; }),
                     {"T_cf", "J", [this](const Run& r) {
                        const auto t = r.series("t"), T = r.series("T");
@@ -118,9 +99,7 @@ class EnergyDecay final : public Scenario {
   Visuals visuals(const Run&) const override {
     Visuals v;
     // Gravity drawn as a short downward segment beside the base.
-    v.lines = {{{Vector3d(-0.8 * L_, 0, 0.6 * L_), Vector3d(-0.8 * L_, 0, -0.6 * L_)}, {0.2f, 0.2f, 0.2f, 1}, 0.03 * L_},
-               {{Vector3d(-0.8 * L_, 0, -0.6 * L_), Vector3d(-0.9 * L_, 0, -0.45 * L_)}, {0.2f, 0.2f, 0.2f, 1}, 0.03 * L_},
-               {{Vector3d(-0.8 * L_, 0, -0.6 * L_), Vector3d(-0.7 * L_, 0, -0.45 * L_)}, {0.2f, 0.2f, 0.2f, 1}, 0.03 * L_}};
+    v.lines = downArrow(Vector3d(-0.8 * L_, 0, 0.6 * L_), 1.2 * L_, 0.03 * L_);  // gravity
     v.trace = "ee";
     v.hud = {{"T [J]", "T"}, {"T(0) e^-at [J]", "T_cf"}, {"g_z (the arrow) [m/s^2]", "g_z"}};
     v.frame_points = {Vector3d(-3 * L_, 0, -3 * L_), Vector3d(3 * L_, 0, 3 * L_)};

@@ -5,7 +5,7 @@
 namespace robosim::scenarios {
 
 Eigen::Vector2d taskError(const Row& row, const PlanarTask& task) {
-  const Eigen::Vector2d p(row[task.point + "_x"], row[task.point + "_y"]);
+  const Eigen::Vector2d p(row[task.point + "_" + task.axes[0]], row[task.point + "_" + task.axes[1]]);
   return task.R(row.t()).transpose() * (task.pd(row.t()) - p);
 }
 

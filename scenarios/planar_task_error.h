@@ -3,6 +3,7 @@
 // controller's signals), and its largest deviation from a closed-form error history.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -14,9 +15,10 @@
 namespace robosim::scenarios {
 
 struct PlanarTask {
-  std::string point;                                // traced site, logged as <point>_x, <point>_y
+  std::string point;                                // traced site, logged as <point>_<axis>
   std::function<Eigen::Vector2d(double t_s)> pd;    // desired position [m]
   std::function<Eigen::Matrix2d(double t_s)> R;     // task frame, columns = task axes
+  std::array<char, 2> axes{'x', 'y'};               // the world axes of the plane (x, z: a vertical one)
 };
 
 Eigen::Vector2d taskError(const Row& row, const PlanarTask& task);

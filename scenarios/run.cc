@@ -121,6 +121,23 @@ Run::Tolerance Run::tolerance(const std::function<Eigen::VectorXd(const Run&)>& 
                                    " from reruns at dt/2 and dt/4"};
 }
 
+void replayStates(const Run& run, const mjModel* model, const std::function<void(const Row&, mjModel*, mjData*)>& f) {
+  mjModel* m = mj_copyModel(nullptr, model);
+  const core::ModelPtr model_guard(m);
+  m->opt.enableflags |= mjENBL_ENERGY;
+  mjData* d = mj_makeData(m);
+  const core::DataPtr data_guard(d);
+  const auto q = run.qColumns(), qd = run.qdColumns();
+  for (size_t k = 0; k < run.log().rows(); ++k) {
+    const Row row(run.log(), k);
+    for (int i = 0; i < m->nq; ++i) d->qpos[i] = row[q[i]];
+    for (int i = 0; i < m->nv; ++i) d->qvel[i] = row[qd[i]];
+    mj_fwdPosition(m, d);
+    mj_fwdVelocity(m, d);
+    f(row, m, d);
+  }
+}
+
 PlotSeries trialSeries(const Run& run, std::string label, const std::string& column, PlotSeries::Style style,
                        int colour, int trial) {
   if (trial < 0) trial = run.trials() - 1;

@@ -104,6 +104,11 @@ class Run {
   mutable std::map<int, std::unique_ptr<Run>> refined_;
 };
 
+// Calls f(row, m, d) for every logged row of the run with d = data of a copy m of `model` (its
+// energy flag set, so mj_energyVel works) holding the row's q and q̇, after mj_fwdPosition and
+// mj_fwdVelocity. f may run further MuJoCo stages on (m, d).
+void replayStates(const Run& run, const mjModel* model, const std::function<void(const Row& row, mjModel* m, mjData* d)>& f);
+
 // A logged column of one trial against the time within it (trial -1: the last trial), for a plot.
 PlotSeries trialSeries(const Run& run, std::string label, const std::string& column, PlotSeries::Style style,
                        int colour, int trial = -1);

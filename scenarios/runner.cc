@@ -35,6 +35,18 @@ DerivedColumn closedFormColumn(std::string name, std::string unit, std::function
           }};
 }
 
+DerivedColumn kineticEnergyColumn(std::string name, const mjModel* model) {
+  return {std::move(name), "J", [model](const Run& run) {
+            std::vector<double> T;
+            T.reserve(run.log().rows());
+            replayStates(run, model, [&](const Row&, mjModel* m, mjData* d) {
+              mj_energyVel(m, d);
+              T.push_back(d->energy[1]);
+            });
+            return T;
+          }};
+}
+
 void Setup::requireJoints(const std::vector<JointRequirement>& joints) const {
   auto check = [&](const mjModel* m, const std::string& which) {
     for (size_t k = 0; k < joints.size(); ++k) {
@@ -92,7 +104,32 @@ Runner::Runner(ScenarioFactory factory, const ParamSet& params, double duration_
 
 Runner::~Runner() = default;
 
-std::string Runner::controllerName() const { return plan_.controller ? plan_.controller->name() : "none"; }
+const core::Controller* Runner::controller() const {
+  if (plan_.controller) return plan_.controller.get();
+  return plan_.trial_controllers.empty() ? nullptr : plan_.trial_controllers.front().get();
+}
+
+std::string Runner::controllerName() const { return controller() ? controller()->name() : "none"; }
+
+// The trials' controllers fill the same log columns: same name, command kind, signals and state.
+void Runner::checkTrialControllers() const {
+  const auto& cs = plan_.trial_controllers;
+  if (cs.empty()) return;
+  if (plan_.controller) throw std::logic_error("a plan has either one controller or one per trial");
+  if (static_cast<int>(cs.size()) != plan_.trials) throw std::logic_error("a scenario's plan needs one controller per trial");
+  const auto names = [](const std::vector<core::SignalSpec>& v) {
+    std::vector<std::string> n;
+    for (const auto& s : v) n.push_back(s.name);
+    return n;
+  };
+  for (const auto& c : cs) {
+    if (!c) throw std::logic_error("a trial without a controller");
+    if (c->name() != cs[0]->name() || c->commandKind() != cs[0]->commandKind() ||
+        names(c->signals()) != names(cs[0]->signals()) || names(c->state()) != names(cs[0]->state())) {
+      throw std::logic_error("the trials' controllers differ in name, command kind, signals or state");
+    }
+  }
+}
 
 void Runner::prepare() {
   const ParamSet& p = *params_;
@@ -154,7 +191,16 @@ void Runner::prepare() {
     std::snprintf(msg, sizeof(msg), "control_period (%g s) exceeds --duration (%g s)", period, duration_s_);
     throw ParamError(msg);
   }
-  if (!plan_.controller) {  // a static scenario: one logged row, the plant at q0
+  if (s.timing == sim::ControlTiming::kSampled) {  // checked here for static scenarios too (no simulation)
+    const double steps = s.control_period_s / s.dt_s;
+    if (std::abs(std::round(steps) - steps) > 1e-9 * std::max(1.0, steps)) {
+      char msg[200];
+      std::snprintf(msg, sizeof(msg), "control_period (%g s) must be a whole multiple of dt (%g s)", period, s.dt_s);
+      throw ParamError(msg);
+    }
+  }
+  checkTrialControllers();
+  if (!controller()) {  // a static scenario: one logged row, the plant at q0
     run_->trials_ = 1;
     buildLog();
     return;
@@ -167,7 +213,12 @@ void Runner::prepare() {
   o.control_period_s = s.control_period_s;
   o.velocity = s.velocity;
   o.actuated_joints = plan_.actuated_joints;
-  sim_ = std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *plan_.controller, o);
+  if (plan_.controller) {
+    sims_.push_back(std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *plan_.controller, o));
+  }
+  for (auto& c : plan_.trial_controllers) {
+    sims_.push_back(std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *c, o));
+  }
   buildLog();
 }
 
@@ -196,7 +247,7 @@ void Runner::checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, con
 void Runner::buildLog() {
   const mjModel* m = run_->plant();
   const core::ModelTerms names(m, {});  // dof names and units
-  const std::vector<bool> actuated = sim_ ? sim_->actuated() : std::vector<bool>(m->nv, false);
+  const std::vector<bool> actuated = sims_.empty() ? std::vector<bool>(m->nv, false) : sims_[0]->actuated();
   std::vector<std::string> cols = {"t", "trial"};
   auto& units = run_->units_;
   units["t"] = "s";
@@ -216,7 +267,8 @@ void Runner::buildLog() {
     run_->qd_columns_.push_back(c);
     units[c] = std::string(names.dofUnit(i)) + "/s";
   }
-  const bool torque = !plan_.controller || plan_.controller->commandKind() == core::CommandKind::kTorque;
+  const core::Controller* controller = this->controller();
+  const bool torque = !controller || controller->commandKind() == core::CommandKind::kTorque;
   for (int i = 0; i < m->nv; ++i) {
     if (!actuated[i]) continue;
     const std::string c = "u_" + names.dofName(i);
@@ -224,12 +276,12 @@ void Runner::buildLog() {
     const std::string unit = names.dofUnit(i);
     units[c] = torque ? (unit == "m" ? "N" : "N m") : unit + "/s";
   }
-  if (plan_.controller) {
-    for (const auto& s : plan_.controller->signals()) {
+  if (controller) {
+    for (const auto& s : controller->signals()) {
       cols.push_back(s.name);
       units[s.name] = s.unit;
     }
-    for (const auto& s : plan_.controller->state()) {
+    for (const auto& s : controller->state()) {
       cols.push_back(s.name);
       units[s.name] = s.unit;
     }
@@ -255,16 +307,15 @@ void Runner::buildLog() {
   run_->t_col_ = 0;
   row_.assign(cols.size(), 0.0);
 
-  if (!sim_) return;
-  sim_->setHook([this](const sim::Sample& s) {
+  for (auto& sim : sims_) sim->setHook([this, &actuated = sim->actuated()](const sim::Sample& s) {
     size_t c = 0;
     const mjModel* m = s.plant;
     row_[c++] = s.t;
-    row_[c++] = s.trial + 1;
+    row_[c++] = trial_ + 1;
     for (int i = 0; i < m->nq; ++i) row_[c++] = s.data->qpos[i];
     for (int i = 0; i < m->nv; ++i) row_[c++] = s.data->qvel[i];
     for (int i = 0; i < m->nv; ++i) {
-      if (sim_->actuated()[i]) row_[c++] = s.command.value[i];
+      if (actuated[i]) row_[c++] = s.command.value[i];
     }
     for (Eigen::Index i = 0; i < s.signals.size(); ++i) row_[c++] = s.signals[i];
     for (Eigen::Index i = 0; i < s.state.size(); ++i) row_[c++] = s.state[i];
@@ -277,8 +328,8 @@ void Runner::buildLog() {
 }
 
 void Runner::simulate() {
-  if (!sim_) {
-    // A static scenario: the plant at (q0, qd0), one row, for the queries and the picture.
+  if (sims_.empty()) {
+    // A static scenario: the plant at (q0, qd0), one row (or one per dt), for the queries and the picture.
     mjData* d = mj_makeData(run_->plant_.get());
     const core::DataPtr guard(d);
     for (int i = 0; i < run_->plant()->nq; ++i) d->qpos[i] = q0_[i];
@@ -291,7 +342,13 @@ void Runner::simulate() {
       const mjtNum* p = traced_site_[f] >= 0 ? d->site_xpos + 3 * traced_site_[f] : d->xpos + 3 * traced_body_[f];
       row.insert(row.end(), p, p + 3);
     }
-    run_->log_.addRow(row);
+    const long n = plan_.sample_at_rest ? std::lround(duration_s_ / run_->settings_.dt_s) : 0;
+    run_->log_.reserve(n + 1);
+    for (long k = 0; k <= n; ++k) {
+      row[0] = k * run_->settings_.dt_s;
+      run_->log_.addRow(row);
+    }
+    steps_ = n;
     appendDerived();
     return;
   }
@@ -299,14 +356,15 @@ void Runner::simulate() {
   run_->log_.reserve(static_cast<size_t>(plan_.trials) * (n + 1));
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    for (int trial = 0; trial < plan_.trials; ++trial) {
-      if (plan_.starts.empty()) sim_->startTrial(q0_, qd0_);
-      else sim_->startTrial(plan_.starts[trial].q0, plan_.starts[trial].qd0);
+    for (trial_ = 0; trial_ < plan_.trials; ++trial_) {
+      sim::Simulation& sim = *sims_[sims_.size() == 1 ? 0 : trial_];
+      if (plan_.starts.empty()) sim.startTrial(q0_, qd0_);
+      else sim.startTrial(plan_.starts[trial_].q0, plan_.starts[trial_].qd0);
       for (long k = 0; k < n; ++k) {
-        sim_->step();
+        sim.step();
         ++steps_;
       }
-      sim_->endTrial();
+      sim.endTrial();
     }
   } catch (const sim::SimulationError& e) {
     run_->failure_ = e.what();

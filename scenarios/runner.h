@@ -47,6 +47,8 @@ class Runner {
 
  private:
   void buildLog();
+  void checkTrialControllers() const;
+  const core::Controller* controller() const;  // the (first trial's) controller; null for a static scenario
   void checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const std::string& what,
                   const std::string& model) const;
   void noteJointLimits(Report& report) const;
@@ -61,7 +63,8 @@ class Runner {
   int refine_level_;
   std::unique_ptr<Run> run_;
   Plan plan_;
-  std::unique_ptr<sim::Simulation> sim_;
+  std::vector<std::unique_ptr<sim::Simulation>> sims_;  // one, or one per trial (Plan::trial_controllers)
+  int trial_ = 0;  // the trial being run (the log's trial column)
   Eigen::VectorXd q0_, qd0_;
   std::vector<int> traced_site_, traced_body_;
   std::vector<double> row_;

@@ -60,6 +60,8 @@ struct DerivedColumn {
 
 // A derived column that is a function of (t, trial) alone.
 DerivedColumn closedFormColumn(std::string name, std::string unit, std::function<double(double t_s, int trial)> f);
+// MuJoCo's kinetic energy (mj_energyVel) of `model` at every logged state [J].
+DerivedColumn kineticEnergyColumn(std::string name, const mjModel* model);
 
 // The initial state of one trial.
 struct TrialStart {
@@ -69,6 +71,14 @@ struct TrialStart {
 struct Plan {
   std::unique_ptr<core::Controller> controller;  // nullptr: a static scenario, no rollout
   int trials = 1;
+  // Trials that differ in their controller (variants of one law side by side): one per trial,
+  // each configured on its own; `controller` stays null. They must share name, command kind,
+  // signals and state, so that the trials fill the same log columns.
+  std::vector<std::unique_ptr<core::Controller>> trial_controllers;
+  // A static scenario (no controller) read over time: one row at every dt of the duration with the
+  // plant at rest at q0, for sensors sampled while loads change (derived columns compute them);
+  // false: one row at t = 0.
+  bool sample_at_rest = false;
   std::vector<TrialStart> starts;  // one per trial; empty: every trial from the q0, qd0 parameters
   std::vector<std::string> actuated_joints;  // empty: the motors' dofs, or every dof
   std::vector<std::string> traced;           // plant sites/bodies logged as <name>_x, _y, _z

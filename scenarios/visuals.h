@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,18 @@ struct Visuals {
   std::vector<HudItem> hud;
   std::vector<Eigen::Vector3d> frame_points;  // the camera keeps these (and the trace) in view
   View view = View::kOblique;
+  double azimuth_deg = NAN;  // an oblique view's camera heading [deg] (MuJoCo's azimuth); NaN: the view's own
   std::vector<PlotRequest> plots;
 };
+
+// A downward arrow (gravity) from top_W, in the x-z plane: the shaft and two head strokes.
+inline std::vector<Line> downArrow(const Eigen::Vector3d& top_W, double length_m, double width_m) {
+  const std::array<float, 4> grey{0.2f, 0.2f, 0.2f, 1};
+  const Eigen::Vector3d tip = top_W - Eigen::Vector3d(0, 0, length_m);
+  const double dx = length_m / 12, dz = length_m / 8;
+  return {{{top_W, tip}, grey, width_m},
+          {{tip, tip + Eigen::Vector3d(-dx, 0, dz)}, grey, width_m},
+          {{tip, tip + Eigen::Vector3d(dx, 0, dz)}, grey, width_m}};
+}
 
 }  // namespace robosim::scenarios

@@ -26,6 +26,20 @@ Eigen::MatrixXd jacobian(const Eigen::VectorXd& l, const Eigen::VectorXd& q) {
   return J;
 }
 
+Eigen::Vector2d acceleration(const Eigen::VectorXd& l, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const Eigen::VectorXd& qdd) {
+  Eigen::Vector2d a = Eigen::Vector2d::Zero();
+  double phi = 0, omega = 0, omega_dot = 0;
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    phi += q[i];
+    omega += qd[i];
+    omega_dot += qdd[i];
+    const Eigen::Vector2d radial(std::cos(phi), std::sin(phi)), tangent(-std::sin(phi), std::cos(phi));
+    a += l[i] * (omega_dot * tangent - omega * omega * radial);
+  }
+  return a;
+}
+
 double kineticEnergy(const Eigen::VectorXd& l, const Eigen::VectorXd& m, const Eigen::VectorXd& I, const Eigen::VectorXd& q,
                      const Eigen::VectorXd& qd) {
   // The velocity of each joint and centre, link by link.

@@ -13,6 +13,9 @@ namespace robosim::reference::planar_chain {
 
 Eigen::Vector2d position(const Eigen::VectorXd& lengths, const Eigen::VectorXd& q);
 Eigen::MatrixXd jacobian(const Eigen::VectorXd& lengths, const Eigen::VectorXd& q);  // (2 x n)
+// Tip acceleration sum_i l_i (phï_i (-sin phi_i, cos phi_i) - phi̇_i^2 (cos phi_i, sin phi_i)).
+Eigen::Vector2d acceleration(const Eigen::VectorXd& lengths, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const Eigen::VectorXd& qdd);
 // Kinetic energy of a chain of uniform rods (centre of mass at l_i/2, mass m_i, inertia I_i about
 // its centre normal to the plane): sum 1/2 m_i |v_ci|^2 + 1/2 I_i (q̇_1 + ... + q̇_i)^2.
 double kineticEnergy(const Eigen::VectorXd& lengths, const Eigen::VectorXd& masses, const Eigen::VectorXd& inertias,

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -45,6 +47,31 @@ inline nlohmann::json readSummary(const std::string& dir) {
   std::ifstream f(dir + "/summary.json");
   if (!f) return nlohmann::json();
   return nlohmann::json::parse(f);
+}
+
+// Columns of a log.csv by name, as numbers (empty vectors if the file or a column is missing).
+inline std::vector<std::vector<double>> readCsvColumns(const std::string& path, const std::vector<std::string>& names) {
+  std::vector<std::vector<double>> out(names.size());
+  std::ifstream f(path);
+  std::string line;
+  if (!std::getline(f, line)) return out;
+  std::vector<int> index(names.size(), -1);
+  std::stringstream header(line);
+  std::string cell;
+  for (int c = 0; std::getline(header, cell, ','); ++c) {
+    for (size_t k = 0; k < names.size(); ++k) {
+      if (cell == names[k]) index[k] = c;
+    }
+  }
+  while (std::getline(f, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    while (std::getline(cells, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+    for (size_t k = 0; k < names.size(); ++k) {
+      if (index[k] >= 0 && index[k] < static_cast<int>(row.size())) out[k].push_back(row[index[k]]);
+    }
+  }
+  return out;
 }
 
 inline std::string testName() {

@@ -1,0 +1,89 @@
+// ft_contact (seed 003 ex. 1): the wrench and the recovered contact point against an independent
+// derivation (a helper's hand computation in /work/derivations/003ex1, not the C++ code), for the
+// exercise's contact and for contacts on other faces, with noise against the first-order
+// prediction, and bad contacts refused.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/run_binary.h"
+
+namespace robosim {
+namespace {
+
+using test::freshDir;
+using test::readSummary;
+
+test::Result run(const std::string& args) { return test::runBinary("ft_contact", args); }
+
+TEST(FtContact, TheExercisesContactIsRecovered) {
+  const std::string dir = freshDir(test::testName());
+  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const auto s = readSummary(dir);
+  const auto v = s["values"];
+  const double f[3] = {1, 2, 1}, mu[3] = {-1.1, 0.55, 0}, r[3] = {-11.0 / 120, -11.0 / 60, 11.0 / 24};
+  const double p[3] = {0.05, 0.1, 0.6};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(v["f_s"][i].get<double>(), f[i], 1e-12);
+    EXPECT_NEAR(v["mu_s"][i].get<double>(), mu[i], 1e-12);
+    EXPECT_NEAR(v["r_min"][i].get<double>(), r[i], 1e-12);
+    EXPECT_NEAR(v["p_c_est"][i].get<double>(), p[i], 1e-12);
+  }
+  EXPECT_NEAR(v["r_min_norm"].get<double>(), 0.502079011046402, 1e-12);
+  EXPECT_NEAR(v["lambda_c"].get<double>(), 17.0 / 120, 1e-12);
+  EXPECT_LT(v["p_c_err"].get<double>(), 1e-12);
+  // The weight the tare removes: 2 kg x 9.81 along -z.
+  EXPECT_NEAR(v["tare_force"][2].get<double>(), -19.62, 1e-9);
+  // The exercise's force pulls on the upper face: said in a note.
+  ASSERT_EQ(s["notes"].size(), 1u);
+  EXPECT_NE(s["notes"][0].get<std::string>().find("pulls"), std::string::npos);
+}
+
+TEST(FtContact, OtherFacesForcesAndPoints) {
+  struct Case {
+    const char* args;
+    double p[3];
+  };
+  const Case cases[] = {
+      {"--set contact_force=0,0,-5 --set contact_point=0.02,-0.03,1.0 --set face=+z", {0.02, -0.03, 1.0}},
+      {"--set contact_force=-3,0.5,0.2 --set contact_point=0.1,0.05,0.3 --set face=auto", {0.1, 0.05, 0.3}},
+      {"--set contact_force=0,1,0 --set contact_point=0.04,-0.1,0.75 --set face=-y", {0.04, -0.1, 0.75}},
+      {"--set contact_force=0,1,0 --set contact_point=0.04,-0.1,0.75 --set face=auto --set g0=0", {0.04, -0.1, 0.75}},
+  };
+  for (const Case& c : cases) {
+    const std::string dir = freshDir(test::testName() + c.args);
+    const test::Result r = run(std::string("--check --quiet --render none ") + c.args + " --out " + dir);
+    ASSERT_EQ(r.code, 0) << c.args << "\n" << r.output;
+    const auto v = readSummary(dir)["values"];
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(v["p_c_est"][i].get<double>(), c.p[i], 1e-12) << c.args;
+  }
+}
+
+TEST(FtContact, APushRuleOnThePullingForceFindsTheLowerFace) {
+  // The line of action enters the link at y = -D/2, (-0.05, -0.1, 0.5): 0.2449 m from the true point.
+  const std::string dir = freshDir(test::testName());
+  EXPECT_EQ(run("--check --quiet --render none --set face=auto --out " + dir).code, 1);
+  const auto v = readSummary(dir)["values"];
+  EXPECT_EQ(v["face"], "-y");
+  EXPECT_NEAR(v["p_c_err"].get<double>(), 0.244948974278318, 1e-12);
+}
+
+TEST(FtContact, NoiseMatchesTheFirstOrderPrediction) {
+  const std::string dir = freshDir(test::testName());
+  ASSERT_EQ(run("--check --quiet --render none --set noise=0.01 --out " + dir).code, 0);
+  const auto v = readSummary(dir)["values"];
+  // The derivation's linearization: RMS error 0.719205773367014 sigma.
+  EXPECT_NEAR(v["p_c_err_rms_predicted"].get<double>(), 0.00719205773367014, 1e-8);
+  EXPECT_NEAR(v["p_c_err_rms"].get<double>(), 0.00719205773367014, 0.0007);
+}
+
+TEST(FtContact, BadContactsAreRefused) {
+  for (const char* args : {"--set contact_point=0.05,0.2,0.6", "--set contact_point=0,0,0.5",
+                           "--set contact_force=0,0,0", "--set contact_force=1,2", "--set noise=-1"}) {
+    const test::Result r = run(std::string("--quiet --render none ") + args + " --out " + freshDir(test::testName() + args));
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace robosim
