@@ -122,6 +122,10 @@ class FtContact final : public Scenario {
     p_c_ = vec3(P, "contact_point");
     face_ = P.text("face");
     noise_ = P.number("noise");
+    for (const char* key : {"seed", "tare_samples"}) {
+      const double v = P.number(key);
+      if (v != std::floor(v) || v > 1e9) throw ParamError(std::string(key) + " must be a whole number (up to 1e9), got " + std::to_string(v));
+    }
     seed_ = static_cast<unsigned long>(P.number("seed"));
     tare_n_ = static_cast<int>(P.number("tare_samples"));
     tol_ = P.number("bounds_tol");

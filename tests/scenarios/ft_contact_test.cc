@@ -79,7 +79,8 @@ TEST(FtContact, NoiseMatchesTheFirstOrderPrediction) {
 
 TEST(FtContact, BadContactsAreRefused) {
   for (const char* args : {"--set contact_point=0.05,0.2,0.6", "--set contact_point=0,0,0.5",
-                           "--set contact_force=0,0,0", "--set contact_force=1,2", "--set noise=-1"}) {
+                           "--set contact_force=0,0,0", "--set contact_force=1,2", "--set noise=-1",
+                           "--set tare_samples=0.5", "--set seed=1.5"}) {
     const test::Result r = run(std::string("--quiet --render none ") + args + " --out " + freshDir(test::testName() + args));
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
   }
