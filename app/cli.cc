@@ -81,15 +81,26 @@ void prepareOutDir(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
-// Removes outputs of an earlier run that this run does not rewrite, so a folder never mixes two runs.
+// Removes outputs of an earlier run that this run does not rewrite, so a folder never mixes two runs:
+// the fixed files, and the plots the earlier run's summary.json lists as its own (other files in
+// plots/, a user's, stay).
 void removeStaleOutputs(const fs::path& dir) {
   std::error_code ec;
-  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4"}) fs::remove(dir / f, ec);
-  if (fs::is_directory(dir / "plots")) {
-    for (const auto& e : fs::directory_iterator(dir / "plots", ec)) {
-      if (e.path().extension() == ".png") fs::remove(e.path(), ec);
+  std::vector<fs::path> plots;
+  {
+    std::ifstream f(dir / "summary.json");
+    const nlohmann::json previous = nlohmann::json::parse(f, nullptr, false);
+    if (previous.is_object() && previous.contains("outputs") && previous["outputs"].is_array()) {
+      for (const auto& o : previous["outputs"]) {
+        if (!o.is_string()) continue;
+        const fs::path p = o.get<std::string>();
+        // Only plain names under plots/: a hand-edited summary cannot point outside the folder.
+        if (p.parent_path() == "plots" && p.extension() == ".png" && p.filename() != ".." ) plots.push_back(dir / p);
+      }
     }
   }
+  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4"}) fs::remove(dir / f, ec);
+  for (const fs::path& p : plots) fs::remove(p, ec);
 }
 
 void writeTextAtomically(const fs::path& path, const std::string& text) {
@@ -104,7 +115,13 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
       throw std::runtime_error("cannot write " + path.string());
     }
   }
-  fs::rename(tmp, path);
+  std::error_code ec;
+  fs::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
+  }
 }
 
 }  // namespace

@@ -13,6 +13,8 @@ extern "C" {
 namespace robosim::render {
 
 namespace {
+
+constexpr size_t kSourcePadding = 64;  // bytes after each queued frame that sws_scale may read
 std::string averr(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
   av_strerror(code, buf, sizeof(buf));
@@ -123,7 +125,13 @@ void Mp4Writer::addFrame(const std::vector<unsigned char>& rgb) {
   if (!error_.empty()) throw std::runtime_error(error_);
   // A short queue bounds memory while letting rendering run ahead of the encoder.
   cv_.wait(lock, [&] { return queue_.size() < 4 || !error_.empty(); });
-  queue_.push_back(rgb);
+  // sws_scale reads its source in blocks of up to 32 bytes: past the last row's end when 3 x width is
+  // not a multiple of that. The queued copy carries the padding it may read.
+  std::vector<unsigned char> padded;
+  padded.reserve(rgb.size() + kSourcePadding);
+  padded.assign(rgb.begin(), rgb.end());
+  padded.resize(rgb.size() + kSourcePadding, 0);
+  queue_.push_back(std::move(padded));
   ++frames_;
   cv_.notify_all();
 }
