@@ -46,7 +46,9 @@ std::string fmt(const char* f, double v) {
 double timeOption(const std::string& name, const std::string& text, double def) {
   if (text.empty()) return def;
   double v = 0;
-  if (!scenarios::parseNumber(text, v)) throw ParamError(name + " must be a number of seconds, got '" + text + "'");
+  if (const char* problem = scenarios::numberProblem(text, v)) {
+    throw ParamError(name + " must be a number of seconds: '" + text + "' " + problem);
+  }
   if (!std::isfinite(v) || !(v > 0)) throw ParamError(name + " must be a finite number > 0 s, got " + text);
   return v;
 }

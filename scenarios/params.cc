@@ -31,19 +31,26 @@ std::string joined(const std::vector<double>& v) {
 
 }  // namespace
 
-bool parseNumber(const std::string& token, double& out) {
+bool parseNumber(const std::string& token, double& out) { return numberProblem(token, out) == nullptr; }
+
+const char* numberProblem(const std::string& token, double& out) {
   const std::string t = trim(token);
-  if (t.empty()) return false;
+  if (t.empty()) return "is not a number";
   std::string lower;
   for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   const std::string bare = lower[0] == '+' || lower[0] == '-' ? lower.substr(1) : lower;
   const bool special = bare == "nan" || bare == "inf" || bare == "infinity";
   // Decimal notation only (no hexadecimal, no "nan(...)"); nan and inf parse, for "must be finite".
-  if (!special && lower.find_first_not_of("0123456789+-.e") != std::string::npos) return false;
+  if (!special && lower.find_first_not_of("0123456789+-.e") != std::string::npos) return "is not a number";
   errno = 0;
   char* end = nullptr;
   out = std::strtod(t.c_str(), &end);
-  return end && *end == '\0' && errno != ERANGE;
+  if (!end || *end != '\0') return "is not a number";
+  if (errno == ERANGE) {
+    return std::abs(out) > 1 ? "is too large for a double (|x| > 1.8e308)"
+                             : "is too small for a double (0 < |x| < 2.2e-308; write 0 for zero)";
+  }
+  return nullptr;
 }
 
 ParamSpec ParamSpec::number(std::string key, double def, std::string unit, std::string meaning) {
@@ -134,8 +141,8 @@ void ParamSet::set(const std::string& key, const std::string& value, const std::
       std::string token;
       while (std::getline(ss, token, ',')) {
         double x;
-        if (!parseNumber(token, x)) {
-          throw ParamError("parameter '" + key + "': '" + trim(token) + "' is not a number" + where);
+        if (const char* problem = numberProblem(token, x)) {
+          throw ParamError("parameter '" + key + "': '" + trim(token) + "' " + problem + where);
         }
         if (!std::isfinite(x)) throw ParamError("parameter '" + key + "': value must be finite, got " + trim(token) + where);
         parsed.push_back(x);

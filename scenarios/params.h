@@ -24,6 +24,9 @@ class ParamError : public std::invalid_argument {
 // Parses one number in decimal notation (nan and inf included, so that callers can say "must be
 // finite"); the whole token must be consumed. False for anything else, hexadecimal included.
 bool parseNumber(const std::string& token, double& out);
+// What is wrong with token as a number ("is not a number", "is too large ...", "is too small ..."),
+// or nullptr when it parses (into out).
+const char* numberProblem(const std::string& token, double& out);
 
 struct ParamSpec {
   enum class Kind { kNumber, kVector, kChoice, kText };

@@ -45,6 +45,9 @@ TEST(Params, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_NE(errorOf(p, "integrator=rk5").find("not one of rk4, euler"), std::string::npos);
   EXPECT_NE(errorOf(p, "m2").find("KEY=VALUE"), std::string::npos);
   EXPECT_NE(errorOf(p, "m2=1.5x").find("not a number"), std::string::npos);
+  // Out of a double's range: said as such, not as "not a number".
+  EXPECT_NE(errorOf(p, "m2=1e-310").find("'1e-310' is too small for a double"), std::string::npos) << errorOf(p, "m2=1e-310");
+  EXPECT_NE(errorOf(p, "m2=1e400").find("'1e400' is too large for a double"), std::string::npos) << errorOf(p, "m2=1e400");
   EXPECT_EQ(p.number("m2"), 10) << "a rejected value leaves the old one";
 }
 
