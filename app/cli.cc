@@ -267,7 +267,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   written.insert(written.begin(), "summary.json");
   summary["outputs"] = written;
   try {
-    writeTextAtomically(out_dir / "summary.json", summary.dump(2) + "\n");
+    // Strings from outside (a model path, a --set text) may hold bytes that are not UTF-8: written
+    // with U+FFFD in their place, so that summary.json is always valid JSON.
+    writeTextAtomically(out_dir / "summary.json",
+                        summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   } catch (const std::exception& e) {
     std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
     return kExitOutputFailed;

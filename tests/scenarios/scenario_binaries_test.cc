@@ -194,6 +194,18 @@ TEST(Scenarios, ARerunRemovesTheEarlierRunsPlotsButNotAUsersFiles) {
   EXPECT_FALSE(fs::exists(dir + "/summary.json.tmp"));
 }
 
+TEST(Scenarios, AModelPathThatIsNotUtf8StillGivesAValidSummary) {
+  const fs::path base = freshDir("not_utf8");
+  const fs::path odd = base / std::string("bad\xff");  // a byte no UTF-8 text has
+  fs::create_directories(odd);
+  fs::copy_file("models/rp_planar.xml", odd / "m.xml");  // tests run in the source root
+  const std::string dir = (base / "out").string();
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --set model='" + (odd / "m.xml").string() + "' --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto s = readSummary(dir);  // parses: valid JSON
+  EXPECT_NE(s["model"].get<std::string>().find("bad\xef\xbf\xbd"), std::string::npos) << "U+FFFD in place of the byte";
+}
+
 TEST(Scenarios, AnEmptyOutIsRefused) {
   const test::Result r = runBinary("mass_pulley_pid", "--quiet --render none --out ''");
   EXPECT_EQ(r.code, 2) << r.output;
