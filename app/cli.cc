@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/output_lock.h"
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "render/run_renderer.h"
@@ -32,6 +33,7 @@ struct Options {
   int width = 1280, height = 720, fps = 30;
   bool check = false;
   bool quiet = false;
+  bool wait = false;
 };
 
 constexpr double kMaxVideoFrames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
@@ -89,7 +91,7 @@ void prepareOutDir(const fs::path& dir) {
 void removeStaleOutputs(const fs::path& dir) {
   std::error_code ec;
   std::vector<fs::path> plots;
-  {
+  if (fs::is_regular_file(dir / "summary.json", ec)) try {
     std::ifstream f(dir / "summary.json");
     const nlohmann::json previous = nlohmann::json::parse(f, nullptr, false);
     if (previous.is_object() && previous.contains("outputs") && previous["outputs"].is_array()) {
@@ -97,9 +99,11 @@ void removeStaleOutputs(const fs::path& dir) {
         if (!o.is_string()) continue;
         const fs::path p = o.get<std::string>();
         // Only plain names under plots/: a hand-edited summary cannot point outside the folder.
-        if (p.parent_path() == "plots" && p.extension() == ".png" && p.filename() != ".." ) plots.push_back(dir / p);
+        if (p.parent_path() == "plots" && p.extension() == ".png" && p.filename() != "..") plots.push_back(dir / p);
       }
     }
+  } catch (const std::exception&) {
+    // An unreadable earlier summary: its plots stay (they may not be ours).
   }
   for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4"}) fs::remove(dir / f, ec);
   for (const fs::path& p : plots) fs::remove(p, ec);
@@ -149,6 +153,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   app.add_option("--fps", o.fps, "video frame rate [1/s]")->capture_default_str();
   app.add_flag("--check", o.check, "exit 1 if a check fails, or if a check the defaults evaluate had to be skipped");
   app.add_flag("--quiet", o.quiet, "no progress output");
+  app.add_flag("--wait", o.wait, "if another run writes into --out, wait for it to finish (default: exit 2)");
   app.footer(
       "Outputs in the folder: summary.json, log.csv, final.png, plots/*.png, rollout.mp4.\n"
       "Exit codes: 0 ok; 1 a check failed (with --check); 2 bad input (usage, parameter, model file,\n"
@@ -182,6 +187,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   }
   const fs::path out_dir = o.out.empty() ? fs::path("out") / info.name : fs::path(o.out);
   std::unique_ptr<scenarios::Runner> runner;
+  std::unique_ptr<OutputLock> lock;  // held until the run's files are written
   try {
     double duration = 0, dt = 0;
     validateOptions(o, info, duration, dt);
@@ -195,6 +201,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
                        fmt("%.0f", kMaxVideoFrames) + " the renderer allows: lower --fps or --duration, or --render png");
     }
     prepareOutDir(out_dir);
+    lock = std::make_unique<OutputLock>(out_dir.string(), o.wait);
   } catch (const std::exception& e) {
     std::cerr << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;

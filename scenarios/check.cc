@@ -90,14 +90,16 @@ void Report::value(const std::string& key, const Eigen::VectorXd& v) {
 
 void Report::compare(const Run& run, std::string name, const Eigen::VectorXd& expected,
                      const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol,
-                     const std::string& source) {
+                     const std::string& source, double scale) {
   Run::Tolerance tol = run.tolerance(quantity, exact_tol);
-  // A discretization allowance beyond 5 % of the expected value would let a coarse run pass with
-  // a different result: the allowance is capped there (refine dt to pass).
-  const double scale = expected.size() ? expected.lpNorm<Eigen::Infinity>() : 0.0;
-  if (scale > 0 && tol.tol > exact_tol + 0.05 * scale) {
-    tol.tol = exact_tol + 0.05 * scale;
-    tol.how += " (capped at 5 % of |expected|: a finer dt is needed for a larger allowance)";
+  // A discretization allowance beyond 5 % of the expected value (or of the given scale, for a
+  // quantity expected to be 0) would let a coarse run pass with a different result: the allowance
+  // is capped there (refine dt to pass).
+  const double s = std::max(expected.size() ? expected.lpNorm<Eigen::Infinity>() : 0.0, scale);
+  if (s > 0 && tol.tol > exact_tol + 0.05 * s) {
+    tol.tol = exact_tol + 0.05 * s;
+    tol.how += std::string(" (capped at 5 % of ") + (scale > 0 ? "the quantity's scale" : "|expected|") +
+               ": a finer dt is needed for a larger allowance)";
   }
   Check c = Check::near(std::move(name), expected, quantity(run), tol.tol, source + "; " + tol.how);
   c.scalar = expected.size() == 1;

@@ -61,8 +61,11 @@ class Report {
   // A quantity of the run against its exact value: actual = quantity(run), and the tolerance
   // exact_tol widened by the measured discretization error where the run is not exact
   // (Run::tolerance); the source says which.
+  // scale: for a quantity expected to be 0, the size it is small against (1 for a relative
+  // deviation, the peak of an error for that error's deviation): the widening is capped at 5 % of it.
   void compare(const Run& run, std::string name, const Eigen::VectorXd& expected,
-               const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol, const std::string& source);
+               const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol, const std::string& source,
+               double scale = 0);
   // A claim of a kinematic closed loop, exact when joint velocities are realized ideally: as
   // compare(), but under velocity=servo not applicable (the inner loop's lag of about 1/Kv is in no
   // closed form), with the measured deviation in the reason.

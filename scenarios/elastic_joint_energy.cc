@@ -26,7 +26,7 @@ class ElasticJointEnergy final : public Scenario {
             "dls_speed the damped least-squares factor theta' / (|theta'|^2 + mu_eff^2) is used instead,\n"
             "mu_eff^2 = mu^2 (1 - |theta'|^2 / dls_speed^2). Eq. (33) keeps theta'' parallel to theta': the\n"
             "motors slow down along their first direction and, once the damped factor holds them near rest,\n"
-            "the links swing on the springs and T_tot no longer decays.",
+            "the links swing on the springs and T_tot no longer decays. q0, qd0 = (q1, q2, theta1, theta2).",
             3.0, 1e-3, {0.3, -0.5, 0.4, -0.4}, {1, -1, 2, -2}};
   }
 
@@ -34,7 +34,7 @@ class ElasticJointEnergy final : public Scenario {
     return {
         ParamSpec::number("beta", 3, "1/s", "decay rate of the total kinetic energy").positive(),
         ParamSpec::number("mu", 1, "rad/s", "damping of the least-squares factor at zero motor speed").positive(),
-        ParamSpec::number("dls_speed", 1, "rad/s", "motor speed |theta'| below which the damped factor is used")
+        ParamSpec::number("dls_speed", 1, "rad/s", "motor speed |theta'| below which the damped factor is used (0: never)")
             .nonNegative(),
         ParamSpec::number("K", 100, "N m/rad", "stiffness of each elastic joint").positive(),
         ParamSpec::number("Mm", 0.05, "kg m^2", "inertia of each motor rotor about its axis").positive(),
@@ -150,21 +150,47 @@ class ElasticJointEnergy final : public Scenario {
           start = k;
           continue;
         }
+        ++exact_steps_;
         const double cf = T[start] * std::exp(-beta_ * (t[k] - t[start]));
         if (cf > 1e-9 * T.front()) d = std::max(d, std::abs(T[k] - cf) / cf);
       }
       return VectorXd::Constant(1, d);
     };
+    exact_steps_ = 0;
     r.value("max_rel_dev", deviation(run)[0]);
-    r.compare(run, "max_rel_dev", VectorXd::Zero(1), deviation, 1e-9,
+    const long exact_steps = exact_steps_;
+    const bool held = run.settings().timing == sim::ControlTiming::kSampled &&
+                      run.settings().control_period_s > run.settings().dt_s * (1 + 1e-9);
+    if (exact_steps == 0) {
+      r.notApplicable("max_rel_dev", "the damped factor is in use at every step (the motors start below dls_speed): "
+                                     "eq. (33)'s decay is never in force");
+    } else r.compare(run, "max_rel_dev", VectorXd::Zero(1), deviation, 1e-9,
               "max of |T_tot - T_tot(t_s) exp(-beta (t - t_s))| / (T_tot(t_s) exp(-beta (t - t_s))) over the stretches "
               "where the exact factor theta'/|theta'|^2 is used (t_s: each stretch's start; the whole run if the damped "
-              "factor is never used): Tdot_tot = -beta T_tot by eq. (31)-(33); T_tot from MuJoCo's mj_energyVel");
-    const auto Tm = run.series("T_tot_model"), T = run.series("T_tot");
+              "factor is never used): Tdot_tot = -beta T_tot by eq. (31)-(33); T_tot from MuJoCo's mj_energyVel",
+              1.0);
+    // The damped branch gives up the decay: say so when the energy rises above its start.
+    const auto T = run.series("T_tot");
+    const double T_max = *std::max_element(T.begin(), T.end());
+    r.value("Ttot_max", T_max);
+    if (T_max > T0 * (1 + 1e-9)) {
+      char msg[256];
+      std::snprintf(msg, sizeof(msg),
+                    "T_tot rises to %.4g J, %.3g times T_tot(0), while the damped factor is in use (it cannot take the "
+                    "links' power out through motors at rest)",
+                    T_max, T_max / T0);
+      r.note(msg);
+    }
+    const auto Tm = run.series("T_tot_model");
     double diff = 0;
     for (size_t k = 0; k < T.size(); ++k) diff = std::max(diff, std::abs(Tm[k] - T[k]));
-    r.check("T_tot_model", 0.0, diff, 1e-12 * (1 + T0),
-            "1/2 x'^T M x' from the controller's M vs mj_energyVel, every row");
+    if (held) {
+      r.notApplicable("T_tot_model", "the controller's signals are held over the control period");
+    } else {
+      r.check("T_tot_model", 0.0, diff, 1e-12 * (1 + T0),
+              "consistency: 1/2 x'^T M x' of the controller's model terms (M from mj_fullM) vs mj_energyVel (body "
+              "velocities), every row");
+    }
   }
 
   Visuals visuals(const Run&) const override {
@@ -196,7 +222,7 @@ class ElasticJointEnergy final : public Scenario {
         {"angles.png", "Link angles q and motor angles theta", "[rad]",
          {{"q1", "q1", kMeasured, 0}, {"theta1", "theta1", kDesired, 0}, {"q2", "q2", kMeasured, 1},
           {"theta2", "theta2", kDesired, 1}}},
-        {"motor_torque.png", "Motor torques of eq. (33)", "tau [N m]",
+        {"motor_torque.png", "Motor torques (eq. 33; the damped factor below dls_speed)", "tau [N m]",
          {{"tau1", "u_theta1", kMeasured, 0}, {"tau2", "u_theta2", kMeasured, 1}}},
         {"motor_speed.png", "Motor speed |theta'| (the damped factor below dls_speed)", "|theta'| [rad/s]",
          {{"|theta'|", "motor_speed", kMeasured, 0}}, "t [s]", true},
@@ -223,6 +249,7 @@ class ElasticJointEnergy final : public Scenario {
   }
 
   double beta_ = 1, K_ = 100, Mm_ = 0.05, dls_speed_ = 1;
+  long exact_steps_ = 0;  // steps with the exact factor at both ends, counted by the deviation
 };
 
 }  // namespace

@@ -88,7 +88,8 @@ class EnergyDecay final : public Scenario {
     r.value("max_rel_dev", dev(run)[0]);
     r.compare(run, "max_rel_dev", VectorXd::Zero(1), dev, 1e-9,
               "max over the run of |T - T(0) exp(-alpha t)| / (T(0) exp(-alpha t)): Tdot = q'^T (tau - g) = -alpha T by "
-              "the skew symmetry of Mdot - 2C (eq. 14-17)");
+              "the skew symmetry of Mdot - 2C (eq. 14-17)",
+              1.0);
     // The controller's own view of T agrees with MuJoCo's (both models are the plant here).
     const auto Tm = run.series("T_model"), T = run.series("T");
     double diff = 0;

@@ -34,17 +34,18 @@ struct LinkBox {
   }
   // How far p lies outside the face's rectangle (0 inside), the face's own axis not counted.
   double outside(const Face& f, const Vector3d& p) const {
+    if (!p.allFinite()) return INFINITY;
     double d = 0;
     for (int a = 0; a < 3; ++a) {
       if (a != f.axis) d = std::max(d, std::abs(p[a] - centre[a]) - half[a]);
     }
     return std::max(d, 0.0);
   }
-  // How far p lies from the box's surface.
+  // The signed distance of p from the box's surface: > 0 outside, < 0 inside.
   double offSurface(const Vector3d& p) const {
     const Vector3d q = (p - centre).cwiseAbs() - half;
     const double out = q.cwiseMax(0.0).norm();
-    return out > 0 ? out : -q.maxCoeff();
+    return out > 0 ? out : q.maxCoeff();
   }
 };
 
@@ -130,7 +131,11 @@ class FtContact final : public Scenario {
     tare_n_ = static_cast<int>(P.number("tare_samples"));
     tol_ = P.number("bounds_tol");
     setUp(s.plant, P.number("g0"));
-    if (!(f_c_.norm() > 0)) throw ParamError("contact_force must not be zero");
+    if (!(f_c_.norm() >= 1e-6 && f_c_.norm() <= 1e6)) {
+      throw ParamError("contact_force must be between 1e-6 and 1e6 N in magnitude (smaller is lost against the tared "
+                       "weight, larger overflows the wrench's squares), got |f| = " + std::to_string(f_c_.norm()));
+    }
+    if (P.number("g0") > 1e3) throw ParamError("g0 must be at most 1e3 m/s^2, got " + std::to_string(P.number("g0")));
     const double off = box_.offSurface(p_c_);
     if (std::abs(off) > 1e-9) {
       char msg[320];
@@ -145,9 +150,12 @@ class FtContact final : public Scenario {
     Plan plan;
     plan.sample_at_rest = true;
     const auto column = [this](int c) { return [this, c](const Run& r) { return samples(r).at(c); }; };
-    const char* names[kColumns] = {"f_x", "f_y", "f_z", "mu_x", "mu_y", "mu_z", "p_est_x", "p_est_y", "p_est_z",
-                                   "p_err", "p_err_mean", "loa_x", "loa_y", "loa_z", "f_dir_x", "f_dir_y", "f_dir_z"};
-    const char* units[kColumns] = {"N", "N", "N", "N m", "N m", "N m", "m", "m", "m", "m", "m", "m", "m", "m", "", "", ""};
+    const char* names[kColumns] = {"f_x",     "f_y",       "f_z",       "mu_x",      "mu_y",      "mu_z",
+                                   "p_est_x", "p_est_y",   "p_est_z",   "p_err",     "p_err_mean", "loa_x",
+                                   "loa_y",   "loa_z",     "f_dir_x",   "f_dir_y",   "f_dir_z",   "f_mean_x",
+                                   "f_mean_y", "f_mean_z", "mu_mean_x", "mu_mean_y", "mu_mean_z"};
+    const char* units[kColumns] = {"N", "N", "N", "N m", "N m", "N m", "m", "m", "m", "m", "m", "m",
+                                   "m", "m", "",  "",    "",    "N",   "N", "N", "N m", "N m", "N m"};
     for (int c = 0; c < kColumns; ++c) plan.derived.push_back({names[c], units[c], column(c)});
     return plan;
   }
@@ -156,6 +164,11 @@ class FtContact final : public Scenario {
     // The exact wrench and estimate: one reading without noise (the tare exact too).
     const Wrench w = read(true) - read(false);  // contact minus tare, MuJoCo's convention
     const Vector3d f_s = -w.f, mu_s = -w.mu;
+    // With noise the values are the measurement's (the mean of the noisy readings, tared by the noisy
+    // tare) and the checks are on the noise-free reading, named *_noise_free.
+    const bool noisy = noise_ > 0;
+    const std::string sfx = noisy ? "_noise_free" : "";
+    const Samples& S = samples(run);
     r.value("tare_force", Vector3d(-tare_.f));
     r.value("tare_torque", Vector3d(-tare_.mu));
     r.check("tare_force", weight_, Vector3d(-read(false).f), 1e-9 * (1 + weight_.norm()),
@@ -163,37 +176,58 @@ class FtContact final : public Scenario {
             "the exercise's convention)");
     r.check("tare_torque", Vector3d(com_.cross(weight_)), Vector3d(-read(false).mu), 1e-9 * (1 + weight_.norm()),
             "p_com x m g about the sensor origin vs MuJoCo's ft_torque without contact (negated)");
-    r.value("f_s", f_s);
-    r.value("mu_s", mu_s);
-    r.check("f_s", f_c_, f_s, 1e-9 * (1 + f_c_.norm()), "eq. (6): f_s = f_c, the applied force (xfrc_applied) vs the tared reading");
-    r.check("mu_s", Vector3d(p_c_.cross(f_c_)), mu_s, 1e-9 * (1 + p_c_.norm() * f_c_.norm()),
+    const size_t last = S.at(0).size() - 1;
+    const Vector3d f_mean(S[kFMean][last], S[kFMean + 1][last], S[kFMean + 2][last]);
+    const Vector3d mu_mean(S[kMuMean][last], S[kMuMean + 1][last], S[kMuMean + 2][last]);
+    r.value("f_s", noisy ? f_mean : f_s);
+    r.value("mu_s", noisy ? mu_mean : mu_s);
+    r.check("f_s" + sfx, f_c_, f_s, 1e-9 * (1 + f_c_.norm()), "eq. (6): f_s = f_c, the applied force (xfrc_applied) vs the tared reading");
+    r.check("mu_s" + sfx, Vector3d(p_c_.cross(f_c_)), mu_s, 1e-9 * (1 + p_c_.norm() * f_c_.norm()),
             "eq. (7): mu_s = p_c x f_c by hand vs the tared reading");
     const Estimate e = estimate(box_, f_s, mu_s, face_, tol_);
-    r.value("r_min", e.r_min);
-    r.value("r_min_norm", e.r_min.norm());
+    const Estimate measured = noisy ? estimate(box_, f_mean, mu_mean, face_, tol_) : e;
+    r.value("r_min", measured.r_min);
+    r.value("r_min_norm", measured.r_min.norm());
     // The foot of the perpendicular from the origin to the line through p_c along f_c.
     const Vector3d u = f_c_.normalized(), foot = p_c_ - p_c_.dot(u) * u;
-    r.check("r_min", foot, e.r_min, 1e-9, "the foot of the perpendicular from the sensor origin to the line through p_c along f_c "
+    r.check("r_min" + sfx, foot, e.r_min, 1e-9, "the foot of the perpendicular from the sensor origin to the line through p_c along f_c "
                                           "(geometry) vs S(f_s) mu_s / |f_s|^2 of eq. (10)");
-    r.value("lambda_c", e.lambda);
-    r.value("face", e.face);
-    r.value("faces_crossed", e.crossed);
-    r.value("p_c_est", e.p);
-    const double err = (e.p - p_c_).norm();
-    r.value("p_c_err", err);
-    r.check("p_c_est", p_c_, e.p, 1e-9, "the applied contact point vs the line of action intersected with face " + face_ +
+    r.value("lambda_c", measured.lambda);
+    r.value("face", measured.face);
+    r.value("faces_crossed", measured.crossed);
+    r.value("p_c_est", measured.p);
+    r.value("p_c_err", (measured.p - p_c_).norm());
+    bool tangent = false;
+    for (const LinkBox::Face& F : LinkBox::faces()) {
+      const double plane = box_.centre[F.axis] + F.sign * box_.half[F.axis];
+      if (std::abs(p_c_[F.axis] - plane) <= 1e-9 && box_.outside(F, p_c_) <= 1e-9 &&
+          std::abs(f_c_[F.axis]) <= 1e-12 * f_c_.norm()) {
+        tangent = true;
+      }
+    }
+    if (tangent) {
+      r.notApplicable("p_c_est" + sfx, "the force is tangent to its face: the wrench does not determine the contact point");
+    } else r.check("p_c_est" + sfx, p_c_, e.p, 1e-9, "the applied contact point vs the line of action intersected with face " + face_ +
                                             " (eq. 11-13)");
     if (!e.valid) {
-      char msg[256];
-      std::snprintf(msg, sizeof(msg), "the line of action crosses face %s %.3g m outside its bounds; faces it crosses within "
-                                      "bounds: %s", face_.c_str(), e.outside_m, e.crossed.empty() ? "none" : e.crossed.c_str());
+      char msg[320];
+      if (e.face.empty()) {
+        std::snprintf(msg, sizeof(msg), "the line of action is parallel to face %s and never crosses its plane; faces it "
+                                        "crosses within bounds: %s", face_.c_str(), e.crossed.empty() ? "none" : e.crossed.c_str());
+      } else {
+        std::snprintf(msg, sizeof(msg), "the line of action crosses face %s %.3g m outside its bounds; faces it crosses "
+                                        "within bounds: %s", face_.c_str(), e.outside_m, e.crossed.empty() ? "none" : e.crossed.c_str());
+      }
       r.note(msg);
     }
     // A contact can only push: say so when the applied force pulls on the face it acts on.
     for (const LinkBox::Face& F : LinkBox::faces()) {
       const double plane = box_.centre[F.axis] + F.sign * box_.half[F.axis];
       if (std::abs(p_c_[F.axis] - plane) > 1e-9 || box_.outside(F, p_c_) > 1e-9) continue;
-      if (F.sign * f_c_[F.axis] > 0) {
+      if (std::abs(f_c_[F.axis]) <= 1e-12 * f_c_.norm()) {
+        r.note("the applied force is tangent to face " + F.name + ": its line of action lies in the face's plane, so "
+               "every point of the line on the face fits the wrench and the contact point cannot be told from it");
+      } else if (F.sign * f_c_[F.axis] > 0) {
         char msg[320];
         std::snprintf(msg, sizeof(msg),
                       "the applied force pulls on face %s (f . n_out = %g N > 0), which a real contact cannot do; "
@@ -203,26 +237,41 @@ class FtContact final : public Scenario {
       }
     }
 
-    // With noise: each reading's estimate, and the estimate from the mean wrench.
-    const Samples& S = samples(run);
+    // With noise: the spread of each reading's estimate about the mean wrench's (the tare's own error,
+    // common to all readings, cancels) against the first-order prediction.
     const size_t n = S.at(kPErr).size();
-    double sq = 0;
+    double sq = 0, spread = 0;
     int valid = 0;
     for (size_t k = 0; k < n; ++k) {
-      if (std::isfinite(S.at(kPErr)[k])) sq += S.at(kPErr)[k] * S.at(kPErr)[k], ++valid;
+      const Vector3d p(S[kPEst][k], S[kPEst + 1][k], S[kPEst + 2][k]);
+      if (!p.allFinite()) continue;
+      sq += S[kPErr][k] * S[kPErr][k];
+      spread += (p - (site_p_ + site_R_ * measured.p)).squaredNorm();
+      ++valid;
     }
     r.value("noise", noise_);
-    if (noise_ > 0) {
-      const double rms = valid ? std::sqrt(sq / valid) : NAN;
+    r.value("readings", static_cast<int>(n));
+    if (noisy) {
+      r.value("readings_without_estimate", static_cast<int>(n) - valid);
+      if (valid < static_cast<int>(n)) {
+        r.note(std::to_string(n - valid) + " of " + std::to_string(n) + " readings give no contact point (the line of "
+               "action misses the face) and are left out of the statistics");
+      }
+      const double rms = valid ? std::sqrt(sq / valid) : NAN, spread_rms = valid ? std::sqrt(spread / valid) : NAN;
       r.value("p_c_err_rms", rms);
-      r.value("p_c_err_mean_wrench", S.at(kPErrMean).back());
+      r.value("p_c_spread_rms", spread_rms);
       const double predicted = predictedRms(f_s, mu_s);
-      r.value("p_c_err_rms_predicted", predicted);
-      // Statistical: the sample RMS of n readings is within a few percent of its expectation.
-      r.check("p_c_err_rms", predicted, rms, 0.1 * predicted + 1e-12,
-              "the first-order prediction sigma ||d p_c / d(f, mu)||_F (the estimator's Jacobian by central differences) "
-              "vs the RMS error of the per-reading estimates; tolerance 10 %: sampling error of " + std::to_string(valid) +
-                  " readings");
+      r.value("p_c_spread_rms_predicted", predicted);
+      const double tol = predicted * (4 / std::sqrt(2.0 * std::max(valid, 1)) + 0.02);
+      if (predicted > 0.05 * box_.half.minCoeff() * 2) {
+        r.notApplicable("p_c_spread_rms", "the predicted spread exceeds 5 % of the link's section: outside the "
+                                          "first-order regime the prediction is for");
+      } else {
+        r.check("p_c_spread_rms", predicted, spread_rms, tol,
+                "the first-order prediction sigma ||d p_c / d(f, mu)||_F (the estimator's Jacobian by central "
+                "differences) vs the RMS spread of the per-reading estimates about the mean wrench's; tolerance "
+                "4 / sqrt(2 n) + 2 % of it for the sampling error of n = " + std::to_string(valid) + " readings");
+      }
     }
   }
 
@@ -258,9 +307,11 @@ class FtContact final : public Scenario {
     // side of the contact's face where that leaves a choice.
     const Vector3d h(W_u.x(), W_u.y(), 0);
     if (h.norm() > 1e-6) {
-      Vector3d look(h.y(), -h.x(), 0);
-      const Vector3d out = W_pc - (site_p_ + site_R_ * box_.centre);
-      if (look.dot(Vector3d(out.x(), out.y(), 0)) > 0) look = -look;  // the camera on the face's side
+      Vector3d look = Vector3d(h.y(), -h.x(), 0).normalized();
+      const Vector3d out = W_pc - (site_p_ + site_R_ * box_.centre), out_h(out.x(), out.y(), 0);
+      if (look.dot(out_h) > 0) look = -look;  // the camera on the face's side
+      // Turned part of the way towards the face, so that it is not seen edge-on.
+      if (out_h.norm() > 1e-9) look = (look - 0.6 * out_h.normalized()).normalized();
       v.azimuth_deg = std::atan2(look.y(), look.x()) * 180 / M_PI;
     }
     v.plots = {
@@ -277,8 +328,8 @@ class FtContact final : public Scenario {
   }
 
  private:
-  static constexpr int kColumns = 17;
-  static constexpr int kPErr = 9, kPErrMean = 10;
+  static constexpr int kColumns = 23;
+  static constexpr int kPEst = 6, kPErr = 9, kPErrMean = 10, kFMean = 17, kMuMean = 20;
   using Samples = std::vector<std::vector<double>>;
   struct Wrench {
     Vector3d f, mu;  // MuJoCo's convention: the mount on the link, sensor frame
@@ -372,7 +423,9 @@ class FtContact final : public Scenario {
       const Vector3d W_p = site_p_ + site_R_ * e.p, W_o = site_p_ + site_R_ * (e.r_min - 0.8 * u), W_u = site_R_ * u;
       const double vals[kColumns] = {f[0],   f[1],   f[2],   mu[0],  mu[1],  mu[2],  W_p[0], W_p[1], W_p[2],
                                      (e.p - p_c_).norm(), (mean.p - p_c_).norm(), W_o[0], W_o[1], W_o[2],
-                                     W_u[0], W_u[1], W_u[2]};
+                                     W_u[0], W_u[1], W_u[2],
+                                     sum_f[0] / (k + 1), sum_f[1] / (k + 1), sum_f[2] / (k + 1),
+                                     sum_mu[0] / (k + 1), sum_mu[1] / (k + 1), sum_mu[2] / (k + 1)};
       for (int c = 0; c < kColumns; ++c) S[c].push_back(vals[c]);
     }
     (void)clean;

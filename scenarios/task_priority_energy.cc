@@ -79,10 +79,10 @@ class TaskPriorityEnergy final : public Scenario {
     return {
         ParamSpec::choice("variant", "all", {"all", "23", "26", "28"},
                           "torque solution: eq. (23), (26), (28), or all three as trials"),
-        ParamSpec::number("alpha", 2, "1/s", "decay rate of the energy-shaping torque tau_N").positive(),
+        ParamSpec::number("alpha", 2, "1/s", "rate of the kinetic-energy decay T' = -alpha T that tau_N aims at").positive(),
         ParamSpec::number("KP", 100, "1/s^2", "task PD proportional gain (both axes)").nonNegative(),
         ParamSpec::number("KD", 20, "1/s", "task PD derivative gain (both axes)").nonNegative(),
-        ParamSpec::number("R", 0.25, "m", "radius of the end effector's circle, through its start point").positive(),
+        ParamSpec::number("R", 0.25, "m", "radius of the end effector's circle: it starts at the start point, centre R to its -x side").positive(),
         ParamSpec::number("v", 0.5, "m/s", "speed along the circle (counter-clockwise in x-z)").positive(),
         ParamSpec::number("L", 1, "m", "length of each link").positive(),
     };
@@ -196,18 +196,30 @@ class TaskPriorityEnergy final : public Scenario {
       // The cheapest torque in H_k, searched along the null space from another variant's torque
       // (the same line: every torque that realizes the task lies on it).
       const Row own = run.first(static_cast<int>(i)), other = run.first(static_cast<int>((i + 1) % variants_.size()));
-      const double H_min = other[Hk] - other["excess_" + Hk];
-      r.check("cost_" + Hk, H_min, own[Hk], 1e-9 * (1 + own[Hk]),
-              std::string("at t = 0: the minimum of ") + Hk +
-                  " over all torques realizing the task (a line search along the null space of J M^-1 from " +
-                  (variants_.size() > 1 ? std::string("eq. (") + variants_[(i + 1) % variants_.size()].name + ")'s" : "this") +
-                  " torque, the plant's M and J) vs " + Hk + " of eq. (" + x.name + ")'s torque");
+      const std::string check = "min_" + Hk + "_t0";
+      if (variants_.size() > 1) {
+        const double H_min = other[Hk] - other["excess_" + Hk];
+        r.check(check, H_min, own[Hk], 1e-9 * (1 + own[Hk]),
+                std::string("at t = 0: the minimum of ") + Hk +
+                    " over all torques realizing the task (the quadratic minimized along the null space of J M^-1 "
+                    "through eq. (" + variants_[(i + 1) % variants_.size()].name +
+                    ")'s torque, the plant's M and J) vs " + Hk + " of eq. (" + x.name + ")'s torque");
+      } else {
+        r.notApplicable(check, "one variant: no other variant's torque to search from (excess_" + Hk + "_" + x.name +
+                                   " checks the minimum at every row)");
+      }
       const auto excess = run.series("excess_" + Hk, static_cast<int>(i)), H = run.series(Hk, static_cast<int>(i));
       double ex = 0, h = 0;
       for (size_t k = 0; k < excess.size(); ++k) ex = std::max(ex, excess[k]), h = std::max(h, H[k]);
-      r.check(std::string("excess_") + Hk + "_" + x.name, 0.0, ex, 1e-9 * (1 + h),
-              std::string("max over the run of ") + Hk + " of eq. (" + x.name + ")'s torque above the minimum of " + Hk +
-                  " among torques realizing the same task acceleration, at each logged state");
+      const std::string name = std::string("excess_") + Hk + "_" + x.name;
+      if (held) {
+        r.notApplicable(name, "the torque is held over the control period: between control instants it was not "
+                              "computed at the logged state");
+      } else {
+        r.check(name, 0.0, ex, 1e-9 * (1 + h),
+                std::string("max over the run of ") + Hk + " of eq. (" + x.name + ")'s torque above the minimum of " + Hk +
+                    " among torques realizing the same task acceleration, at each logged state");
+      }
     }
 
     // The task error: e'' + KD e' + KP e = 0 from e(0), e'(0) of each trial.
@@ -224,9 +236,13 @@ class TaskPriorityEnergy final : public Scenario {
       return VectorXd::Constant(1, d);
     };
     r.value("task_err_max_dev", deviation(run)[0]);
+    // Small against the error itself: its peak over the run.
+    double e_peak = 0;
+    for (double e : run.series("e_cf_norm")) e_peak = std::max(e_peak, e);
     r.compare(run, "task_err_max_dev", VectorXd::Zero(1), deviation, 1e-9,
               "max over the run of |e - e_cf| per axis, e = y_d - y of the plant's end effector, e_cf the closed form of "
-              "e'' + KD e' + KP e = 0 from the trial's e(0), e'(0), every row of every variant (t_end included)");
+              "e'' + KD e' + KP e = 0 from the trial's e(0), e'(0), every row of every variant (t_end included)",
+              e_peak);
     const auto final_errors = [](const Run& x) {
       VectorXd e(x.trials());
       for (int i = 0; i < x.trials(); ++i) e[i] = x.lastOf(i)["e_norm"];
@@ -266,7 +282,8 @@ class TaskPriorityEnergy final : public Scenario {
     energy.push_back(trialSeries(run, "T(0) exp(-alpha t)", "T_N_target", kClosedForm, 5, 0));
     v.plots = {
         {"variants_task_error.png", "Task error |y_d - y| of each variant, and e'' + KD e' + KP e = 0", "|e| [m]", err},
-        {"variants_cost.png", "Each variant's cost in its own norm, 1/2 |tau - tau_N|^2_W", "H", own, "t [s]", true},
+        {"variants_cost.png", "Each variant's cost in its own norm (each at its own state)",
+         "H2 [rad^2/s^4], H1 [N^2 m^2], H3 [J/s^2]", own, "t [s]", true},
         {"kinetic_energy.png", "Kinetic energy of each variant (the secondary aims at T(0) exp(-alpha t))", "T [J]", energy},
         {"task_acceleration_error.png", "|realized - commanded task acceleration| (MuJoCo forward dynamics)",
          "[m/s^2]", acc, "t [s]", true},
@@ -291,6 +308,7 @@ class TaskPriorityEnergy final : public Scenario {
     std::vector<reference::SecondOrderResponse> ex, ez;
     T0_.assign(run.trials(), 0.0);
     MatrixXd M(nv, nv), Jfull(3, nv), J(2, nv);
+    T0_started_ = -1;
     replayStates(run, plant_, [&](const Row& row, mjModel* m, mjData* d) {
       const int trial = row.trial();
       const VectorXd q = Eigen::Map<const VectorXd>(d->qpos, nv), qd = Eigen::Map<const VectorXd>(d->qvel, nv);
@@ -319,12 +337,13 @@ class TaskPriorityEnergy final : public Scenario {
       const Vector2d y(row["ee_x"], row["ee_z"]), yd_dot = J * qd;
       const CirclePoint ref = circlePoint(C_, R_, v_, row.t());
       const Vector2d cmd = ref.a + kd_ * (ref.v - yd_dot) + kp_ * (ref.p - y);
-      if (row.index() == run.rowsOf(trial).first) {
+      if (trial != static_cast<int>(T0_started_)) {  // the trial's first row
         ex.resize(trial + 1, reference::SecondOrderResponse(kp_, kd_, 0, 0));
         ez.resize(trial + 1, reference::SecondOrderResponse(kp_, kd_, 0, 0));
         ex[trial] = reference::SecondOrderResponse(kp_, kd_, ref.p[0] - y[0], ref.v[0] - yd_dot[0]);
         ez[trial] = reference::SecondOrderResponse(kp_, kd_, ref.p[1] - y[1], ref.v[1] - yd_dot[1]);
         T0_[trial] = T;
+        T0_started_ = trial;
       }
       const int own = variants_[trial].cost;
       R.acc_x.push_back(acc[0]);
@@ -362,6 +381,7 @@ class TaskPriorityEnergy final : public Scenario {
   size_t replay_rows_ = 0;
   bool replay_valid_ = false;
   std::vector<double> T0_;
+  long T0_started_ = -1;  // the trial whose first row replay() has seen last
 };
 
 }  // namespace

@@ -35,11 +35,29 @@ TEST(ElasticJointEnergy, TheDefaultsDecayUntilTheMotorsAlmostStop) {
 TEST(ElasticJointEnergy, OtherRatesStiffnessesStartsAndIntegrators) {
   // A stiffer spring needs a finer step (the damped region's rate grows with the links' share S).
   for (const char* args : {"--set beta=1 --set K=400 --dt 0.0002", "--set beta=5 --set K=50", "--set Mm=0.2 --set qd0=0,0,3,1",
-                           "--set integrator=euler --duration 1", "--set mu=2 --set dls_speed=2",
+                           "--set integrator=euler --duration 1 --dt 0.0001", "--set mu=2 --set dls_speed=2",
                            "--set dls_speed=0 --duration 0.05"}) {
     const std::string dir = freshDir(test::testName() + args);
     const test::Result r = run(std::string("--check --quiet --render none ") + args + " --out " + dir);
     EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+  }
+}
+
+TEST(ElasticJointEnergy, ACoarseOrWrongRunFailsTheDecayCheck) {
+  // Euler at 1 ms misses the decay by 7 %, above the 5 % cap of the discretization allowance; a slow
+  // rate lets the damped branch pump energy in (T_tot rises: a note) and the decay fails by far.
+  for (const char* args : {"--set integrator=euler --duration 1", "--set beta=0.1"}) {
+    const std::string dir = freshDir(test::testName() + args);
+    const test::Result r = run(std::string("--check --quiet --render none ") + args + " --out " + dir);
+    EXPECT_EQ(r.code, 1) << args << "\n" << r.output;
+  }
+}
+
+TEST(ElasticJointEnergy, AMotorStartBelowTheDampedSpeedHasNoDecayToCheck) {
+  const std::string dir = freshDir(test::testName());
+  ASSERT_EQ(run("--quiet --render none --set qd0=1,-1,0,0 --out " + dir).code, 0);
+  for (const auto& c : readSummary(dir)["checks"]) {
+    if (c["name"] == "max_rel_dev") EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
   }
 }
 

@@ -73,14 +73,35 @@ TEST(FtContact, NoiseMatchesTheFirstOrderPrediction) {
   ASSERT_EQ(run("--check --quiet --render none --set noise=0.01 --out " + dir).code, 0);
   const auto v = readSummary(dir)["values"];
   // The derivation's linearization: RMS error 0.719205773367014 sigma.
-  EXPECT_NEAR(v["p_c_err_rms_predicted"].get<double>(), 0.00719205773367014, 1e-8);
-  EXPECT_NEAR(v["p_c_err_rms"].get<double>(), 0.00719205773367014, 0.0007);
+  EXPECT_NEAR(v["p_c_spread_rms_predicted"].get<double>(), 0.00719205773367014, 1e-8);
+  EXPECT_NEAR(v["p_c_spread_rms"].get<double>(), 0.00719205773367014, 0.0007);
+  // The headline values are the measurement's: the mean wrench, off by the noise left after averaging.
+  EXPECT_GT(v["p_c_err"].get<double>(), 1e-6);
+  EXPECT_LT(v["p_c_err"].get<double>(), 0.002);
+}
+
+TEST(FtContact, TheTaresNoiseDoesNotSpoilTheSpreadCheck) {
+  for (const char* seed : {"2", "3", "4", "5", "6", "7"}) {
+    const std::string args = std::string("--set noise=0.01 --set tare_samples=1 --set seed=") + seed;
+    const test::Result r = run("--check --quiet --render none " + args + " --out " + freshDir(test::testName() + seed));
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+  }
+}
+
+TEST(FtContact, ATangentForceCannotBeLocatedAndSaysSo) {
+  const std::string dir = freshDir(test::testName());
+  ASSERT_EQ(run("--check --quiet --render none --set contact_force=1,0,1 --out " + dir).code, 0);
+  const auto s = readSummary(dir);
+  bool said = false;
+  for (const auto& n : s["notes"]) said = said || n.get<std::string>().find("tangent") != std::string::npos;
+  EXPECT_TRUE(said) << s["notes"];
 }
 
 TEST(FtContact, BadContactsAreRefused) {
   for (const char* args : {"--set contact_point=0.05,0.2,0.6", "--set contact_point=0,0,0.5",
                            "--set contact_force=0,0,0", "--set contact_force=1,2", "--set noise=-1",
-                           "--set tare_samples=0.5", "--set seed=1.5"}) {
+                           "--set tare_samples=0.5", "--set seed=1.5", "--set contact_point=0,0,0.5",
+                           "--set contact_force=1e160,2e160,1e160", "--set contact_force=1e-12,0,0"}) {
     const test::Result r = run(std::string("--quiet --render none ") + args + " --out " + freshDir(test::testName() + args));
     EXPECT_EQ(r.code, 2) << args << "\n" << r.output;
   }

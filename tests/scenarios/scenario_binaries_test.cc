@@ -7,6 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "scenarios/catalog.h"
@@ -204,6 +208,35 @@ TEST(Scenarios, AModelPathThatIsNotUtf8StillGivesAValidSummary) {
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = readSummary(dir);  // parses: valid JSON
   EXPECT_NE(s["model"].get<std::string>().find("bad\xef\xbf\xbd"), std::string::npos) << "U+FFFD in place of the byte";
+}
+
+TEST(Scenarios, ASecondRunIntoABusyFolderIsRefusedOrWaits) {
+  const std::string dir = freshDir("busy");
+  // A long first run in the background; its pid appears in the lock file once it holds the lock.
+  ASSERT_EQ(std::system((test::scenarioBinary("mass_pulley_pid") + " --quiet --render none --duration 400 --out " + dir +
+                         " > /dev/null 2>&1 &").c_str()), 0);
+  std::string pid;
+  for (int i = 0; i < 300 && pid.empty(); ++i) {
+    std::ifstream(dir + "/.robosim.lock") >> pid;
+    if (pid.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(pid.empty()) << "the first run never took the lock";
+  const test::Result busy = runBinary("rp_task_frame_fl", "--quiet --render none --out " + dir);
+  EXPECT_EQ(busy.code, 2) << busy.output;
+  EXPECT_NE(busy.output.find("is in use by another run (pid " + pid + ")"), std::string::npos) << busy.output;
+  const test::Result waited = runBinary("rp_task_frame_fl", "--quiet --render none --wait --out " + dir);
+  EXPECT_EQ(waited.code, 0) << waited.output;
+  EXPECT_EQ(readSummary(dir)["scenario"], "rp_task_frame_fl") << "the waiting run wrote after the first";
+  EXPECT_EQ(fs::file_size(dir + "/log.csv") > 0, true);
+}
+
+TEST(Scenarios, ASummaryPathTakenByAFolderIsExitFourNotACrash) {
+  const std::string dir = freshDir("summary_is_a_folder");
+  fs::create_directories(dir + "/summary.json/keep");
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("summary.json"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/summary.json.tmp"));
 }
 
 TEST(Scenarios, AnEmptyOutIsRefused) {

@@ -1,0 +1,23 @@
+// An exclusive lock on an output folder for the whole run, so that two runs into one folder cannot
+// mix their files: flock(2) on <folder>/.robosim.lock, which holds the holder's pid. The lock goes
+// with the process (also when it is killed); the file stays.
+#pragma once
+
+#include <string>
+
+namespace robosim::app {
+
+class OutputLock {
+ public:
+  // Takes the lock; with wait = false throws ParamError naming the holder (pid) if another run has
+  // it, with wait = true blocks until it is free. Throws ParamError if the lock file cannot be made.
+  OutputLock(const std::string& folder, bool wait);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace robosim::app
