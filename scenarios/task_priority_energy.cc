@@ -104,15 +104,18 @@ class TaskPriorityEnergy final : public Scenario {
       if (v == "all" || v == x.name) variants_.push_back(x);
     }
     plant_ = s.plant;
-    ee_ = mj_name2id(plant_, mjOBJ_SITE, "ee");
-    if (ee_ < 0) throw core::ModelError("the plant has no site 'ee' (the end effector)");
+    // The end effector: site 'ee' (MJCF) or body 'ee' (the URDF twin), as the controller's frame.
+    ee_site_ = mj_name2id(plant_, mjOBJ_SITE, "ee");
+    ee_body_ = ee_site_ >= 0 ? plant_->site_bodyid[ee_site_] : mj_name2id(plant_, mjOBJ_BODY, "ee");
+    if (ee_body_ < 0) throw core::ModelError("the plant has no site or body 'ee' (the end effector)");
     // The circle starts at the end effector's position at q0 and turns about a centre R to its -x side.
     mjData* d = mj_makeData(plant_);
     const core::DataPtr guard(d);
     const VectorXd q0 = s.params.vector("q0");
     for (int i = 0; i < plant_->nq; ++i) d->qpos[i] = q0[i];
     mj_kinematics(plant_, d);
-    const Vector2d y0(d->site_xpos[3 * ee_], d->site_xpos[3 * ee_ + 2]);
+    const mjtNum* p0 = eePosition(d);
+    const Vector2d y0(p0[0], p0[2]);
     R_ = s.params.number("R");
     v_ = s.params.number("v");
     C_ = y0 - Vector2d(R_, 0);
@@ -316,7 +319,7 @@ class TaskPriorityEnergy final : public Scenario {
       mj_energyVel(m, d);
       const double T = d->energy[1];
       mj_fullM(m, M.data(), d->qM);  // symmetric: row/column order does not matter
-      mj_jacSite(m, d, Jfull.data(), nullptr, ee_);
+      mj_jac(m, d, Jfull.data(), nullptr, eePosition(d), ee_body_);
       const MatrixXd Jrow = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
           Jfull.data(), 3, nv);
       J.row(0) = Jrow.row(0);
@@ -375,7 +378,10 @@ class TaskPriorityEnergy final : public Scenario {
   Vector2d C_ = Vector2d::Zero();  // the circle's centre (x, z) [m]
   std::vector<Variant> variants_;
   const mjModel* plant_ = nullptr;
-  int ee_ = -1;
+  int ee_site_ = -1, ee_body_ = -1;
+  const mjtNum* eePosition(const mjData* d) const {
+    return ee_site_ >= 0 ? d->site_xpos + 3 * ee_site_ : d->xpos + 3 * ee_body_;
+  }
   PlanarTask task_;
   Replay replay_;
   size_t replay_rows_ = 0;

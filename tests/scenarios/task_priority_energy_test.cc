@@ -64,7 +64,8 @@ TEST(TaskPriorityEnergy, TorquesAtTheStartAndEnergiesAtTheEndMatchTheDerivation)
 TEST(TaskPriorityEnergy, OtherGainsRatesCirclesAndVariants) {
   for (const char* args : {"--set variant=26", "--set variant=28 --set KP=25 --set KD=4",
                            "--set KP=400 --set KD=50 --set alpha=0.5", "--set R=0.1 --set v=1 --set L=0.8",
-                           "--set integrator=euler", "--set qd0=0,0,0 --duration 1"}) {
+                           "--set integrator=euler", "--set qd0=0,0,0 --duration 1",
+                           "--set model=models/planar3r_vertical.urdf"}) {
     const std::string dir = freshDir(test::testName() + args);
     const test::Result r = run(std::string("--check --quiet --render none ") + args + " --out " + dir);
     EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
