@@ -12,7 +12,11 @@ namespace robosim::scenarios {
 
 namespace {
 
-constexpr double kMaxSteps = 1e7;  // per run, all trials: a few GB of log at most
+constexpr double kMaxSteps = 1e7;  // per run, all trials
+// log.csv: about 22 bytes a cell (17 significant digits and a comma); the log is also held in memory
+// (8 bytes a cell) until written.
+constexpr double kMaxLogBytes = 2e9;
+constexpr double kCsvBytesPerCell = 22;
 
 sim::Integrator integratorFrom(const std::string& s) { return s == "euler" ? sim::Integrator::kEuler : sim::Integrator::kRK4; }
 sim::ControlTiming timingFrom(const std::string& s) {
@@ -244,6 +248,23 @@ void Runner::checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, con
   }
 }
 
+// Refuses a run whose log.csv would exceed kMaxLogBytes, before anything is simulated.
+void Runner::checkLogSize() const {
+  if (refine_level_ != 0) return;
+  const long steps = std::lround(duration_s_ / run_->settings_.dt_s);
+  const double rows = controller() ? plan_.trials * (steps + 1.0) : (plan_.sample_at_rest ? steps + 1.0 : 1.0);
+  const double cells = rows * (run_->log_.columns().size() + plan_.derived.size());
+  const double bytes = cells * kCsvBytesPerCell;
+  if (bytes > kMaxLogBytes) {
+    char msg[320];
+    std::snprintf(msg, sizeof(msg),
+                  "log.csv would be about %.3g GB (%.4g rows x %zu columns), above the limit of %.0f GB: raise --dt or "
+                  "lower --duration",
+                  bytes / 1e9, rows, run_->log_.columns().size() + plan_.derived.size(), kMaxLogBytes / 1e9);
+    throw ParamError(msg);
+  }
+}
+
 void Runner::buildLog() {
   const mjModel* m = run_->plant();
   const core::ModelTerms names(m, {});  // dof names and units
@@ -306,6 +327,7 @@ void Runner::buildLog() {
   run_->trial_col_ = 1;
   run_->t_col_ = 0;
   row_.assign(cols.size(), 0.0);
+  checkLogSize();
 
   for (auto& sim : sims_) sim->setHook([this, &actuated = sim->actuated()](const sim::Sample& s) {
     size_t c = 0;

@@ -48,6 +48,7 @@ class Runner {
  private:
   void buildLog();
   void checkTrialControllers() const;
+  void checkLogSize() const;
   const core::Controller* controller() const;  // the (first trial's) controller; null for a static scenario
   void checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const std::string& what,
                   const std::string& model) const;

@@ -239,6 +239,15 @@ TEST(Scenarios, ASummaryPathTakenByAFolderIsExitFourNotACrash) {
   EXPECT_FALSE(fs::exists(dir + "/summary.json.tmp"));
 }
 
+TEST(Scenarios, ALogAboveTheSizeLimitIsRefusedBeforeRunning) {
+  // 8e6 steps is under the step limit, but its log.csv would be several GB.
+  const std::string dir = freshDir("huge_log");
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --dt 1e-6 --duration 8 --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("log.csv would be about"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+}
+
 TEST(Scenarios, AnEmptyOutIsRefused) {
   const test::Result r = runBinary("mass_pulley_pid", "--quiet --render none --out ''");
   EXPECT_EQ(r.code, 2) << r.output;
