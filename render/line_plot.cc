@@ -9,6 +9,8 @@
 
 #include <plplot/plplot.h>
 
+#include "render/png_writer.h"
+
 namespace robosim::render {
 
 namespace {
@@ -92,17 +94,13 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
     corner = PL_POSITION_TOP | PL_POSITION_RIGHT;
   }
 
-  {  // PLplot reports a bad output path only by exiting: check first.
-    std::ofstream probe(path);
-    if (!probe) throw std::runtime_error("cannot write " + path);
-  }
+  // Drawn by cairo into memory, then written by writePng: PLplot's file drivers do not report a
+  // failed write (a full disk leaves a cut file and no message).
+  std::vector<unsigned char> rgba(static_cast<size_t>(spec.width) * spec.height * 4, 255);
   PLINT stream;
   plmkstrm(&stream);
-  plsdev("pngcairo");
-  plsfnam(path.c_str());
-  char geometry[32];
-  std::snprintf(geometry, sizeof(geometry), "%dx%d", spec.width, spec.height);
-  plsetopt("geometry", geometry);
+  plsdev("memcairo");
+  plsmema(spec.width, spec.height, rgba.data());
   plscmap0n(kPaletteSize);
   for (int i = 0; i < kPaletteSize; ++i) plscol0(i, kPalette[i][0], kPalette[i][1], kPalette[i][2]);
   plinit();
@@ -195,6 +193,11 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
              l_colours.data(), l_dot_scales.data(), l_dot_numbers.data(), l_symbols.data());
   }
   plend1();
+  std::vector<unsigned char> rgb(static_cast<size_t>(spec.width) * spec.height * 3);
+  for (size_t i = 0, n = static_cast<size_t>(spec.width) * spec.height; i < n; ++i) {
+    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+  }
+  writePng(path, rgb, spec.width, spec.height);
 }
 
 }  // namespace robosim::render

@@ -187,8 +187,14 @@ void Mp4Writer::finalize() {
       error = e.what();
     }
   }
-  if (I.header_written) av_write_trailer(I.fmt);
-  if (I.fmt && I.fmt->pb) avio_closep(&I.fmt->pb);
+  if (I.header_written) {
+    const int rc = av_write_trailer(I.fmt);
+    if (rc < 0 && error.empty()) error = "cannot write the MP4 trailer: " + averr(rc);
+  }
+  if (I.fmt && I.fmt->pb) {
+    const int rc = avio_closep(&I.fmt->pb);
+    if (rc < 0 && error.empty()) error = "cannot close the file: " + averr(rc);
+  }
   if (!error.empty()) throw std::runtime_error("MP4 " + path_ + ": " + error);
 }
 

@@ -1,6 +1,8 @@
 #include "render/png_writer.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <stdexcept>
 
@@ -25,9 +27,11 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgb, in
     throw std::runtime_error("libpng: out of memory");
   }
   if (setjmp(png_jmpbuf(png))) {
+    const int err = errno;  // libpng's write error comes from fwrite
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("libpng: error while writing " + path);
+    throw std::runtime_error("cannot write " + path + (err ? std::string(": ") + std::strerror(err) : std::string()));
   }
+  errno = 0;
   png_init_io(png, f.get());
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
@@ -35,6 +39,10 @@ void writePng(const std::string& path, const std::vector<unsigned char>& rgb, in
   for (int y = 0; y < height; ++y) png_write_row(png, rgb.data() + static_cast<size_t>(y) * width * 3);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  // A full disk shows only here: in the flush and the close.
+  const bool flushed = std::fflush(f.get()) == 0 && !std::ferror(f.get());
+  const int closed = std::fclose(f.release());
+  if (!flushed || closed != 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
 }
 
 std::vector<unsigned char> readPng(const std::string& path, int& width, int& height) {

@@ -248,6 +248,21 @@ TEST(Scenarios, ALogAboveTheSizeLimitIsRefusedBeforeRunning) {
   EXPECT_FALSE(fs::exists(dir)) << "nothing written";
 }
 
+TEST(Scenarios, AFullDiskUnderAPlotIsExitFourNamingThePlot) {
+  // plots/theta.png is a link to /dev/full: every write to it fails with "No space left on device".
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
+  const std::string dir = freshDir("full_disk_plot");
+  fs::create_directories(dir + "/plots");
+  fs::create_symlink("/dev/full", dir + "/plots/theta.png");
+  const test::Result r = runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --out " + dir);
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("theta.png"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "output_failed");
+  EXPECT_TRUE(fs::exists(dir + "/log.csv"));
+}
+
 TEST(Scenarios, AnEmptyOutIsRefused) {
   const test::Result r = runBinary("mass_pulley_pid", "--quiet --render none --out ''");
   EXPECT_EQ(r.code, 2) << r.output;
