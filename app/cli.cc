@@ -1,5 +1,8 @@
 #include "app/cli.h"
 
+#include <unistd.h>
+
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -68,6 +71,38 @@ void validateOptions(const Options& o, const scenarios::ScenarioInfo& info, doub
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) bad("--width and --height must be within 16..7680 x 16..4320");
   if (o.width % 2 || o.height % 2) bad("--width and --height must be even (H.264 yuv420p video)");
   if (o.fps < 1 || o.fps > 240) bad("--fps must be within 1..240");
+}
+
+// The signal that asked the run to stop (SIGINT, SIGTERM), 0 while none has.
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void onStopSignal(int sig) { g_stop_signal = sig; }
+
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// Moves a staged run's files into the output folder, each by rename (atomic on one file system):
+// a folder holds the earlier run's files until the new ones are complete. Returns the errors.
+// `files` keeps the ones moved.
+std::string moveIntoPlace(const fs::path& stage, const fs::path& dir, std::vector<std::string>& files) {
+  std::string errors;
+  std::vector<std::string> moved;
+  for (const std::string& f : files) {
+    std::error_code ec;
+    fs::create_directories((dir / f).parent_path(), ec);
+    fs::rename(stage / f, dir / f, ec);
+    if (ec) {
+      errors += (errors.empty() ? "" : "; ") + ("cannot write " + (dir / f).string() + ": " + ec.message());
+    } else {
+      moved.push_back(f);
+    }
+  }
+  files = moved;
+  return errors;
 }
 
 // Creates the output folder and proves it writable, before anything is computed.
@@ -159,7 +194,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
       "Exit codes: 0 ok; 1 a check failed (with --check); 2 bad input (usage, parameter, model file,\n"
       "controller configuration, unwritable output folder: nothing is written); 3 simulation failure\n"
       "(divergence, a singularity the controller cannot handle: what was computed is written);\n"
-      "4 an output could not be written.\n"
+      "4 an output could not be written; 130/143 interrupted by SIGINT/SIGTERM (summary status 'interrupted').\n"
       "Parameters: see --list-params.");
   try {
     app.parse(argc, argv);
@@ -202,6 +237,11 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     }
     prepareOutDir(out_dir);
     lock = std::make_unique<OutputLock>(out_dir.string(), o.wait);
+    // Staging folders of runs that were killed (the lock is ours: no run is using them).
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(out_dir, ec)) {
+      if (e.path().filename().string().rfind(".staging-", 0) == 0) fs::remove_all(e.path(), ec);
+    }
   } catch (const std::exception& e) {
     std::cerr << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;
@@ -212,6 +252,9 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     std::cout << info.name << ": simulating " << run.trials() << (run.trials() > 1 ? " trials of " : " trial of ")
               << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s" << std::endl;
   }
+  installStopHandlers();
+  runner->setStopRequest([] { return g_stop_signal != 0; },
+                         [] { return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); });
   scenarios::Report report;
   std::string eval_error;
   try {
@@ -228,14 +271,23 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   nlohmann::json summary = scenarios::summaryJson(*runner, report);
   std::vector<std::string> written;
   std::string output_error;
-  removeStaleOutputs(out_dir);
+  // Everything is written into a staging folder and moved into place at the end.
+  const fs::path stage = out_dir / (".staging-" + std::to_string(::getpid()));
+  {
+    std::error_code ec;
+    fs::create_directories(stage, ec);
+    if (ec) output_error = "cannot create " + stage.string() + ": " + ec.message();
+  }
   try {
-    run.log().writeCsv((out_dir / "log.csv").string());
-    written.push_back("log.csv");
+    if (output_error.empty()) {
+      run.log().writeCsv((stage / "log.csv").string());
+      written.push_back("log.csv");
+    }
   } catch (const std::exception& e) {
     output_error = e.what();
   }
-  if (o.render != "none" && output_error.empty()) {
+  // Interrupted while simulating: the log and the summary of what was computed, no renders.
+  if (o.render != "none" && output_error.empty() && g_stop_signal == 0) {
     render::RunRenderOptions ro;
     ro.png = o.render == "png" || o.render == "all";
     ro.mp4 = o.render == "mp4" || o.render == "all";
@@ -243,18 +295,34 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     ro.height = o.height;
     ro.fps = o.fps;
     ro.time_scale = info.video_time_scale;
+    ro.stop = [] { return g_stop_signal != 0; };
     if (!o.quiet && ro.mp4) {
       std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps * info.video_time_scale + 1e-9))
                 << " frames at " << o.width << " x " << o.height << ")" << std::endl;
     }
     try {
-      render::renderRun(run, runner->visuals(), info.name, ro, out_dir.string(), written);
+      render::renderRun(run, runner->visuals(), info.name, ro, stage.string(), written);
     } catch (const std::exception& e) {
       output_error = std::string("render: ") + e.what();
     }
   }
+  // Into place: the earlier run's files go, the staged ones replace them.
+  removeStaleOutputs(out_dir);
+  {
+    const std::string move_error = moveIntoPlace(stage, out_dir, written);
+    if (!move_error.empty()) output_error += (output_error.empty() ? "" : "; ") + move_error;
+    std::error_code ec;
+    fs::remove_all(stage, ec);
+  }
   const std::string sim_error = !run.completed() ? run.failure() : eval_error;
-  if (!sim_error.empty()) {
+  if (runner->interrupted() || g_stop_signal != 0) {
+    summary["status"] = "interrupted";
+    summary["error"] = !run.completed() ? run.failure()
+                                         : std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                                               " while writing the outputs";
+    std::cerr << info.name << ": " << summary["error"].get<std::string>() << "\n";
+    code = 128 + (g_stop_signal ? g_stop_signal : SIGTERM);
+  } else if (!sim_error.empty()) {
     summary["status"] = "simulation_failed";
     summary["error"] = sim_error;
     std::cerr << info.name << ": error: " << sim_error << "\n";
@@ -269,7 +337,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   if (!output_error.empty()) {
     summary["output_error"] = output_error;
     std::cerr << info.name << ": error while writing outputs: " << output_error << "\n";
-    code = kExitOutputFailed;
+    if (summary["status"] != "interrupted") code = kExitOutputFailed;
   }
   written.insert(written.begin(), "summary.json");
   summary["outputs"] = written;

@@ -96,7 +96,7 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, int fps)
   av_dict_set(&opts, "movflags", "+faststart", 0);  // moov atom first: streams in browsers
   rc = avformat_write_header(I.fmt, &opts);
   av_dict_free(&opts);
-  if (rc < 0) throw std::runtime_error("cannot write MP4 header: " + averr(rc));
+  if (rc < 0) throw std::runtime_error("cannot write the MP4 header of " + path + ": " + averr(rc));
   I.header_written = true;
   I.frame = av_frame_alloc();
   I.frame->format = AV_PIX_FMT_YUV420P;

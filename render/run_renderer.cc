@@ -131,7 +131,9 @@ class Frames {
   std::vector<double> qpos_;
 };
 
-void writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOptions& o, const std::string& path) {
+// Returns the number of frames written (fewer when o.stop() ended the video early).
+long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOptions& o, const std::string& path) {
+  long written = 0;
   const auto t = run.series("t");
   Mp4Writer video(path, o.width, o.height, o.fps);
   std::vector<unsigned char> rgb;
@@ -143,13 +145,17 @@ void writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
     const long n = std::max(1L, std::lround(std::floor(t[e - 1] * fps_sim + 1e-9)));
     size_t row = b;
     for (long k = 0; k < n; ++k) {
+      if (o.stop && o.stop()) break;
       const double tk = static_cast<double>(k) / fps_sim;
       while (row + 1 < e && t[row + 1] <= tk + 1e-9) ++row;
       frames.draw(row, rgb);
       video.addFrame(rgb);
+      ++written;
     }
+    if (o.stop && o.stop()) break;
   }
   video.finalize();
+  return written;
 }
 
 void writePlots(const scenarios::Run& run, const scenarios::Visuals& v, const fs::path& dir, std::vector<std::string>& written) {
@@ -215,11 +221,15 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
     Frames frames(run, v, caption, o.width, o.height);
     if (o.mp4) {
       attempt([&] {
-        writeVideo(run, frames, o, (d / "rollout.mp4").string());
-        written.push_back("rollout.mp4");
+        const fs::path mp4 = d / "rollout.mp4";
+        if (writeVideo(run, frames, o, mp4.string()) > 0) {
+          written.push_back("rollout.mp4");
+        } else {
+          fs::remove(mp4);  // stopped before its first frame: no video rather than an empty one
+        }
       });
     }
-    if (o.png) {
+    if (o.png && !(o.stop && o.stop())) {
       attempt([&] {
         std::vector<unsigned char> rgb;
         frames.draw(run.log().rows() - 1, rgb);
@@ -228,7 +238,7 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
       });
     }
   }
-  if (o.png) attempt([&] { writePlots(run, v, d, written); });
+  if (o.png && !(o.stop && o.stop())) attempt([&] { writePlots(run, v, d, written); });
   if (!errors.empty()) throw std::runtime_error(errors);
 }
 

@@ -2,6 +2,7 @@
 // other, at their own pace) and plots/*.png, from the log and the scenario's Visuals.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ struct RunRenderOptions {
   bool mp4 = false;  // rollout.mp4
   int width = 1280, height = 720, fps = 30;
   double time_scale = 1;  // video seconds per simulated second (slow motion > 1)
+  // Polled between video frames: true ends the video there (finalized, playable) and skips the
+  // pictures still to draw.
+  std::function<bool()> stop;
 };
 
 // Writes into dir; appends each file written (relative to dir) to `written`. Throws

@@ -383,8 +383,17 @@ void Runner::simulate() {
       if (plan_.starts.empty()) sim.startTrial(q0_, qd0_);
       else sim.startTrial(plan_.starts[trial_].q0, plan_.starts[trial_].qd0);
       for (long k = 0; k < n; ++k) {
+        if (stop_ && stop_()) break;
         sim.step();
         ++steps_;
+      }
+      if (stop_ && stop_()) {
+        interrupted_ = true;
+        char msg[160];
+        std::snprintf(msg, sizeof(msg), "%s at t = %g s of trial %d", stop_reason_ ? stop_reason_().c_str() : "stopped",
+                      sim.time(), trial_ + 1);
+        run_->failure_ = msg;
+        break;
       }
       sim.endTrial();
     }

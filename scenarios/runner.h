@@ -34,6 +34,12 @@ class Runner {
   // Runs every trial. A simulation failure ends the run and is kept in run().failure(); bad
   // configuration found while running (a command on a passive dof) throws core::ConfigError.
   void simulate();
+  // Polled between steps: true stops the run there, kept as a failure naming `reason()`'s text.
+  void setStopRequest(std::function<bool()> stop, std::function<std::string()> reason) {
+    stop_ = std::move(stop);
+    stop_reason_ = std::move(reason);
+  }
+  bool interrupted() const { return interrupted_; }
   // The scenario's values and checks of a completed run.
   void evaluate(Report& report);
   Visuals visuals() const;
@@ -69,6 +75,9 @@ class Runner {
   Eigen::VectorXd q0_, qd0_;
   std::vector<int> traced_site_, traced_body_;
   std::vector<double> row_;
+  std::function<bool()> stop_;
+  std::function<std::string()> stop_reason_;
+  bool interrupted_ = false;
   double wall_s_ = 0;
   long steps_ = 0;
 };

@@ -1,6 +1,7 @@
 // PNG, plots, the offscreen scene and the MP4 encoder, read back with independent decoders
 // (libpng's simplified API, libavformat/libavcodec).
 #include <filesystem>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -121,6 +122,40 @@ TEST(Mp4Writer, ProducesH264Yuv420pWithEveryFrame) {
   EXPECT_NEAR(fmt->duration / static_cast<double>(AV_TIME_BASE), 2.0, 0.05);
   avformat_close_input(&fmt);
   EXPECT_THROW(Mp4Writer(tmp("odd.mp4"), 63, 48, 25), std::invalid_argument);
+}
+
+// /dev/full: every write fails with ENOSPC, as on a full disk.
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FullDisk, PngAndPlotWritesReportTheReason) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::vector<unsigned char> rgb(64 * 48 * 3, 100);
+  EXPECT_NE(messageOf([&] { writePng("/dev/full", rgb, 64, 48); }).find("No space left on device"), std::string::npos);
+  PlotSpec spec;
+  spec.series = {PlotSeries{"line", {0, 1}, {0, 1}}};
+  spec.width = 200;
+  spec.height = 150;
+  const std::string m = messageOf([&] { writeLinePlot("/dev/full", spec); });
+  EXPECT_NE(m.find("/dev/full"), std::string::npos) << m;
+  EXPECT_NE(m.find("No space left on device"), std::string::npos) << m;
+}
+
+TEST(FullDisk, Mp4WritesReportTheFailure) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string m = messageOf([] {
+    Mp4Writer w("/dev/full", 64, 48, 25);
+    std::vector<unsigned char> rgb(64 * 48 * 3, 50);
+    for (int k = 0; k < 60; ++k) w.addFrame(rgb);
+    w.finalize();
+  });
+  EXPECT_NE(m.find("/dev/full"), std::string::npos) << "an MP4 that cannot be written is an error: " << m;
 }
 
 TEST(Mp4Writer, DestructorFinalizesAPlayableFile) {

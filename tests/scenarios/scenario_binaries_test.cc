@@ -7,7 +7,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include <signal.h>
+
 #include <chrono>
+#include <csignal>
+#include <iterator>
 #include <cstdlib>
 #include <thread>
 
@@ -248,19 +252,82 @@ TEST(Scenarios, ALogAboveTheSizeLimitIsRefusedBeforeRunning) {
   EXPECT_FALSE(fs::exists(dir)) << "nothing written";
 }
 
-TEST(Scenarios, AFullDiskUnderAPlotIsExitFourNamingThePlot) {
-  // plots/theta.png is a link to /dev/full: every write to it fails with "No space left on device".
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this system";
-  const std::string dir = freshDir("full_disk_plot");
-  fs::create_directories(dir + "/plots");
-  fs::create_symlink("/dev/full", dir + "/plots/theta.png");
-  const test::Result r = runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --out " + dir);
-  EXPECT_EQ(r.code, 4) << r.output;
-  EXPECT_NE(r.output.find("theta.png"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << r.output;
+// Starts a scenario through the shell, returns its stream (its output, then "rc=N").
+FILE* startRun(const std::string& name, const std::string& args) {
+  return popen(("sh -c '" + test::scenarioBinary(name) + " " + args + "; echo rc=$?' 2>&1").c_str(), "r");
+}
+
+// The pid in the folder's lock file once it differs from `not_pid` (the run that holds it now).
+std::string lockHolder(const std::string& dir, const std::string& not_pid) {
+  for (int i = 0; i < 500; ++i) {
+    std::string pid;
+    std::ifstream(dir + "/.robosim.lock") >> pid;
+    if (!pid.empty() && pid != not_pid) return pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return "";
+}
+
+TEST(Scenarios, SigtermWhileRenderingLeavesAWholeInterruptedRunWithAPlayableVideo) {
+  const std::string dir = freshDir("sigterm");
+  ASSERT_EQ(runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --out " + dir).code, 0);
+  std::string first;
+  std::ifstream(dir + "/.robosim.lock") >> first;
+  // A long run with a long video; SIGTERM once it renders.
+  FILE* p = startRun("mass_pulley_pid", "--render all --width 320 --height 240 --duration 100 --out " + dir);
+  ASSERT_NE(p, nullptr);
+  const std::string pid = lockHolder(dir, first);
+  ASSERT_FALSE(pid.empty());
+  std::string out;
+  char line[512];
+  while (fgets(line, sizeof(line), p)) {
+    out += line;
+    if (out.find("rendering rollout.mp4") != std::string::npos) break;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ::kill(std::stoi(pid), SIGTERM);
+  while (fgets(line, sizeof(line), p)) out += line;
+  pclose(p);
+  EXPECT_NE(out.find("rc=143"), std::string::npos) << out;
   const auto s = readSummary(dir);
-  EXPECT_EQ(s["status"], "output_failed");
-  EXPECT_TRUE(fs::exists(dir + "/log.csv"));
+  EXPECT_EQ(s["status"], "interrupted") << s.dump();
+  EXPECT_NE(s["error"].get<std::string>().find("SIGTERM"), std::string::npos);
+  // One run's files: the interrupted one's; the earlier run's plots and picture are gone.
+  for (const auto& f : s["outputs"]) EXPECT_TRUE(fs::exists(dir + "/" + f.get<std::string>())) << f;
+  EXPECT_FALSE(fs::exists(dir + "/final.png"));
+  for (const auto& e : fs::directory_iterator(dir)) {
+    EXPECT_NE(e.path().filename().string().rfind(".staging-", 0), 0u) << "staging folder left: " << e.path();
+  }
+  // The video of what was rendered plays.
+  FILE* probe = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +
+                       dir + "/rollout.mp4").c_str(), "r");
+  char buf[64] = {0};
+  ASSERT_NE(fgets(buf, sizeof(buf), probe), nullptr);
+  pclose(probe);
+  EXPECT_GT(std::atoi(buf), 0) << "frames in rollout.mp4";
+}
+
+TEST(Scenarios, SigintWhileSimulatingKeepsTheLogAndSaysInterrupted) {
+  const std::string dir = freshDir("sigint");
+  FILE* p = startRun("mass_pulley_pid", "--quiet --render all --width 160 --height 120 --duration 400 --out " + dir);
+  ASSERT_NE(p, nullptr);
+  const std::string pid = lockHolder(dir, "");
+  ASSERT_FALSE(pid.empty());
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(std::stoi(pid), SIGINT);
+  std::string out;
+  char line[512];
+  while (fgets(line, sizeof(line), p)) out += line;
+  pclose(p);
+  EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_LT(s["final"]["t"].get<double>(), 400);
+  // The log ends with a whole row.
+  std::ifstream log(dir + "/log.csv");
+  std::string all((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(all.empty());
+  EXPECT_EQ(all.back(), '\n');
 }
 
 TEST(Scenarios, AnEmptyOutIsRefused) {
