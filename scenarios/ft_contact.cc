@@ -260,7 +260,7 @@ class FtContact final : public Scenario {
       const double rms = valid ? std::sqrt(sq / valid) : NAN, spread_rms = valid ? std::sqrt(spread / valid) : NAN;
       r.value("p_c_err_rms", rms);
       r.value("p_c_spread_rms", spread_rms);
-      const double predicted = predictedRms(f_s, mu_s);
+      const double predicted = noise_ * estimatorSensitivity(f_s, mu_s);
       r.value("p_c_spread_rms_predicted", predicted);
       const double tol = predicted * (4 / std::sqrt(2.0 * std::max(valid, 1)) + 0.02);
       if (predicted > 0.05 * box_.half.minCoeff() * 2) {
@@ -286,9 +286,7 @@ class FtContact final : public Scenario {
     const Vector3d probe = p_c_ + 1e-3 * f_c_.normalized();
     const bool push = box_.offSurface(probe) < 0;
     const Vector3d tail = push ? W_pc - L * W_u : W_pc, tip = push ? W_pc : W_pc + L * W_u;
-    v.lines = {{{tail, tip}, red, 0.012},
-               {{tip, tip - 0.08 * W_u + 0.04 * side}, red, 0.012},
-               {{tip, tip - 0.08 * W_u - 0.04 * side}, red, 0.012}};
+    v.lines = arrow(tail, tip, side, 0.08, 0.04, red, 0.012);
     // The line of action of the current reading, and its recovered contact point.
     MovingSegment loa;
     loa.origin = {"loa_x", "loa_y", "loa_z"};
@@ -428,14 +426,14 @@ class FtContact final : public Scenario {
                                      sum_mu[0] / (k + 1), sum_mu[1] / (k + 1), sum_mu[2] / (k + 1)};
       for (int c = 0; c < kColumns; ++c) S[c].push_back(vals[c]);
     }
-    (void)clean;
     samples_ = std::move(S);
     samples_rows_ = run.log().rows();
     return samples_;
   }
 
-  // sigma ||d p / d(f, mu)||_F: the RMS error of one reading's estimate to first order.
-  double predictedRms(const Vector3d& f, const Vector3d& mu) const {
+  // ||d p / d(f, mu)||_F of the estimator at (f, mu), by central differences: sigma times it is the
+  // RMS error of one reading's estimate to first order.
+  double estimatorSensitivity(const Vector3d& f, const Vector3d& mu) const {
     const double h = 1e-6;
     double sq = 0;
     for (int i = 0; i < 6; ++i) {
@@ -445,7 +443,7 @@ class FtContact final : public Scenario {
       const Vector3d d = (estimate(box_, fp, mp, face_, tol_).p - estimate(box_, fm, mm, face_, tol_).p) / (2 * h);
       sq += d.squaredNorm();
     }
-    return noise_ * std::sqrt(sq);
+    return std::sqrt(sq);
   }
 
   // The error against the noise level: the RMS of 400 noisy estimates and the first-order prediction.
@@ -455,16 +453,7 @@ class FtContact final : public Scenario {
     std::mt19937_64 rng(seed_ + 1);
     std::normal_distribution<double> N(0.0, 1.0);
     std::vector<double> sigma, rms, predicted;
-    double sq_unit = 0;  // ||d p / d(f, mu)||_F^2
-    {
-      const double h = 1e-6;
-      for (int i = 0; i < 6; ++i) {
-        Vector3d fp = f, fm = f, mp = mu, mm = mu;
-        (i < 3 ? fp[i] : mp[i - 3]) += h;
-        (i < 3 ? fm[i] : mm[i - 3]) -= h;
-        sq_unit += ((estimate(box_, fp, mp, face_, tol_).p - estimate(box_, fm, mm, face_, tol_).p) / (2 * h)).squaredNorm();
-      }
-    }
+    const double sensitivity = estimatorSensitivity(f, mu);
     for (int j = 0; j <= 10; ++j) {
       const double s = top * j / 10;
       double sq = 0;
@@ -476,7 +465,7 @@ class FtContact final : public Scenario {
       }
       sigma.push_back(s);
       rms.push_back(std::sqrt(sq / n));
-      predicted.push_back(s * std::sqrt(sq_unit));
+      predicted.push_back(s * sensitivity);
     }
     PlotRequest p{"error_vs_noise.png", "Contact point error against sensor noise (400 readings per level)",
                   "RMS |p_c,est - p_c| [m]", {}, "noise std [N, N m]"};

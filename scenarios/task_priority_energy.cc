@@ -43,13 +43,10 @@ double cost(int k, const MatrixXd& M, const VectorXd& d) {
   return k == 2 ? 0.5 * Minv_d.squaredNorm() : 0.5 * d.dot(Minv_d);
 }
 
-// How much H_k(d) exceeds the cheapest d + Z s over the torques realizing the same task
+// How much 1/2 d^T W d exceeds the cheapest d + Z s over the torques realizing the same task
 // acceleration (Z: the null space of J M^-1, spanned by M times the null space of J): the
 // minimum of the quadratic in s, found directly rather than through the closed forms (23)-(28).
-double excessCost(int k, const MatrixXd& M, const MatrixXd& J, const VectorXd& d) {
-  const MatrixXd Z = M * Eigen::FullPivLU<MatrixXd>(J).kernel();
-  const MatrixXd W = k == 1 ? MatrixXd::Identity(M.rows(), M.cols())
-                            : k == 2 ? MatrixXd(M.inverse() * M.inverse()) : MatrixXd(M.inverse());
+double excessCost(const MatrixXd& W, const MatrixXd& Z, const VectorXd& d) {
   const VectorXd g = Z.transpose() * W * d;
   return 0.5 * g.dot((Z.transpose() * W * Z).ldlt().solve(g));
 }
@@ -358,9 +355,10 @@ class TaskPriorityEnergy final : public Scenario {
       R.H2.push_back(cost(2, M, dtau));
       R.H3.push_back(cost(3, M, dtau));
       R.H_own.push_back(cost(own, M, dtau));
-      R.excess_H1.push_back(excessCost(1, M, J, dtau));
-      R.excess_H2.push_back(excessCost(2, M, J, dtau));
-      R.excess_H3.push_back(excessCost(3, M, J, dtau));
+      const MatrixXd Z = M * Eigen::FullPivLU<MatrixXd>(J).kernel(), Minv = M.inverse();
+      R.excess_H1.push_back(excessCost(MatrixXd::Identity(nv, nv), Z, dtau));
+      R.excess_H2.push_back(excessCost(Minv * Minv, Z, dtau));
+      R.excess_H3.push_back(excessCost(Minv, Z, dtau));
       R.e_norm.push_back((ref.p - y).norm());
       const Vector2d e_cf(ex[trial].value(row.t()), ez[trial].value(row.t()));
       R.e_cf_x.push_back(e_cf[0]);

@@ -78,14 +78,20 @@ struct Visuals {
   std::vector<PlotRequest> plots;
 };
 
-// A downward arrow (gravity) from top_W, in the x-z plane: the shaft and two head strokes.
+// An arrow from tail_W to tip_W: the shaft and two head strokes, head_m back along it and
+// half_width_m to either side along the unit vector side_W.
+inline std::vector<Line> arrow(const Eigen::Vector3d& tail_W, const Eigen::Vector3d& tip_W, const Eigen::Vector3d& side_W,
+                               double head_m, double half_width_m, std::array<float, 4> rgba, double width_m) {
+  const Eigen::Vector3d u = (tip_W - tail_W).normalized();
+  return {{{tail_W, tip_W}, rgba, width_m},
+          {{tip_W, tip_W - head_m * u - half_width_m * side_W}, rgba, width_m},
+          {{tip_W, tip_W - head_m * u + half_width_m * side_W}, rgba, width_m}};
+}
+
+// A downward arrow (gravity) from top_W, in the x-z plane.
 inline std::vector<Line> downArrow(const Eigen::Vector3d& top_W, double length_m, double width_m) {
-  const std::array<float, 4> grey{0.2f, 0.2f, 0.2f, 1};
-  const Eigen::Vector3d tip = top_W - Eigen::Vector3d(0, 0, length_m);
-  const double dx = length_m / 12, dz = length_m / 8;
-  return {{{top_W, tip}, grey, width_m},
-          {{tip, tip + Eigen::Vector3d(-dx, 0, dz)}, grey, width_m},
-          {{tip, tip + Eigen::Vector3d(dx, 0, dz)}, grey, width_m}};
+  return arrow(top_W, top_W - Eigen::Vector3d(0, 0, length_m), Eigen::Vector3d::UnitX(), length_m / 8, length_m / 12,
+               {0.2f, 0.2f, 0.2f, 1}, width_m);
 }
 
 }  // namespace robosim::scenarios
