@@ -23,6 +23,15 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
+# A sanitizer build: -DROBOSIM_SANITIZE=address,undefined (README, "Sanitizer build"). Every target,
+# tests and scenario binaries included; LeakSanitizer's suppressions for third-party libraries are in
+# tests/sanitizers/lsan.supp (ctest passes them).
+set(ROBOSIM_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list, e.g. address,undefined (empty: none)")
+if(ROBOSIM_SANITIZE)
+  add_compile_options(-fsanitize=${ROBOSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${ROBOSIM_SANITIZE})
+endif()
+
 # Warnings for our code only (third-party headers are included as SYSTEM by their targets).
 add_library(robosim_warnings INTERFACE)
 # Partial aggregate initialization (plot series, scenario info) is idiomatic here, so that one

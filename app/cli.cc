@@ -1,10 +1,14 @@
 #include "app/cli.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -37,9 +41,11 @@ struct Options {
   bool check = false;
   bool quiet = false;
   bool wait = false;
+  int log_every = 1;
+  double max_frames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
+  bool force = false;
 };
 
-constexpr double kMaxVideoFrames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -105,19 +111,39 @@ std::string moveIntoPlace(const fs::path& stage, const fs::path& dir, std::vecto
   return errors;
 }
 
-// Creates the output folder and proves it writable, before anything is computed.
-void prepareOutDir(const fs::path& dir) {
+// Removes folders a refused run created, innermost first; only empty ones (fs::remove does not
+// remove a folder with something in it), so nothing another process put there is lost.
+void removeCreatedFolders(const std::vector<fs::path>& created) {
+  std::error_code ec;
+  for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);
+}
+
+// Creates the output folder and proves it writable, before anything is computed. Returns the
+// folders it created, outermost first, so that a run refused afterwards can remove them again.
+std::vector<fs::path> prepareOutDir(const fs::path& dir) {
+  std::vector<fs::path> created;
+  for (fs::path p = fs::absolute(dir).lexically_normal(); !p.empty() && !fs::exists(p); p = p.parent_path()) {
+    created.insert(created.begin(), p);
+    if (p == p.parent_path()) break;
+  }
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir)) {
+    removeCreatedFolders(created);
     throw ParamError("cannot create output folder '" + dir.string() + "': " + (ec ? ec.message() : "not a directory"));
   }
+  // A file written and flushed through the system calls, so the reason of a failure is known.
   const fs::path probe = dir / ".robosim-write-probe";
-  {
-    std::ofstream f(probe);
-    if (!f || !(f << "x") || !(f.flush())) throw ParamError("output folder '" + dir.string() + "' is not writable");
-  }
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const bool wrote = fd >= 0 && ::write(fd, "x", 1) == 1 && ::fsync(fd) == 0;
+  const int err = errno;
+  if (fd >= 0) ::close(fd);
   fs::remove(probe, ec);
+  if (!wrote) {
+    removeCreatedFolders(created);
+    throw ParamError("output folder '" + dir.string() + "' is not writable: " + std::strerror(err));
+  }
+  return created;
 }
 
 // Removes outputs of an earlier run that this run does not rewrite, so a folder never mixes two runs:
@@ -168,6 +194,13 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
 }  // namespace
 
 int runScenarioCli(const std::string& name, int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();
+  auto since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
+  // rather than killing the process half-way through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
   const scenarios::ScenarioEntry& entry = scenarios::findScenario(name);
   const std::unique_ptr<scenarios::Scenario> probe = entry.make();
   const scenarios::ScenarioInfo info = probe->info();
@@ -189,6 +222,13 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   app.add_flag("--check", o.check, "exit 1 if a check fails, or if a check the defaults evaluate had to be skipped");
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_flag("--wait", o.wait, "if another run writes into --out, wait for it to finish (default: exit 2)");
+  app.add_option("--log-every", o.log_every, "log.csv keeps every Nth step of a trial and its last row (checks and plots use all)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000000));
+  app.add_option("--max-frames", o.max_frames, "the most frames rollout.mp4 may have (about 30 per second of rendering)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e9));
+  app.add_flag("--force", o.force, "run above the cost limits (1e7 steps, a 2 GB log.csv; not --max-frames)");
   app.footer(
       "Outputs in the folder: summary.json, log.csv, final.png, plots/*.png, rollout.mp4.\n"
       "Exit codes: 0 ok; 1 a check failed (with --check); 2 bad input (usage, parameter, model file,\n"
@@ -223,19 +263,22 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   const fs::path out_dir = o.out.empty() ? fs::path("out") / info.name : fs::path(o.out);
   std::unique_ptr<scenarios::Runner> runner;
   std::unique_ptr<OutputLock> lock;  // held until the run's files are written
+  std::vector<fs::path> created;     // output folders this run created (removed if it is refused)
   try {
     double duration = 0, dt = 0;
     validateOptions(o, info, duration, dt);
     if (!o.config.empty()) params.loadYaml(o.config);
     for (const auto& s : o.sets) params.setAssignment(s);
     runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt);
+    runner->setCostOptions({o.force, o.log_every});
     runner->prepare();
     const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
-    if ((o.render == "mp4" || o.render == "all") && frames > kMaxVideoFrames) {
+    if ((o.render == "mp4" || o.render == "all") && frames > o.max_frames) {
       throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
-                       fmt("%.0f", kMaxVideoFrames) + " the renderer allows: lower --fps or --duration, or --render png");
+                       fmt("%.0f", o.max_frames) + " of --max-frames (about " + fmt("%.0f", o.max_frames / 30 / 60) +
+                       " min of rendering): lower --fps or --duration, raise --max-frames, or --render png");
     }
-    prepareOutDir(out_dir);
+    created = prepareOutDir(out_dir);
     lock = std::make_unique<OutputLock>(out_dir.string(), o.wait);
     // Staging folders of runs that were killed (the lock is ours: no run is using them).
     std::error_code ec;
@@ -243,6 +286,8 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
       if (e.path().filename().string().rfind(".staging-", 0) == 0) fs::remove_all(e.path(), ec);
     }
   } catch (const std::exception& e) {
+    lock.reset();
+    removeCreatedFolders(created);
     std::cerr << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;
   }
@@ -250,22 +295,28 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   const scenarios::Run& run = runner->run();
   if (!o.quiet) {
     std::cout << info.name << ": simulating " << run.trials() << (run.trials() > 1 ? " trials of " : " trial of ")
-              << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s" << std::endl;
+              << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s (log.csv about "
+              << fmt("%.2g", runner->estimatedLogBytes() / 1e6) << " MB)" << std::endl;
   }
   installStopHandlers();
   runner->setStopRequest([] { return g_stop_signal != 0; },
                          [] { return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); });
   scenarios::Report report;
   std::string eval_error;
+  nlohmann::json timing = nlohmann::json::object();  // where the run's wall time went [s]
+  auto phase = std::chrono::steady_clock::now();
   try {
     runner->simulate();
-    runner->evaluate(report);
+    timing["simulate_s"] = since(phase);
+    phase = std::chrono::steady_clock::now();
+    runner->evaluate(report);  // with the reruns at dt/2, dt/4 that size the tolerances
   } catch (const core::ConfigError& e) {
     std::cerr << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     eval_error = std::string("evaluation failed: ") + e.what();
   }
+  timing["evaluate_s"] = since(phase);
 
   int code = kExitOk;
   nlohmann::json summary = scenarios::summaryJson(*runner, report);
@@ -278,14 +329,17 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     fs::create_directories(stage, ec);
     if (ec) output_error = "cannot create " + stage.string() + ": " + ec.message();
   }
+  phase = std::chrono::steady_clock::now();
   try {
     if (output_error.empty()) {
-      run.log().writeCsv((stage / "log.csv").string());
+      run.log().writeCsv((stage / "log.csv").string(), runner->csvRows());
       written.push_back("log.csv");
     }
   } catch (const std::exception& e) {
     output_error = e.what();
   }
+  timing["log_s"] = since(phase);
+  render::RenderTiming render_timing;
   // Interrupted while simulating: the log and the summary of what was computed, no renders.
   if (o.render != "none" && output_error.empty() && g_stop_signal == 0) {
     render::RunRenderOptions ro;
@@ -296,6 +350,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     ro.fps = o.fps;
     ro.time_scale = info.video_time_scale;
     ro.stop = [] { return g_stop_signal != 0; };
+    ro.timing = &render_timing;
     if (!o.quiet && ro.mp4) {
       std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps * info.video_time_scale + 1e-9))
                 << " frames at " << o.width << " x " << o.height << ")" << std::endl;
@@ -341,6 +396,14 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   }
   written.insert(written.begin(), "summary.json");
   summary["outputs"] = written;
+  timing["render_setup_s"] = render_timing.setup_s;
+  timing["video_draw_s"] = render_timing.video_draw_s;
+  timing["video_encode_wait_s"] = render_timing.video_encode_wait_s;
+  timing["video_frames"] = render_timing.video_frames;
+  timing["final_png_s"] = render_timing.final_png_s;
+  timing["plots_s"] = render_timing.plots_s;
+  timing["total_s"] = since(started);  // the process until summary.json, start-up included
+  summary["timing"] = timing;
   try {
     // Strings from outside (a model path, a --set text) may hold bytes that are not UTF-8: written
     // with U+FFFD in their place, so that summary.json is always valid JSON.

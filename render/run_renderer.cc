@@ -1,6 +1,7 @@
 #include "render/run_renderer.h"
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +18,9 @@ namespace robosim::render {
 namespace fs = std::filesystem;
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -137,6 +141,8 @@ long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
   const auto t = run.series("t");
   Mp4Writer video(path, o.width, o.height, o.fps);
   std::vector<unsigned char> rgb;
+  RenderTiming ignored;
+  RenderTiming& timing = o.timing ? *o.timing : ignored;
   // Each trial at its own pace: frame k of a trial shows the last row at or before k / fps.
   for (int trial = 0; trial < run.trials(); ++trial) {
     const auto [b, e] = run.rowsOf(trial);
@@ -148,13 +154,20 @@ long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
       if (o.stop && o.stop()) break;
       const double tk = static_cast<double>(k) / fps_sim;
       while (row + 1 < e && t[row + 1] <= tk + 1e-9) ++row;
+      const auto t0 = Clock::now();
       frames.draw(row, rgb);
+      const auto t1 = Clock::now();
       video.addFrame(rgb);
+      timing.video_draw_s += seconds(t0, t1);
+      timing.video_encode_wait_s += seconds(t1, Clock::now());
       ++written;
     }
     if (o.stop && o.stop()) break;
   }
+  const auto t0 = Clock::now();
   video.finalize();
+  timing.video_encode_wait_s += seconds(t0, Clock::now());
+  timing.video_frames = written;
   return written;
 }
 
@@ -217,8 +230,12 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
       errors += (errors.empty() ? "" : "; ") + std::string(e.what());
     }
   };
+  RenderTiming ignored;
+  RenderTiming& timing = o.timing ? *o.timing : ignored;
   if (o.png || o.mp4) {
+    auto t0 = Clock::now();
     Frames frames(run, v, caption, o.width, o.height);
+    timing.setup_s = seconds(t0, Clock::now());
     if (o.mp4) {
       attempt([&] {
         const fs::path mp4 = d / "rollout.mp4";
@@ -230,15 +247,21 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
       });
     }
     if (o.png && !(o.stop && o.stop())) {
+      t0 = Clock::now();
       attempt([&] {
         std::vector<unsigned char> rgb;
         frames.draw(run.log().rows() - 1, rgb);
         writePng((d / "final.png").string(), rgb, o.width, o.height);
         written.push_back("final.png");
       });
+      timing.final_png_s = seconds(t0, Clock::now());
     }
   }
-  if (o.png && !(o.stop && o.stop())) attempt([&] { writePlots(run, v, d, written); });
+  if (o.png && !(o.stop && o.stop())) {
+    const auto t0 = Clock::now();
+    attempt([&] { writePlots(run, v, d, written); });
+    timing.plots_s = seconds(t0, Clock::now());
+  }
   if (!errors.empty()) throw std::runtime_error(errors);
 }
 

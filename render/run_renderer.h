@@ -11,6 +11,16 @@
 
 namespace robosim::render {
 
+// Where the time of renderRun() went [s of wall clock].
+struct RenderTiming {
+  double setup_s = 0;              // the offscreen context and scene
+  double video_draw_s = 0;         // drawing rollout.mp4's frames (render + read back)
+  double video_encode_wait_s = 0;  // waiting for the encoder thread (a full queue, the final flush)
+  long video_frames = 0;
+  double final_png_s = 0;
+  double plots_s = 0;
+};
+
 struct RunRenderOptions {
   bool png = true;   // final.png and plots/*.png
   bool mp4 = false;  // rollout.mp4
@@ -19,6 +29,7 @@ struct RunRenderOptions {
   // Polled between video frames: true ends the video there (finalized, playable) and skips the
   // pictures still to draw.
   std::function<bool()> stop;
+  RenderTiming* timing = nullptr;  // filled when set
 };
 
 // Writes into dir; appends each file written (relative to dir) to `written`. Throws

@@ -45,6 +45,7 @@ class RpMinTime final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE}});
+    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane");
     const ParamSet& p = s.params;
     Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), V_ = p.vector("Vmax"), A_ = p.vector("Amax");
     if (V_.size() != 2 || A_.size() != 2) throw ParamError("Vmax and Amax need one bound per joint (2 entries each)");

@@ -1,5 +1,6 @@
 #include "scenarios/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -67,6 +68,32 @@ void Setup::requireJoints(const std::vector<JointRequirement>& joints) const {
         throw core::ModelError("the " + which + "'s joint '" + r.name + "' is dof " + std::to_string(m->jnt_dofadr[j]) +
                                ", the scenario needs it as dof " + std::to_string(k));
       }
+    }
+  };
+  check(plant, "plant");
+  if (controller_model != plant) check(controller_model, "controller model");
+}
+
+void Setup::requirePlane(const Eigen::Vector3d& normal, const std::string& plane_name) const {
+  const Eigen::Vector3d n = normal.normalized();
+  auto check = [&](const mjModel* m, const std::string& which) {
+    mjData* d = mj_makeData(m);
+    const core::DataPtr guard(d);
+    mj_kinematics(m, d);  // at qpos0: the joint axes in the world (xaxis)
+    for (int j = 0; j < m->njnt; ++j) {
+      const int type = m->jnt_type[j];
+      if (type != mjJNT_HINGE && type != mjJNT_SLIDE) continue;
+      Eigen::Vector3d a(d->xaxis[3 * j], d->xaxis[3 * j + 1], d->xaxis[3 * j + 2]);
+      const bool ok = type == mjJNT_HINGE ? a.dot(n) > 1 - 1e-9 : std::abs(a.dot(n)) < 1e-9;
+      if (ok) continue;
+      a = a.unaryExpr([](double x) { return std::abs(x) < 1e-12 ? 0.0 : x; });  // no -2.2e-16 in the message
+      char msg[400];
+      std::snprintf(msg, sizeof(msg),
+                    "the %s's joint '%s' (%s) has the world axis (%.4g, %.4g, %.4g); the scenario's robot moves in %s, "
+                    "so a hinge must turn about (%.4g, %.4g, %.4g) and a slide move within that plane",
+                    which.c_str(), jointColumn(m, j).c_str(), type == mjJNT_HINGE ? "hinge" : "slide", a[0], a[1], a[2],
+                    plane_name.c_str(), n[0], n[1], n[2]);
+      throw core::ModelError(msg);
     }
   };
   check(plant, "plant");
@@ -182,12 +209,12 @@ void Runner::prepare() {
   }
   // The cost limit: the log keeps every step in memory (tens of bytes a column).
   const double total_steps = plan_.trials * std::round(duration_s_ / s.dt_s);
-  if (refine_level_ == 0 && total_steps > kMaxSteps) {
-    char msg[256];
+  if (refine_level_ == 0 && total_steps > kMaxSteps && !cost_.force) {
+    char msg[320];
     std::snprintf(msg, sizeof(msg),
                   "the run would take %.4g steps (trials x duration / dt), above the limit of %.0e: raise --dt or "
-                  "lower --duration",
-                  total_steps, kMaxSteps);
+                  "lower --duration, or pass --force (every step is held in memory: about %.2g GB)",
+                  total_steps, kMaxSteps, total_steps * 8 * 24 / 1e9);
     throw ParamError(msg);
   }
   if (s.timing == sim::ControlTiming::kSampled && s.control_period_s > duration_s_ * std::ldexp(1.0, -refine_level_)) {
@@ -248,21 +275,40 @@ void Runner::checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, con
   }
 }
 
+double Runner::estimatedLogBytes() const {
+  const long steps = std::lround(duration_s_ / run_->settings_.dt_s);
+  const long every = std::max(1, cost_.log_every);
+  // Per trial: rows 0, N, 2N, ... and the last one.
+  const double per_trial = std::floor(static_cast<double>(steps) / every) + 1 + (steps % every ? 1 : 0);
+  const double rows = controller() ? plan_.trials * per_trial : (plan_.sample_at_rest ? per_trial : 1.0);
+  return rows * (run_->log_.columns().size() + plan_.derived.size()) * kCsvBytesPerCell;
+}
+
 // Refuses a run whose log.csv would exceed kMaxLogBytes, before anything is simulated.
 void Runner::checkLogSize() const {
-  if (refine_level_ != 0) return;
-  const long steps = std::lround(duration_s_ / run_->settings_.dt_s);
-  const double rows = controller() ? plan_.trials * (steps + 1.0) : (plan_.sample_at_rest ? steps + 1.0 : 1.0);
-  const double cells = rows * (run_->log_.columns().size() + plan_.derived.size());
-  const double bytes = cells * kCsvBytesPerCell;
+  if (refine_level_ != 0 || cost_.force) return;
+  const double bytes = estimatedLogBytes();
   if (bytes > kMaxLogBytes) {
-    char msg[320];
+    const double every = std::ceil(bytes * std::max(1, cost_.log_every) / kMaxLogBytes);
+    char msg[400];
     std::snprintf(msg, sizeof(msg),
-                  "log.csv would be about %.3g GB (%.4g rows x %zu columns), above the limit of %.0f GB: raise --dt or "
-                  "lower --duration",
-                  bytes / 1e9, rows, run_->log_.columns().size() + plan_.derived.size(), kMaxLogBytes / 1e9);
+                  "log.csv would be about %.3g GB (%zu columns), above the limit of %.0f GB: write every Nth step with "
+                  "--log-every %.0f (or more), raise --dt, lower --duration, or pass --force",
+                  bytes / 1e9, run_->log_.columns().size() + plan_.derived.size(), kMaxLogBytes / 1e9, every);
     throw ParamError(msg);
   }
+}
+
+std::vector<bool> Runner::csvRows() const {
+  const size_t n = run_->log().rows();
+  const int every = std::max(1, cost_.log_every);
+  std::vector<bool> keep(n, every == 1);
+  if (every == 1) return keep;
+  for (int trial = 0; trial < run_->trials(); ++trial) {
+    const auto [first, end] = run_->rowsOf(trial);
+    for (size_t r = first; r < end; ++r) keep[r] = (r - first) % every == 0 || r + 1 == end;
+  }
+  return keep;
 }
 
 void Runner::buildLog() {
@@ -473,6 +519,7 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   s["trials"] = run.trials();
   s["steps"] = runner.steps();
   s["wall_s"] = runner.wallSeconds();
+  s["log_every"] = runner.costOptions().log_every;  // log.csv keeps every Nth step of a trial
   nlohmann::json f = nlohmann::json::object();
   if (!run.empty()) {
     const Row last = run.last();

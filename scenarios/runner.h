@@ -21,6 +21,12 @@ using ScenarioFactory = std::function<std::unique_ptr<Scenario>()>;
 // first; integrator, timing, control_period (and velocity) last.
 ParamSet makeParamSet(const Scenario& scenario);
 
+// What a run may cost, set from the command line before prepare().
+struct CostOptions {
+  bool force = false;  // run above the step and log-size limits (the estimate is still computed)
+  int log_every = 1;   // log.csv keeps every Nth step of a trial (and each trial's last row)
+};
+
 class Runner {
  public:
   // refine_level: dt and the control period divided by 2^level (the reruns of Run::tolerance).
@@ -31,6 +37,13 @@ class Runner {
   // core::ModelError, core::ConfigError, core::TrajectoryError or std::invalid_argument for bad
   // input (exit code 2).
   void prepare();
+  void setCostOptions(const CostOptions& o) { cost_ = o; }
+  const CostOptions& costOptions() const { return cost_; }
+  // Rows of log.csv: every log_every-th step of each trial and each trial's last row (all rows
+  // stay in memory for the checks and plots).
+  std::vector<bool> csvRows() const;
+  // Estimated size of log.csv [bytes], with log_every applied.
+  double estimatedLogBytes() const;
   // Runs every trial. A simulation failure ends the run and is kept in run().failure(); bad
   // configuration found while running (a command on a passive dof) throws core::ConfigError.
   void simulate();
@@ -78,6 +91,7 @@ class Runner {
   std::function<bool()> stop_;
   std::function<std::string()> stop_reason_;
   bool interrupted_ = false;
+  CostOptions cost_;
   double wall_s_ = 0;
   long steps_ = 0;
 };

@@ -49,6 +49,10 @@ struct Setup {
   double duration_s, dt_s;
   // Throws core::ModelError saying what differs when a model lacks the joints.
   void requireJoints(const std::vector<JointRequirement>& joints) const;
+  // A planar exercise: every hinge of the plant and the controller model turns about `normal`
+  // (world frame, at qpos0; the sign too, since the angles' sense depends on it) and every slide
+  // moves within the plane. Throws core::ModelError naming the joint and its axis otherwise.
+  void requirePlane(const Eigen::Vector3d& normal, const std::string& plane_name) const;
 };
 
 // A column computed from the completed log (a closed form at every logged time, a Lyapunov

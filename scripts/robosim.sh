@@ -20,13 +20,25 @@ if [ "$mode" = test ]; then
   exit $?
 fi
 
-status=0
-while read -r name; do
-  [ -n "$name" ] || continue
-  echo "== $name"
-  if ! "build/scenarios/$name" --out "out/$name" --render all --check; then
-    echo "!! $name: failed (see out/$name/summary.json)" >&2
-    status=1
+# The scenarios run side by side, one per core (ROBOSIM_JOBS overrides): each is single-threaded while
+# it simulates, so two overlap one's simulation with the other's rendering. Each one's console output is
+# printed whole when it ends.
+run_scenario() {
+  local name="$1" log
+  log="$(mktemp)"
+  if "build/scenarios/$name" --out "out/$name" --render all --check >"$log" 2>&1; then
+    { echo "== $name"; cat "$log"; }
+    rm -f "$log"
+  else
+    { echo "== $name"; cat "$log"; echo "!! $name: failed (see out/$name/summary.json)"; } >&2
+    rm -f "$log"
+    return 1
   fi
-done < build/scenarios/scenarios.txt
+}
+export -f run_scenario
+
+start=$SECONDS
+status=0
+grep -v '^$' build/scenarios/scenarios.txt | xargs -P "${ROBOSIM_JOBS:-$(nproc)}" -I{} bash -c 'run_scenario "$1"' _ {} || status=1
+echo "ran $(grep -c . build/scenarios/scenarios.txt) scenarios in $((SECONDS - start)) s"
 exit $status

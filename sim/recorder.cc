@@ -1,6 +1,8 @@
 #include "sim/recorder.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -55,13 +57,16 @@ std::vector<double> Recorder::series(const std::string& name) const {
   return out;
 }
 
-void Recorder::writeCsv(const std::string& path) const {
+void Recorder::writeCsv(const std::string& path, const std::vector<bool>& keep) const {
+  if (!keep.empty() && keep.size() != rows()) throw std::invalid_argument("writeCsv: keep has the wrong size");
+  errno = 0;
   std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   for (size_t i = 0; i < columns_.size(); ++i) f << (i ? "," : "") << columns_[i];
   f << "\n";
   char buf[32];
-  for (size_t r = 0; r < rows(); ++r) {
+  for (size_t r = 0; r < rows() && f; ++r) {
+    if (!keep.empty() && !keep[r]) continue;
     for (size_t c = 0; c < columns_.size(); ++c) {
       const double v = at(r, c);
       if (std::isnan(v)) std::snprintf(buf, sizeof(buf), "nan");  // not "-nan"
@@ -71,7 +76,7 @@ void Recorder::writeCsv(const std::string& path) const {
     f << "\n";
   }
   f.flush();
-  if (!f) throw std::runtime_error("error while writing " + path);
+  if (!f) throw std::runtime_error("error while writing " + path + ": " + std::strerror(errno ? errno : EIO));
 }
 
 }  // namespace robosim::sim

@@ -25,8 +25,9 @@ class Recorder {
   double at(size_t row, size_t col) const { return data_[row * columns_.size() + col]; }
   std::vector<double> series(const std::string& name) const;
 
-  // CSV with a header row; full double round-trip precision.
-  void writeCsv(const std::string& path) const;
+  // CSV with a header row; full double round-trip precision. `keep` (one per row, empty: all)
+  // selects the rows written. Throws std::runtime_error naming the file and the system's reason.
+  void writeCsv(const std::string& path, const std::vector<bool>& keep = {}) const;
 
  private:
   std::vector<std::string> columns_;

@@ -9,8 +9,22 @@ function(robosim_test name source)
   target_compile_definitions(${name} PRIVATE
     ROBOSIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
     ROBOSIM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(ROBOSIM_TEST_ENVIRONMENT)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                         PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
+
+# The sanitizer build's runtime options, inherited by the scenario binaries the tests start.
+set(ROBOSIM_TEST_ENVIRONMENT "")
+if(ROBOSIM_SANITIZE)
+  set(ROBOSIM_TEST_ENVIRONMENT
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0"
+      "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
+endif()
 
 add_library(robosim_test_alloc STATIC support/alloc_counter.cc)
 target_include_directories(robosim_test_alloc PRIVATE ${CMAKE_SOURCE_DIR})

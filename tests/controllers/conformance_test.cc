@@ -1,7 +1,9 @@
 // Every registered controller, on the model of its own scenario: loads by name, declares
 // consistent sizes, produces finite commands only on actuated dofs, is deterministic, and its
 // closed-loop step (compute included) allocates nothing.
+#include <cstdlib>
 #include <set>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,15 @@ TEST_P(Conformance, TheClosedLoopStepAllocatesNothing) {
     for (int k = 0; k < 200; ++k) s.sim->step();
     EXPECT_EQ(counter.count(), 0) << "compute() or the step allocated";
   }
+}
+
+// The counter itself must see allocations (by malloc, new and C code), or the test above could not fail.
+TEST(AllocationCounter, CountsAllocationsOfEveryKind) {
+  test::AllocationCounter counter;
+  void* volatile p = std::malloc(24);
+  std::free(p);
+  delete new std::vector<double>(100);
+  EXPECT_GE(counter.count(), 3);
 }
 
 TEST_P(Conformance, RefusesAnotherControllersParameters) {

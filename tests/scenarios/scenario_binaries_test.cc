@@ -4,6 +4,7 @@
 //
 // Golden files: tests/golden/<scenario>.json (final t, q, qd of the default run). Regenerate
 // after an intended change with  ROBOSIM_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -249,7 +250,46 @@ TEST(Scenarios, ALogAboveTheSizeLimitIsRefusedBeforeRunning) {
   const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --dt 1e-6 --duration 8 --out " + dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("log.csv would be about"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--log-every 2 (or more)"), std::string::npos) << "says how to proceed: " << r.output;
   EXPECT_FALSE(fs::exists(dir)) << "nothing written";
+}
+
+TEST(Scenarios, EachCostLimitHasItsWayThrough) {
+  // Past the limit's check the run meets the next one, an output folder that cannot be made: that
+  // message instead of the limit's proves the way through, without paying for the run.
+  const fs::path base = freshDir("cost_ways");
+  fs::create_directories(base);
+  std::ofstream(base / "file") << "x";
+  const std::string out = " --quiet --out " + (base / "file" / "sub").string();
+  struct Way {
+    std::string limit, through, refused;
+  };
+  for (const Way& w : {Way{"--render none --dt 1e-6 --duration 8", "--log-every 100", "log.csv would be about"},
+                       Way{"--render none --dt 1e-6 --duration 8", "--force", "log.csv would be about"},
+                       Way{"--render none --duration 20000", "--force", "above the limit of 1e+07"},
+                       Way{"--render mp4 --duration 600 --fps 240", "--max-frames 200000", "frames"}}) {
+    const test::Result refused = runBinary("rp_task_frame_fl", w.limit + out);
+    EXPECT_EQ(refused.code, 2) << refused.output;
+    EXPECT_NE(refused.output.find(w.refused), std::string::npos) << refused.output;
+    EXPECT_NE(refused.output.find(w.through.substr(0, w.through.find(' '))), std::string::npos)
+        << "the message names " << w.through << ": " << refused.output;
+    const test::Result through = runBinary("rp_task_frame_fl", w.limit + " " + w.through + out);
+    EXPECT_EQ(through.code, 2) << through.output;
+    EXPECT_NE(through.output.find("cannot create output folder"), std::string::npos) << w.through << ": " << through.output;
+  }
+}
+
+TEST(Scenarios, LogEveryKeepsEveryNthStepAndEachTrialsLastRow) {
+  const std::string dir = freshDir("log_every");
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --check --log-every 7 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = test::readCsvColumns(dir + "/log.csv", {"t"})[0];
+  ASSERT_EQ(t.size(), 3000u / 7 + 2) << "rows 0, 7, ..., 2996 and the last, 3000";
+  EXPECT_NEAR(t[1], 0.007, 1e-12);
+  EXPECT_NEAR(t.back(), 3.0, 1e-12);
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["log_every"], 7);
+  EXPECT_EQ(s["steps"], 3000) << "the checks used every step";
 }
 
 // Starts a scenario through the shell, returns its stream (its output, then "rc=N").
@@ -344,6 +384,95 @@ TEST(Scenarios, UnwritableOutIsExitTwo) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("cannot create output folder"), std::string::npos) << r.output;
 }
+
+TEST(Scenarios, AFailedWriteProbeLeavesNoFoldersBehind) {
+  // A file-size limit of 0 blocks: the folders can be made, the probe's one byte cannot be written.
+  const fs::path base = freshDir("probe_fails");
+  fs::create_directories(base);
+  const fs::path out = base / "new" / "deeper";
+  const test::Result r =
+      test::runCommand("ulimit -f 0 && " + test::scenarioBinary("mass_pulley_pid") + " --quiet --render none --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("is not writable: File too large"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(base / "new")) << "the folders the refused run created are removed";
+  EXPECT_TRUE(fs::exists(base)) << "a folder that existed before stays";
+}
+
+TEST(Scenarios, AFileSizeLimitIsAnOutputErrorWithItsReasonNotACrash) {
+  // 64 blocks of 512 bytes: the probe is written, log.csv (300 kB) is not.
+  const std::string dir = freshDir("file_size_limit");
+  const test::Result r =
+      test::runCommand("ulimit -f 64 && " + test::scenarioBinary("rp_task_frame_fl") + " --quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("log.csv"), std::string::npos) << r.output;
+  EXPECT_EQ(readSummary(dir)["status"], "output_failed");
+}
+
+TEST(Scenarios, DivergenceNeverRewritesHistory) {
+  // The reproduction: an absurd initial speed. The log only moves forward in time, its last
+  // row is the last finite state, and summary.json's final is that row.
+  const std::string dir = freshDir("diverges");
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render png --set qd0=1e150,1e150 --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "simulation_failed");
+  const auto cols = test::readCsvColumns(dir + "/log.csv", {"t", "q1", "q2", "q1_dot", "q2_dot"});
+  ASSERT_FALSE(cols[0].empty());
+  for (size_t k = 1; k < cols[0].size(); ++k) EXPECT_GT(cols[0][k], cols[0][k - 1]) << "row " << k;
+  for (const auto& c : cols) EXPECT_TRUE(std::isfinite(c.back()));
+  EXPECT_EQ(s["final"]["t"].get<double>(), cols[0].back());
+  EXPECT_EQ(s["final"]["qd"][0].get<double>(), cols[3].back());
+  EXPECT_TRUE(fs::exists(dir + "/final.png"));
+}
+
+// A copy of a model file with one text replaced, under the test temp dir.
+std::string editedModel(const std::string& model, const std::string& what, const std::string& with, const std::string& as) {
+  std::ifstream in(model);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find(what);
+  EXPECT_NE(at, std::string::npos) << what << " not in " << model;
+  if (at != std::string::npos) text.replace(at, what.size(), with);
+  const std::string path = ::testing::TempDir() + "/robosim_" + as;
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct WrongPlane {
+  const char* scenario;
+  const char* model;  // a model file, or "rp_reversed" / "elastic_horizontal" (edited copies)
+  const char* key = "model";
+};
+void PrintTo(const WrongPlane& w, std::ostream* os) { *os << w.scenario << " --set " << w.key << "=" << w.model; }
+class WrongPlanes : public ::testing::TestWithParam<WrongPlane> {};
+
+TEST_P(WrongPlanes, ARobotInAnotherPlaneIsBadInputNamingTheJointAndAxis) {
+  const WrongPlane& w = GetParam();
+  std::string model = w.model;
+  const std::string vertical_quat = " quat=\"0.7071067811865476 0.7071067811865476 0 0\"";
+  if (model == "rp_reversed") {
+    model = editedModel("models/rp_planar.xml", "axis=\"0 0 1\"", "axis=\"0 0 -1\"", "rp_reversed.xml");
+  } else if (model == "elastic_horizontal") {
+    model = editedModel("models/elastic_joint_2r.xml", vertical_quat, "", "elastic_horizontal.xml");
+  }
+  const std::string dir = freshDir(std::string("plane_") + w.scenario + "_" + w.key);
+  const test::Result r = runBinary(w.scenario, std::string("--quiet --set ") + w.key + "=" + model + " --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  const std::string which = std::string(w.key) == "model" ? "the plant's joint 'q1' (hinge) has the world axis"
+                                                          : "the controller model's joint 'q1' (hinge) has the world axis";
+  EXPECT_NE(r.output.find(which), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("plane"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Planar, WrongPlanes,
+    ::testing::Values(WrongPlane{"rp_task_frame_fl", "rp_reversed"}, WrongPlane{"rp_task_frame_fl", "rp_reversed", "controller_model"},
+                      WrongPlane{"rp_min_time", "rp_reversed"}, WrongPlane{"planar2r_circle", "models/planar2r_vertical.xml"},
+                      WrongPlane{"planar3r_joint_range", "models/planar3r_vertical.xml"},
+                      WrongPlane{"planar3r_task_frame", "models/planar3r_vertical.urdf"},
+                      WrongPlane{"energy_decay", "models/planar3r.xml"}, WrongPlane{"task_priority_energy", "models/planar3r.urdf"},
+                      WrongPlane{"elastic_joint_energy", "elastic_horizontal"}),
+    [](const auto& info) { return std::string(info.param.scenario) + "_" + info.param.key; });
 
 }  // namespace
 }  // namespace robosim

@@ -3,13 +3,6 @@
 #include <atomic>
 #include <cstddef>
 
-// glibc's real allocators; defining malloc & co. in the executable interposes them for
-// every library of the process.
-extern "C" void* __libc_malloc(size_t);
-extern "C" void* __libc_calloc(size_t, size_t);
-extern "C" void* __libc_realloc(void*, size_t);
-extern "C" void* __libc_memalign(size_t, size_t);
-
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_count{0};
@@ -17,6 +10,24 @@ inline void note() {
   if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
 }
 }  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer the allocator is the sanitizer's own and must not be interposed (the
+// replacement below crashes it at start): it reports every allocation to a hook instead.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void onMalloc(const volatile void*, size_t) { note(); }
+void onFree(const volatile void*) {}
+[[maybe_unused]] const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree);
+}  // namespace
+#else
+// glibc's real allocators; defining malloc & co. in the executable interposes them for
+// every library of the process.
+extern "C" void* __libc_malloc(size_t);
+extern "C" void* __libc_calloc(size_t, size_t);
+extern "C" void* __libc_realloc(void*, size_t);
+extern "C" void* __libc_memalign(size_t, size_t);
 
 extern "C" void* malloc(size_t n) {
   note();
@@ -39,6 +50,7 @@ extern "C" void* aligned_alloc(size_t align, size_t n) {
   note();
   return __libc_memalign(align, n);
 }
+#endif
 
 namespace robosim::test {
 AllocationCounter::AllocationCounter() {

@@ -22,8 +22,9 @@ struct Result {
 
 inline std::string scenarioBinary(const std::string& name) { return std::string(ROBOSIM_BINARY_DIR) + "/scenarios/" + name; }
 
-inline Result runBinary(const std::string& name, const std::string& args) {
-  const std::string cmd = scenarioBinary(name) + " " + args + " 2>&1";
+// Runs a shell command line (sh -c), stdout and stderr together.
+inline Result runCommand(const std::string& command) {
+  const std::string cmd = "{ " + command + " ; } 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -31,6 +32,10 @@ inline Result runBinary(const std::string& name, const std::string& args) {
   while ((n = fread(buf, 1, sizeof(buf), p)) > 0) out.append(buf, n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+inline Result runBinary(const std::string& name, const std::string& args) {
+  return runCommand(scenarioBinary(name) + " " + args);
 }
 
 // An empty (nonexistent) folder under the test temp dir.
