@@ -108,9 +108,9 @@ void Report::compare(const Run& run, std::string name, const Eigen::VectorXd& ex
 
 void Report::compareIdealVelocity(const Run& run, std::string name, const Eigen::VectorXd& expected,
                                   const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol,
-                                  const std::string& source) {
+                                  const std::string& source, double scale) {
   if (run.settings().velocity == sim::VelocityRealization::kIdeal) {
-    compare(run, std::move(name), expected, quantity, exact_tol, source);
+    compare(run, std::move(name), expected, quantity, exact_tol, source, scale);
     return;
   }
   char dev[64];

@@ -71,7 +71,7 @@ class Report {
   // closed form), with the measured deviation in the reason.
   void compareIdealVelocity(const Run& run, std::string name, const Eigen::VectorXd& expected,
                             const std::function<Eigen::VectorXd(const Run&)>& quantity, double exact_tol,
-                            const std::string& source);
+                            const std::string& source, double scale = 0);
   // This run cannot evaluate the check (too short, no matched start) though the defaults do:
   // listed as skipped, and --check fails.
   void skip(std::string name, std::string reason) { checks_.push_back(Check::skipped(std::move(name), std::move(reason), true)); }

@@ -134,7 +134,8 @@ class MassPulleyPid final : public Scenario {
     };
     r.value("theta_max_dev", deviation(run)[0]);
     r.compare(run, "theta_max_dev", VectorXd::Zero(1), deviation, cable.tol + 1e-12,
-              "max over the run of |theta - closed-form theta(t)| (matrix exponential of the linear loop); " + cable.how);
+              "max over the run of |theta - closed-form theta(t)| (matrix exponential of the linear loop); " + cable.how,
+              std::abs(theta_d_ - x0_[0]));  // the step the loop makes
     const VectorXd x_cf = closedForm(t_end);  // (theta, theta', z)
     const double F_cf = KP_ * (theta_d_ - x_cf[0]) - KD_ * x_cf[1] + KI_ * x_cf[2];
     const auto final_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_theta"]); };

@@ -166,7 +166,8 @@ class NaoLeftArm final : public Scenario {
     r.compareIdealVelocity(run, "limits_respected", VectorXd::Zero(1),
                            [margin](const Run& x) { return VectorXd::Constant(1, std::max(0.0, -margin(x))); }, 1e-12,
                            "every joint inside its datasheet range over the run (a straight joint-space path between "
-                           "poses inside the box): the excess beyond a limit, 0");
+                           "poses inside the box): the excess beyond a limit, 0",
+                           (target_ - q0_).lpNorm<Eigen::Infinity>());  // the motion's largest joint travel
     pose(target_);
     const Vector3d hand_end = handPos();
     r.value("hand_final", run.last().get({"hand_base_x", "hand_base_y", "hand_base_z"}));

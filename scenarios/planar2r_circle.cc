@@ -140,13 +140,14 @@ class Planar2rCircle final : public Scenario {
     }
     r.compareIdealVelocity(run, "task_error_history", VectorXd::Zero(1), [this](const Run& x) {
       return VectorXd::Constant(1, maxTaskErrorDeviation(x, 2, task_, [this](double t) { return expected(t, 2); }));
-    }, 1e-9, "max over trial 3 of |R^T (p_d - p) - diag(exp(-t/tau_x), exp(-t/tau_y)) e_R(0)| per axis");
+    }, 1e-9, "max over trial 3 of |R^T (p_d - p) - diag(exp(-t/tau_x), exp(-t/tau_y)) e_R(0)| per axis",
+       e0_.norm());  // the error it starts from
     const auto matched = [this](const Run& x) {
       return VectorXd::Constant(1, std::max(maxTrackingError(x, 0, task_), maxTrackingError(x, 1, task_)));
     };
     r.value("max_err_matched", matched(run)[0]);
     r.compareIdealVelocity(run, "max_err_matched", VectorXd::Zero(1), matched, 1e-9,
-                           "e(0) = 0 from either matched start, so e(t) = 0 for all t (both elbows)");
+                           "e(0) = 0 from either matched start, so e(t) = 0 for all t (both elbows)", R_);
   }
 
   Visuals visuals(const Run& run) const override {

@@ -106,7 +106,7 @@ class Planar3rJointRange final : public Scenario {
       double dev = 0;
       for (size_t k = 0; k < t.size(); ++k) dev = std::max(dev, std::abs(q[k] - q1(t[k])));
       return VectorXd::Constant(1, dev);
-    }, 1e-9, "max over the run of |q1 - q1(0) exp(-t alpha / (12 Delta^2))|");
+    }, 1e-9, "max over the run of |q1 - q1(0) exp(-t alpha / (12 Delta^2))|", std::abs(q1(0)));
     r.compareIdealVelocity(run, "H_final", VectorXd::Constant(1, H_cf), [](const Run& x) { return VectorXd::Constant(1, x.last()["H"]); },
               1e-9, "H = |q|^2 / (24 Delta^2) at the closed-form final state (the controller's logged H)");
     r.compareIdealVelocity(run, "gradH_final", grad_cf, [this](const Run& x) {

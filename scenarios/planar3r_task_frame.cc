@@ -135,13 +135,14 @@ class Planar3rTaskFrame final : public Scenario {
       return VectorXd::Constant(1, std::max(maxTaskErrorDeviation(x, 1, task_, [this](double t) { return expected(t, 1); }),
                                             maxTaskErrorDeviation(x, 2, task_, [this](double t) { return expected(t, 2); })));
     }, 1e-9, "max over trials 2 and 3 of |R^T (p_d - p) - diag(exp(-k_t t), exp(-k_n t)) e_R(0)| per axis (p: the "
-             "plant's site, p_d: the quintic path)");
+             "plant's site, p_d: the quintic path)",
+       std::max(e0_.norm(), e0_mixed_.norm()));  // the errors they start from
 
     r.value("q0_matched", q_matched_);
     const auto matched = [this](const Run& x) { return VectorXd::Constant(1, maxTrackingError(x, 0, task_)); };
     r.value("max_err_matched", matched(run)[0]);
     r.compareIdealVelocity(run, "max_err_matched", VectorXd::Zero(1), matched, 1e-9,
-              "e(0) = 0 at the matched start (Newton on the hand-written f), so e(t) = 0 for all t");
+              "e(0) = 0 at the matched start (Newton on the hand-written f), so e(t) = 0 for all t", (Pf_ - Pi_).norm());
   }
 
   Visuals visuals(const Run& run) const override {

@@ -176,7 +176,8 @@ class RpMinTime final : public Scenario {
     else r.compareIdealVelocity(run, "limits_respected", Vector2d::Zero(), [peaks, V, A](const Run& x) {
       const Vector2d v = peaks(x, "q1_dot", "q2_dot"), a = peaks(x, "q1_ddot", "q2_ddot");
       return VectorXd(Vector2d(std::max(0.0, (v - V).maxCoeff()), std::max(0.0, (a - A).maxCoeff() - 1e-9)));
-    }, 1e-9, "max(|q'| - V_max, |q''| - A_max) clipped at 0 over the run: the bounds are never exceeded");
+    }, 1e-9, "max(|q'| - V_max, |q''| - A_max) clipped at 0 over the run: the bounds are never exceeded",
+       std::min(V.minCoeff(), A.minCoeff()));  // the tightest bound
     // The midpoint: every rest-to-rest profile is symmetric about (T/2, dq/2), so q(T/2) = (q_i + q_f)/2.
     const Vector2d q_m = (qi_ + qf_) / 2, p_m = rp::position(q_m);
     if (offset) {
@@ -205,7 +206,8 @@ class RpMinTime final : public Scenario {
                              },
                              1e-9,
                              "p(t) - f(q(t)) at the logged row nearest T/2, f(q) = q2 (cos q1, sin q1) and q(t) from "
-                             "the phase formulas by hand; at T/2 itself q = (q_i + q_f)/2, off the segment");
+                             "the phase formulas by hand; at T/2 itself q = (q_i + q_f)/2, off the segment",
+                             (Pf_ - Pi_).norm());
       r.compareIdealVelocity(run, "line_residual_mid", VectorXd::Constant(1, 0.0),
                              [this, at_mid, expectedAt](const Run& x) {
                                const Row row = *at_mid(x);
@@ -213,7 +215,8 @@ class RpMinTime final : public Scenario {
                              },
                              1e-9,
                              "(Pf - Pi) x (p - Pi) of the plant's tip vs the same of f(q(t)) (2 px - 5 py + 7 for the "
-                             "seed's data; nonzero: the path is not the segment; value: at f((q_i + q_f)/2))");
+                             "seed's data; nonzero: the path is not the segment; value: at f((q_i + q_f)/2))",
+                             (Pf_ - Pi_).squaredNorm());  // the residual's unit: m^2
     }
     const auto lines = run.series("line_dev");
     r.value("max_line_deviation", *std::max_element(lines.begin(), lines.end()));

@@ -131,7 +131,8 @@ class RpTaskFrameFL final : public Scenario {
     };
     r.value("e_task_max_dev", deviation(run)[0]);
     r.compare(run, "e_task_max_dev", VectorXd::Zero(1), deviation, 1e-8,
-              "max over the run of |R^T (p_d - p) - closed form of eq. (6)| (" + regimes + ")");
+              "max over the run of |R^T (p_d - p) - closed form of eq. (6)| (" + regimes + ")",
+              std::hypot(run.first()["e_t"], run.first()["e_n"]));  // the error it starts from
 
     if (!bcb_) {
       r.value("A", nullptr);

@@ -200,7 +200,8 @@ class Spatial4rKinematics final : public Scenario {
     };
     r.value("vb_line_deviation", line_dev(run)[0]);
     r.compareIdealVelocity(run, "vb_line_deviation", VectorXd::Zero(1), line_dev, 1e-9,
-                           "|p4(t) - p4(0) - v_b t| while the line is regular: J_L J_L# = I keeps v = v_b exactly");
+                           "|p4(t) - p4(0) - v_b t| while the line is regular: J_L J_L# = I keeps v = v_b exactly",
+                           v_b_.norm() * t_vb_);  // the distance travelled
     // Phase 2: after the blend only P z moves the robot: O4 stays, joint 4 turns.
     const double t2 = t_vb_ + blend_s_;
     const auto still = [t2](const Run& x) {
@@ -221,7 +222,8 @@ class Spatial4rKinematics final : public Scenario {
     r.value("nullspace_q4_travel", tr[0]);
     r.value("nullspace_ee_drift", still(run)[0]);
     r.compareIdealVelocity(run, "nullspace_ee_drift", VectorXd::Zero(1), still, 1e-9,
-                           "max |p4(t) - p4(t_vb + blend)| after the blend: P z = rho e4 and J_L e4 = 0 (O4 on axis z3)");
+                           "max |p4(t) - p4(t_vb + blend)| after the blend: P z = rho e4 and J_L e4 = 0 (O4 on axis z3)",
+                           v_b_.norm() * t_vb_);
     r.compareIdealVelocity(run, "nullspace_q4_travel", VectorXd::Constant(1, rho_ * tr[1]),
                            [travel](const Run& x) { return VectorXd::Constant(1, travel(x)[0]); }, 1e-9,
                            "rho (t_end - t_vb - blend): joint 4 turns at rho in the null space");
