@@ -32,7 +32,8 @@ target_compile_options(robosim_warnings INTERFACE -Wall -Wextra -Wno-missing-fie
 # Model files are found relative to the working directory first, then to the source tree.
 add_compile_definitions(ROBOSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# The build enforces the layering core -> sim, controllers -> scenarios -> render -> app: there is
+# The build enforces the layering core -> sim, controllers -> scenarios -> render -> app (report
+# stands apart: it reads the runs' files and links none of them): there is
 # no project-wide include path; each layer's headers are reachable only through an include root
 # of its own (build/include_roots/<layer>/<folder> -> the source folder), which a target gets by
 # linking that layer. Including a layer one does not build on fails to compile.
@@ -53,6 +54,8 @@ add_subdirectory(controllers)
 add_subdirectory(scenarios)
 add_subdirectory(render)
 add_subdirectory(app)
+# The report reads run folders only; it comes after app for the catalog's order of scenarios.
+add_subdirectory(report)
 add_subdirectory(tools)
 add_subdirectory(bench)
 

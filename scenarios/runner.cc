@@ -465,6 +465,7 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   nlohmann::json s;
   s["scenario"] = runner.info().name;
   s["seed"] = runner.info().seed;
+  s["robot"] = runner.info().robot;
   s["model"] = run.modelPath();
   s["controller"] = runner.controllerName();
   s["params"] = run.params().toJson();

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian packages robosim builds against. Idempotent; runs as root
+# Installs the Debian packages robosim builds against, and the browser test's npm packages
+# (tests/report/browser, exactly as its package-lock.json pins them). Idempotent; runs as root
 # without prompts (uses sudo when not root).
 set -euo pipefail
+cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config
@@ -10,21 +12,34 @@ packages=(
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libgtest-dev
   libplplot-dev plplot-driver-cairo
   ffmpeg
+  libkainjow-mustache-dev chromium
 )
 
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# node and npm run the browser test; a node from elsewhere (NodeSource bundles npm) is fine too.
+command -v node >/dev/null 2>&1 || missing+=(nodejs)
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
+else
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -qq
+  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-echo "install-deps: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# puppeteer-core drives the system's /usr/bin/chromium: it must never download a browser.
+browser_test=tests/report/browser
+if [ ! -f "$browser_test/node_modules/.package-lock.json" ] ||
+   [ "$browser_test/package-lock.json" -nt "$browser_test/node_modules/.package-lock.json" ]; then
+  echo "install-deps: npm ci in $browser_test"
+  # Only the browser test needs it: a failure (no registry reachable) is said, not fatal.
+  (cd "$browser_test" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error) ||
+    echo "install-deps: npm ci failed in $browser_test; the browser test (ctest -L browser) fails until it succeeds" >&2
+fi

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The two entry points of the README.
-#   scripts/robosim.sh run   install deps, build, run every scenario with renders into out/
+#   scripts/robosim.sh run   install deps, build, run every scenario with renders into out/,
+#                            then write out/index.html (build/tools/report)
 #   scripts/robosim.sh test  install deps, build, run the test suite (ctest)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -29,4 +30,9 @@ while read -r name; do
     status=1
   fi
 done < build/scenarios/scenarios.txt
+# The page of every run, from their summary.json files: out/index.html.
+if ! build/tools/report out; then
+  echo "!! report: out/index.html not written" >&2
+  status=1
+fi
 exit $status

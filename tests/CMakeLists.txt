@@ -67,3 +67,4 @@ foreach(t scenario_binaries_test rp_task_frame_fl_test mass_pulley_pid_test mass
 endforeach()
 
 robosim_test(render_test render/render_test.cc robosim_render robosim_sim PkgConfig::FFMPEG)
+add_subdirectory(report)

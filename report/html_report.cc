@@ -1,0 +1,37 @@
+#include "report/html_report.h"
+
+#include <stdexcept>
+
+#include <kainjow/mustache.hpp>
+
+#include "report/atomic_file.h"
+#include "report/embedded_files.h"
+#include "report/mustache_data.h"
+#include "report/page_data.h"
+#include "report/run_folder.h"
+
+namespace robosim::report {
+
+std::string renderPage(const nlohmann::json& page_data) {
+  kainjow::mustache::mustache tmpl(embedded::kReportTemplate);
+  if (!tmpl.is_valid()) throw std::runtime_error("report/templates/report.mustache: " + tmpl.error_message());
+  nlohmann::json data = page_data;
+  data["css"] = embedded::kReportCss;  // inlined: the page is one self-contained file
+  return tmpl.render(toMustache(data));
+}
+
+void writeScenarioReport(const std::filesystem::path& run_dir) { writeScenarioReport(run_dir, embeddedSeedAnswers()); }
+
+void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers) {
+  const RunFolder run = readRunFolder(run_dir);
+  writeFileAtomically(run.dir / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
+}
+
+void writeIndex(const std::filesystem::path& out_root) { writeIndex(out_root, embeddedSeedAnswers()); }
+
+void writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers) {
+  const auto runs = readOutFolder(out_root);
+  writeFileAtomically(out_root / "index.html", renderPage(pageData(runs, answers, out_root, false)));
+}
+
+}  // namespace robosim::report

@@ -1,0 +1,29 @@
+// The HTML pages of runs: one run's DIR/report.html and out/index.html of every run beside it.
+// Static and offline: one file each (style inlined, no script or font from elsewhere), opening
+// from file://; images, plots and the video are linked relative to the page.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "report/seed_answers.h"
+
+namespace robosim::report {
+
+// The page for pageData()'s data, through the embedded report/templates/report.mustache.
+// Throws std::runtime_error if the template does not parse.
+std::string renderPage(const nlohmann::json& page_data);
+
+// RUN_DIR/report.html from RUN_DIR/summary.json and the files beside it.
+// Throws std::runtime_error naming the file and the reason.
+void writeScenarioReport(const std::filesystem::path& run_dir);
+void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers);
+
+// OUT_ROOT/index.html from every OUT_ROOT/*/summary.json. Throws std::runtime_error naming the
+// file and the reason (OUT_ROOT without any run included).
+void writeIndex(const std::filesystem::path& out_root);
+void writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers);
+
+}  // namespace robosim::report

@@ -1,0 +1,339 @@
+#include "report/page_data.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <map>
+
+#include "report/printed_comparison.h"
+#include "report/value_format.h"
+
+namespace robosim::report {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Percent-encodes a relative path for an href (keeps '/' and the unreserved characters).
+std::string urlPath(const std::string& path) {
+  static const char* hex = "0123456789ABCDEF";
+  std::string out;
+  for (const unsigned char c : path) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~' || c == '/') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+std::string anchorOf(const std::string& folder) {
+  std::string a = "run-";
+  for (const char c : folder) a += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return a;
+}
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, s < 100 ? "%.3g s" : "%.0f s", s);
+  return buf;
+}
+
+std::string str(const json& s, const char* key) { return s.contains(key) ? s[key].get<std::string>() : ""; }
+
+// Text with `code` spans (the errata cells are Markdown): [{text, code}].
+json codeSegments(const std::string& text) {
+  json segs = json::array();
+  bool code = false;
+  std::string cur;
+  for (const char c : text) {
+    if (c == '`') {
+      if (!cur.empty()) segs.push_back({{"text", cur}, {"code", code}});
+      cur.clear();
+      code = !code;
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) segs.push_back({{"text", cur}, {"code", code}});
+  return segs;
+}
+
+struct StatusLook {
+  const char* css;
+  const char* label;
+};
+
+StatusLook statusLook(const std::string& status) {
+  static const std::map<std::string, StatusLook> looks = {
+      {"ok", {"ok", "ok"}},
+      {"checks_failed", {"fail", "checks failed"}},
+      {"simulation_failed", {"error", "simulation failed"}},
+      {"output_failed", {"error", "output failed"}},
+      {"interrupted", {"warn", "interrupted"}},
+  };
+  const auto it = looks.find(status);
+  return it == looks.end() ? StatusLook{"warn", "unknown"} : it->second;
+}
+
+json countsOf(const json& s) {
+  int passed = 0, failed = 0, skipped = 0;
+  if (s.contains("counts")) {
+    passed = s["counts"].value("passed", 0);
+    failed = s["counts"].value("failed", 0);
+    skipped = s["counts"].value("skipped", 0);
+  } else if (s.contains("checks")) {
+    for (const auto& c : s["checks"]) {
+      if (c.value("skipped", false) || !c.contains("pass") || c["pass"].is_null()) ++skipped;
+      else if (c["pass"] == true) ++passed;
+      else ++failed;
+    }
+  }
+  return {{"passed", passed}, {"failed", failed}, {"skipped", skipped}};
+}
+
+json valueRow(const std::string& key, const json& v, const ValueAnswer* a) {
+  json row = {{"key", key}, {"lines", formatLines(v)}, {"unit", a ? a->unit : ""}};
+  row["has_printed"] = a && a->printed;
+  row["printed"] = a && a->printed ? a->printed->display : "";
+  row["where"] = a ? a->where : "";
+  row["note"] = a ? a->note : "";
+  row["has_note"] = a && !a->note.empty();
+  row["has_erratum"] = a && a->erratum.has_value();
+  row["erratum"] = a && a->erratum ? *a->erratum : 0;
+  std::string verdict = "none", label, detail;
+  if (a && a->printed) {
+    const Comparison c = comparePrinted(v, *a->printed);
+    detail = c.detail;
+    if (c.agreement == Agreement::kAgree) {
+      verdict = "agree", label = "agrees";
+    } else if (c.agreement == Agreement::kNotComparable) {
+      verdict = "unknown", label = "not compared";
+    } else if (a->erratum) {
+      verdict = "erratum", label = "differs: erratum " + std::to_string(*a->erratum);
+    } else {
+      verdict = "differs", label = "differs, no erratum recorded";
+    }
+  }
+  row["verdict"] = verdict;
+  row["verdict_label"] = label;
+  row["verdict_detail"] = detail;
+  row["is_erratum"] = verdict == "erratum";
+  row["is_verdict_text"] = verdict == "agree" || verdict == "differs" || verdict == "unknown";
+  // An agreeing value may still have an erratum beside it (a misprint nearby): link it too.
+  row["see_erratum"] = verdict != "erratum" && a && a->erratum.has_value();
+  return row;
+}
+
+json checkRow(const json& c) {
+  const bool skipped = c.value("skipped", false) || !c.contains("pass") || c["pass"].is_null();
+  const bool pass = !skipped && c["pass"] == true;
+  const bool required = skipped && c.value("required", false);
+  // A skipped check has no numbers: blank, not "null".
+  auto fmt = [&](const char* k) { return c.contains(k) && !c[k].is_null() ? formatInline(c[k]) : ""; };
+  return {{"name", c["name"].get<std::string>()},
+          {"result", skipped ? "skip" : pass ? "pass" : "fail"},
+          {"result_label", skipped ? (required ? "skipped (required)" : "skipped") : pass ? "pass" : "fail"},
+          {"expected", fmt("expected")},
+          {"actual", fmt("actual")},
+          {"error", fmt("error")},
+          {"tol", fmt("tol")},
+          {"source", str(c, "source")},
+          {"reason", str(c, "reason")},
+          {"has_reason", !str(c, "reason").empty()}};
+}
+
+std::string relativeHref(const fs::path& target, const fs::path& html_dir) {
+  const fs::path rel = target.lexically_relative(html_dir);
+  return rel.empty() ? "file://" + urlPath(target.generic_string()) : urlPath(rel.generic_string());
+}
+
+json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& html_dir, const json& counts) {
+  const json& s = r.summary;
+  const std::string scenario = s["scenario"].get<std::string>();
+  const ScenarioAnswers* sa = answers.findScenario(scenario);
+  std::string prefix = relativeHref(r.dir, html_dir);
+  prefix = prefix == "." ? "" : prefix + "/";
+  json card;
+  card["name"] = r.name;
+  card["anchor"] = anchorOf(r.name);
+  card["scenario"] = scenario;
+  card["seed"] = str(s, "seed");
+  card["seed_title"] = answers.seedTitle(str(s, "seed"));
+  card["exercise"] = sa ? sa->exercise : "";
+  card["has_exercise"] = sa && !sa->exercise.empty();
+  std::string robot = str(s, "robot");
+  if (robot.empty() && sa) robot = sa->robot;
+  if (robot.empty()) robot = fs::path(str(s, "model")).stem().string();
+  card["robot"] = robot;
+  card["controller"] = str(s, "controller");
+
+  const std::string status = s.contains("status") ? s["status"].get<std::string>() : "";
+  const StatusLook look = statusLook(status);
+  card["status"] = status.empty() ? "unknown" : status;
+  card["status_class"] = look.css;
+  card["status_label"] = look.label;
+  card["error"] = str(s, "error");
+  card["has_error"] = !str(s, "error").empty();
+  card["passed"] = counts["passed"];
+  card["failed"] = counts["failed"];
+  card["skipped"] = counts["skipped"];
+  card["failed_zero"] = counts["failed"] == 0;
+  card["skipped_zero"] = counts["skipped"] == 0;
+
+  // Wall time: the whole run when the summary has `timing`, else the simulation's wall_s.
+  json timing = json::array();
+  if (s.contains("timing")) {
+    const std::vector<std::pair<std::string, std::string>> known = {
+        {"simulate_s", "simulate"}, {"plots_s", "plots"}, {"final_png_s", "final.png"}, {"video_s", "video"}, {"total_s", "total"}};
+    for (const auto& [k, label] : known) {
+      if (s["timing"].contains(k)) timing.push_back({{"label", label}, {"value", seconds(s["timing"][k].get<double>())}});
+    }
+    for (auto it = s["timing"].begin(); it != s["timing"].end(); ++it) {
+      bool listed = false;
+      for (const auto& kv : known) listed = listed || kv.first == it.key();
+      if (!listed) timing.push_back({{"label", it.key()}, {"value", seconds(it->get<double>())}});
+    }
+  }
+  card["timing"] = timing;
+  card["has_timing"] = !timing.empty();
+  if (s.contains("timing") && s["timing"].contains("total_s")) {
+    card["wall"] = seconds(s["timing"]["total_s"].get<double>());
+    card["wall_title"] = "the whole run: simulation, plots, final.png and video";
+  } else if (s.contains("wall_s")) {
+    card["wall"] = seconds(s["wall_s"].get<double>());
+    card["wall_title"] = "the simulation alone (wall_s); renders excluded";
+  } else {
+    card["wall"] = "";
+    card["wall_title"] = "";
+  }
+
+  json meta = json::array();
+  auto addMeta = [&](const char* label, const char* key, const char* unit) {
+    if (s.contains(key)) meta.push_back({{"label", label}, {"value", formatInline(s[key]) + unit}});
+  };
+  addMeta("dt", "dt", " s");
+  addMeta("duration of a trial", "duration", " s");
+  addMeta("trials", "trials", "");
+  addMeta("steps", "steps", "");
+  card["meta"] = meta;
+
+  const std::string model = str(s, "model");
+  card["model"] = model;
+  card["has_model_href"] = r.model_file.has_value();
+  card["model_href"] = r.model_file ? relativeHref(*r.model_file, html_dir) : "";
+
+  card["has_final_png"] = r.has_final_png;
+  card["final_png"] = prefix + "final.png";
+  card["has_video"] = r.has_video;
+  card["video"] = prefix + "rollout.mp4";
+  json plots = json::array();
+  for (const auto& p : r.plots) plots.push_back({{"href", prefix + urlPath(p)}, {"title", fs::path(p).stem().string()}});
+  card["plots"] = plots;
+  card["has_plots"] = !plots.empty();
+
+  json values = json::array();
+  const json no_values = json::object();
+  const json& v = s.contains("values") ? s["values"] : no_values;
+  if (sa) {
+    for (const auto& a : sa->values) {
+      if (v.contains(a.key)) values.push_back(valueRow(a.key, v[a.key], &a));
+    }
+  }
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    if (!sa || !sa->find(it.key())) values.push_back(valueRow(it.key(), *it, nullptr));
+  }
+  card["values"] = values;
+  card["has_values"] = !values.empty();
+
+  json checks = json::array();
+  if (s.contains("checks")) {
+    for (const auto& c : s["checks"]) checks.push_back(checkRow(c));
+  }
+  card["checks"] = checks;
+  card["has_checks"] = !checks.empty();
+
+  json notes = s.contains("notes") ? s["notes"] : json::array();
+  card["notes"] = notes;
+  card["has_notes"] = !notes.empty();
+
+  json params = json::array();
+  if (s.contains("params")) {
+    for (auto it = s["params"].begin(); it != s["params"].end(); ++it) {
+      params.push_back({{"key", it.key()}, {"value", formatInline(*it)}});
+    }
+  }
+  card["params"] = params;
+  card["has_params"] = !params.empty();
+  card["param_count"] = params.size();
+
+  json errata = json::array();
+  for (const auto& e : answers.errata) {
+    for (const auto& n : e.scenarios) {
+      if (n == scenario) errata.push_back({{"id", e.id}});
+    }
+  }
+  card["errata"] = errata;
+  card["has_errata"] = !errata.empty();
+
+  json files = json::array();
+  files.push_back({{"label", "summary.json"}, {"href", prefix + "summary.json"}});
+  if (r.has_log) files.push_back({{"label", "log.csv"}, {"href", prefix + "log.csv"}});
+  card["files"] = files;
+  return card;
+}
+
+}  // namespace
+
+json pageData(const std::vector<RunFolder>& runs, const SeedAnswers& answers, const fs::path& html_dir_in, bool single) {
+  std::error_code ec;
+  fs::path html_dir = fs::weakly_canonical(fs::absolute(html_dir_in), ec);
+  if (ec) html_dir = fs::absolute(html_dir_in);
+  json page;
+  page["single"] = single;
+  page["title"] = single && runs.size() == 1 ? "robosim: " + runs[0].name : "robosim: scenario report";
+  int passed = 0, failed = 0, skipped = 0, not_ok = 0;
+  json cards = json::array();
+  std::map<std::string, std::string> anchor_of_scenario;
+  for (const auto& r : runs) {
+    const json counts = countsOf(r.summary);
+    passed += counts["passed"].get<int>();
+    failed += counts["failed"].get<int>();
+    skipped += counts["skipped"].get<int>();
+    cards.push_back(runCard(r, answers, html_dir, counts));
+    if (cards.back()["status"] != "ok") ++not_ok;
+    anchor_of_scenario.emplace(cards.back()["scenario"].get<std::string>(), cards.back()["anchor"].get<std::string>());
+  }
+  page["runs"] = cards;
+  page["totals"] = {{"runs", runs.size()}, {"passed", passed}, {"failed", failed}, {"skipped", skipped},
+                    {"not_ok", not_ok}, {"all_ok", not_ok == 0},
+                    {"failed_zero", failed == 0}, {"skipped_zero", skipped == 0}};
+
+  json errata = json::array();
+  std::vector<const Erratum*> sorted;
+  for (const auto& e : answers.errata) sorted.push_back(&e);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Erratum* a, const Erratum* b) { return a->id < b->id; });
+  for (const Erratum* e : sorted) {
+    json scen = json::array();
+    for (const auto& n : e->scenarios) {
+      const auto it = anchor_of_scenario.find(n);
+      scen.push_back({{"name", n}, {"has_href", it != anchor_of_scenario.end()},
+                      {"href", it != anchor_of_scenario.end() ? "#" + it->second : ""}});
+    }
+    errata.push_back({{"id", e->id},
+                      {"seed", e->seed},
+                      {"seed_title", answers.seedTitle(e->seed)},
+                      {"scenarios", scen},
+                      {"where", codeSegments(e->where)},
+                      {"says", codeSegments(e->says)},
+                      {"correct", codeSegments(e->correct)}});
+  }
+  page["errata"] = errata;
+  page["has_errata"] = !errata.empty();
+  return page;
+}
+
+}  // namespace robosim::report

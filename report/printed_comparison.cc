@@ -1,0 +1,89 @@
+#include "report/printed_comparison.h"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace robosim::report {
+namespace {
+
+void flatten(const nlohmann::json& v, std::vector<const nlohmann::json*>& out, bool& has_object) {
+  if (v.is_array()) {
+    for (const auto& e : v) flatten(e, out, has_object);
+  } else {
+    if (v.is_object()) has_object = true;
+    out.push_back(&v);
+  }
+}
+
+std::string show(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
+}
+
+}  // namespace
+
+int printedDecimals(const std::string& t) {
+  std::size_t i = 0;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
+  int decimals = 0;
+  if (i < t.size() && t[i] == '.') {
+    ++i;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i, ++decimals;
+  }
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) decimals -= std::atoi(t.c_str() + i + 1);
+  return decimals;
+}
+
+double roundingTolerance(const std::string& number_text) {
+  return 0.5 * std::pow(10.0, -printedDecimals(number_text)) * 1.0001 + 1e-12;
+}
+
+Comparison comparePrinted(const nlohmann::json& value, const PrintedAnswer& printed) {
+  std::vector<const nlohmann::json*> v;
+  bool has_object = false;
+  flatten(value, v, has_object);
+  if (has_object) return {Agreement::kNotComparable, "the value is a structure, not a list of numbers"};
+  const auto& p = printed.components;
+  if (v.size() != p.size()) {
+    return {Agreement::kDiffers, std::to_string(v.size()) + " components against " + std::to_string(p.size()) + " printed"};
+  }
+  double worst_excess = -INFINITY, worst_diff = 0, worst_tol = 0;
+  int worst_decimals = 0;
+  bool numeric = false;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const nlohmann::json& x = *v[i];
+    if (x.is_number() && p[i].is_number) {
+      numeric = true;
+      const double diff = std::fabs(x.get<double>() - p[i].value);
+      const double tol = roundingTolerance(p[i].text);
+      // NaN differs: !(diff <= tol).
+      if (!(diff <= tol)) {
+        return {Agreement::kDiffers, "component " + std::to_string(i + 1) + ": |v - p| = " + show(diff) +
+                                         ", more than the " + show(tol) + " its " +
+                                         std::to_string(printedDecimals(p[i].text)) + " printed decimals allow"};
+      }
+      if (diff - tol > worst_excess) {
+        worst_excess = diff - tol;
+        worst_diff = diff;
+        worst_tol = tol;
+        worst_decimals = printedDecimals(p[i].text);
+      }
+    } else if (x.is_number() || p[i].is_number || x.is_null()) {
+      return {Agreement::kNotComparable, "component " + std::to_string(i + 1) + " is printed as '" + p[i].text + "'"};
+    } else {
+      const std::string s = x.is_string() ? x.get<std::string>() : x.dump();  // bools: true / false
+      if (s != p[i].text) {
+        return {Agreement::kDiffers, "component " + std::to_string(i + 1) + ": '" + s + "' against '" + p[i].text + "'"};
+      }
+    }
+  }
+  if (!numeric) return {Agreement::kAgree, "the same text"};
+  return {Agreement::kAgree, "largest |v - p| = " + show(worst_diff) + ", within the " + show(worst_tol) + " of " +
+                                 std::to_string(worst_decimals) + " printed decimals"};
+}
+
+}  // namespace robosim::report

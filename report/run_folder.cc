@@ -1,0 +1,159 @@
+#include "report/run_folder.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "report/embedded_files.h"
+
+namespace robosim::report {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+bool isFile(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) && fs::file_size(p, ec) > 0;
+}
+
+// The page reads these fields; a wrong type is the file's fault, named with the file.
+void checkSummary(const json& s, const std::string& file) {
+  auto bad = [&](const std::string& field, const std::string& want) {
+    throw std::runtime_error(file + ": '" + field + "' must be " + want);
+  };
+  if (!s.is_object()) throw std::runtime_error(file + ": not a JSON object");
+  if (!s.contains("scenario") || !s["scenario"].is_string()) bad("scenario", "a string");
+  for (const char* k : {"seed", "model", "controller", "status", "error", "robot"}) {
+    if (s.contains(k) && !s[k].is_string()) bad(k, "a string");
+  }
+  for (const char* k : {"wall_s", "dt", "duration", "trials", "steps"}) {
+    if (s.contains(k) && !s[k].is_number()) bad(k, "a number");
+  }
+  for (const char* k : {"values", "params", "counts", "timing"}) {
+    if (s.contains(k) && !s[k].is_object()) bad(k, "an object");
+  }
+  for (const char* k : {"checks", "notes", "outputs"}) {
+    if (s.contains(k) && !s[k].is_array()) bad(k, "a list");
+  }
+  if (s.contains("counts")) {
+    for (const char* k : {"passed", "failed", "skipped"}) {
+      if (s["counts"].contains(k) && !s["counts"][k].is_number_integer()) bad(std::string("counts.") + k, "an integer");
+    }
+  }
+  if (s.contains("timing")) {
+    for (auto it = s["timing"].begin(); it != s["timing"].end(); ++it) {
+      if (!it->is_number()) bad("timing." + it.key(), "a number of seconds");
+    }
+  }
+  if (s.contains("checks")) {
+    for (std::size_t i = 0; i < s["checks"].size(); ++i) {
+      const json& c = s["checks"][i];
+      const std::string at = "checks[" + std::to_string(i) + "]";
+      if (!c.is_object()) bad(at, "an object");
+      if (!c.contains("name") || !c["name"].is_string()) bad(at + ".name", "a string");
+      for (const char* k : {"source", "reason"}) {
+        if (c.contains(k) && !c[k].is_string()) bad(at + "." + k, "a string");
+      }
+    }
+  }
+  for (const char* k : {"notes", "outputs"}) {
+    if (!s.contains(k)) continue;
+    for (const auto& e : s[k]) {
+      if (!e.is_string()) bad(k, "a list of strings");
+    }
+  }
+}
+
+std::vector<std::string> plotsOf(const json& summary, const fs::path& dir) {
+  std::vector<std::string> plots;
+  if (summary.contains("outputs")) {
+    for (const auto& o : summary["outputs"]) {
+      const std::string p = o.get<std::string>();
+      if (p.rfind("plots/", 0) == 0 && isFile(dir / p)) plots.push_back(p);
+    }
+    return plots;
+  }
+  // An older summary without `outputs`: whatever the plots folder holds.
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir / "plots", ec)) {
+    if (e.path().extension() == ".png" && isFile(e.path())) plots.push_back("plots/" + e.path().filename().string());
+  }
+  std::sort(plots.begin(), plots.end());
+  return plots;
+}
+
+}  // namespace
+
+std::optional<fs::path> resolveModelFile(const std::string& model, const fs::path& run_dir) {
+  if (model.empty()) return std::nullopt;
+  const fs::path m(model);
+  std::error_code ec;
+  if (m.is_absolute()) return fs::is_regular_file(m, ec) ? std::optional<fs::path>(m) : std::nullopt;
+  std::vector<fs::path> bases;
+  for (fs::path d = fs::absolute(run_dir, ec); !d.empty(); d = d.parent_path()) {
+    bases.push_back(d);
+    if (d == d.parent_path()) break;
+  }
+  bases.push_back(fs::current_path(ec));
+  bases.push_back(ROBOSIM_SOURCE_DIR);
+  for (const auto& b : bases) {
+    if (fs::is_regular_file(b / m, ec)) return fs::weakly_canonical(b / m, ec);
+  }
+  return std::nullopt;
+}
+
+RunFolder readRunFolder(const fs::path& dir) {
+  RunFolder r;
+  std::error_code ec;
+  r.dir = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) r.dir = fs::absolute(dir);
+  r.name = r.dir.filename().string();
+  const fs::path file = r.dir / "summary.json";
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw std::runtime_error(file.string() + ": cannot be read (is this a run's output folder?)");
+  try {
+    r.summary = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  checkSummary(r.summary, file.string());
+  r.has_final_png = isFile(r.dir / "final.png");
+  r.has_video = isFile(r.dir / "rollout.mp4");
+  r.has_log = isFile(r.dir / "log.csv");
+  r.plots = plotsOf(r.summary, r.dir);
+  r.model_file = resolveModelFile(r.summary.value("model", std::string()), r.dir);
+  return r;
+}
+
+std::vector<RunFolder> readOutFolder(const fs::path& out_root) {
+  std::error_code ec;
+  if (!fs::is_directory(out_root, ec)) throw std::runtime_error(out_root.string() + ": not a folder");
+  std::vector<fs::path> dirs;
+  for (const auto& e : fs::directory_iterator(out_root, ec)) {
+    const std::string n = e.path().filename().string();
+    if (!n.empty() && n[0] != '.' && e.is_directory() && fs::exists(e.path() / "summary.json")) dirs.push_back(e.path());
+  }
+  if (ec) throw std::runtime_error(out_root.string() + ": cannot be listed (" + ec.message() + ")");
+  if (dirs.empty()) throw std::runtime_error(out_root.string() + ": no run folder (*/summary.json) in it");
+  std::vector<RunFolder> runs;
+  for (const auto& d : dirs) runs.push_back(readRunFolder(d));
+  std::map<std::string, int> rank;
+  std::istringstream order(embedded::kScenarioOrder);
+  for (std::string line; std::getline(order, line);) {
+    if (!line.empty()) rank.emplace(line, static_cast<int>(rank.size()));
+  }
+  auto rankOf = [&](const RunFolder& r) {
+    const auto it = rank.find(r.summary["scenario"].get<std::string>());
+    return it == rank.end() ? static_cast<int>(rank.size()) : it->second;
+  };
+  std::stable_sort(runs.begin(), runs.end(), [&](const RunFolder& a, const RunFolder& b) {
+    const int ra = rankOf(a), rb = rankOf(b);
+    return ra != rb ? ra < rb : a.name < b.name;
+  });
+  return runs;
+}
+
+}  // namespace robosim::report

@@ -1,0 +1,35 @@
+// One run's output folder (summary.json and the files beside it) and an out/ folder of runs.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace robosim::report {
+
+struct RunFolder {
+  std::filesystem::path dir;  // absolute
+  std::string name;           // the folder's own name: the card's anchor, the index's link prefix
+  nlohmann::json summary;     // checked: the fields the page shows have their types
+  bool has_final_png = false, has_video = false, has_log = false;
+  std::vector<std::string> plots;  // relative to dir, existing: "plots/position.png"
+  std::optional<std::filesystem::path> model_file;  // the plant file, found (absolute)
+};
+
+// Throws std::runtime_error naming DIR/summary.json and the reason (missing, not JSON, a field of
+// the wrong type). Files the run did not write (no video with --render png) are simply absent.
+RunFolder readRunFolder(const std::filesystem::path& dir);
+
+// Every OUT/*/summary.json (hidden folders such as a run's staging folder skipped), in the
+// catalog's order of scenarios, then by folder name. Throws if OUT has none.
+std::vector<RunFolder> readOutFolder(const std::filesystem::path& out_root);
+
+// summary.json's `model` is relative to the directory the run was started in (usually the
+// repository root) or absolute: tried against the run folder's ancestors, the current
+// directory, then the source tree the binary was built from.
+std::optional<std::filesystem::path> resolveModelFile(const std::string& model, const std::filesystem::path& run_dir);
+
+}  // namespace robosim::report

@@ -1,0 +1,31 @@
+# The report layer: unit tests, docs/seed-answers.yaml against docs/seed-errata.md, and the page
+# in a real browser (ctest -L browser).
+robosim_test(seed_answers_test seed_answers_test.cc robosim_report robosim_scenarios)
+robosim_test(printed_comparison_test printed_comparison_test.cc robosim_report)
+robosim_test(value_format_test value_format_test.cc robosim_report)
+robosim_test(page_data_test page_data_test.cc robosim_report)
+robosim_test(html_report_test html_report_test.cc robosim_report)
+
+# The browser test: three real runs (one with a failed check) rendered small into
+# build/report_fixture/, their index.html and one report.html written by build/tools/report, then
+# opened in Debian's headless Chromium by puppeteer-core (tests/report/browser, `npm ci`).
+set(_browser ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+set(_fixture ${CMAKE_BINARY_DIR}/report_fixture)
+add_test(NAME report_browser_fixture
+  COMMAND bash ${_browser}/make_fixture.sh ${CMAKE_BINARY_DIR} ${_fixture}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(report_browser_fixture PROPERTIES
+  FIXTURES_SETUP report_pages LABELS browser TIMEOUT 120)
+find_program(ROBOSIM_NODE node)
+if(NOT ROBOSIM_NODE)
+  set(ROBOSIM_NODE node)  # the test then fails saying so; scripts/install-deps.sh installs nodejs
+endif()
+add_test(NAME report_browser
+  COMMAND ${ROBOSIM_NODE} ${_browser}/report_test.mjs
+          --screenshot ${CMAKE_BINARY_DIR}/report_screenshot.png
+          --profile ${CMAKE_BINARY_DIR}/report_browser_profile
+          --expect-failed mass_pulley_pid
+          ${_fixture}/index.html ${_fixture}/mass_pulley_pid/report.html
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(report_browser PROPERTIES
+  FIXTURES_REQUIRED report_pages LABELS browser TIMEOUT 120)

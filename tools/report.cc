@@ -1,0 +1,40 @@
+// report: the HTML report of runs, from their output folders alone.
+//   build/tools/report OUT_DIR           OUT_DIR/index.html from every OUT_DIR/*/summary.json
+//   build/tools/report --single RUN_DIR  RUN_DIR/report.html for one run
+// --answers FILE replaces the docs/seed-answers.yaml compiled in (to try an edited table).
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "report/html_report.h"
+#include "report/seed_answers.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Writes the HTML report of runs: OUT_DIR/index.html for every run folder in OUT_DIR,\n"
+               "or RUN_DIR/report.html with --single. The pages are static and open from file://."};
+  std::string dir, answers_file;
+  bool single = false;
+  app.add_option("DIR", dir, "the out/ folder (or, with --single, one run's folder)")->required();
+  app.add_flag("--single", single, "write DIR/report.html for the one run in DIR");
+  app.add_option("--answers", answers_file, "seed answers and errata (default: docs/seed-answers.yaml as built)")
+      ->check(CLI::ExistingFile);
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const robosim::report::SeedAnswers answers = answers_file.empty()
+                                                     ? robosim::report::embeddedSeedAnswers()
+                                                     : robosim::report::loadSeedAnswers(answers_file);
+    if (single) {
+      robosim::report::writeScenarioReport(dir, answers);
+    } else {
+      robosim::report::writeIndex(dir, answers);
+    }
+    const auto page = std::filesystem::path(dir) / (single ? "report.html" : "index.html");
+    std::printf("%s\n", page.lexically_normal().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "report: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
