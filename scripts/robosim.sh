@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The two entry points of the README.
-#   scripts/robosim.sh run   install deps, build, run every scenario with renders into out/
+#   scripts/robosim.sh run   install deps, build, run every scenario with renders into out/,
+#                            then write out/index.html (build/tools/report)
 #   scripts/robosim.sh test  install deps, build, run the test suite (ctest)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,5 +41,10 @@ export -f run_scenario
 start=$SECONDS
 status=0
 grep -v '^$' build/scenarios/scenarios.txt | xargs -P "${ROBOSIM_JOBS:-$(nproc)}" -I{} bash -c 'run_scenario "$1"' _ {} || status=1
-echo "ran $(grep -c . build/scenarios/scenarios.txt) scenarios in $((SECONDS - start)) s"
+# The page of every run, from their summary.json files: out/index.html.
+if ! build/tools/report out; then
+  echo "!! report: out/index.html not written" >&2
+  status=1
+fi
+echo "ran $(grep -c . build/scenarios/scenarios.txt) scenarios and wrote out/index.html in $((SECONDS - start)) s"
 exit $status
