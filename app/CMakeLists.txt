@@ -2,7 +2,7 @@
 add_library(robosim_app STATIC cli.cc output_lock.cc)
 target_link_libraries(robosim_app
   PUBLIC robosim_run_render robosim_scenarios
-  PRIVATE robosim_warnings CLI11::CLI11)
+  PRIVATE robosim_report robosim_warnings CLI11::CLI11)
 robosim_layer(robosim_app app)
 
 # One binary per scenario of the catalog; the list feeds scripts/robosim.sh run.

@@ -19,6 +19,7 @@
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "render/run_renderer.h"
+#include "report/html_report.h"
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
 
@@ -404,14 +405,39 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   timing["plots_s"] = render_timing.plots_s;
   timing["total_s"] = since(started);  // the process until summary.json, start-up included
   summary["timing"] = timing;
-  try {
+  // The run's page (report.html) is drawn from summary.json and the files beside it, so it is
+  // written last; listed in the outputs beforehand, and taken out again if it cannot be written.
+  const bool page = o.render != "none";
+  if (page) summary["outputs"].push_back("report.html");
+  auto writeSummary = [&] {
     // Strings from outside (a model path, a --set text) may hold bytes that are not UTF-8: written
     // with U+FFFD in their place, so that summary.json is always valid JSON.
     writeTextAtomically(out_dir / "summary.json",
                         summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  };
+  try {
+    writeSummary();
   } catch (const std::exception& e) {
     std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
     return kExitOutputFailed;
+  }
+  if (page) {
+    try {
+      report::writeScenarioReport(out_dir);
+    } catch (const std::exception& e) {
+      std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
+      summary["outputs"].erase(summary["outputs"].size() - 1);
+      if (summary["status"] != "interrupted" && summary["status"] != "simulation_failed") {
+        summary["status"] = "output_failed";
+        summary["error"] = e.what();
+      }
+      summary["output_error"] = e.what();
+      try {
+        writeSummary();
+      } catch (const std::exception&) {
+      }
+      if (code == kExitOk) code = kExitOutputFailed;
+    }
   }
 
   if (!o.quiet) {

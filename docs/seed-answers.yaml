@@ -7,6 +7,8 @@
 #   stores them: say so in the note). A symbolic print (2pi/3, sqrt(2), 6/sqrt(40)) is given to 6 decimals and
 #   the note says so; a component the seed does not print is null. No printed key: the seed prints no answer.
 # erratum: only where the printed answer is wrong, the id of docs/seed-errata.md that explains it.
+# tol: agreement within this absolute tolerance instead of the printed decimals' rounding (a value the run
+#   samples on its dt grid); the note says why.
 # unit: of the value ('' dimensionless, '-' yes/no or text; components comma separated where they differ).
 seeds:
   "000": "Robotics 2, 2022-09-09"
@@ -492,8 +494,9 @@ scenarios:
       V_bar:
         unit: "rad/s, m/s"
         printed: [0.9850, 2.3192]
+        tol: 0.0015
         where: "V1_bar = V_max,1 / k and V2_bar = |dq_2| / T_a,2"
-        note: "measured peaks of the logged joint velocities: joint 2 peaks at t = T_a,2 = 1.546133 s, between two 1 ms rows, so the logged peak 2.3190 is 1.5 m/s^2 x 1.3e-4 s below the seed's exact 2.3192 (no erratum: the seed is right)"
+        note: "agreement within A_bar dt = 1.5e-3 (the check's own allowance): measured peaks of the logged joint velocities: joint 2 peaks at t = T_a,2 = 1.546133 s, between two 1 ms rows, so the logged peak 2.3190 is 1.5 m/s^2 x 1.3e-4 s below the seed's exact 2.3192 (no erratum: the seed is right)"
       A_bar:
         unit: "rad/s^2, m/s^2"
         printed: [0.7277, null]

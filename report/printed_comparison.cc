@@ -54,17 +54,22 @@ Comparison comparePrinted(const nlohmann::json& value, const PrintedAnswer& prin
   double worst_excess = -INFINITY, worst_diff = 0, worst_tol = 0;
   int worst_decimals = 0;
   bool numeric = false;
+  int compared = 0;
+  const std::string allowance = printed.tol ? "the stated tol" : "";
   for (std::size_t i = 0; i < v.size(); ++i) {
     const nlohmann::json& x = *v[i];
+    if (p[i].missing) continue;  // not printed: nothing to compare
+    ++compared;
     if (x.is_number() && p[i].is_number) {
       numeric = true;
       const double diff = std::fabs(x.get<double>() - p[i].value);
-      const double tol = roundingTolerance(p[i].text);
+      const double tol = printed.tol ? *printed.tol : roundingTolerance(p[i].text);
       // NaN differs: !(diff <= tol).
       if (!(diff <= tol)) {
         return {Agreement::kDiffers, "component " + std::to_string(i + 1) + ": |v - p| = " + show(diff) +
-                                         ", more than the " + show(tol) + " its " +
-                                         std::to_string(printedDecimals(p[i].text)) + " printed decimals allow"};
+                                         ", more than the " + show(tol) + " " +
+                                         (printed.tol ? allowance : "its " + std::to_string(printedDecimals(p[i].text)) +
+                                                                        " printed decimals") + " allow"};
       }
       if (diff - tol > worst_excess) {
         worst_excess = diff - tol;
@@ -81,9 +86,10 @@ Comparison comparePrinted(const nlohmann::json& value, const PrintedAnswer& prin
       }
     }
   }
+  if (compared == 0) return {Agreement::kNotComparable, "no component is printed"};
   if (!numeric) return {Agreement::kAgree, "the same text"};
   return {Agreement::kAgree, "largest |v - p| = " + show(worst_diff) + ", within the " + show(worst_tol) + " of " +
-                                 std::to_string(worst_decimals) + " printed decimals"};
+                                 (printed.tol ? allowance : std::to_string(worst_decimals) + " printed decimals")};
 }
 
 }  // namespace robosim::report

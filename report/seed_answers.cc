@@ -60,6 +60,13 @@ PrintedScalar scalar(const YAML::Node& node) {
 }
 
 std::string flatten(const std::string& source, const YAML::Node& node, std::vector<PrintedScalar>& out) {
+  if (node.IsNull()) {
+    PrintedScalar p;
+    p.text = "-";
+    p.missing = true;
+    out.push_back(p);
+    return p.text;
+  }
   if (node.IsScalar()) {
     out.push_back(scalar(node));
     return out.back().text;
@@ -72,13 +79,20 @@ std::string flatten(const std::string& source, const YAML::Node& node, std::vect
 
 ValueAnswer value(const std::string& source, const std::string& key, const YAML::Node& node) {
   const std::string what = "value '" + key + "'";
-  requireKeys(source, node, what, {"unit", "printed", "where", "erratum", "note"});
+  requireKeys(source, node, what, {"unit", "printed", "tol", "where", "erratum", "note"});
   ValueAnswer v;
   v.key = key;
   if (node["unit"]) v.unit = text(source, node["unit"], what + ": unit");
   if (node["printed"]) {
     PrintedAnswer p;
     p.display = flatten(source, node["printed"], p.components);
+    if (node["tol"]) {
+      const std::string t = text(source, node["tol"], what + ": tol");
+      char* end = nullptr;
+      const double tol = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0' || !(tol > 0)) fail(source, node["tol"], what + ": tol must be a number > 0, got '" + t + "'");
+      p.tol = tol;
+    }
     v.printed = p;
   }
   if (node["where"]) v.where = text(source, node["where"], what + ": where");

@@ -15,12 +15,16 @@ struct PrintedScalar {
   std::string text;  // the YAML scalar's text, e.g. "629.8", "-244.80", "true", "bang-bang"
   bool is_number = false;
   double value = 0;  // when is_number
+  bool missing = false;  // YAML null: the seed prints no figure for this component
 };
 
 // A printed answer: a scalar or a (nested) list, flattened in order for the comparison.
 struct PrintedAnswer {
   std::vector<PrintedScalar> components;
   std::string display;  // as a reader sees it: "629.8" or "(629.8, -244.8)"
+  // Agreement within this absolute tolerance instead of the printed decimals' rounding (a value
+  // the run samples on its dt grid, e.g. a peak between two rows): the yaml's `tol`, its note says why.
+  std::optional<double> tol;
 };
 
 // One named value of a scenario's summary.json, as docs/seed-answers.yaml describes it.

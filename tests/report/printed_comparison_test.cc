@@ -66,5 +66,22 @@ TEST(PrintedComparison, DoesNotJudgeANumberPrintedAsAFormulaNorAStructure) {
   EXPECT_EQ(comparePrinted(json::parse(R"([{"a": 1}])"), printed({"1"})).agreement, Agreement::kNotComparable);
 }
 
+TEST(PrintedComparison, SkipsComponentsTheSeedDoesNotPrintAndHonoursAStatedTol) {
+  PrintedAnswer p = printed({"2.0304", ""});
+  p.components[1].missing = true;
+  EXPECT_EQ(comparePrinted(json::array({2.03042, 1.0}), p).agreement, Agreement::kAgree);
+  EXPECT_EQ(comparePrinted(json::array({2.1, 1.0}), p).agreement, Agreement::kDiffers);
+  p.components[0].missing = true;
+  EXPECT_EQ(comparePrinted(json::array({2.1, 1.0}), p).agreement, Agreement::kNotComparable);
+  // A peak sampled on the dt grid: 2.3190 against the exact 2.3192, within a stated 2e-3.
+  PrintedAnswer peak = printed({"2.3192"});
+  EXPECT_EQ(comparePrinted(2.3190, peak).agreement, Agreement::kDiffers);
+  peak.tol = 2e-3;
+  const Comparison c = comparePrinted(2.3190, peak);
+  EXPECT_EQ(c.agreement, Agreement::kAgree);
+  EXPECT_NE(c.detail.find("stated tol"), std::string::npos) << c.detail;
+  EXPECT_EQ(comparePrinted(2.33, peak).agreement, Agreement::kDiffers);
+}
+
 }  // namespace
 }  // namespace robosim::report

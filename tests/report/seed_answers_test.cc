@@ -74,7 +74,7 @@ TEST(SeedAnswers, RefusesUnknownKeysNamingTheFileTheLineAndTheValidKeys) {
   const std::string e = errorOf("scenarios:\n  x:\n    values:\n      u0: {unit: m, erratm: 3}\n");
   EXPECT_NE(e.find("test.yaml:4"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key 'erratm'"), std::string::npos) << e;
-  EXPECT_NE(e.find("erratum, note, printed, unit, where"), std::string::npos) << e;
+  EXPECT_NE(e.find("erratum, note, printed, tol, unit, where"), std::string::npos) << e;
 }
 
 TEST(SeedAnswers, RefusesAValueNamingAnErratumThatIsNotListed) {
