@@ -1,11 +1,12 @@
 // Opens report pages in Debian's headless Chromium (puppeteer-core, never a downloaded browser)
 // and checks them as a reader would see them:
-//   every image loaded, every video playable (readyState 4, ffprobe's duration and size, seeks),
+//   every image loaded, every video playable (readyState 4, ffprobe's duration and size, seeks, plays),
 //   no console error, page error, failed request or request leaving file://,
 //   the counts on the page equal the summary.json files', a failed run shown as failed,
 //   every in-page link (errata included) and every file link resolves, no sideways scrolling on a
 //   phone, click-to-enlarge opens the picture.
-// Saves a full-page screenshot of the first page (and a phone-sized one beside it).
+// Saves a full-page screenshot of the first page, its videos paused a second into playing (and a
+// phone-sized one beside it).
 //
 //   node report_test.mjs [--screenshot PNG] [--profile DIR] [--expect-failed RUN]... PAGE.html...
 import { execFileSync } from 'node:child_process';
@@ -78,8 +79,6 @@ async function checkPage(browser, file, args, index) {
   const images = await page.$$eval('img', (imgs) => imgs.map((i) => ({ src: i.getAttribute('src'), w: i.naturalWidth, done: i.complete })));
   check(images.length > 0, `${tag}: no image on the page`);
   for (const i of images) check(i.done && i.w > 0, `${tag}: image ${i.src} did not load (naturalWidth ${i.w})`);
-  // The screenshot shows the page as opened: the videos still at their posters.
-  if (index === 0 && args.screenshot) await page.screenshot({ path: args.screenshot, fullPage: true });
   const posters = await page.$$eval('video[poster]', (vs) => Promise.all(vs.map((v) => new Promise((res) => {
     const im = new Image();
     im.onload = () => res({ src: v.getAttribute('poster'), w: im.naturalWidth });
@@ -119,6 +118,25 @@ async function checkPage(browser, file, args, index) {
     check(seek.ok && Math.abs(seek.at - seek.target) <= 1 / probe.fps + 1e-3 && seek.ready >= 2,
           `${tag}: video ${src} did not seek to ${seek.target} s (at ${seek.at} s, readyState ${seek.ready})`);
   }
+
+  // Playing: every video, muted, from the start for a second; the time must advance. The
+  // screenshot is taken then, so each card shows a frame of its playing video (not the poster).
+  const played = await page.evaluate(() => Promise.all([...document.querySelectorAll('video')].map(async (v) => {
+    v.muted = true;
+    v.currentTime = 0;
+    try {
+      await v.play();
+    } catch (e) {
+      return { src: v.getAttribute('src'), error: e.message, at: v.currentTime };
+    }
+    await new Promise((r) => setTimeout(r, 1000));
+    v.pause();
+    return { src: v.getAttribute('src'), error: null, at: v.currentTime };
+  })));
+  for (const p of played) {
+    check(!p.error && p.at > 0.2, `${tag}: video ${p.src} did not play (at ${p.at} s after 1 s${p.error ? ': ' + p.error : ''})`);
+  }
+  if (index === 0 && args.screenshot) await page.screenshot({ path: args.screenshot, fullPage: true });
 
   // Counts: the summary table, the cards and the totals against the summary.json files they link.
   const runs = await page.$$eval('tr.run-row', (rows) => rows.map((r) => ({ ...r.dataset,
@@ -211,7 +229,7 @@ async function main() {
     executablePath: CHROMIUM,
     headless: true,
     // Offline and quiet: no sandbox (root in CI), no GPU, nothing that phones home.
-    args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+    args: ['--headless=new', '--autoplay-policy=no-user-gesture-required', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
            '--disable-background-networking', '--disable-component-update', '--disable-sync',
            '--disable-default-apps', '--disable-extensions', '--mute-audio', `--user-data-dir=${profile}`],
   });
