@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <fstream>
 #include <map>
 
 #include "report/printed_comparison.h"
@@ -187,15 +188,25 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   // Wall time: the whole run when the summary has `timing`, else the simulation's wall_s.
   json timing = json::array();
   if (s.contains("timing")) {
+    // The phases in the order they run (app/cli.cc); a key this list does not know is shown as
+    // written, seconds when it ends in _s.
     const std::vector<std::pair<std::string, std::string>> known = {
-        {"simulate_s", "simulate"}, {"plots_s", "plots"}, {"final_png_s", "final.png"}, {"video_s", "video"}, {"total_s", "total"}};
+        {"simulate_s", "simulate"},          {"evaluate_s", "checks (with reruns)"}, {"log_s", "log.csv"},
+        {"render_setup_s", "render set-up"}, {"video_draw_s", "video frames"},       {"video_encode_wait_s", "encoder wait"},
+        {"final_png_s", "final.png"},        {"plots_s", "plots"},                    {"total_s", "total"}};
+    const json& t = s["timing"];
     for (const auto& [k, label] : known) {
-      if (s["timing"].contains(k)) timing.push_back({{"label", label}, {"value", seconds(s["timing"][k].get<double>())}});
+      if (t.contains(k) && t[k].is_number()) timing.push_back({{"label", label}, {"value", seconds(t[k].get<double>())}});
     }
-    for (auto it = s["timing"].begin(); it != s["timing"].end(); ++it) {
-      bool listed = false;
+    if (t.contains("video_frames") && t["video_frames"].is_number_integer() && t["video_frames"].get<long>() > 0) {
+      timing.push_back({{"label", "frames"}, {"value", std::to_string(t["video_frames"].get<long>())}});
+    }
+    for (auto it = t.begin(); it != t.end(); ++it) {
+      bool listed = it.key() == "video_frames";
       for (const auto& kv : known) listed = listed || kv.first == it.key();
-      if (!listed) timing.push_back({{"label", it.key()}, {"value", seconds(it->get<double>())}});
+      if (listed || !it->is_number()) continue;
+      const bool secs = it.key().size() > 2 && it.key().compare(it.key().size() - 2, 2, "_s") == 0;
+      timing.push_back({{"label", it.key()}, {"value", secs ? seconds(it->get<double>()) : it->dump()}});
     }
   }
   card["timing"] = timing;
@@ -296,6 +307,7 @@ json pageData(const std::vector<RunFolder>& runs, const SeedAnswers& answers, co
   page["single"] = single;
   page["title"] = single && runs.size() == 1 ? "robosim: " + runs[0].name : "robosim: scenario report";
   int passed = 0, failed = 0, skipped = 0, not_ok = 0;
+  double wall_sum_s = 0;
   json cards = json::array();
   std::map<std::string, std::string> anchor_of_scenario;
   for (const auto& r : runs) {
@@ -303,6 +315,12 @@ json pageData(const std::vector<RunFolder>& runs, const SeedAnswers& answers, co
     passed += counts["passed"].get<int>();
     failed += counts["failed"].get<int>();
     skipped += counts["skipped"].get<int>();
+    const json& s = r.summary;
+    if (s.contains("timing") && s["timing"].contains("total_s") && s["timing"]["total_s"].is_number()) {
+      wall_sum_s += s["timing"]["total_s"].get<double>();
+    } else if (s.contains("wall_s") && s["wall_s"].is_number()) {
+      wall_sum_s += s["wall_s"].get<double>();
+    }
     cards.push_back(runCard(r, answers, html_dir, counts));
     if (cards.back()["status"] != "ok") ++not_ok;
     anchor_of_scenario.emplace(cards.back()["scenario"].get<std::string>(), cards.back()["anchor"].get<std::string>());
@@ -310,7 +328,17 @@ json pageData(const std::vector<RunFolder>& runs, const SeedAnswers& answers, co
   page["runs"] = cards;
   page["totals"] = {{"runs", runs.size()}, {"passed", passed}, {"failed", failed}, {"skipped", skipped},
                     {"not_ok", not_ok}, {"all_ok", not_ok == 0},
-                    {"failed_zero", failed == 0}, {"skipped_zero", skipped == 0}};
+                    {"failed_zero", failed == 0}, {"skipped_zero", skipped == 0}, {"wall_sum", seconds(wall_sum_s)}};
+  // The run command's own clock (scripts/robosim.sh writes run_timing.json beside the runs): the
+  // runs go side by side, so the elapsed time is less than their sum.
+  if (!single) {
+    std::ifstream f(html_dir / "run_timing.json");
+    const json t = f ? json::parse(f, nullptr, false) : json();
+    if (t.is_object() && t.contains("elapsed_s") && t["elapsed_s"].is_number()) {
+      page["totals"]["elapsed"] = seconds(t["elapsed_s"].get<double>());
+      page["totals"]["jobs"] = t.contains("jobs") && t["jobs"].is_number_integer() ? t["jobs"].get<int>() : 1;
+    }
+  }
 
   json errata = json::array();
   std::vector<const Erratum*> sorted;

@@ -40,7 +40,10 @@ export -f run_scenario
 
 start=$SECONDS
 status=0
-grep -v '^$' build/scenarios/scenarios.txt | xargs -P "${ROBOSIM_JOBS:-$(nproc)}" -I{} bash -c 'run_scenario "$1"' _ {} || status=1
+jobs="${ROBOSIM_JOBS:-$(nproc)}"
+grep -v '^$' build/scenarios/scenarios.txt | xargs -P "$jobs" -I{} bash -c 'run_scenario "$1"' _ {} || status=1
+# The elapsed time of the runs, for the page (each run's own times are in its summary.json).
+printf '{"elapsed_s": %d, "jobs": %d}\n' "$((SECONDS - start))" "$jobs" > out/run_timing.json
 # The page of every run, from their summary.json files: out/index.html.
 if ! build/tools/report out; then
   echo "!! report: out/index.html not written" >&2

@@ -120,7 +120,10 @@ async function checkPage(browser, file, args, index) {
   }
 
   // Playing: every video, muted, from the start for a second; the time must advance. The
-  // screenshot is taken then, so each card shows a frame of its playing video (not the poster).
+  // screenshot is taken then, so each card shows a frame of its playing video (not the poster):
+  // the viewport is the whole page meanwhile, since Chromium paints no frame of a video off screen.
+  const fullHeight = await page.evaluate(() => document.documentElement.scrollHeight);
+  if (index === 0 && args.screenshot) await page.setViewport({ width: 1280, height: fullHeight });
   const played = await page.evaluate(() => Promise.all([...document.querySelectorAll('video')].map(async (v) => {
     v.muted = true;
     v.currentTime = 0;
@@ -131,12 +134,18 @@ async function checkPage(browser, file, args, index) {
     }
     await new Promise((r) => setTimeout(r, 1000));
     v.pause();
+    // The paused frame must have been presented (composited) before the screenshot.
+    await new Promise((r) => { v.requestVideoFrameCallback(() => r()); v.currentTime = v.currentTime; setTimeout(r, 2000); });
     return { src: v.getAttribute('src'), error: null, at: v.currentTime };
   })));
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 300)))));
   for (const p of played) {
     check(!p.error && p.at > 0.2, `${tag}: video ${p.src} did not play (at ${p.at} s after 1 s${p.error ? ': ' + p.error : ''})`);
   }
-  if (index === 0 && args.screenshot) await page.screenshot({ path: args.screenshot, fullPage: true });
+  if (index === 0 && args.screenshot) {
+    await page.screenshot({ path: args.screenshot });
+    await page.setViewport({ width: 1280, height: 900 });
+  }
 
   // Counts: the summary table, the cards and the totals against the summary.json files they link.
   const runs = await page.$$eval('tr.run-row', (rows) => rows.map((r) => ({ ...r.dataset,
