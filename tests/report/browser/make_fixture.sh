@@ -19,7 +19,9 @@ a=$!
 b=$!
 wait "$a"
 wait "$b"
-# Without --check the binary exits 0; the summary counts the failure.
-"$build/scenarios/mass_pulley_pid" --out "$out/mass_pulley_pid" "${small[@]}" --set KP=2 --duration 4
+# A wrong gain with --check: exit 1 (a check failed), the outputs and the summary's count of it written.
+rc=0
+"$build/scenarios/mass_pulley_pid" --out "$out/mass_pulley_pid" "${small[@]}" --set KP=2 --duration 4 --check || rc=$?
+[ "$rc" -eq 1 ] || { echo "make_fixture: mass_pulley_pid --set KP=2 --check exited $rc, not 1" >&2; exit 1; }
 "$build/tools/report" "$out"
 "$build/tools/report" --single "$out/mass_pulley_pid"
