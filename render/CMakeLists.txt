@@ -4,6 +4,7 @@ add_library(robosim_render STATIC
   scene_renderer.cc
   png_writer.cc
   mp4_writer.cc
+  rgb_to_yuv.cc
   line_plot.cc
 )
 target_link_libraries(robosim_render

@@ -10,11 +10,12 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include "render/rgb_to_yuv.h"
+
 namespace robosim::render {
 
 namespace {
 
-constexpr size_t kSourcePadding = 64;  // bytes after each queued frame that sws_scale may read
 std::string averr(int code) {
   char buf[AV_ERROR_MAX_STRING_SIZE] = {0};
   av_strerror(code, buf, sizeof(buf));
@@ -104,9 +105,7 @@ Mp4Writer::Mp4Writer(const std::string& path, int width, int height, int fps)
   I.frame->height = height;
   if (av_frame_get_buffer(I.frame, 0) < 0) throw std::runtime_error("cannot allocate video frame");
   I.packet = av_packet_alloc();
-  I.sws = sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr,
-                         nullptr, nullptr);
-  if (!I.sws) throw std::runtime_error("cannot create RGB->YUV converter");
+  I.sws = makeRgbToYuv420pScaler(width, height);
   worker_ = std::thread(&Mp4Writer::workerLoop, this);
 }
 
@@ -125,12 +124,11 @@ void Mp4Writer::addFrame(const std::vector<unsigned char>& rgb) {
   if (!error_.empty()) throw std::runtime_error(error_);
   // A short queue bounds memory while letting rendering run ahead of the encoder.
   cv_.wait(lock, [&] { return queue_.size() < 4 || !error_.empty(); });
-  // sws_scale reads its source in blocks of up to 32 bytes: past the last row's end when 3 x width is
-  // not a multiple of that. The queued copy carries the padding it may read.
+  // The queued copy carries the padding sws_scale may read past the frame (rgb_to_yuv.h).
   std::vector<unsigned char> padded;
-  padded.reserve(rgb.size() + kSourcePadding);
+  padded.reserve(rgb.size() + kRgbSourcePadding);
   padded.assign(rgb.begin(), rgb.end());
-  padded.resize(rgb.size() + kSourcePadding, 0);
+  padded.resize(rgb.size() + kRgbSourcePadding, 0);
   queue_.push_back(std::move(padded));
   ++frames_;
   cv_.notify_all();
