@@ -231,6 +231,16 @@ void Runner::prepare() {
     }
   }
   checkTrialControllers();
+  // A static scenario has no controller and integrates nothing: settings of the closed loop would be
+  // silently ignored, so they are refused (after the checks every scenario makes of them).
+  if (!controller()) {
+    for (const char* key : {"controller_model", "integrator", "timing", "control_period", "velocity"}) {
+      if (p.wasSet(key)) {
+        throw ParamError("parameter '" + std::string(key) + "' does not apply to " + info_.name +
+                         ": it has no controller and integrates nothing (the plant is read at rest)");
+      }
+    }
+  }
   if (!controller()) {  // a static scenario: one logged row, the plant at q0
     run_->trials_ = 1;
     buildLog();

@@ -88,6 +88,17 @@ TEST(FtContact, TheTaresNoiseDoesNotSpoilTheSpreadCheck) {
   }
 }
 
+TEST(FtContact, SettingsOfAClosedLoopAreRefusedNotIgnored) {
+  // No controller and no integration: an integrator, a timing or a controller model would change nothing.
+  for (const std::string set : {"integrator=euler", "timing=sampled", "controller_model=models/ft_link.xml"}) {
+    const std::string dir = freshDir(test::testName() + set.substr(0, set.find('=')));
+    const test::Result r = run("--quiet --render none --set " + set + " --out " + dir);
+    EXPECT_EQ(r.code, 2) << set << ": " << r.output;
+    EXPECT_NE(r.output.find("does not apply to ft_contact"), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(dir));
+  }
+}
+
 TEST(FtContact, ATangentForceCannotBeLocatedAndSaysSo) {
   const std::string dir = freshDir(test::testName());
   ASSERT_EQ(run("--check --quiet --render none --set contact_force=1,0,1 --out " + dir).code, 0);
