@@ -167,7 +167,7 @@ void removeStaleOutputs(const fs::path& dir) {
   } catch (const std::exception&) {
     // An unreadable earlier summary: its plots stay (they may not be ours).
   }
-  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4"}) fs::remove(dir / f, ec);
+  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4", "report.html"}) fs::remove(dir / f, ec);
   for (const fs::path& p : plots) fs::remove(p, ec);
 }
 

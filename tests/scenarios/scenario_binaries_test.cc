@@ -195,10 +195,12 @@ TEST(Scenarios, ARerunRemovesTheEarlierRunsPlotsButNotAUsersFiles) {
   const std::string dir = freshDir("stale_plots");
   ASSERT_EQ(runBinary("rp_task_frame_fl", "--quiet --render png --width 160 --height 120 --out " + dir).code, 0);
   ASSERT_TRUE(fs::exists(dir + "/plots/task_error.png"));
+  ASSERT_TRUE(fs::exists(dir + "/report.html")) << "a run with renders writes its page";
   std::ofstream(dir + "/plots/my_notes.png") << "a user's file";
   // The rerun writes no plots: the earlier run's go, the user's stays.
   ASSERT_EQ(runBinary("rp_task_frame_fl", "--quiet --render none --out " + dir).code, 0);
   EXPECT_FALSE(fs::exists(dir + "/plots/task_error.png"));
+  EXPECT_FALSE(fs::exists(dir + "/report.html")) << "the earlier run's page goes with its files";
   EXPECT_TRUE(fs::exists(dir + "/plots/my_notes.png"));
   EXPECT_FALSE(fs::exists(dir + "/summary.json.tmp"));
 }
