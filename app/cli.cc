@@ -43,7 +43,7 @@ struct Options {
   bool quiet = false;
   bool wait = false;
   int log_every = 1;
-  double max_frames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
+  long max_frames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
   bool force = false;
 };
 
@@ -228,7 +228,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
       ->check(CLI::Range(1, 1000000000));
   app.add_option("--max-frames", o.max_frames, "the most frames rollout.mp4 may have (about 30 per second of rendering)")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e9));
+      ->check(CLI::Range(1L, 1000000000L));
   app.add_flag("--force", o.force, "run above the cost limits (1e7 steps, a 2 GB log.csv; not --max-frames)");
   app.footer(
       "Outputs in the folder: summary.json, log.csv, final.png, plots/*.png, rollout.mp4.\n"
@@ -274,9 +274,9 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     runner->setCostOptions({o.force, o.log_every});
     runner->prepare();
     const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
-    if ((o.render == "mp4" || o.render == "all") && frames > o.max_frames) {
+    if ((o.render == "mp4" || o.render == "all") && frames > static_cast<double>(o.max_frames)) {
       throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
-                       fmt("%.0f", o.max_frames) + " of --max-frames (about " + fmt("%.0f", o.max_frames / 30 / 60) +
+                       std::to_string(o.max_frames) + " of --max-frames (about " + fmt("%.0f", o.max_frames / 30.0 / 60) +
                        " min of rendering): lower --fps or --duration, raise --max-frames, or --render png");
     }
     created = prepareOutDir(out_dir);

@@ -96,17 +96,47 @@ json countsOf(const json& s) {
   return {{"passed", passed}, {"failed", failed}, {"skipped", skipped}};
 }
 
-json valueRow(const std::string& key, const json& v, const ValueAnswer* a) {
+// Parameters that change how a run is computed but not the exercise it solves: the seed's
+// printed answers still apply when only these were set.
+bool changesTheExercise(const std::string& key) {
+  for (const char* numerics : {"integrator", "timing", "control_period", "velocity"}) {
+    if (key == numerics) return false;
+  }
+  return true;
+}
+
+// The exercise's data the run changed (sorted), from summary.json's params_set.
+std::vector<std::string> changedData(const json& s) {
+  std::vector<std::string> keys;
+  if (!s.contains("params_set") || !s["params_set"].is_array()) return keys;
+  for (const auto& k : s["params_set"]) {
+    if (k.is_string() && changesTheExercise(k.get<std::string>())) keys.push_back(k.get<std::string>());
+  }
+  return keys;
+}
+
+std::string joined(const std::vector<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+// changed: the exercise's data this run changed; the seed's answers are to the exercise's own data,
+// so they are shown but not compared, and the table's notes (about the default run) say so.
+json valueRow(const std::string& key, const json& v, const ValueAnswer* a, const std::vector<std::string>& changed) {
   json row = {{"key", key}, {"lines", formatLines(v)}, {"unit", a ? a->unit : ""}};
   row["has_printed"] = a && a->printed;
   row["printed"] = a && a->printed ? a->printed->display : "";
   row["where"] = a ? a->where : "";
-  row["note"] = a ? a->note : "";
+  row["note"] = a && !a->note.empty() ? (changed.empty() ? a->note : "with the exercise's data: " + a->note) : "";
   row["has_note"] = a && !a->note.empty();
   row["has_erratum"] = a && a->erratum.has_value();
   row["erratum"] = a && a->erratum ? *a->erratum : 0;
   std::string verdict = "none", label, detail;
-  if (a && a->printed) {
+  if (a && a->printed && !changed.empty()) {
+    verdict = "unknown", label = "not compared";
+    detail = "this run changed the exercise's data (" + joined(changed) + "); the seed answers the exercise's own";
+  } else if (a && a->printed) {
     const Comparison c = comparePrinted(v, *a->printed);
     detail = c.detail;
     if (c.agreement == Agreement::kAgree) {
@@ -123,6 +153,7 @@ json valueRow(const std::string& key, const json& v, const ValueAnswer* a) {
   row["verdict_label"] = label;
   row["verdict_detail"] = detail;
   row["is_erratum"] = verdict == "erratum";
+  row["is_differs_or_unknown"] = verdict == "differs" || verdict == "unknown";  // the reason beside it, not only a tooltip
   row["is_verdict_text"] = verdict == "agree" || verdict == "differs" || verdict == "unknown";
   // An agreeing value may still have an erratum beside it (a misprint nearby): link it too.
   row["see_erratum"] = verdict != "erratum" && a && a->erratum.has_value();
@@ -249,14 +280,17 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   json values = json::array();
   const json no_values = json::object();
   const json& v = s.contains("values") ? s["values"] : no_values;
+  const std::vector<std::string> changed = changedData(s);
   if (sa) {
     for (const auto& a : sa->values) {
-      if (v.contains(a.key)) values.push_back(valueRow(a.key, v[a.key], &a));
+      if (v.contains(a.key)) values.push_back(valueRow(a.key, v[a.key], &a, changed));
     }
   }
   for (auto it = v.begin(); it != v.end(); ++it) {
-    if (!sa || !sa->find(it.key())) values.push_back(valueRow(it.key(), *it, nullptr));
+    if (!sa || !sa->find(it.key())) values.push_back(valueRow(it.key(), *it, nullptr, changed));
   }
+  card["data_changed"] = joined(changed);
+  card["has_data_changed"] = !changed.empty();
   card["values"] = values;
   card["has_values"] = !values.empty();
 

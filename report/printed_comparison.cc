@@ -1,6 +1,7 @@
 #include "report/printed_comparison.h"
 
 #include <cctype>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -39,7 +40,13 @@ int printedDecimals(const std::string& t) {
 }
 
 double roundingTolerance(const std::string& number_text) {
-  return 0.5 * std::pow(10.0, -printedDecimals(number_text)) * 1.0001 + 1e-12;
+  const int decimals = printedDecimals(number_text);
+  // A whole number without a decimal point is the exercise's exact figure (a datum, a count, 0 or 1
+  // of a unit vector), not a rounded one: agreement to 1e-6 of it.
+  if (decimals == 0 && number_text.find_first_of(".eE") == std::string::npos) {
+    return 1e-6 * std::max(1.0, std::fabs(std::strtod(number_text.c_str(), nullptr)));
+  }
+  return 0.5 * std::pow(10.0, -decimals) * 1.0001 + 1e-12;
 }
 
 Comparison comparePrinted(const nlohmann::json& value, const PrintedAnswer& printed) {

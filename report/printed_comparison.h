@@ -25,7 +25,8 @@ struct Comparison {
 int printedDecimals(const std::string& number_text);
 
 // Half a unit of the last printed decimal (with 1e-4 relative slack for the printer's own
-// rounding and 1e-12 absolute for zeros): |v - p| <= 0.5 * 10^-d * 1.0001 + 1e-12.
+// rounding and 1e-12 absolute for zeros): |v - p| <= 0.5 * 10^-d * 1.0001 + 1e-12. A whole number
+// printed without a decimal point ("9", "0", "1") is exact: 1e-6 x max(1, |p|).
 double roundingTolerance(const std::string& number_text);
 
 // value: a summary.json value (number, bool, string or nested list of them), flattened in order.

@@ -114,8 +114,18 @@ RunFolder readRunFolder(const fs::path& dir) {
   const fs::path file = r.dir / "summary.json";
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read (is this a run's output folder?)");
+  // A summary.json nests a few levels (a matrix of values); far deeper is not one of ours, and the
+  // page's formatting (recursive) must not meet it.
+  constexpr int kMaxDepth = 64;
+  const json::parser_callback_t depth_guard = [&](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxDepth) {
+      throw std::runtime_error(file.string() + ": nested deeper than " + std::to_string(kMaxDepth) +
+                               " levels (not a robosim summary)");
+    }
+    return true;
+  };
   try {
-    r.summary = json::parse(in);
+    r.summary = json::parse(in, depth_guard);
   } catch (const json::parse_error& e) {
     throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
   }

@@ -48,7 +48,7 @@ class ElasticJointEnergy final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"theta1", mjJNT_HINGE}, {"theta2", mjJNT_HINGE}});
-    s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane");
+    s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane", PlaneGravity::kInPlane);
     beta_ = s.params.number("beta");
     K_ = s.params.number("K");
     Mm_ = s.params.number("Mm");

@@ -38,7 +38,7 @@ class EnergyDecay final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
-    s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane");
+    s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane", PlaneGravity::kInPlane);
     alpha_ = s.params.number("alpha");
     L_ = s.params.number("L");
     const mjModel* plant = s.plant;

@@ -64,6 +64,14 @@ class ParamSet {
   Eigen::VectorXd vector(const std::string& key) const;
   const std::string& text(const std::string& key) const;
   bool wasSet(const std::string& key) const { return set_keys_.count(key) > 0; }
+  // The keys a --set or --config gave, sorted.
+  std::vector<std::string> setKeys() const {
+    std::vector<std::string> keys;
+    for (const auto& [k, given] : set_keys_) {
+      if (given) keys.push_back(k);
+    }
+    return keys;
+  }
 
   nlohmann::json toJson() const;
   void print(std::ostream& os) const;  // --list-params

@@ -50,7 +50,7 @@ class Planar2rCircle final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}});
-    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane");
+    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
     l_ = Vector2d(p.number("L1"), p.number("L2"));
     C0_ = p.vector("C0"), R_ = p.number("R"), v_ = p.number("v"), q_off_ = p.vector("q0");

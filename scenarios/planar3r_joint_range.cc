@@ -47,7 +47,7 @@ class Planar3rJointRange final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
-    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane");
+    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
     L_ = p.number("L"), Delta_ = p.number("Delta"), alpha_ = p.number("alpha");
     q0_ = p.vector("q0");

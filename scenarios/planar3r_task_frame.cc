@@ -51,7 +51,7 @@ class Planar3rTaskFrame final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
-    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane");
+    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
     l_ = VectorXd::Constant(3, p.number("l"));
     Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), T_ = p.number("T"), q0_ = p.vector("q0");

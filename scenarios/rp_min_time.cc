@@ -44,8 +44,8 @@ class RpMinTime final : public Scenario {
   }
 
   Plan plan(const Setup& s) override {
-    s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE}});
-    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane");
+    s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE, Eigen::Vector3d::UnitX()}});  // q2 along link 2's x
+    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
     Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), V_ = p.vector("Vmax"), A_ = p.vector("Amax");
     if (V_.size() != 2 || A_.size() != 2) throw ParamError("Vmax and Amax need one bound per joint (2 entries each)");

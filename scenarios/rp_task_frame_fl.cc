@@ -52,8 +52,8 @@ class RpTaskFrameFL final : public Scenario {
   }
 
   Plan plan(const Setup& s) override {
-    s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE}});
-    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane");
+    s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE, Eigen::Vector3d::UnitX()}});  // q2 along link 2's x
+    s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
     Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), q0_ = p.vector("q0"), qd0_ = p.vector("qd0");
     T_ = p.number("T"), V_ = p.number("V"), L_ = (Pf_ - Pi_).norm();

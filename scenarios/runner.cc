@@ -1,5 +1,7 @@
 #include "scenarios/runner.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -64,6 +66,16 @@ void Setup::requireJoints(const std::vector<JointRequirement>& joints) const {
         throw core::ModelError("the " + which + " has no joint '" + r.name + "' (" + type + "); its joints: " + have);
       }
       if (m->jnt_type[j] != r.type) throw core::ModelError("the " + which + "'s joint '" + r.name + "' is not a " + type);
+      const Eigen::Vector3d axis(m->jnt_axis[3 * j], m->jnt_axis[3 * j + 1], m->jnt_axis[3 * j + 2]);
+      if (r.local_axis.squaredNorm() > 0 && !(axis.normalized().dot(r.local_axis.normalized()) > 1 - 1e-9)) {
+        char msg[320];
+        std::snprintf(msg, sizeof(msg),
+                      "the %s's joint '%s' has the axis (%.4g, %.4g, %.4g) in its body; the scenario needs "
+                      "(%.4g, %.4g, %.4g): the exercise's coordinate runs that way",
+                      which.c_str(), r.name.c_str(), axis[0], axis[1], axis[2], r.local_axis[0], r.local_axis[1],
+                      r.local_axis[2]);
+        throw core::ModelError(msg);
+      }
       if (m->jnt_dofadr[j] != static_cast<int>(k)) {
         throw core::ModelError("the " + which + "'s joint '" + r.name + "' is dof " + std::to_string(m->jnt_dofadr[j]) +
                                ", the scenario needs it as dof " + std::to_string(k));
@@ -74,9 +86,23 @@ void Setup::requireJoints(const std::vector<JointRequirement>& joints) const {
   if (controller_model != plant) check(controller_model, "controller model");
 }
 
-void Setup::requirePlane(const Eigen::Vector3d& normal, const std::string& plane_name) const {
+void Setup::requirePlane(const Eigen::Vector3d& normal, const std::string& plane_name, PlaneGravity gravity) const {
   const Eigen::Vector3d n = normal.normalized();
   auto check = [&](const mjModel* m, const std::string& which) {
+    const Eigen::Vector3d g(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+    const double g_normal = std::abs(g.dot(n)), g_in_plane = (g - g.dot(n) * n).norm();
+    const bool g_ok = gravity == PlaneGravity::kInPlane ? g_normal <= 1e-9 * std::max(1.0, g.norm())
+                                                         : g_in_plane <= 1e-9 * std::max(1.0, g.norm());
+    if (!g_ok) {
+      char msg[400];
+      std::snprintf(msg, sizeof(msg),
+                    "the %s's gravity (%.4g, %.4g, %.4g) m/s^2 has %.4g m/s^2 %s; the scenario's robot moves in %s, "
+                    "where gravity %s",
+                    which.c_str(), g[0], g[1], g[2], gravity == PlaneGravity::kInPlane ? g_normal : g_in_plane,
+                    gravity == PlaneGravity::kInPlane ? "across the plane" : "within the plane", plane_name.c_str(),
+                    gravity == PlaneGravity::kInPlane ? "lies in the plane" : "is normal to the plane (or off)");
+      throw core::ModelError(msg);
+    }
     mjData* d = mj_makeData(m);
     const core::DataPtr guard(d);
     mj_kinematics(m, d);  // at qpos0: the joint axes in the world (xaxis)
@@ -213,8 +239,9 @@ void Runner::prepare() {
     char msg[320];
     std::snprintf(msg, sizeof(msg),
                   "the run would take %.4g steps (trials x duration / dt), above the limit of %.0e: raise --dt or "
-                  "lower --duration, or pass --force (every step is held in memory: about %.2g GB)",
-                  total_steps, kMaxSteps, total_steps * 8 * 24 / 1e9);
+                  "lower --duration, or pass --force (every step is held in memory, and again in the reruns at dt/2 "
+                  "and dt/4 that size the tolerances)",
+                  total_steps, kMaxSteps);
     throw ParamError(msg);
   }
   if (s.timing == sim::ControlTiming::kSampled && s.control_period_s > duration_s_ * std::ldexp(1.0, -refine_level_)) {
@@ -286,17 +313,32 @@ void Runner::checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, con
 }
 
 double Runner::estimatedLogBytes() const {
-  const long steps = std::lround(duration_s_ / run_->settings_.dt_s);
-  const long every = std::max(1, cost_.log_every);
+  const double steps = std::round(duration_s_ / run_->settings_.dt_s);
+  const double every = std::max(1, cost_.log_every);
   // Per trial: rows 0, N, 2N, ... and the last one.
-  const double per_trial = std::floor(static_cast<double>(steps) / every) + 1 + (steps % every ? 1 : 0);
+  const double per_trial = std::floor(steps / every) + 1 + (std::fmod(steps, every) != 0 ? 1 : 0);
   const double rows = controller() ? plan_.trials * per_trial : (plan_.sample_at_rest ? per_trial : 1.0);
   return rows * (run_->log_.columns().size() + plan_.derived.size()) * kCsvBytesPerCell;
 }
 
-// Refuses a run whose log.csv would exceed kMaxLogBytes, before anything is simulated.
+// Refuses a run whose log.csv would exceed kMaxLogBytes, before anything is simulated; and, even
+// with --force, one whose logs would not fit in this machine's memory.
 void Runner::checkLogSize() const {
-  if (refine_level_ != 0 || cost_.force) return;
+  if (refine_level_ != 0) return;
+  const double steps = std::round(duration_s_ / run_->settings_.dt_s);  // a double: --force may ask for 1e300 s
+  const double rows = (controller() ? plan_.trials : 1) * (steps + 1.0);
+  // 8 bytes a cell, at dt and in the reruns at dt/2 and dt/4: 7 logs' worth.
+  const double memory_bytes = rows * (run_->log_.columns().size() + plan_.derived.size()) * 8 * 7;
+  const double physical_bytes = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (physical_bytes > 0 && memory_bytes > 0.8 * physical_bytes) {
+    char msg[400];
+    std::snprintf(msg, sizeof(msg),
+                  "the run would hold about %.3g GB of logs in memory (every step at dt, dt/2 and dt/4), more than "
+                  "this machine's %.3g GB allow: raise --dt or lower --duration",
+                  memory_bytes / 1e9, physical_bytes / 1e9);
+    throw ParamError(msg);
+  }
+  if (cost_.force) return;
   const double bytes = estimatedLogBytes();
   if (bytes > kMaxLogBytes) {
     const double every = std::ceil(bytes * std::max(1, cost_.log_every) / kMaxLogBytes);
@@ -525,6 +567,9 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   s["model"] = run.modelPath();
   s["controller"] = runner.controllerName();
   s["params"] = run.params().toJson();
+  s["params"]["model"] = run.modelPath();  // the file loaded: a variant may pick another than the default
+  // The parameters given on the command line (or a config file): the others are the exercise's data.
+  s["params_set"] = run.params().setKeys();
   s["dt"] = run.settings().dt_s;
   s["duration"] = run.settings().duration_s;
   s["trials"] = run.trials();

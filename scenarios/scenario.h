@@ -39,7 +39,14 @@ struct ScenarioInfo {
 struct JointRequirement {
   std::string name;
   int type;  // mjJNT_HINGE or mjJNT_SLIDE
+  // The joint's axis in its body's frame, sign included (a slide moving the other way flips the
+  // exercise's coordinate); zero: any axis.
+  Eigen::Vector3d local_axis = Eigen::Vector3d::Zero();
 };
+
+// Where gravity must point for a planar exercise: along the plane's normal (or off: the motion
+// does not feel it) or within the plane (a vertical plane: g(q) in the equations).
+enum class PlaneGravity { kNormalOrOff, kInPlane };
 
 // What plan() sees: the validated parameters and the loaded, bound models.
 struct Setup {
@@ -52,7 +59,8 @@ struct Setup {
   // A planar exercise: every hinge of the plant and the controller model turns about `normal`
   // (world frame, at qpos0; the sign too, since the angles' sense depends on it) and every slide
   // moves within the plane. Throws core::ModelError naming the joint and its axis otherwise.
-  void requirePlane(const Eigen::Vector3d& normal, const std::string& plane_name) const;
+  // Gravity must be as `gravity` says.
+  void requirePlane(const Eigen::Vector3d& normal, const std::string& plane_name, PlaneGravity gravity) const;
 };
 
 // A column computed from the completed log (a closed form at every logged time, a Lyapunov

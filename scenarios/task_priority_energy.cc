@@ -91,7 +91,7 @@ class TaskPriorityEnergy final : public Scenario {
 
   Plan plan(const Setup& s) override {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
-    s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane");
+    s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane", PlaneGravity::kInPlane);
     alpha_ = s.params.number("alpha");
     kp_ = s.params.number("KP");
     kd_ = s.params.number("KD");

@@ -81,5 +81,7 @@ foreach(t scenario_binaries_test rp_task_frame_fl_test mass_pulley_pid_test mass
 endforeach()
 
 robosim_test(render_test render/render_test.cc robosim_render robosim_sim PkgConfig::FFMPEG)
+robosim_test(report_cli_test tools/report_cli_test.cc)
+add_dependencies(report_cli_test report)
 robosim_test(rgb_to_yuv_test render/rgb_to_yuv_test.cc robosim_render PkgConfig::FFMPEG)
 add_subdirectory(report)

@@ -20,7 +20,15 @@ int main(int argc, char** argv) {
   app.add_flag("--single", single, "write DIR/report.html for the one run in DIR");
   app.add_option("--answers", answers_file, "seed answers and errata (default: docs/seed-answers.yaml as built)")
       ->check(CLI::ExistingFile);
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // Usage errors are bad input, exit 2, like the scenario binaries'.
+    std::fprintf(stderr, "report: %s\nRun with --help for usage.\n", e.what());
+    return 2;
+  }
   try {
     const robosim::report::SeedAnswers answers = answers_file.empty()
                                                      ? robosim::report::embeddedSeedAnswers()

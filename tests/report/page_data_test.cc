@@ -87,6 +87,27 @@ TEST(PageData, ValuesBesideThePrintedAnswerWithTheirVerdict) {
   EXPECT_EQ((*valueRow(card, "dh_table"))["lines"].size(), 2u);
 }
 
+TEST(PageData, ARunOnOtherDataIsNotComparedWithTheSeed) {
+  // --set kp_t=25: the seed answers the exercise's own data. An integrator alone changes no datum.
+  const fs::path dir = fs::path(robosim::test::freshDir(robosim::test::testName())) / "run";
+  json s = summary("rp_task_frame_fl", 5, 0);
+  s["values"] = {{"u0", {629.8500000000001, -244.80000000000004}}, {"p_half", {1.2, 2.0}}};
+  s["params_set"] = {"integrator"};
+  writeRun(dir, s, {});
+  json card = pageData({readRunFolder(dir)}, test::fixtureAnswers(), dir, true)["runs"][0];
+  EXPECT_EQ((*valueRow(card, "u0"))["verdict"], "agree");
+  EXPECT_EQ(card["has_data_changed"], false);
+  s["params_set"] = {"integrator", "kd_t", "kp_t"};
+  writeRun(dir, s, {});
+  card = pageData({readRunFolder(dir)}, test::fixtureAnswers(), dir, true)["runs"][0];
+  EXPECT_EQ(card["has_data_changed"], true);
+  EXPECT_EQ(card["data_changed"], "kd_t, kp_t");
+  for (const char* key : {"u0", "p_half"}) {
+    EXPECT_EQ((*valueRow(card, key))["verdict"], "unknown") << key;
+    EXPECT_EQ((*valueRow(card, key))["verdict_label"], "not compared") << key;
+  }
+}
+
 TEST(PageData, ChecksCountsWhenTheSummaryHasNoneAndSkippedChecksWithTheirReason) {
   const fs::path dir = fs::path(robosim::test::freshDir(robosim::test::testName())) / "run";
   json s = summary("unknown_scenario", 0, 0);
@@ -115,12 +136,20 @@ TEST(PageData, TheWholeRunsTimeWhenTheSummaryHasTimingElseTheSimulations) {
   json s = summary("rp_task_frame_fl", 5, 0);
   writeRun(dir, s, {});
   EXPECT_EQ(pageData({readRunFolder(dir)}, SeedAnswers{}, dir, true)["runs"][0]["wall"], "0.026 s");
-  s["timing"] = {{"simulate_s", 0.03}, {"plots_s", 0.5}, {"final_png_s", 0.1}, {"video_s", 2.1}, {"total_s", 2.73}};
+  s["timing"] = {{"simulate_s", 0.03}, {"plots_s", 0.5}, {"final_png_s", 0.1}, {"video_draw_s", 2.1},
+                 {"video_frames", 90}, {"total_s", 2.73}, {"new_phase_s", 0.2}};
   writeRun(dir, s, {});
   const json card = pageData({readRunFolder(dir)}, SeedAnswers{}, dir, true)["runs"][0];
   EXPECT_EQ(card["wall"], "2.73 s");
-  ASSERT_EQ(card["timing"].size(), 5u);
-  EXPECT_EQ(card["timing"][3]["label"], "video");
+  ASSERT_EQ(card["timing"].size(), 7u);
+  // In the order the phases run, labelled; frames a count; an unknown phase as written, in seconds.
+  EXPECT_EQ(card["timing"][0]["label"], "simulate");
+  EXPECT_EQ(card["timing"][1]["label"], "video frames");
+  EXPECT_EQ(card["timing"][4]["label"], "total");
+  EXPECT_EQ(card["timing"][5]["label"], "frames");
+  EXPECT_EQ(card["timing"][5]["value"], "90");
+  EXPECT_EQ(card["timing"][6]["label"], "new_phase_s");
+  EXPECT_EQ(card["timing"][6]["value"], "0.2 s");
 }
 
 TEST(PageData, TheModelFileIsFoundAboveTheOutFolderAndLinkedRelatively) {

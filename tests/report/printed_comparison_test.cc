@@ -39,6 +39,11 @@ TEST(PrintedComparison, AgreesWithinHalfAUnitOfTheLastPrintedDecimal) {
   EXPECT_EQ(comparePrinted(629.86, printed({"629.8"})).agreement, Agreement::kDiffers);
   EXPECT_EQ(comparePrinted(-0.4527758, printed({"-0.4528"})).agreement, Agreement::kAgree);
   EXPECT_EQ(comparePrinted(3.0e-7, printed({"0"})).agreement, Agreement::kAgree);
+  // A whole number printed without a decimal point is an exact figure, not one rounded to +/- 0.5.
+  EXPECT_EQ(comparePrinted(json::array({1.45, 0.45, 0.55}), printed({"1", "0", "1"})).agreement, Agreement::kDiffers);
+  EXPECT_EQ(comparePrinted(9.49, printed({"9"})).agreement, Agreement::kDiffers);
+  EXPECT_EQ(comparePrinted(json::array({1.0, 2.95823e-31, 1.0}), printed({"1", "0", "1"})).agreement, Agreement::kAgree);
+  EXPECT_EQ(comparePrinted(9.4, printed({"9."})).agreement, Agreement::kAgree) << "'9.' is rounded to units";
   EXPECT_EQ(comparePrinted(0.0, printed({"0.0000"})).agreement, Agreement::kAgree);
   const Comparison d = comparePrinted(json::array({-2.7411, -4.4002}), printed({"7.6055", "-12.2087"}));
   EXPECT_EQ(d.agreement, Agreement::kDiffers);

@@ -4,6 +4,7 @@
 //
 // Golden files: tests/golden/<scenario>.json (final t, q, qd of the default run). Regenerate
 // after an intended change with  ROBOSIM_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -268,7 +269,7 @@ TEST(Scenarios, EachCostLimitHasItsWayThrough) {
   };
   for (const Way& w : {Way{"--render none --dt 1e-6 --duration 8", "--log-every 100", "log.csv would be about"},
                        Way{"--render none --dt 1e-6 --duration 8", "--force", "log.csv would be about"},
-                       Way{"--render none --duration 20000", "--force", "above the limit of 1e+07"},
+                       Way{"--render none --duration 11000", "--force", "above the limit of 1e+07"},
                        Way{"--render mp4 --duration 600 --fps 240", "--max-frames 200000", "frames"}}) {
     const test::Result refused = runBinary("rp_task_frame_fl", w.limit + out);
     EXPECT_EQ(refused.code, 2) << refused.output;
@@ -279,6 +280,14 @@ TEST(Scenarios, EachCostLimitHasItsWayThrough) {
     EXPECT_EQ(through.code, 2) << through.output;
     EXPECT_NE(through.output.find("cannot create output folder"), std::string::npos) << w.through << ": " << through.output;
   }
+}
+
+TEST(Scenarios, ARunThatCannotFitInMemoryIsRefusedEvenWithForce) {
+  const std::string dir = freshDir("memory_limit");
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --force --duration 1e300 --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("of logs in memory"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir));
 }
 
 TEST(Scenarios, LogEveryKeepsEveryNthStepAndEachTrialsLastRow) {
@@ -441,8 +450,10 @@ std::string editedModel(const std::string& model, const std::string& what, const
 
 struct WrongPlane {
   const char* scenario;
-  const char* model;  // a model file, or "rp_reversed" / "elastic_horizontal" (edited copies)
+  const char* model;  // a model file, or "rp_reversed" / "rp_slide_reversed" / "rp_gravity_in_plane" /
+                      // "elastic_horizontal" (edited copies)
   const char* key = "model";
+  const char* message = "joint 'q1' (hinge) has the world axis";
 };
 void PrintTo(const WrongPlane& w, std::ostream* os) { *os << w.scenario << " --set " << w.key << "=" << w.model; }
 class WrongPlanes : public ::testing::TestWithParam<WrongPlane> {};
@@ -453,28 +464,36 @@ TEST_P(WrongPlanes, ARobotInAnotherPlaneIsBadInputNamingTheJointAndAxis) {
   const std::string vertical_quat = " quat=\"0.7071067811865476 0.7071067811865476 0 0\"";
   if (model == "rp_reversed") {
     model = editedModel("models/rp_planar.xml", "axis=\"0 0 1\"", "axis=\"0 0 -1\"", "rp_reversed.xml");
+  } else if (model == "rp_slide_reversed") {
+    model = editedModel("models/rp_planar.xml", "axis=\"1 0 0\"", "axis=\"-1 0 0\"", "rp_slide_reversed.xml");
+  } else if (model == "rp_gravity_in_plane") {
+    model = editedModel("models/rp_planar.xml", "gravity=\"0 0 -9.81\"", "gravity=\"0 -9.81 0\"", "rp_gravity.xml");
   } else if (model == "elastic_horizontal") {
     model = editedModel("models/elastic_joint_2r.xml", vertical_quat, "", "elastic_horizontal.xml");
   }
   const std::string dir = freshDir(std::string("plane_") + w.scenario + "_" + w.key);
   const test::Result r = runBinary(w.scenario, std::string("--quiet --set ") + w.key + "=" + model + " --out " + dir);
   EXPECT_EQ(r.code, 2) << r.output;
-  const std::string which = std::string(w.key) == "model" ? "the plant's joint 'q1' (hinge) has the world axis"
-                                                          : "the controller model's joint 'q1' (hinge) has the world axis";
+  const std::string which = std::string(std::string(w.key) == "model" ? "the plant's " : "the controller model's ") + w.message;
   EXPECT_NE(r.output.find(which), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("plane"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir));
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Planar, WrongPlanes,
     ::testing::Values(WrongPlane{"rp_task_frame_fl", "rp_reversed"}, WrongPlane{"rp_task_frame_fl", "rp_reversed", "controller_model"},
+                      WrongPlane{"rp_task_frame_fl", "rp_slide_reversed", "model", "joint 'q2' has the axis (-1, 0, 0) in its body"},
+                      WrongPlane{"rp_min_time", "rp_gravity_in_plane", "model", "gravity (0, -9.81, 0) m/s^2 has 9.81 m/s^2 within the plane"},
                       WrongPlane{"rp_min_time", "rp_reversed"}, WrongPlane{"planar2r_circle", "models/planar2r_vertical.xml"},
                       WrongPlane{"planar3r_joint_range", "models/planar3r_vertical.xml"},
                       WrongPlane{"planar3r_task_frame", "models/planar3r_vertical.urdf"},
                       WrongPlane{"energy_decay", "models/planar3r.xml"}, WrongPlane{"task_priority_energy", "models/planar3r.urdf"},
                       WrongPlane{"elastic_joint_energy", "elastic_horizontal"}),
-    [](const auto& info) { return std::string(info.param.scenario) + "_" + info.param.key; });
+    [](const auto& info) {
+      std::string n = std::string(info.param.scenario) + "_" + info.param.key + "_" + info.param.model;
+      for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return n;
+    });
 
 }  // namespace
 }  // namespace robosim
