@@ -702,3 +702,15 @@ scenarios:
       readings:
         unit: ""
         note: "number of sensor readings evaluated"
+      p_c_err_rms:
+        unit: "m"
+        note: "with noise: RMS over the readings of the distance from the recovered to the true contact point"
+      p_c_spread_rms:
+        unit: "m"
+        note: "with noise: RMS spread of the per-reading estimates about their mean"
+      p_c_spread_rms_predicted:
+        unit: "m"
+        note: "with noise: the first-order prediction sigma ||dp/dw||_F of that spread"
+      readings_without_estimate:
+        unit: ""
+        note: "with noise: readings whose line of action misses the face (no contact point)"

@@ -227,7 +227,11 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
         {"final_png_s", "final.png"},        {"plots_s", "plots"},                    {"total_s", "total"}};
     const json& t = s["timing"];
     for (const auto& [k, label] : known) {
-      if (t.contains(k) && t[k].is_number()) timing.push_back({{"label", label}, {"value", seconds(t[k].get<double>())}});
+      // A phase the run did not have (no video with --render png) is left out, not shown as 0 s.
+      const bool always = k == "simulate_s" || k == "total_s";
+      if (t.contains(k) && t[k].is_number() && (always || t[k].get<double>() > 0)) {
+        timing.push_back({{"label", label}, {"value", seconds(t[k].get<double>())}});
+      }
     }
     if (t.contains("video_frames") && t["video_frames"].is_number_integer() && t["video_frames"].get<long>() > 0) {
       timing.push_back({{"label", "frames"}, {"value", std::to_string(t["video_frames"].get<long>())}});

@@ -450,6 +450,7 @@ void Runner::buildLog() {
 void Runner::simulate() {
   if (sims_.empty()) {
     // A static scenario: the plant at (q0, qd0), one row (or one per dt), for the queries and the picture.
+    const auto t_static = std::chrono::steady_clock::now();
     mjData* d = mj_makeData(run_->plant_.get());
     const core::DataPtr guard(d);
     for (int i = 0; i < run_->plant()->nq; ++i) d->qpos[i] = q0_[i];
@@ -469,7 +470,8 @@ void Runner::simulate() {
       run_->log_.addRow(row);
     }
     steps_ = n;
-    appendDerived();
+    appendDerived();  // the readings' columns: the sensing this scenario is about
+    wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_static).count();
     return;
   }
   const long n = std::lround(duration_s_ / run_->settings_.dt_s);
