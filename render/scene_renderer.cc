@@ -108,7 +108,7 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
                            std::vector<unsigned char>& rgb) {
   mjModel* m = model_copy_.get();
   mjData* d = d_.get();
-  std::memcpy(d->qpos, qpos, sizeof(mjtNum) * m->nq);
+  if (m->nq > 0) std::memcpy(d->qpos, qpos, sizeof(mjtNum) * m->nq);  // a welded robot (nq = 0) has no qpos at all
   mj_forward(m, d);
   mjv_updateScene(m, d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
   for (const auto& line : lines) addLine(line);

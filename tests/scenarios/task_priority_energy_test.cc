@@ -30,7 +30,9 @@ TEST(TaskPriorityEnergy, EachVariantIsCheapestInItsOwnNormAtTheStart) {
     const auto c = v["cost_H" + std::to_string(k)];
     const int own = k == 1 ? 1 : k == 2 ? 0 : 2;
     for (int i = 0; i < 3; ++i) {
-      if (i != own) EXPECT_GT(c[i].get<double>(), c[own].get<double>() * 1.1) << "H" << k << " of variant " << i;
+      if (i != own) {
+        EXPECT_GT(c[i].get<double>(), c[own].get<double>() * 1.1) << "H" << k << " of variant " << i;
+      }
     }
   }
   EXPECT_LT(v["task_acc_err_max"].get<double>(), 1e-11);
