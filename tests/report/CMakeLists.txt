@@ -29,3 +29,7 @@ add_test(NAME report_browser
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(report_browser PROPERTIES
   FIXTURES_REQUIRED report_pages LABELS browser TIMEOUT 120)
+# The sanitizer build's options (LeakSanitizer's suppressions) reach the runs the fixture starts.
+if(ROBOSIM_TEST_ENVIRONMENT)
+  set_tests_properties(report_browser_fixture report_browser PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
+endif()
