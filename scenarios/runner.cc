@@ -312,23 +312,26 @@ void Runner::checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, con
   }
 }
 
-double Runner::estimatedLogBytes() const {
+// Rows of a log that keeps every `every`-th step of each trial and its last row: a double, since
+// --force may ask for 1e300 s.
+double Runner::loggedRows(int every_step) const {
   const double steps = std::round(duration_s_ / run_->settings_.dt_s);
-  const double every = std::max(1, cost_.log_every);
+  const double every = std::max(1, every_step);
   // Per trial: rows 0, N, 2N, ... and the last one.
   const double per_trial = std::floor(steps / every) + 1 + (std::fmod(steps, every) != 0 ? 1 : 0);
-  const double rows = controller() ? plan_.trials * per_trial : (plan_.sample_at_rest ? per_trial : 1.0);
-  return rows * (run_->log_.columns().size() + plan_.derived.size()) * kCsvBytesPerCell;
+  return controller() ? plan_.trials * per_trial : (plan_.sample_at_rest ? per_trial : 1.0);
+}
+
+double Runner::estimatedLogBytes() const {
+  return loggedRows(cost_.log_every) * (run_->log_.columns().size() + plan_.derived.size()) * kCsvBytesPerCell;
 }
 
 // Refuses a run whose log.csv would exceed kMaxLogBytes, before anything is simulated; and, even
 // with --force, one whose logs would not fit in this machine's memory.
 void Runner::checkLogSize() const {
   if (refine_level_ != 0) return;
-  const double steps = std::round(duration_s_ / run_->settings_.dt_s);  // a double: --force may ask for 1e300 s
-  const double rows = (controller() ? plan_.trials : 1) * (steps + 1.0);
-  // 8 bytes a cell, at dt and in the reruns at dt/2 and dt/4: 7 logs' worth.
-  const double memory_bytes = rows * (run_->log_.columns().size() + plan_.derived.size()) * 8 * 7;
+  // 8 bytes a cell, every step at dt and in the reruns at dt/2 and dt/4: 7 logs' worth.
+  const double memory_bytes = loggedRows(1) * (run_->log_.columns().size() + plan_.derived.size()) * 8 * 7;
   const double physical_bytes = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGESIZE));
   if (physical_bytes > 0 && memory_bytes > 0.8 * physical_bytes) {
     char msg[400];

@@ -68,6 +68,7 @@ class Runner {
   void buildLog();
   void checkTrialControllers() const;
   void checkLogSize() const;
+  double loggedRows(int every_step) const;
   const core::Controller* controller() const;  // the (first trial's) controller; null for a static scenario
   void checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const std::string& what,
                   const std::string& model) const;
