@@ -20,7 +20,9 @@
 #include "core/trajectory.h"
 #include "render/run_renderer.h"
 #include "report/html_report.h"
+#include "controllers/registry.h"
 #include "scenarios/catalog.h"
+#include "scenarios/config_file.h"
 #include "scenarios/runner.h"
 
 namespace robosim::app {
@@ -34,6 +36,8 @@ struct Options {
   std::string out;
   std::vector<std::string> sets;
   std::string config;
+  std::string controller;                   // --controller NAME; empty: the exercise's own law
+  std::vector<std::string> controller_sets;  // --controller-set KEY=VALUE
   bool list_params = false;
   std::string duration_s;  // empty: the scenario's default
   std::string dt_s;
@@ -192,6 +196,60 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
   }
 }
 
+// The exercise's parameters from --config then --set (into `params`), and the controller's
+// selection from --controller, the config file's controller section and --controller-set.
+scenarios::ControllerSelection configure(const Options& o, scenarios::ParamSet& params) {
+  scenarios::ControllerSelection c;
+  if (!o.config.empty()) {
+    const scenarios::ConfigFile file = scenarios::readConfigFile(o.config);
+    file.applyTo(params);
+    c.name = file.controller;
+    c.config = file.controller_params;
+    c.config_path = file.path;
+  }
+  for (const auto& s : o.sets) params.setAssignment(s);
+  if (!o.controller.empty()) c.name = o.controller;  // the command line wins over the file
+  c.sets = o.controller_sets;
+  return c;
+}
+
+// --list-params: the exercise's parameters and the model quantities they set, then the parameters of
+// the controller that would run (the exercise's own law with the exercise's values, or --controller's).
+int listParams(const scenarios::ScenarioEntry& entry, const Options& o, scenarios::ParamSet params) {
+  const std::unique_ptr<scenarios::Scenario> probe = entry.make();
+  const scenarios::ScenarioInfo info = probe->info();
+  std::unique_ptr<scenarios::Runner> runner;
+  try {
+    double duration = 0, dt = 0;
+    validateOptions(o, info, duration, dt);
+    runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt, 0, configure(o, params));
+    runner->setCostOptions({true, 1});  // listing costs nothing: no cost limit applies
+    runner->prepare();
+  } catch (const std::exception& e) {
+    std::cerr << info.name << ": error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  params.print(std::cout);
+  const auto bindings = probe->bindings(params);
+  if (!bindings.empty()) {
+    std::cout << "\nModel quantities set by parameters (on the plant and the controller model, unless plant only):\n";
+    for (const auto& b : bindings) std::cout << "  " << b.key << " -> " << b.describe() << "\n";
+  }
+  if (const scenarios::ParamSet* cp = runner->controllerParams()) {
+    std::cout << "\nController '" << runner->controllerName() << "' ("
+              << (runner->exerciseController() ? "the exercise's own law; the values are the exercise's"
+                                               : "picked with --controller")
+              << "), set with --controller-set KEY=VALUE:\n";
+    cp->print(std::cout, true);
+  } else {
+    std::cout << "\nNo controller: the plant is read at rest.\n";
+  }
+  std::cout << "\nRegistered controllers (--controller NAME):";
+  for (const auto& f : controllers::controllerRegistry()) std::cout << " " << f.name;
+  std::cout << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 int runScenarioCli(const std::string& name, int argc, char** argv) {
@@ -211,7 +269,13 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   app.add_option("--out", o.out, "output folder (default: out/" + info.name + ")")->each([&](const std::string&) { out_given = true; });
   app.add_option("--set", o.sets, "override a parameter, KEY=VALUE; vectors as comma lists (--set q0=0,2); repeatable");
   app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it");
-  app.add_flag("--list-params", o.list_params, "print every parameter: key, default, unit, meaning; then exit");
+  app.add_option("--controller", o.controller,
+                 "run another registered controller on the exercise (default: the exercise's own law; "
+                 "--list-params lists its parameters)");
+  app.add_option("--controller-set", o.controller_sets,
+                 "set a parameter of the controller, KEY=VALUE (a per-axis gain: one value, or one per axis); repeatable");
+  app.add_flag("--list-params", o.list_params,
+               "print every parameter (key, default, unit, meaning), then the controller's; then exit");
   app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default " + fmt("%g", info.duration_s) + ")");
   app.add_option("--dt", o.dt_s, "integration step [s] (default " + fmt("%g", info.dt_s) + ")");
   app.add_option("--render", o.render, "none | png (final.png + plots/*.png) | mp4 (rollout.mp4) | all")
@@ -247,15 +311,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   }
 
   scenarios::ParamSet params = scenarios::makeParamSet(*probe);
-  if (o.list_params) {
-    params.print(std::cout);
-    const auto bindings = probe->bindings(params);
-    if (!bindings.empty()) {
-      std::cout << "\nModel quantities set by parameters (on the plant and the controller model, unless plant only):\n";
-      for (const auto& b : bindings) std::cout << "  " << b.key << " -> " << b.describe() << "\n";
-    }
-    return kExitOk;
-  }
+  if (o.list_params) return listParams(entry, o, params);
 
   if (out_given && o.out.empty()) {
     std::cerr << info.name << ": error: --out must name a folder, got an empty string\n";
@@ -268,9 +324,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   try {
     double duration = 0, dt = 0;
     validateOptions(o, info, duration, dt);
-    if (!o.config.empty()) params.loadYaml(o.config);
-    for (const auto& s : o.sets) params.setAssignment(s);
-    runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt);
+    runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt, 0, configure(o, params));
     runner->setCostOptions({o.force, o.log_every});
     runner->prepare();
     const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
@@ -311,10 +365,15 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     timing["simulate_s"] = since(phase);
     phase = std::chrono::steady_clock::now();
     runner->evaluate(report);  // with the reruns at dt/2, dt/4 that size the tolerances
-  } catch (const core::ConfigError& e) {
-    std::cerr << info.name << ": error: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::exception& e) {
+    // Bad input found while running (a command on a passive dof) and a misspelt log column are
+    // exit 2, like every refused run: nothing is written, the folders this run made are removed.
+    if (dynamic_cast<const core::ConfigError*>(&e) || dynamic_cast<const sim::UnknownColumnError*>(&e)) {
+      std::cerr << info.name << ": error: " << e.what() << "\n";
+      lock.reset();
+      removeCreatedFolders(created);
+      return kExitBadInput;
+    }
     eval_error = std::string("evaluation failed: ") + e.what();
   }
   timing["evaluate_s"] = since(phase);
@@ -358,6 +417,14 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     }
     try {
       render::renderRun(run, runner->visuals(), info.name, ro, stage.string(), written);
+    } catch (const sim::UnknownColumnError& e) {
+      // The pictures name a column the log lacks: a programming error, not a failed output.
+      std::cerr << info.name << ": error: " << e.what() << "\n";
+      std::error_code ec;
+      fs::remove_all(stage, ec);
+      lock.reset();
+      removeCreatedFolders(created);
+      return kExitBadInput;
     } catch (const std::exception& e) {
       output_error = std::string("render: ") + e.what();
     }

@@ -57,16 +57,17 @@ struct Row {
 
 constexpr long kEpisode = 2000;  // steps of one episode, restarted from the entry's start state
 
-Row closedVsBare(const controllers::ControllerEntry& e, sim::Integrator integ, long steps, int reps) {
-  auto plant = sim::loadModel(e.example_model);
+Row closedVsBare(const controllers::ControllerFactory& f, sim::Integrator integ, long steps, int reps) {
+  const controllers::ControllerExample e = f.example();
+  auto plant = sim::loadModel(e.model);
   sim::ModelPtr cm;
-  if (!e.example_controller_model.empty()) cm = sim::loadModel(e.example_controller_model);
-  auto controller = controllers::makeController(e.name, e.example());
+  if (!e.controller_model.empty()) cm = sim::loadModel(e.controller_model);
+  auto controller = controllers::makeController(f.name, e.task, e.set);
   sim::SimulationOptions o;
   o.integrator = integ;
-  o.actuated_joints = e.example_actuated;
+  o.actuated_joints = e.actuated;
   sim::Simulation s(plant.get(), cm.get(), *controller, o);
-  const VectorXd q0 = Eigen::Map<const VectorXd>(e.example_q0.data(), e.example_q0.size());
+  const VectorXd q0 = Eigen::Map<const VectorXd>(e.q0.data(), e.q0.size());
   const VectorXd qd0 = VectorXd::Zero(plant->nv);
   std::vector<VectorXd> torques;
   s.setHook([&](const sim::Sample& x) { torques.push_back(x.command.value); });
@@ -113,19 +114,20 @@ struct EvalCost {
 
 // compute() alone at a state of the example, the observation (controller-model terms) alone,
 // and one Euler mj_step of the plant.
-EvalCost evaluationCost(const controllers::ControllerEntry& e, int reps) {
-  auto plant = sim::loadModel(e.example_model);
+EvalCost evaluationCost(const controllers::ControllerFactory& f, int reps) {
+  const controllers::ControllerExample e = f.example();
+  auto plant = sim::loadModel(e.model);
   sim::ModelPtr cm;
-  if (!e.example_controller_model.empty()) cm = sim::loadModel(e.example_controller_model);
+  if (!e.controller_model.empty()) cm = sim::loadModel(e.controller_model);
   const mjModel* model = cm ? cm.get() : plant.get();
-  auto c = controllers::makeController(e.name, e.example());
+  auto c = controllers::makeController(f.name, e.task, e.set);
   sim::SimulationOptions o;
-  o.actuated_joints = e.example_actuated;
+  o.actuated_joints = e.actuated;
   sim::Simulation s(plant.get(), cm.get(), *c, o);  // configures c and gives the actuated mask
   core::ModelTerms terms(model, c->request().frames);
   terms.setActuated(s.actuated());
   core::Observation obs;
-  obs.q = Eigen::Map<const VectorXd>(e.example_q0.data(), e.example_q0.size());
+  obs.q = Eigen::Map<const VectorXd>(e.q0.data(), e.q0.size());
   obs.qd = VectorXd::Constant(plant->nv, 0.3);
   obs.t = 0.4;
   obs.model = &terms;
@@ -189,7 +191,7 @@ int main(int argc, char** argv) {
       if (!only.empty() && e.name != only) continue;
       for (auto integ : {sim::Integrator::kEuler, sim::Integrator::kRK4}) {
         const Row r = closedVsBare(e, integ, steps, reps);
-        std::printf("%-26s %-28s %-6s %12.0f %12.0f %6.2fx\n", e.name.c_str(), e.example_model.c_str(),
+        std::printf("%-26s %-28s %-6s %12.0f %12.0f %6.2fx\n", e.name.c_str(), e.example().model.c_str(),
                     integ == sim::Integrator::kRK4 ? "RK4" : "Euler", r.bare_sps, r.closed_sps, r.bare_sps / r.closed_sps);
       }
     }

@@ -15,6 +15,7 @@ add_library(robosim_controllers STATIC
   energy_shaping.cc
   elastic_energy_shaping.cc
   task_priority_energy.cc
+  computed_torque.cc
 )
 target_link_libraries(robosim_controllers
   PUBLIC robosim_core

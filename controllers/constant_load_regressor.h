@@ -3,11 +3,11 @@
 // with it the Slotine-Li loop on a linear plant is linear, so its answer is known in closed form.
 #pragma once
 
-#include "controllers/regressor.h"
+#include "core/regressor.h"
 
 namespace robosim::controllers {
 
-class ConstantLoadRegressor final : public Regressor {
+class ConstantLoadRegressor final : public core::Regressor {
  public:
   explicit ConstantLoadRegressor(int dofs) : n_(dofs) {}
   int dofs() const override { return n_; }

@@ -6,11 +6,11 @@
 // where the DH angles are the joint coordinates (q2 = 0: link 2 horizontal).
 #pragma once
 
-#include "controllers/regressor.h"
+#include "core/regressor.h"
 
 namespace robosim::controllers {
 
-class Polar2rPayloadRegressor final : public Regressor {
+class Polar2rPayloadRegressor final : public core::Regressor {
  public:
   // a2_m: length of link 2 [m]; g0: gravity [m/s^2] (known geometry). Throws core::ConfigError.
   Polar2rPayloadRegressor(double a2_m, double g0);

@@ -1,54 +1,59 @@
-// Every controller, by name: the one list scenarios, the conformance test and the benchmark use.
-// Controllers are built from their own typed parameter structs (validated in their constructors).
+// Every controller, by name: the one list that the scenarios, the command line (--controller),
+// the conformance test and the benchmark use. An entry is a factory: the controller's own
+// parameters as ParamSpecs (key, default, unit, meaning, range) and make(task, params), which
+// builds it for an exercise's task (core/task.h). An exercise's own law is built through the same
+// factory as any other controller a user picks for it.
+//
+// To add a controller: its header and .cc in controllers/, one entry in registry.cc's list, the
+// .cc in controllers/CMakeLists.txt (README, "Add a controller").
 #pragma once
 
 #include <functional>
 #include <memory>
 #include <string>
-#include <variant>
 #include <vector>
 
-#include <Eigen/Dense>
-
-#include "controllers/elastic_energy_shaping.h"
-#include "controllers/energy_shaping.h"
-#include "controllers/joint_velocity_tracking.h"
-#include "controllers/kinematic_task_frame.h"
-#include "controllers/min_norm_velocity.h"
-#include "controllers/null_space_gradient.h"
-#include "controllers/pd_iterative_feedforward.h"
-#include "controllers/pid.h"
-#include "controllers/slotine_li.h"
-#include "controllers/task_frame_fl.h"
-#include "controllers/task_priority_energy.h"
 #include "core/controller.h"
+#include "core/params.h"
+#include "core/task.h"
 
 namespace robosim::controllers {
 
-using ControllerParams = std::variant<TaskFrameFLParams, PidParams, PdIterativeFeedforwardParams, SlotineLiParams,
-                                      KinematicTaskFrameParams, NullSpaceGradientParams, MinNormVelocityParams,
-                                      JointVelocityTrackingParams, EnergyShapingParams,
-                                      TaskPriorityEnergyParams, ElasticEnergyShapingParams>;
-
-struct ControllerEntry {
-  std::string name;
-  std::string description;
-  std::function<std::unique_ptr<core::Controller>(const ControllerParams&)> make;
-  // An example for the conformance test and the benchmark, on the model of the controller's own
-  // scenario: a valid configuration, the plant (and controller model, if different), the joints
-  // the plant actuates (empty: all) and a start state away from singularities.
-  std::string scenario;
-  std::function<ControllerParams()> example;
-  std::string example_model;
-  std::string example_controller_model;  // empty: the plant's own
-  std::vector<std::string> example_actuated;
-  std::vector<double> example_q0;
+// A task and parameters the controller works with, on the model of its own scenario: for the
+// conformance test and the benchmark.
+struct ControllerExample {
+  core::Task task;
+  std::vector<std::string> set;           // KEY=VALUE assignments of the controller's parameters
+  std::string model;                      // the plant
+  std::string controller_model;           // empty: the plant's own
+  std::vector<std::string> actuated;      // joints the plant actuates (empty: all)
+  std::vector<double> q0;                 // a start state away from singularities
 };
 
-const std::vector<ControllerEntry>& controllerRegistry();
+struct ControllerFactory {
+  std::string name;
+  std::string description;  // one line
+  std::vector<core::ParamSpec> params;  // its own parameters
+  // What it reads from a task ("a joint reference", "a point reference"): a task without it is a
+  // ConfigError that says so. Empty: it needs nothing from the task.
+  std::string needs;
+  // Builds the controller for `task` with `params` (a ParamSet of `params` above). Throws
+  // core::ConfigError (the task lacks what it needs, sizes that do not fit) or core::ParamError.
+  std::function<std::unique_ptr<core::Controller>(const core::Task& task, const core::ParamSet& params)> make;
+  std::string scenario;  // the scenario whose exercise's law it is; empty: none
+  std::function<ControllerExample()> example;
+};
 
-// Throws core::ConfigError listing the registered names if `name` is unknown, or naming the
-// parameter type the controller takes if `params` holds another.
-std::unique_ptr<core::Controller> makeController(const std::string& name, const ControllerParams& params);
+const std::vector<ControllerFactory>& controllerRegistry();
+// Throws core::ConfigError listing the registered names if `name` is unknown.
+const ControllerFactory& findController(const std::string& name);
+// The factory's parameters at their defaults.
+core::ParamSet controllerParams(const ControllerFactory& factory);
+// findController(name).make(task, params).
+std::unique_ptr<core::Controller> makeController(const std::string& name, const core::Task& task,
+                                                 const core::ParamSet& params);
+// The same with the parameters' defaults and then `set` (KEY=VALUE each, as --controller-set).
+std::unique_ptr<core::Controller> makeController(const std::string& name, const core::Task& task,
+                                                 const std::vector<std::string>& set = {});
 
 }  // namespace robosim::controllers

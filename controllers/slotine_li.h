@@ -15,7 +15,7 @@
 
 #include <Eigen/Dense>
 
-#include "controllers/regressor.h"
+#include "core/regressor.h"
 #include "core/controller.h"
 #include "core/reference.h"
 
@@ -27,7 +27,7 @@ struct SlotineLiParams {
   Eigen::MatrixXd gamma;  // (r x r) adaptation gain, symmetric positive definite
   Eigen::VectorXd rho0;   // (r) initial estimate; empty: 0
   std::shared_ptr<const core::Reference> reference;  // q_d(t), dim n
-  std::shared_ptr<const Regressor> regressor;        // the unknown part, r coefficients
+  std::shared_ptr<const core::Regressor> regressor;        // the unknown part, r coefficients
 };
 
 class SlotineLi final : public core::Controller {

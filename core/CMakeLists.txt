@@ -1,5 +1,6 @@
-# The controller contract and the model view: MuJoCo + Eigen only; every other layer builds on it.
+# The controller contract, the task, parameters and the model view: MuJoCo + Eigen only; every other layer builds on it.
 add_library(robosim_core STATIC
+  params.cc
   model_terms.cc
   trajectory.cc
   joint_references.cc

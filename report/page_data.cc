@@ -112,6 +112,11 @@ std::vector<std::string> changedData(const json& s) {
   for (const auto& k : s["params_set"]) {
     if (k.is_string() && changesTheExercise(k.get<std::string>())) keys.push_back(k.get<std::string>());
   }
+  // Another controller than the exercise's law (--controller): the seed answers the law it prescribes.
+  if (s.contains("controller_source") && s["controller_source"] == "--controller" && s.contains("controller") &&
+      s["controller"].is_string()) {
+    keys.push_back("the controller: " + s["controller"].get<std::string>());
+  }
   return keys;
 }
 

@@ -2,7 +2,8 @@ add_subdirectory(reference)
 
 # The declarative scenario API, the runner and every scenario (one file each); no rendering.
 add_library(robosim_scenarios STATIC
-  params.cc
+  params_json.cc
+  config_file.cc
   check.cc
   binding.cc
   run.cc

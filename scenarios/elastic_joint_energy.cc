@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "scenarios/catalog.h"
 
 namespace robosim::scenarios {
@@ -55,9 +57,8 @@ class ElasticJointEnergy final : public Scenario {
     dls_speed_ = s.params.number("dls_speed");
     const mjModel* plant = s.plant;
     Plan plan;
-    plan.controller = controllers::makeController(
-        "elastic_energy_shaping",
-        controllers::ElasticEnergyShapingParams{beta_, s.params.number("mu"), s.params.number("dls_speed")});
+    plan.controller = {"elastic_energy_shaping"};
+    plan.controller.set("beta", beta_).set("mu", s.params.number("mu")).set("dls_speed", s.params.number("dls_speed"));
     plan.actuated_joints = {"theta1", "theta2"};
     plan.traced = {"ee"};
     plan.derived = {kineticEnergyColumn("T_tot", plant),

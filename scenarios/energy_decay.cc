@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/mujoco_handles.h"
 #include "scenarios/catalog.h"
 #include "scenarios/reference/planar_chain.h"
@@ -50,7 +52,8 @@ class EnergyDecay final : public Scenario {
       inertia_[i] = plant->body_inertia[3 * b + 2];
     }
     Plan plan;
-    plan.controller = controllers::makeController("energy_shaping", controllers::EnergyShapingParams{alpha_});
+    plan.controller = {"energy_shaping"};
+    plan.controller.set("alpha", alpha_);
     plan.traced = {"ee"};
     plan.derived = {kineticEnergyColumn("T", plant),
                     closedFormColumn("g_z", "m/s^2", [plant](double, int) { return plant->opt.gravity[2]; }),

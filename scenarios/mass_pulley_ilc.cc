@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/joint_references.h"
 #include "scenarios/catalog.h"
 #include "scenarios/reference/linear_system.h"
@@ -87,13 +89,11 @@ class MassPulleyIlc final : public Scenario {
 
     cf_ = mp::ilcTrials(plant_, KP_, KD_, KP_, theta_d_, duration_, x0_, trials_);
 
-    controllers::PdIterativeFeedforwardParams c;
-    c.joints = {"theta"};
-    c.kp = VectorXd::Constant(1, KP_);
-    c.kd = VectorXd::Constant(1, KD_);
-    c.reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, theta_d_));
     Plan plan;
-    plan.controller = controllers::makeController("pd_iterative_feedforward", c);
+    plan.task.joints = {"theta"};
+    plan.task.joint_reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, theta_d_));
+    plan.controller = {"pd_iterative_feedforward"};
+    plan.controller.set("kp", KP_).set("kd", KD_);
     plan.trials = trials_;
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};

@@ -5,7 +5,6 @@
 // closed-form response of the linear closed loop.
 #include <cmath>
 
-#include "controllers/registry.h"
 #include "core/joint_references.h"
 #include "scenarios/catalog.h"
 #include "scenarios/envelope.h"
@@ -25,8 +24,10 @@ class MassPulleyPid final : public Scenario {
   ScenarioInfo info() const override {
     return {"mass_pulley_pid", "000 ex. 3", "mass-pulley, rigid cable", "models/mass_pulley_rigid.xml", "plant",
             "Mass B pulled over a pulley by a hanging mass M (rigid cable) under F = KP e - KD theta' + KI z, z' = e:\n"
-            "stable iff KD > 0, KI > 0 and KP - (B + M) KI / KD > 0; then theta -> theta_d and KI z -> -M g0.",
-            20.0, 1e-3, {0, 0}, {0, 0}};
+            "stable iff KD > 0, KI > 0 and KP - (B + M) KI / KD > 0; then theta -> theta_d and KI z -> -M g0.\n"
+            "Any torque controller can be graded on it (--controller computed_torque): the checks read the plant; those\n"
+            "of the PID's closed form are not applicable to another law.",
+            20.0, 1e-3, {0, 0}, {0, 0}, false, 1, /*grades_any_controller=*/true};
   }
 
   // The exercise's data: the two masses, gravity, the set point and the PID gains.
@@ -60,19 +61,24 @@ class MassPulleyPid final : public Scenario {
     x0_ = Eigen::Vector3d(q0[0], qd0[0], 0);
     loop_ = mp::pidRigid(plant_, KP_, KD_, KI_, theta_d_);
 
-    controllers::PidParams c;
-    c.joints = {"theta"};
-    c.kp = VectorXd::Constant(1, KP_);
-    c.kd = VectorXd::Constant(1, KD_);
-    c.ki = VectorXd::Constant(1, KI_);
-    c.reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, theta_d_));
     Plan plan;
-    plan.controller = controllers::makeController("pid", c);
+    plan.task.joints = {"theta"};
+    plan.task.joint_reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, theta_d_));
+    plan.controller = {"pid"};
+    plan.controller.set("kp", KP_).set("kd", KD_).set("ki", KI_);
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
     plan.derived = {closedFormColumn("theta_cf", "m", [this](double t, int) { return closedForm(t)[0]; }),
                     closedFormColumn("e_cf", "m", [this](double t, int) { return theta_d_ - closedForm(t)[0]; }),
-                    closedFormColumn("gravity_load", "N", [this](double, int) { return -plant_.M * plant_.g0; })};
+                    closedFormColumn("gravity_load", "N", [this](double, int) { return -plant_.M * plant_.g0; }),
+                    // The error theta_d - theta of the plant (what the checks read, whichever law runs).
+                    {"theta_error", "m", [this](const Run& r) {
+                       auto e = r.series("theta");
+                       for (double& x : e) x = theta_d_ - x;
+                       return e;
+                     }}};
+    // (The PID's own integral action u_i_theta, shown when the PID runs, is resolved when drawn.)
+    plan.reads = {"theta", "theta_dot", "u_theta", "theta_error", "theta_cf", "e_cf", "gravity_load"};
     return plan;
   }
 
@@ -84,18 +90,30 @@ class MassPulleyPid final : public Scenario {
     const double t_end = end.t();
     const double margin = mp::routhMargin(plant_, KP_, KD_, KI_);
     const Eigen::VectorXcd poles = reference::polynomialRoots(mp::pidCharacteristic(plant_, KP_, KD_, KI_));
+    const bool pid = run.exerciseController();
+    const std::string other = "the exercise's PID closed form (gains KP, KD, KI) does not describe " + run.controllerName();
     r.value("theta_final", end["theta"]);
     r.value("F_final", end["u_theta"]);
-    r.value("F_integral_final", end["u_i_theta"]);
+    // KI z of the PID from the plant's state and the force it received: F - KP e + KD theta'.
+    const auto integral_action = [this](const Row& x) { return x["u_theta"] - KP_ * (theta_d_ - x["theta"]) + KD_ * x["theta_dot"]; };
+    if (pid) r.value("F_integral_final", integral_action(end));
+    else r.value("F_integral_final", nullptr);
     r.value("routh_margin", margin);
     r.value("poles", interleaved(poles));
 
     // Stability from the simulation alone: the error envelope over the second half of the run
     // shrinks (growth rate below -1e-3 1/s; a constant error is not asymptotic stability).
-    const double rate = envelopeRate(run.series("t"), run.series("e_theta"), t_end / 2);
+    const double rate = envelopeRate(run.series("t"), run.series("theta_error"), t_end / 2);
     const bool stable = rate < -1e-3;
     r.value("stable", stable);
     r.value("envelope_rate", rate);
+    if (!pid) {
+      lawIndependentChecks(run, r);
+      for (const char* name : {"stable", "poles", "theta_max_dev", "F_final", "theta_to_theta_d", "integral_force_to_gravity"}) {
+        r.notApplicable(name, other);
+      }
+      return;
+    }
     r.check("stable", margin > 0 && KI_ > 0 ? 1.0 : 0.0, stable ? 1.0 : 0.0, 0,
             "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI (KD, KI > 0, KP - (B + M) KI / KD > 0; 1 = stable) vs "
             "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
@@ -106,7 +124,7 @@ class MassPulleyPid final : public Scenario {
 
     // The loop's poles identified from the logged error (Prony, order 3; the gains are not used).
     const auto identified = [&poles](const Run& x) {
-      const auto e = x.series("e_theta");
+      const auto e = x.series("theta_error");
       const size_t stride = std::max<size_t>(1, std::lround(0.05 / x.settings().dt_s));
       std::vector<double> y;
       for (size_t k = 0; k < e.size(); k += stride) y.push_back(e[k]);
@@ -161,12 +179,35 @@ class MassPulleyPid final : public Scenario {
       r.compare(run, "theta_to_theta_d", VectorXd::Constant(1, theta_d_), final_theta, residual + cable.tol + 1e-12,
                 "the closed-form steady state theta_d; tolerance: the closed form's transient left at the end (under 1e-3 "
                 "of the step) and the cable's");
-      const auto integral_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_i_theta"]); };
+      const auto integral_force = [&integral_action](const Run& x) { return VectorXd::Constant(1, integral_action(x.last())); };
       r.compare(run, "integral_force_to_gravity", VectorXd::Constant(1, -plant_.M * plant_.g0), integral_force,
                 std::abs(KI_ * x_cf[2] + plant_.M * plant_.g0) + KI_ * t_end * (cable.tol + 1e-12),
                 "the closed-form steady state KI z = -M g0 (the integral balances gravity); tolerance: the closed form's "
                 "transient left at the end and the cable's");
     }
+    noteCableTension(run, r);
+  }
+
+  // What the exercise asks of any law, from the plant alone: theta reaches theta_d, and at rest the
+  // force on B balances the hanging mass's weight (M g0 through the cable), to 1e-3 of each.
+  void lawIndependentChecks(const Run& run, Report& r) const {
+    if (!run.completed()) {
+      r.note("the run diverged at t = " + std::to_string(run.last().t()) + " s");
+      return;
+    }
+    const RigidCableTolerance cable = rigidCableTolerance(run);
+    const double step = std::max(std::abs(theta_d_ - x0_[0]), 1e-3), weight = plant_.M * plant_.g0;
+    const auto final_theta = [](const Run& x) { return VectorXd::Constant(1, x.last()["theta"]); };
+    r.check("theta_reaches_theta_d", theta_d_, final_theta(run)[0], 1e-3 * step + cable.tol + 1e-12,
+            "the set point theta_d at the end of the run; tolerance 1e-3 of the step (no closed form of another law's "
+            "transient) and the cable's");
+    const auto final_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_theta"]); };
+    r.check("force_balances_gravity", -weight, final_force(run)[0], 1e-3 * std::max(weight, 1e-3) + 1e-9,
+            "-M g0: at rest the force on B holds the hanging mass (the exercise's statics); tolerance 1e-3 of M g0");
+    noteCableTension(run, r);
+  }
+
+  void noteCableTension(const Run& run, Report& r) const {
     const double tension = minCableTension(run, plant_.M, plant_.g0);
     r.value("min_cable_tension", tension);
     if (tension < 0) {
@@ -175,19 +216,27 @@ class MassPulleyPid final : public Scenario {
     }
   }
 
-  Visuals visuals(const Run&) const override {
-    Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"F [N]", "u_theta"}, {"KI z [N]", "u_i_theta"}});
+  Visuals visuals(const Run& run) const override {
+    // The PID's integral action and closed form belong to the exercise's law; another law's run
+    // shows the plant, its force and the set point.
+    const bool pid = run.exerciseController();
+    std::vector<HudItem> hud = {{"theta [m]", "theta"}, {"F [N]", "u_theta"}};
+    if (pid) hud.push_back({"KI z [N]", "u_i_theta"});
+    Visuals v = massPulleyScene(theta_d_, hud);
     v.keep_in_view = {"B", "M"};
-    v.plots = {
-        {"theta.png", "Position of B (seed 000 ex. 3, PID)", "theta [m]",
-         {{"theta", "theta", kMeasured, 0}, {"closed form", "theta_cf", kClosedForm, 2},
-          {"theta_d", "", kDesired, 1, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
-        {"force.png", "Force on B and its integral part", "F [N]",
-         {{"F", "u_theta", kMeasured, 0}, {"KI z", "u_i_theta", kMeasured, 3},
-          {"-M g0", "gravity_load", kDesired, 1}}},
-        {"error.png", "|theta_d - theta| on a log scale: the slowest pole's decay", "|e| [m]",
-         {{"|e|", "e_theta", kMeasured, 0}, {"closed form", "e_cf", kClosedForm, 2}}, "t [s]", true},
-    };
+    PlotRequest theta{"theta.png", "Position of B (seed 000 ex. 3, " + std::string(pid ? "PID" : run.controllerName()) + ")",
+                   "theta [m]",
+                   {{"theta", "theta", kMeasured, 0}, {"theta_d", "", kDesired, 1, false, {0.0, duration_}, {theta_d_, theta_d_}}}};
+    PlotRequest force{"force.png", pid ? "Force on B and its integral part" : "Force on B", "F [N]",
+                   {{"F", "u_theta", kMeasured, 0}, {"-M g0", "gravity_load", kDesired, 1}}};
+    PlotRequest error{"error.png", "|theta_d - theta| on a log scale: the slowest pole's decay", "|e| [m]",
+                   {{"|e|", "theta_error", kMeasured, 0}}, "t [s]", true};
+    if (pid) {
+      theta.series.insert(theta.series.begin() + 1, {"closed form", "theta_cf", kClosedForm, 2});
+      force.series.insert(force.series.begin() + 1, {"KI z", "u_i_theta", kMeasured, 3});
+      error.series.push_back({"closed form", "e_cf", kClosedForm, 2});
+    }
+    v.plots = {theta, force, error};
     return v;
   }
 

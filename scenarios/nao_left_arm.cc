@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <random>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/errors.h"
 #include "core/mujoco_handles.h"
 #include "core/trajectory.h"
@@ -61,17 +63,17 @@ class NaoLeftArm final : public Scenario {
         throw ParamError(msg);
       }
     }
-    controllers::JointVelocityTrackingParams c;
-    c.joints = kJoints;
-    c.k = Vector4d::Constant(p.number("k"));
+    Plan plan;
+    plan.task.command = core::CommandKind::kJointVelocity;
+    plan.task.joints = kJoints;
     const double len = (target_ - q0_).norm();
     if (len > 0) {
-      c.reference = std::make_shared<core::LinearPath>(q0_, target_, std::make_shared<core::Quintic>(len, T_));
+      plan.task.joint_reference = std::make_shared<core::LinearPath>(q0_, target_, std::make_shared<core::Quintic>(len, T_));
     } else {
-      c.reference = std::make_shared<core::LinearPath>(q0_, q0_ + Vector4d(1e-9, 0, 0, 0), std::make_shared<core::Quintic>(1e-9, T_));
+      plan.task.joint_reference = std::make_shared<core::LinearPath>(q0_, q0_ + Vector4d(1e-9, 0, 0, 0), std::make_shared<core::Quintic>(1e-9, T_));
     }
-    Plan plan;
-    plan.controller = controllers::makeController("joint_velocity_tracking", c);
+    plan.controller = {"joint_velocity_tracking"};
+    plan.controller.set("k", p.number("k"));
     plan.traced = {"hand_base", "LElbow"};
     return plan;
   }

@@ -6,7 +6,9 @@
 // offset start q0 (the seed's q_off).
 #include <cmath>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/task_frame.h"
 #include "core/trajectory.h"
 #include "scenarios/catalog.h"
@@ -71,14 +73,15 @@ class Planar2rCircle final : public Scenario {
     e0_ = frame(0).transpose() * (P0 - chain::position(l_, q_off_));
 
     auto circle = std::make_shared<core::CirclePath>(C0_, R_, v_, true);
-    controllers::KinematicTaskFrameParams c;
-    c.task_axes = {0, 1};
-    c.k = k_;
-    c.reference = circle;
-    c.task_frame = std::make_shared<core::PlanarTangentFrame>(circle);
-    c.axis_names = {"rx", "ry"};
     Plan plan;
-    plan.controller = controllers::makeController("kinematic_task_frame", c);
+    plan.task.command = core::CommandKind::kJointVelocity;
+    core::PointTask& task = plan.task.point.emplace();
+    task.axes = {0, 1};
+    task.reference = circle;
+    task.task_frame = std::make_shared<core::PlanarTangentFrame>(circle);
+    task.axis_names = {"rx", "ry"};
+    plan.controller = {"kinematic_task_frame"};
+    plan.controller.set("k", k_);
     plan.trials = 3;
     const VectorXd qd0 = p.vector("qd0");
     plan.starts = {{q_up_, qd0}, {q_down_, qd0}, {q_off_, qd0}};

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/joint_references.h"
 #include "scenarios/catalog.h"
 #include "scenarios/reference/planar_chain.h"
@@ -63,15 +65,15 @@ class Planar3rJointRange final : public Scenario {
       throw ParamError(msg);
     }
     rate_ = alpha_ / (12 * Delta_ * Delta_);  // q1' = -alpha q1 / (12 Delta^2) on the manifold, P = diag(1, 0, 0)
-    controllers::NullSpaceGradientParams c;
-    c.task_axes = {0, 1};
-    c.reference = std::make_shared<core::ConstantReference>(Eigen::Vector2d::Zero());
-    c.q_min = Vector3d::Constant(-Delta_);
-    c.q_max = Vector3d::Constant(Delta_);
-    c.alpha = alpha_;
-    c.k_task = p.number("k_task");
     Plan plan;
-    plan.controller = controllers::makeController("null_space_gradient", c);
+    plan.task.command = core::CommandKind::kJointVelocity;
+    core::PointTask& task = plan.task.point.emplace();
+    task.axes = {0, 1};
+    task.reference = std::make_shared<core::ConstantReference>(Eigen::Vector2d::Zero());
+    plan.task.q_min = Vector3d::Constant(-Delta_);
+    plan.task.q_max = Vector3d::Constant(Delta_);
+    plan.controller = {"null_space_gradient"};
+    plan.controller.set("alpha", alpha_).set("k_task", p.number("k_task"));
     plan.traced = {"ee", "link3"};
     plan.derived = {closedFormColumn("q1_cf", "rad", [this](double t, int) { return q1(t); }),
                     {"p_norm", "m", [](const Run& r) {

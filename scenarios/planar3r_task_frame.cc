@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/task_frame.h"
 #include "core/trajectory.h"
 #include "scenarios/catalog.h"
@@ -81,14 +83,15 @@ class Planar3rTaskFrame final : public Scenario {
     e0_ = R_.transpose() * (Pi_ - chain::position(l_, q0_));
     e0_mixed_ = R_.transpose() * (Pi_ - chain::position(l_, q_mixed_));
 
-    controllers::KinematicTaskFrameParams c;
-    c.task_axes = {0, 1};
-    c.k = Vector2d(k_t_, k_n_);
-    c.reference = std::make_shared<core::LinearPath>(Pi_, Pf_, std::make_shared<core::Quintic>(len, T_));
-    c.task_frame = std::make_shared<core::ConstantTaskFrame>(R_);
-    c.axis_names = {"t", "n"};
     Plan plan;
-    plan.controller = controllers::makeController("kinematic_task_frame", c);
+    plan.task.command = core::CommandKind::kJointVelocity;
+    core::PointTask& task = plan.task.point.emplace();
+    task.axes = {0, 1};
+    task.reference = std::make_shared<core::LinearPath>(Pi_, Pf_, std::make_shared<core::Quintic>(len, T_));
+    task.task_frame = std::make_shared<core::ConstantTaskFrame>(R_);
+    task.axis_names = {"t", "n"};
+    plan.controller = {"kinematic_task_frame"};
+    plan.controller.set("k", Vector2d(k_t_, k_n_));
     plan.trials = 3;
     plan.starts = {{q_matched_, p.vector("qd0")}, {q_mixed_, p.vector("qd0")}, {q0_, p.vector("qd0")}};
     plan.traced = {"ee"};

@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "controllers/polar2r_payload_regressor.h"
-#include "controllers/registry.h"
+#include "controllers/polar2r_payload_regressor.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/joint_references.h"
 #include "scenarios/catalog.h"
 #include "scenarios/reference/polar2r.h"
@@ -81,15 +83,12 @@ class Polar2rAdaptive final : public Scenario {
     const double g0 = Eigen::Map<const Eigen::Vector3d>(s.controller_model->opt.gravity).norm();
     truth_.g0 = g0;
 
-    controllers::SlotineLiParams c;
-    c.kp = KP_;
-    c.kd = KD_;
-    c.gamma = gamma_.asDiagonal();
-    c.rho0 = p.vector("rho0");
-    c.reference = reference_;
-    c.regressor = std::make_shared<controllers::Polar2rPayloadRegressor>(a2_, g0);
     Plan plan;
-    plan.controller = controllers::makeController("slotine_li", c);
+    plan.task.joints = {"q1", "q2"};
+    plan.task.joint_reference = reference_;
+    plan.task.regressor = std::make_shared<controllers::Polar2rPayloadRegressor>(a2_, g0);
+    plan.controller = {"slotine_li"};
+    plan.controller.set("kp", KP_).set("kd", KD_).set("gamma", gamma_).set("rho0", p.vector("rho0"));
     plan.traced = {"tip"};
     plan.derived = {{"V", "J", [this](const Run& r) { return lyapunov(r); }},
                     {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }},

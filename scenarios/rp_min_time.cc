@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <utility>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/min_time_trajectory.h"
 #include "core/model_terms.h"
 #include "scenarios/catalog.h"
@@ -66,12 +68,12 @@ class RpMinTime final : public Scenario {
       }
     }
     traj_ = std::make_shared<core::MinTimeJointTrajectory>(qi_, qf_, V_, A_);
-    controllers::JointVelocityTrackingParams c;
-    c.joints = {"q1", "q2"};
-    c.k = Vector2d::Constant(p.number("k"));
-    c.reference = traj_;
     Plan plan;
-    plan.controller = controllers::makeController("joint_velocity_tracking", c);
+    plan.task.command = core::CommandKind::kJointVelocity;
+    plan.task.joints = {"q1", "q2"};
+    plan.task.joint_reference = traj_;
+    plan.controller = {"joint_velocity_tracking"};
+    plan.controller.set("k", p.number("k"));
     // The start: the inverse kinematics of Pi unless q0 is set (an offset start that k removes).
     plan.starts = {{p.wasSet("q0") ? VectorXd(p.vector("q0")) : VectorXd(qi_), p.vector("qd0")}};
     plan.traced = {"ee"};

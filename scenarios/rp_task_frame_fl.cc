@@ -4,8 +4,8 @@
 #include <cmath>
 #include <optional>
 
-#include "controllers/registry.h"
 #include "core/model_terms.h"
+#include "core/task_frame.h"
 #include "core/trajectory.h"
 #include "scenarios/catalog.h"
 #include "scenarios/reference/rp_planar.h"
@@ -23,8 +23,9 @@ class RpTaskFrameFL final : public Scenario {
   ScenarioInfo info() const override {
     return {"rp_task_frame_fl", "000 ex. 2", "RP planar, horizontal plane", "models/rp_planar.xml", "plant",
             "RP robot tracking a linear rest-to-rest path from Pi to Pf in T seconds under task-frame feedback\n"
-            "linearization: the tangential and normal errors obey e'' + kd e' + kp e = 0, decoupled, in closed form.",
-            3.0, 1e-3, {0, 2}, {0, 0}};
+            "linearization: the tangential and normal errors obey e'' + kd e' + kp e = 0, decoupled, in closed form.\n"
+            "Any torque controller can be graded on it (--controller computed_torque): the checks read the plant.",
+            3.0, 1e-3, {0, 2}, {0, 0}, false, 1, /*grades_any_controller=*/true};
   }
 
   // The exercise's data: path and timing law, the task-frame gains of eq. (6), the RP dynamic parameters.
@@ -69,18 +70,39 @@ class RpTaskFrameFL final : public Scenario {
     et_.emplace(kp[0], kd[0], e0[0], ed0[0]);
     en_.emplace(kp[1], kd[1], e0[1], ed0[1]);
 
-    controllers::TaskFrameFLParams c;
-    c.task_axes = {0, 1};
-    c.R = R_;
-    c.kp = kp;
-    c.kd = kd;
-    c.reference = std::make_shared<core::LinearPath>(Pi_, Pf_, law_);
-    c.axis_names = {"t", "n"};
+    reference_ = std::make_shared<core::LinearPath>(Pi_, Pf_, law_);
     Plan plan;
-    plan.controller = controllers::makeController("task_frame_fl", c);
+    core::PointTask& task = plan.task.point.emplace();
+    task.axes = {0, 1};
+    task.reference = reference_;
+    task.task_frame = std::make_shared<core::ConstantTaskFrame>(R_);
+    task.axis_names = {"t", "n"};
+    plan.controller = {"task_frame_fl"};
+    plan.controller.set("kp", kp).set("kd", kd);
     plan.traced = {"ee"};
-    plan.derived = {closedFormColumn("e_t_cf", "m", [this](double t, int) { return et_->value(t); }),
+    // What the checks and pictures read, from the plant's end effector and the task's reference
+    // alone (never from what a controller publishes): p_d(t), the errors p_d - p in the world and
+    // in the task frame, and their closed forms.
+    const auto error = [this](int component) {
+      return [this, component](const Run& r) {
+        const auto t = r.series("t"), x = r.series("ee_x"), y = r.series("ee_y");
+        std::vector<double> e(t.size());
+        for (size_t k = 0; k < t.size(); ++k) {
+          const Vector2d e_W = pd(t[k]) - Vector2d(x[k], y[k]);
+          e[k] = component < 2 ? e_W[component] : (R_.transpose() * e_W)[component - 2];
+        }
+        return e;
+      };
+    };
+    plan.derived = {closedFormColumn("ref_x", "m", [this](double t, int) { return pd(t)[0]; }),
+                    closedFormColumn("ref_y", "m", [this](double t, int) { return pd(t)[1]; }),
+                    {"err_x", "m", error(0)},
+                    {"err_y", "m", error(1)},
+                    {"err_t", "m", error(2)},
+                    {"err_n", "m", error(3)},
+                    closedFormColumn("e_t_cf", "m", [this](double t, int) { return et_->value(t); }),
                     closedFormColumn("e_n_cf", "m", [this](double t, int) { return en_->value(t); })};
+    plan.reads = {"u_q1", "u_q2", "ee_x", "ee_y", "ref_x", "ref_y", "err_x", "err_y", "err_t", "err_n", "e_t_cf", "e_n_cf"};
     return plan;
   }
 
@@ -91,10 +113,12 @@ class RpTaskFrameFL final : public Scenario {
     const Vector2d pdd_d = bcb_ ? Vector2d(rp::bangCoastBangAcceleration(L_, V_, T_) * (Pf_ - Pi_) / L_) : Vector2d::Zero();
     const Vector2d qdd = rp::jacobian(q0_).inverse() * (pdd_d - R_ * Vector2d(et_->acceleration(0), en_->acceleration(0)) -
                                                         rp::jacobianDotQd(q0_, qd0_));
+    // Any law that gives the plant eq. (6)'s error dynamics applies this force at t = 0.
     const Vector2d u0_cf = rp::inertia(phys_, q0_) * qdd + rp::coriolis(phys_, q0_, qd0_), u0 = run.first().get({"u_q1", "u_q2"});
     r.value("u0", u0);
     r.check("u0", u0_cf, u0, 1e-9 * (1 + u0_cf.norm()),
-            "M q'' + c of the RP Lagrangian, q'' from the closed-form solution of eq. (6) at t = 0");
+            "M q'' + c of the RP Lagrangian, q'' from the closed-form solution of eq. (6) at t = 0 (the force any law "
+            "realizing eq. (6) must apply)");
     // Both models carry the parameters: M(q0) of the plant and of the controller model.
     const Eigen::Matrix2d M = rp::inertia(phys_, q0_);
     VectorXd M_cf(8), M_sim(8);
@@ -108,10 +132,10 @@ class RpTaskFrameFL final : public Scenario {
     if (const auto row = run.at(t_half)) {
       const double t = row->t();
       const Vector2d eR_cf(et_->value(t), en_->value(t)), p = row->get({"ee_x", "ee_y"});
-      const Vector2d pd = t == t_half ? Vector2d((Pi_ + Pf_) / 2) : Vector2d(row->get({"pd_x", "pd_y"}));
+      const Vector2d pd = t == t_half ? Vector2d((Pi_ + Pf_) / 2) : this->pd(t);
       r.value("t_half", t);
       r.value("p_half", p);
-      r.value("e_task_half", VectorXd(R_.transpose() * (row->get({"pd_x", "pd_y"}) - p)));
+      r.value("e_task_half", VectorXd(R_.transpose() * (this->pd(t) - p)));
       const auto at_half = [t](const Run& x) { return x.at(t)->get({"ee_x", "ee_y"}); };
       r.compare(run, "p_half", pd - R_ * eR_cf, at_half, 1e-8,
                 "p_d(T/2) - R e(T/2), e from the closed-form solution of eq. (6) (" + regimes + ")");
@@ -121,18 +145,17 @@ class RpTaskFrameFL final : public Scenario {
     }
     // The whole history: the plant's task-frame error against the closed form at every row.
     const auto deviation = [this](const Run& x) {
-      const auto t = x.series("t"), px = x.series("ee_x"), py = x.series("ee_y"), dx = x.series("pd_x"), dy = x.series("pd_y");
+      const auto t = x.series("t"), et = x.series("err_t"), en = x.series("err_n");
       double dev = 0;
       for (size_t k = 0; k < t.size(); ++k) {
-        const Vector2d e = R_.transpose() * Vector2d(dx[k] - px[k], dy[k] - py[k]);
-        dev = std::max({dev, std::abs(e[0] - et_->value(t[k])), std::abs(e[1] - en_->value(t[k]))});
+        dev = std::max({dev, std::abs(et[k] - et_->value(t[k])), std::abs(en[k] - en_->value(t[k]))});
       }
       return VectorXd::Constant(1, dev);
     };
     r.value("e_task_max_dev", deviation(run)[0]);
     r.compare(run, "e_task_max_dev", VectorXd::Zero(1), deviation, 1e-8,
               "max over the run of |R^T (p_d - p) - closed form of eq. (6)| (" + regimes + ")",
-              std::hypot(run.first()["e_t"], run.first()["e_n"]));  // the error it starts from
+              std::hypot(run.first()["err_t"], run.first()["err_n"]));  // the error it starts from
 
     if (!bcb_) {
       r.value("A", nullptr);
@@ -158,19 +181,19 @@ class RpTaskFrameFL final : public Scenario {
     const Eigen::Vector3d a(Pi_[0], Pi_[1], 0), b(Pf_[0], Pf_[1], 0);
     v.lines = {{{a, b}}};
     v.trace = "ee";
-    v.marker_columns = {"pd_x", "pd_y", ""};
-    v.hud = {{"e_t [m]", "e_t"}, {"e_n [m]", "e_n"}};
+    v.marker_columns = {"ref_x", "ref_y", ""};
+    v.hud = {{"e_t [m]", "err_t"}, {"e_n [m]", "err_n"}};
     v.frame_points = {a, b, Eigen::Vector3d::Zero()};
     v.view = View::kTopDown;
     v.plots = {
         {"task_error.png", "Task-frame errors (as seed 000 Figs. 4 and 5, left)", "error [m]",
-         {{"e_t", "e_t", kMeasured, 0}, {"e_n", "e_n", kMeasured, 1},
+         {{"e_t", "err_t", kMeasured, 0}, {"e_n", "err_n", kMeasured, 1},
           {"e_t closed form", "e_t_cf", kClosedForm, 0}, {"e_n closed form", "e_n_cf", kClosedForm, 1}}},
         {"cartesian_error.png", "Cartesian errors (as Figs. 4 and 5, centre)", "error [m]",
-         {{"e_x", "e_x", kMeasured, 0}, {"e_y", "e_y", kMeasured, 1}}},
+         {{"e_x", "err_x", kMeasured, 0}, {"e_y", "err_y", kMeasured, 1}}},
         {"position.png", "End-effector position (as Figs. 4 and 5, right)", "position [m]",
          {{"p_x", "ee_x", kMeasured, 0}, {"p_y", "ee_y", kMeasured, 1},
-          {"p_d,x", "pd_x", kDesired, 0}, {"p_d,y", "pd_y", kDesired, 1}}},
+          {"p_d,x", "ref_x", kDesired, 0}, {"p_d,y", "ref_y", kDesired, 1}}},
         {"command.png", "Generalized force u = (tau, F)", "tau [N m], F [N]",
          {{"tau", "u_q1", kMeasured, 0}, {"F", "u_q2", kMeasured, 1}}},
     };
@@ -178,6 +201,13 @@ class RpTaskFrameFL final : public Scenario {
   }
 
  private:
+  // p_d(t) of the task's reference.
+  Vector2d pd(double t) const {
+    VectorXd x(2), xd(2), xdd(2);
+    reference_->evaluate(t, x, xd, xdd);
+    return x;
+  }
+
   VectorXd inertiaAt(const mjModel* m) const {
     core::ModelTerms terms(m, {});
     terms.evaluate(q0_.data(), qd0_.data());
@@ -189,6 +219,7 @@ class RpTaskFrameFL final : public Scenario {
   bool bcb_ = true;
   rp::Params phys_{};
   std::shared_ptr<const core::TimingLaw> law_;
+  std::shared_ptr<const core::Reference> reference_;
   Eigen::Matrix2d R_;
   std::optional<reference::SecondOrderResponse> et_, en_;
 };

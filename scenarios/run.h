@@ -62,6 +62,10 @@ class Run {
   bool completed() const { return failure_.empty(); }
   const std::string& failure() const { return failure_; }
   const std::string& modelPath() const { return model_path_; }  // the plant file
+  // The exercise's own law ran (true), or another controller picked with --controller: a check
+  // that only means something for the exercise's law is then not applicable, with its reason.
+  bool exerciseController() const { return exercise_controller_; }
+  const std::string& controllerName() const { return controller_name_; }
   const mjModel* plant() const { return plant_.get(); }
   const mjModel* controllerModel() const { return controller_model_ ? controller_model_.get() : plant_.get(); }
   const std::vector<std::string>& qColumns() const { return q_columns_; }
@@ -95,6 +99,8 @@ class Run {
   int trials_ = 1;
   std::string failure_;
   std::string model_path_;
+  bool exercise_controller_ = true;
+  std::string controller_name_ = "none";
   core::ModelPtr plant_, controller_model_;
   sim::Recorder log_{{}};
   size_t trial_col_ = 0, t_col_ = 0;

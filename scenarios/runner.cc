@@ -8,7 +8,9 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include "controllers/registry.h"
 #include "core/model_terms.h"
+#include "scenarios/catalog.h"
 #include "sim/model_loader.h"
 
 namespace robosim::scenarios {
@@ -149,7 +151,8 @@ ParamSet makeParamSet(const Scenario& sc) {
   return ParamSet(std::move(specs));
 }
 
-Runner::Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level)
+Runner::Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level,
+               ControllerSelection controller)
     : factory_(std::move(factory)),
       scenario_(factory_()),
       info_(scenario_->info()),
@@ -157,35 +160,88 @@ Runner::Runner(ScenarioFactory factory, const ParamSet& params, double duration_
       duration_s_(duration_s),
       dt_s_(dt_s),
       refine_level_(refine_level),
-      run_(std::make_unique<Run>()) {}
+      run_(std::make_unique<Run>()),
+      selection_(std::move(controller)) {}
 
 Runner::~Runner() = default;
 
-const core::Controller* Runner::controller() const {
-  if (plan_.controller) return plan_.controller.get();
-  return plan_.trial_controllers.empty() ? nullptr : plan_.trial_controllers.front().get();
-}
+const core::Controller* Runner::controller() const { return controllers_.empty() ? nullptr : controllers_.front().get(); }
 
 std::string Runner::controllerName() const { return controller() ? controller()->name() : "none"; }
 
-// The trials' controllers fill the same log columns: same name, command kind, signals and state.
-void Runner::checkTrialControllers() const {
-  const auto& cs = plan_.trial_controllers;
-  if (cs.empty()) return;
-  if (plan_.controller) throw std::logic_error("a plan has either one controller or one per trial");
-  if (static_cast<int>(cs.size()) != plan_.trials) throw std::logic_error("a scenario's plan needs one controller per trial");
-  const auto names = [](const std::vector<core::SignalSpec>& v) {
-    std::vector<std::string> n;
-    for (const auto& s : v) n.push_back(s.name);
-    return n;
-  };
-  for (const auto& c : cs) {
-    if (!c) throw std::logic_error("a trial without a controller");
-    if (c->name() != cs[0]->name() || c->commandKind() != cs[0]->commandKind() ||
-        names(c->signals()) != names(cs[0]->signals()) || names(c->state()) != names(cs[0]->state())) {
-      throw std::logic_error("the trials' controllers differ in name, command kind, signals or state");
-    }
+// The exercise's law, or the one --controller names, built from the plan's task through the
+// registry: its parameters' defaults, the exercise's values (its own law only), the --config
+// file's controller section, then --controller-set. Bad input throws ParamError or ConfigError.
+void Runner::buildControllers() {
+  const bool per_trial = !plan_.trial_controllers.empty();
+  if (per_trial && !plan_.controller.name.empty()) throw std::logic_error("a plan has either one controller or one per trial");
+  if (per_trial && static_cast<int>(plan_.trial_controllers.size()) != plan_.trials) {
+    throw std::logic_error("a scenario's plan needs one controller per trial");
   }
+  const std::string own = per_trial ? plan_.trial_controllers.front().name : plan_.controller.name;
+  for (const auto& c : plan_.trial_controllers) {
+    if (c.name != own) throw std::logic_error("the trials' controllers must be one registered controller");
+  }
+  const bool chosen = !selection_.name.empty() || !selection_.sets.empty() || !selection_.config.empty();
+  if (own.empty()) {
+    if (chosen) {
+      throw ParamError(info_.name + " has no controller (the plant is read at rest): --controller, --controller-set and a "
+                       "config file's controller section do not apply");
+    }
+    return;
+  }
+  const std::string name = selection_.name.empty() ? own : selection_.name;
+  const controllers::ControllerFactory& factory = controllers::findController(name);  // ConfigError: unknown
+  const bool exercise = name == own;
+  if (!exercise && !info_.grades_any_controller) {
+    std::string open;
+    for (const auto& e : scenarioCatalog()) {
+      if (e.make()->info().grades_any_controller) open += (open.empty() ? "" : ", ") + e.name;
+    }
+    throw ParamError(info_.name + "'s checks still read its own law's signals (" + own +
+                     "), so it cannot grade another controller yet; --controller works on: " + open);
+  }
+  run_->exercise_controller_ = exercise;
+  run_->controller_name_ = name;
+  // One parameter set per trial: the exercise's values differ between its variants.
+  const std::vector<ControllerChoice> choices =
+      per_trial ? plan_.trial_controllers : std::vector<ControllerChoice>{plan_.controller};
+  for (const ControllerChoice& choice : choices) {
+    auto p = std::make_unique<ParamSet>(controllers::controllerParams(factory));
+    if (exercise) {
+      for (const auto& [key, values] : choice.numbers) p->setNumbers(key, values, "the exercise");
+      for (const auto& [key, value] : choice.texts) p->setText(key, value, "the exercise");
+    }
+    // The exercise's own law takes the exercise's values: its closed forms are computed from them,
+    // so they are changed through the exercise's parameters (--set), not behind its back.
+    const auto prescribed = [&](const std::string& key) {
+      if (!exercise) return;
+      for (const auto& kv : choice.numbers) {
+        if (kv.first == key) throw ParamError("controller parameter '" + key + "' of " + name + " is the exercise's (its checks' closed forms use it): change it with --set (see --list-params)");
+      }
+      for (const auto& kv : choice.texts) {
+        if (kv.first == key) throw ParamError("controller parameter '" + key + "' of " + name + " is the exercise's (its checks' closed forms use it): change it with --set (see --list-params)");
+      }
+    };
+    for (const auto& [key, value] : selection_.config) {
+      prescribed(key);
+      p->set(key, value, selection_.config_path + ", controller section");
+    }
+    for (const std::string& s : selection_.sets) {
+      prescribed(s.substr(0, s.find('=')));
+      p->setAssignment(s, "--controller-set");
+    }
+    std::unique_ptr<core::Controller> c = factory.make(plan_.task, *p);
+    if (c->commandKind() != plan_.task.command) {
+      const auto kind = [](core::CommandKind k) { return k == core::CommandKind::kTorque ? "joint torques" : "joint velocities"; };
+      throw core::ConfigError("controller '" + name + "' commands " + kind(c->commandKind()) + ", but " + info_.name +
+                              "'s plant takes " + kind(plan_.task.command));
+    }
+    controllers_.push_back(std::move(c));
+    if (!controller_params_) controller_params_ = std::move(p);
+    if (!exercise) break;  // another controller: one instance, every trial
+  }
+  // A variant's own values are in its trial's controller; the summary records the first trial's.
 }
 
 void Runner::prepare() {
@@ -257,7 +313,7 @@ void Runner::prepare() {
       throw ParamError(msg);
     }
   }
-  checkTrialControllers();
+  buildControllers();
   // A static scenario has no controller and integrates nothing: settings of the closed loop would be
   // silently ignored, so they are refused (after the checks every scenario makes of them).
   if (!controller()) {
@@ -281,10 +337,7 @@ void Runner::prepare() {
   o.control_period_s = s.control_period_s;
   o.velocity = s.velocity;
   o.actuated_joints = plan_.actuated_joints;
-  if (plan_.controller) {
-    sims_.push_back(std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *plan_.controller, o));
-  }
-  for (auto& c : plan_.trial_controllers) {
+  for (auto& c : controllers_) {
     sims_.push_back(std::make_unique<sim::Simulation>(run_->plant_.get(), run_->controller_model_.get(), *c, o));
   }
   buildLog();
@@ -425,6 +478,12 @@ void Runner::buildLog() {
     }
   }
   run_->log_ = sim::Recorder(cols);
+  // The typed log: what the scenario reads must be there (or be derived) before anything runs.
+  {
+    std::vector<std::string> schema = cols;
+    for (const DerivedColumn& d : plan_.derived) schema.push_back(d.name);
+    sim::Recorder(schema).requireColumns(plan_.reads, info_.name + "'s checks or pictures");
+  }
   run_->trial_col_ = 1;
   run_->t_col_ = 0;
   row_.assign(cols.size(), 0.0);
@@ -556,7 +615,7 @@ std::unique_ptr<Run> Runner::refinedRun(int level) const {
   // A fresh scenario instance: the one being evaluated keeps its state untouched.
   const double steps = duration_s_ / (dt_s_ * std::ldexp(1.0, -(refine_level_ + level))) * plan_.trials;
   if (steps > kMaxSteps) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
-  Runner r(factory_, *params_, duration_s_, dt_s_, refine_level_ + level);
+  Runner r(factory_, *params_, duration_s_, dt_s_, refine_level_ + level, selection_);
   r.prepare();
   r.simulate();
   r.run_->refine_ = nullptr;  // it would call back into r, which ends here
@@ -571,7 +630,10 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   s["robot"] = runner.info().robot;
   s["model"] = run.modelPath();
   s["controller"] = runner.controllerName();
-  s["params"] = run.params().toJson();
+  // Which law ran: the exercise's own, or one picked with --controller; and its parameters.
+  s["controller_source"] = runner.controllerName() == "none" ? "none" : runner.exerciseController() ? "exercise" : "--controller";
+  s["controller_params"] = runner.controllerParams() ? paramsJson(*runner.controllerParams()) : nlohmann::json::object();
+  s["params"] = paramsJson(run.params());
   s["params"]["model"] = run.modelPath();  // the file loaded: a variant may pick another than the default
   // The parameters given on the command line (or a config file): the others are the exercise's data.
   s["params_set"] = run.params().setKeys();

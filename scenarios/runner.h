@@ -7,9 +7,12 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/controller.h"
 #include "scenarios/run.h"
 #include "scenarios/scenario.h"
 
@@ -21,6 +24,16 @@ using ScenarioFactory = std::function<std::unique_ptr<Scenario>()>;
 // first; integrator, timing, control_period (and velocity) last.
 ParamSet makeParamSet(const Scenario& scenario);
 
+// Which controller runs on the exercise, and its parameters beyond the exercise's values.
+struct ControllerSelection {
+  std::string name;  // a registered controller (--controller); empty: the exercise's own law
+  // The --config file's controller section (key, value) and the file's path, then --controller-set
+  // KEY=VALUE assignments, applied in this order over the defaults (and the exercise's values).
+  std::vector<std::pair<std::string, std::string>> config;
+  std::string config_path;
+  std::vector<std::string> sets;
+};
+
 // What a run may cost, set from the command line before prepare().
 struct CostOptions {
   bool force = false;  // run above the step and log-size limits (the estimate is still computed)
@@ -30,7 +43,8 @@ struct CostOptions {
 class Runner {
  public:
   // refine_level: dt and the control period divided by 2^level (the reruns of Run::tolerance).
-  Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level = 0);
+  Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level = 0,
+         ControllerSelection controller = {});
   ~Runner();
 
   // Loads and binds the models, plans, configures the controller. Throws ParamError,
@@ -61,12 +75,16 @@ class Runner {
   const Scenario& scenario() const { return *scenario_; }
   const ScenarioInfo& info() const { return info_; }
   std::string controllerName() const;
+  // The controller's parameters as it was built (null for a static scenario).
+  const ParamSet* controllerParams() const { return controller_params_.get(); }
+  // The exercise's own law (true), or another controller picked with --controller.
+  bool exerciseController() const { return run_->exercise_controller_; }
   double wallSeconds() const { return wall_s_; }
   long steps() const { return steps_; }
 
  private:
   void buildLog();
-  void checkTrialControllers() const;
+  void buildControllers();
   void checkLogSize() const;
   double loggedRows(int every_step) const;
   const core::Controller* controller() const;  // the (first trial's) controller; null for a static scenario
@@ -83,7 +101,11 @@ class Runner {
   double duration_s_, dt_s_;
   int refine_level_;
   std::unique_ptr<Run> run_;
+  ControllerSelection selection_;
   Plan plan_;
+  // The controller, or one per trial (Plan::trial_controllers); empty for a static scenario.
+  std::vector<std::unique_ptr<core::Controller>> controllers_;
+  std::unique_ptr<ParamSet> controller_params_;
   std::vector<std::unique_ptr<sim::Simulation>> sims_;  // one, or one per trial (Plan::trial_controllers)
   int trial_ = 0;  // the trial being run (the log's trial column)
   Eigen::VectorXd q0_, qd0_;

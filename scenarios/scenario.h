@@ -7,12 +7,14 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
 
 #include "core/controller.h"
+#include "core/task.h"
 #include "scenarios/binding.h"
 #include "scenarios/check.h"
 #include "scenarios/params.h"
@@ -33,6 +35,32 @@ struct ScenarioInfo {
   std::vector<double> q0, qd0;  // default initial state of every trial
   bool velocity_commands = false;  // adds the common parameter 'velocity' (ideal | servo)
   double video_time_scale = 1;     // seconds of rollout.mp4 per simulated second (4: quarter speed)
+  // Every check reads the plant's logged state and the task, never a controller's own signals, so
+  // any registered controller (--controller) can run on the exercise and be graded; false: only
+  // the exercise's own law runs on it (its checks still read that law's signals).
+  bool grades_any_controller = false;
+};
+
+// A registered controller (controllers/registry.h) and the values the exercise prescribes for its
+// parameters: how a scenario names its own law.
+struct ControllerChoice {
+  std::string name;  // empty: none (a static scenario)
+  std::vector<std::pair<std::string, std::vector<double>>> numbers;
+  std::vector<std::pair<std::string, std::string>> texts;
+
+  ControllerChoice& set(const std::string& key, double v) { return set(key, std::vector<double>{v}); }
+  ControllerChoice& set(const std::string& key, const Eigen::VectorXd& v) {
+    return set(key, std::vector<double>(v.data(), v.data() + v.size()));
+  }
+  ControllerChoice& set(const std::string& key, std::vector<double> v) {
+    numbers.emplace_back(key, std::move(v));
+    return *this;
+  }
+  ControllerChoice& set(const std::string& key, std::string v) {
+    texts.emplace_back(key, std::move(v));
+    return *this;
+  }
+  ControllerChoice& set(const std::string& key, const char* v) { return set(key, std::string(v)); }
 };
 
 // A joint the scenario's models must have, in this order of dofs.
@@ -81,12 +109,16 @@ struct TrialStart {
 };
 
 struct Plan {
-  std::unique_ptr<core::Controller> controller;  // nullptr: a static scenario, no rollout
+  // What the exercise asks of a controller: references, frames, command kind, joint range, ...
+  core::Task task;
+  // The exercise's own law (empty name: a static scenario, no rollout). The runner builds it, or
+  // the controller --controller names, from `task` through the registry.
+  ControllerChoice controller;
   int trials = 1;
-  // Trials that differ in their controller (variants of one law side by side): one per trial,
-  // each configured on its own; `controller` stays null. They must share name, command kind,
-  // signals and state, so that the trials fill the same log columns.
-  std::vector<std::unique_ptr<core::Controller>> trial_controllers;
+  // Trials that differ in the exercise's law (variants of one law side by side): one choice per
+  // trial, each built on its own; `controller` stays empty. They must name the same controller, so
+  // that the trials fill the same log columns. Another controller (--controller) runs every trial.
+  std::vector<ControllerChoice> trial_controllers;
   // A static scenario (no controller) read over time: one row at every dt of the duration with the
   // plant at rest at q0, for sensors sampled while loads change (derived columns compute them);
   // false: one row at t = 0.
@@ -95,6 +127,10 @@ struct Plan {
   std::vector<std::string> actuated_joints;  // empty: the motors' dofs, or every dof
   std::vector<std::string> traced;           // plant sites/bodies logged as <name>_x, _y, _z
   std::vector<DerivedColumn> derived;
+  // Log columns that evaluate() and visuals() read: resolved against the log's schema (and the
+  // derived columns) once the controllers are configured and before anything runs, so a misspelt
+  // name is a programming error (exit 2) naming it and the columns there are, not a failed run.
+  std::vector<std::string> reads;
 };
 
 class Scenario {

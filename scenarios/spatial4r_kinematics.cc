@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <random>
 
-#include "controllers/registry.h"
+#include "core/joint_references.h"
+#include "core/task_frame.h"
+#include "core/trajectory.h"
 #include "core/joint_references.h"
 #include "core/model_terms.h"
 #include "scenarios/catalog.h"
@@ -63,13 +65,15 @@ class Spatial4rKinematics final : public Scenario {
     blend_s_ = std::min(0.1, s.duration_s / 4);
     if (s.dt_s > t_vb_ / 10) throw ParamError("dt must resolve the v_b phase: dt <= t_vb / 10 = " + std::to_string(t_vb_ / 10) + " s");
     if (t_vb_ + blend_s_ > s.duration_s) throw ParamError("t_vb + the 0.1 s blend must end before --duration");
-    controllers::MinNormVelocityParams c;
-    c.frame = "frame4";
-    c.task_axes = {0, 1, 2};
-    c.task_velocity = std::make_shared<core::BlendedVelocityReference>(v_b_, Vector3d::Zero(), t_vb_, blend_s_);
-    c.null_velocity = std::make_shared<core::BlendedVelocityReference>(Vector4d::Zero(), Vector4d(0, 0, 0, rho_), t_vb_, blend_s_);
     Plan plan;
-    plan.controller = controllers::makeController("min_norm_velocity", c);
+    plan.task.command = core::CommandKind::kJointVelocity;
+    core::PointTask& task = plan.task.point.emplace();
+    task.frame = "frame4";
+    task.axes = {0, 1, 2};
+    task.reference = std::make_shared<core::BlendedVelocityReference>(v_b_, Vector3d::Zero(), t_vb_, blend_s_);
+    plan.task.null_velocity =
+        std::make_shared<core::BlendedVelocityReference>(Vector4d::Zero(), Vector4d(0, 0, 0, rho_), t_vb_, blend_s_);
+    plan.controller = {"min_norm_velocity"};
     plan.traced = {"frame4", "tcp"};
     return plan;
   }

@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "controllers/registry.h"
+#include "controllers/task_priority_energy.h"
 #include "core/mujoco_handles.h"
 #include "core/trajectory.h"
 #include "scenarios/catalog.h"
@@ -123,15 +123,15 @@ class TaskPriorityEnergy final : public Scenario {
 
     Plan plan;
     plan.trials = static_cast<int>(variants_.size());
+    core::PointTask& task = plan.task.point.emplace();
+    task.axes = {0, 2};
+    task.reference = circle;
     for (const Variant& x : variants_) {
-      controllers::TaskPriorityEnergyParams p;
-      p.task_axes = {0, 2};
-      p.reference = circle;
-      p.kp = Vector2d::Constant(kp_);
-      p.kd = Vector2d::Constant(kd_);
-      p.alpha = alpha_;
-      p.norm = x.norm;
-      plan.trial_controllers.push_back(controllers::makeController("task_priority_energy", p));
+      const char* norm = x.norm == controllers::TorqueNorm::kIdentity ? "26"
+                         : x.norm == controllers::TorqueNorm::kInverseInertia ? "28" : "23";
+      ControllerChoice c{"task_priority_energy"};
+      c.set("kp", kp_).set("kd", kd_).set("alpha", alpha_).set("norm", norm);
+      plan.trial_controllers.push_back(c);
     }
     plan.traced = {"ee"};
     // Every derived column comes from one replay of the log on the plant (see replay()).

@@ -9,7 +9,9 @@
 
 namespace robosim::sim {
 
-Recorder::Recorder(std::vector<std::string> columns) : columns_(std::move(columns)) {}
+Recorder::Recorder(std::vector<std::string> columns) : columns_(std::move(columns)) {
+  for (size_t i = 0; i < columns_.size(); ++i) index_.emplace(columns_[i], i);
+}
 
 void Recorder::addRow(const std::vector<double>& values) {
   if (values.size() != columns_.size()) {
@@ -33,21 +35,27 @@ void Recorder::appendColumn(const std::string& name, const std::vector<double>& 
     data.push_back(values[i]);
   }
   columns_.push_back(name);
+  index_.emplace(name, n);
   data_ = std::move(data);
 }
 
-bool Recorder::hasColumn(const std::string& name) const {
-  for (const auto& c : columns_) {
-    if (c == name) return true;
-  }
-  return false;
-}
+bool Recorder::hasColumn(const std::string& name) const { return index_.count(name) > 0; }
 
 size_t Recorder::column(const std::string& name) const {
-  for (size_t i = 0; i < columns_.size(); ++i) {
-    if (columns_[i] == name) return i;
+  const auto it = index_.find(name);
+  if (it != index_.end()) return it->second;
+  requireColumns({name}, "a reader");
+  return 0;  // not reached
+}
+
+void Recorder::requireColumns(const std::vector<std::string>& names, const std::string& who) const {
+  for (const std::string& name : names) {
+    if (name.empty() || index_.count(name)) continue;
+    std::string have;
+    for (const auto& c : columns_) have += (have.empty() ? "" : ", ") + c;
+    throw UnknownColumnError("programming error: " + who + " reads the log column '" + name +
+                             "', which the log does not have; its columns: " + have);
   }
-  throw std::out_of_range("log has no column '" + name + "'");
 }
 
 std::vector<double> Recorder::series(const std::string& name) const {

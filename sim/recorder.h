@@ -1,10 +1,20 @@
 // Time series of a run (one row per control step), written as log.csv.
 #pragma once
 
+#include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace robosim::sim {
+
+// A column name the log does not have: a programming error of whoever asked (a misspelt name in a
+// scenario, its pictures or a controller's signal list), never a failure of the simulation or of
+// the outputs. The message names the column and lists those that exist. Scenario binaries exit 2.
+class UnknownColumnError : public std::logic_error {
+ public:
+  using std::logic_error::logic_error;
+};
 
 class Recorder {
  public:
@@ -19,8 +29,10 @@ class Recorder {
 
   size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
   const std::vector<std::string>& columns() const { return columns_; }
-  // Index of a column; throws std::out_of_range naming it if absent.
+  // Index of a column (a hash lookup); throws UnknownColumnError naming it and listing the columns.
   size_t column(const std::string& name) const;
+  // Throws UnknownColumnError for the first of `names` the log lacks; `who` says who reads it.
+  void requireColumns(const std::vector<std::string>& names, const std::string& who) const;
   bool hasColumn(const std::string& name) const;
   double at(size_t row, size_t col) const { return data_[row * columns_.size() + col]; }
   std::vector<double> series(const std::string& name) const;
@@ -31,6 +43,7 @@ class Recorder {
 
  private:
   std::vector<std::string> columns_;
+  std::unordered_map<std::string, size_t> index_;  // column name -> position
   std::vector<double> data_;  // row-major (rows x columns)
 };
 

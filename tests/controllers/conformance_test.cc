@@ -9,6 +9,7 @@
 
 #include "controllers/registry.h"
 #include "core/errors.h"
+#include "core/params.h"
 #include "sim/model_loader.h"
 #include "sim/simulation.h"
 #include "tests/support/alloc_counter.h"
@@ -22,24 +23,31 @@ struct ClosedLoop {
   std::unique_ptr<sim::Simulation> sim;
 };
 
-ClosedLoop make(const ControllerEntry& e, sim::Integrator integrator = sim::Integrator::kRK4) {
+ClosedLoop make(const ControllerFactory& f, sim::Integrator integrator = sim::Integrator::kRK4) {
   ClosedLoop s;
-  s.plant = sim::loadModel(e.example_model);
-  if (!e.example_controller_model.empty()) s.controller_model = sim::loadModel(e.example_controller_model);
-  s.controller = makeController(e.name, e.example());
+  const ControllerExample e = f.example();
+  s.plant = sim::loadModel(e.model);
+  if (!e.controller_model.empty()) s.controller_model = sim::loadModel(e.controller_model);
+  s.controller = makeController(f.name, e.task, e.set);
   sim::SimulationOptions o;
   o.integrator = integrator;
-  o.actuated_joints = e.example_actuated;
+  o.actuated_joints = e.actuated;
   s.sim = std::make_unique<sim::Simulation>(s.plant.get(), s.controller_model.get(), *s.controller, o);
-  const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(e.example_q0.data(), e.example_q0.size());
+  const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(e.q0.data(), e.q0.size());
   s.sim->startTrial(q0, Eigen::VectorXd::Zero(s.plant->nv));
   return s;
 }
 
-class Conformance : public ::testing::TestWithParam<ControllerEntry> {};
+class Conformance : public ::testing::TestWithParam<ControllerFactory> {};
+}  // namespace
+
+// Test output names the controller, not the factory's bytes.
+void PrintTo(const ControllerFactory& f, std::ostream* os) { *os << f.name; }
+
+namespace {
 
 TEST_P(Conformance, NameSizesFinitenessAndPassiveDofs) {
-  const ControllerEntry& e = GetParam();
+  const ControllerFactory& e = GetParam();
   ClosedLoop s = make(e);
   EXPECT_EQ(s.controller->name(), e.name);
   std::set<std::string> names;
@@ -94,11 +102,40 @@ TEST(AllocationCounter, CountsAllocationsOfEveryKind) {
   EXPECT_GE(counter.count(), 3);
 }
 
-TEST_P(Conformance, RefusesAnotherControllersParameters) {
-  const ControllerEntry& e = GetParam();
-  for (const auto& other : controllerRegistry()) {
-    if (other.name == e.name) continue;
-    EXPECT_THROW(makeController(e.name, other.example()), core::ConfigError) << e.name << " took " << other.name;
+// A task without what the controller reads from it is a ConfigError saying what is missing; a
+// controller that reads nothing from the task (energy shaping) is built from an empty one.
+TEST_P(Conformance, ATaskWithoutWhatItNeedsIsAConfigErrorNamingIt) {
+  const ControllerFactory& f = GetParam();
+  const core::Task empty;
+  if (f.needs.empty()) {
+    EXPECT_NO_THROW(makeController(f.name, empty)) << f.name << " declares that it needs nothing from the task";
+    return;
+  }
+  try {
+    makeController(f.name, empty);
+    FAIL() << f.name << " was built from an empty task, but declares it needs " << f.needs;
+  } catch (const core::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(f.name), std::string::npos) << e.what();
+  }
+}
+
+// Every parameter is declared with a meaning and its default is valid; an unknown key is refused
+// naming the valid ones.
+TEST_P(Conformance, ParametersAreDeclaredAndUnknownOnesRefused) {
+  const ControllerFactory& f = GetParam();
+  core::ParamSet p = controllerParams(f);
+  for (const core::ParamSpec& s : f.params) {
+    EXPECT_FALSE(s.meaning.empty()) << f.name << "." << s.key;
+    if (s.kind == core::ParamSpec::Kind::kNumber || s.kind == core::ParamSpec::Kind::kVector) {
+      EXPECT_NO_THROW(p.setNumbers(s.key, s.number_default, "the default")) << f.name << "." << s.key << " default out of range";
+    }
+  }
+  try {
+    p.setAssignment("no_such_key=1", "--controller-set");
+    FAIL();
+  } catch (const core::ParamError& e) {
+    for (const core::ParamSpec& s : f.params) EXPECT_NE(std::string(e.what()).find(s.key), std::string::npos) << e.what();
   }
 }
 
@@ -107,7 +144,7 @@ INSTANTIATE_TEST_SUITE_P(Registry, Conformance, ::testing::ValuesIn(controllerRe
 
 TEST(Registry, UnknownNameListsTheRegisteredOnes) {
   try {
-    makeController("no_such_controller", PidParams{});
+    makeController("no_such_controller", core::Task{});
     FAIL();
   } catch (const core::ConfigError& e) {
     for (const auto& entry : controllerRegistry()) {

@@ -108,6 +108,20 @@ TEST(PageData, ARunOnOtherDataIsNotComparedWithTheSeed) {
   }
 }
 
+TEST(PageData, AnotherControllerThanTheExercisesLawIsNotComparedWithTheSeed) {
+  // --controller computed_torque: the seed answers the law the exercise prescribes.
+  const fs::path dir = fs::path(robosim::test::freshDir(robosim::test::testName())) / "run";
+  json s = summary("rp_task_frame_fl", 5, 0);
+  s["values"] = {{"u0", {629.8500000000001, -244.80000000000004}}};
+  s["params_set"] = json::array();
+  s["controller"] = "computed_torque";
+  s["controller_source"] = "--controller";
+  writeRun(dir, s, {});
+  const json card = pageData({readRunFolder(dir)}, test::fixtureAnswers(), dir, true)["runs"][0];
+  EXPECT_EQ((*valueRow(card, "u0"))["verdict_label"], "not compared");
+  EXPECT_NE(card["data_changed"].get<std::string>().find("computed_torque"), std::string::npos) << card["data_changed"];
+}
+
 TEST(PageData, ChecksCountsWhenTheSummaryHasNoneAndSkippedChecksWithTheirReason) {
   const fs::path dir = fs::path(robosim::test::freshDir(robosim::test::testName())) / "run";
   json s = summary("unknown_scenario", 0, 0);

@@ -33,14 +33,11 @@ class Tiny final : public Scenario {
     plant_B = s.plant->body_mass[1];
     plant_M = s.plant->body_mass[2];
     controller_M = s.controller_model->body_mass[2];
-    controllers::PidParams c;
-    c.joints = {"theta"};
-    c.kp = VectorXd::Constant(1, 60);
-    c.kd = VectorXd::Constant(1, 20);
-    c.ki = VectorXd::Constant(1, 30);
-    c.reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, 0.5));
     Plan p;
-    p.controller = controllers::makeController("pid", c);
+    p.task.joints = {"theta"};
+    p.task.joint_reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, 0.5));
+    p.controller = {"pid"};
+    p.controller.set("kp", 60.0).set("kd", 20.0).set("ki", 30.0);
     p.trials = static_cast<int>(s.params.number("trials"));
     p.actuated_joints = {"theta"};
     p.traced = {"B"};
@@ -65,6 +62,43 @@ std::unique_ptr<Scenario> makeTiny() {
   auto s = std::make_unique<Tiny>();
   g_last = s.get();
   return s;
+}
+
+// A scenario that reads a column the log does not have (a typo): refused by prepare(), before
+// anything runs, as a programming error naming the column and listing the log's columns.
+class Misspelt final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"misspelt", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a test scenario", 0.5, 1e-3, {0, 0}, {0, 0}};
+  }
+  std::vector<ParamSpec> params() const override { return {}; }
+  Plan plan(const Setup&) override {
+    Plan p;
+    p.task.joints = {"theta"};
+    p.task.joint_reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, 0.5));
+    p.controller = {"pid"};
+    p.actuated_joints = {"theta"};
+    p.derived = {closedFormColumn("theta_cf", "m", [](double, int) { return 0.0; })};
+    p.reads = {"theta", "theta_cf", "e_theta", "theta_dto"};  // the last one misspelt
+    return p;
+  }
+  void evaluate(const Run&, Report&) override { ADD_FAILURE() << "evaluated a run that should not have started"; }
+  Visuals visuals(const Run&) const override { return {}; }
+};
+
+TEST(Runner, AMisspeltColumnIsRefusedBeforeTheRun) {
+  Misspelt probe;
+  Runner runner([] { return std::make_unique<Misspelt>(); }, makeParamSet(probe), 0.5, 1e-3);
+  try {
+    runner.prepare();
+    FAIL() << "prepare() accepted a plan reading a column the log lacks";
+  } catch (const sim::UnknownColumnError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'theta_dto'"), std::string::npos) << m;
+    EXPECT_NE(m.find("theta_dot"), std::string::npos) << "lists the columns there are: " << m;
+    EXPECT_EQ(m.find("'theta_cf'"), std::string::npos) << "a derived column is part of the schema: " << m;
+  }
+  EXPECT_EQ(runner.steps(), 0) << "nothing was simulated";
 }
 
 TEST(Runner, TrialsLogQueriesAndBindings) {

@@ -253,7 +253,9 @@ TEST(Scenarios, ALogAboveTheSizeLimitIsRefusedBeforeRunning) {
   const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --dt 1e-6 --duration 8 --out " + dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("log.csv would be about"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("--log-every 2 (or more)"), std::string::npos) << "says how to proceed: " << r.output;
+  // 8e6 + 1 rows x 27 columns (19 logged, 8 derived) x 22 bytes = 4.75 GB: every 3rd row fits in 2 GB.
+  EXPECT_NE(r.output.find("(27 columns)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--log-every 3 (or more)"), std::string::npos) << "says how to proceed: " << r.output;
   EXPECT_FALSE(fs::exists(dir)) << "nothing written";
 }
 

@@ -28,7 +28,16 @@ TEST(Recorder, WritesHeaderAndRoundTripValues) {
 TEST(Recorder, RejectsWrongRowSizeAndUnknownColumn) {
   Recorder r({"t", "x"});
   EXPECT_THROW(r.addRow({1.0}), std::invalid_argument);
-  EXPECT_THROW(r.column("y"), std::out_of_range);
+  try {
+    r.column("y");
+    FAIL() << "an unknown column was found";
+  } catch (const UnknownColumnError& e) {
+    // A programming error that names the column and lists those there are.
+    EXPECT_NE(std::string(e.what()).find("'y'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("its columns: "), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(r.requireColumns({r.columns().front(), ""}, "a test"));
+  EXPECT_THROW(r.requireColumns({r.columns().front(), "nope"}, "a test"), UnknownColumnError);
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // A dynamic regressor of the part of a robot's dynamics that is linear in unknown coefficients:
 //   M_u(q) a + C_u(q, q̇) v + g_u(q) = Y(q, q̇, v, a) rho,
 // with C_u a factorization of the unknown part's Coriolis terms for which Ṁ_u - 2 C_u is
-// skew-symmetric (what the Slotine-Li proof needs). Adaptive controllers estimate rho.
+// skew-symmetric (what the Slotine-Li proof needs). Adaptive controllers estimate rho; an exercise
+// states which part of its plant is unknown through one (core::Task::regressor).
 #pragma once
 
 #include <string>
@@ -9,7 +10,7 @@
 
 #include <Eigen/Dense>
 
-namespace robosim::controllers {
+namespace robosim::core {
 
 class Regressor {
  public:
@@ -22,4 +23,4 @@ class Regressor {
                         const Eigen::VectorXd& a, Eigen::MatrixXd& Y) const = 0;
 };
 
-}  // namespace robosim::controllers
+}  // namespace robosim::core

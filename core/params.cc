@@ -1,18 +1,15 @@
-#include "scenarios/params.h"
+#include "core/params.h"
 
 #include <algorithm>
 #include <cerrno>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <iomanip>
 #include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
-namespace robosim::scenarios {
+namespace robosim::core {
 
 namespace {
 
@@ -144,78 +141,78 @@ void ParamSet::set(const std::string& key, const std::string& value, const std::
         if (const char* problem = numberProblem(token, x)) {
           throw ParamError("parameter '" + key + "': '" + trim(token) + "' " + problem + where);
         }
-        if (!std::isfinite(x)) throw ParamError("parameter '" + key + "': value must be finite, got " + trim(token) + where);
         parsed.push_back(x);
       }
       if (!value.empty() && value.back() == ',') {
         throw ParamError("parameter '" + key + "': trailing comma in '" + value + "'" + where);
       }
-      const size_t want = s.number_default.size();
-      if (parsed.size() != want) {
-        throw ParamError("parameter '" + key + "' needs " + std::to_string(want) + (want == 1 ? " number" : " numbers") +
-                         " (e.g. " + joined(s.number_default) + "), got " + std::to_string(parsed.size()) + ": '" +
-                         value + "'" + where);
-      }
-      for (double x : parsed) {
-        if (x < s.min || (s.min_exclusive && x == s.min)) {
-          std::ostringstream os;
-          os << "parameter '" << key << "' must be " << (s.min_exclusive ? "> " : ">= ") << s.min << ", got " << x
-             << where;
-          throw ParamError(os.str());
-        }
-      }
-      numbers_[key] = parsed;
-      set_keys_[key] = true;
+      assignNumbers(s, std::move(parsed), value, where);
       return;
     }
   }
 }
 
-void ParamSet::setAssignment(const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw ParamError("--set expects KEY=VALUE, got '" + assignment + "'; valid keys: " + validKeys());
+void ParamSet::assignNumbers(const ParamSpec& s, std::vector<double> values, const std::string& text,
+                             const std::string& where) {
+  const std::string& key = s.key;
+  for (double x : values) {
+    if (!std::isfinite(x)) {
+      std::ostringstream os;
+      os << "parameter '" << key << "': value must be finite, got " << x << where;
+      throw ParamError(os.str());
+    }
   }
-  set(trim(assignment.substr(0, eq)), assignment.substr(eq + 1), "--set");
+  const size_t want = s.number_default.size();
+  if (s.any_size ? values.empty() : values.size() != want) {
+    throw ParamError("parameter '" + key + "' needs " + (s.any_size ? std::string("at least 1 number") : std::to_string(want) + (want == 1 ? " number" : " numbers")) +
+                     " (e.g. " + joined(s.number_default) + "), got " + std::to_string(values.size()) + ": '" + text +
+                     "'" + where);
+  }
+  for (double x : values) {
+    if (x < s.min || (s.min_exclusive && x == s.min) || x > s.max) {
+      std::ostringstream os;
+      os << "parameter '" << key << "' must be " << s.rangeText() << ", got " << x << where;
+      throw ParamError(os.str());
+    }
+  }
+  numbers_[key] = std::move(values);
+  set_keys_[key] = true;
 }
 
-void ParamSet::loadYaml(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParamError("cannot read config file '" + path + "': it is a folder");
-  std::vector<YAML::Node> docs;
-  try {
-    docs = YAML::LoadAllFromFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ParamError("cannot read config file '" + path + "'");
-  } catch (const YAML::Exception& e) {
-    throw ParamError("config file '" + path + "' is not valid YAML: " + e.what());
+void ParamSet::setNumbers(const std::string& key, const std::vector<double>& values, const std::string& origin) {
+  const ParamSpec& s = spec(key);
+  if (s.kind != ParamSpec::Kind::kNumber && s.kind != ParamSpec::Kind::kVector) {
+    throw std::logic_error("parameter '" + key + "' is not numeric");
   }
-  if (docs.size() > 1) {
-    throw ParamError("config file '" + path + "' holds " + std::to_string(docs.size()) + " YAML documents; give one");
+  assignNumbers(s, values, joined(values), " (from " + origin + ")");
+}
+
+void ParamSet::setNumbers(const std::string& key, const Eigen::VectorXd& values, const std::string& origin) {
+  setNumbers(key, std::vector<double>(values.data(), values.data() + values.size()), origin);
+}
+
+bool ParamSet::has(const std::string& key) const {
+  for (const auto& s : specs_) {
+    if (s.key == key) return true;
   }
-  if (docs.empty() || docs[0].IsNull()) return;
-  const YAML::Node& root = docs[0];
-  if (!root.IsMap()) throw ParamError("config file '" + path + "' must be a mapping of KEY: VALUE");
-  std::map<std::string, bool> seen;
-  for (const auto& kv : root) {
-    if (!kv.first.IsScalar()) throw ParamError("config '" + path + "': keys must be parameter names");
-    const std::string key = kv.first.as<std::string>();
-    if (seen[key]) throw ParamError("config '" + path + "': key '" + key + "' appears twice");
-    seen[key] = true;
-    const YAML::Node& v = kv.second;
-    std::string text;
-    if (v.IsSequence()) {
-      for (size_t i = 0; i < v.size(); ++i) {
-        if (!v[i].IsScalar()) throw ParamError("config '" + path + "': '" + key + "' must be a list of numbers");
-        text += (i ? "," : "") + v[i].as<std::string>();
-      }
-    } else if (v.IsScalar()) {
-      text = v.as<std::string>();
-    } else {
-      throw ParamError("config '" + path + "': '" + key + "' must be a scalar or a list");
-    }
-    set(key, text, path);
+  return false;
+}
+
+std::string ParamSpec::rangeText() const {
+  std::ostringstream os;
+  const bool lo = std::isfinite(min), hi = std::isfinite(max);
+  if (lo && hi) os << (min_exclusive ? "> " : "") << min << (min_exclusive ? " and <= " : " ... ") << max;
+  else if (lo) os << (min_exclusive ? "> " : ">= ") << min;
+  else if (hi) os << "<= " << max;
+  return os.str();
+}
+
+void ParamSet::setAssignment(const std::string& assignment, const std::string& option) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ParamError(option + " expects KEY=VALUE, got '" + assignment + "'; valid keys: " + validKeys());
   }
+  set(trim(assignment.substr(0, eq)), assignment.substr(eq + 1), option);
 }
 
 double ParamSet::number(const std::string& key) const {
@@ -241,31 +238,28 @@ const std::string& ParamSet::text(const std::string& key) const {
   return texts_.at(key);
 }
 
-nlohmann::json ParamSet::toJson() const {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& s : specs_) {
-    switch (s.kind) {
-      case ParamSpec::Kind::kNumber: j[s.key] = numbers_.at(s.key)[0]; break;
-      case ParamSpec::Kind::kVector: j[s.key] = numbers_.at(s.key); break;
-      default: j[s.key] = texts_.at(s.key); break;
-    }
+const std::vector<double>& ParamSet::numbers(const std::string& key) const {
+  const ParamSpec& s = spec(key);
+  if (s.kind != ParamSpec::Kind::kVector && s.kind != ParamSpec::Kind::kNumber) {
+    throw std::logic_error("parameter '" + key + "' is not numeric");
   }
-  return j;
+  return numbers_.at(key);
 }
 
-void ParamSet::print(std::ostream& os) const {
+void ParamSet::print(std::ostream& os, bool values) const {
   // Columns as wide as their widest entry, two spaces apart.
   size_t wk = 3, wd = 7, wu = 4;
-  auto defaultOf = [](const ParamSpec& s) {
-    return s.kind == ParamSpec::Kind::kNumber || s.kind == ParamSpec::Kind::kVector ? joined(s.number_default)
-                                                                                    : s.text_default;
+  auto defaultOf = [&](const ParamSpec& s) {
+    const bool numeric = s.kind == ParamSpec::Kind::kNumber || s.kind == ParamSpec::Kind::kVector;
+    if (values) return numeric ? joined(numbers_.at(s.key)) : texts_.at(s.key);
+    return numeric ? joined(s.number_default) : s.text_default;
   };
   for (const auto& s : specs_) {
     wk = std::max(wk, s.key.size());
     wd = std::max(wd, defaultOf(s).size());
     wu = std::max(wu, s.unit.size());
   }
-  os << std::left << std::setw(wk + 2) << "key" << std::setw(wd + 2) << "default" << std::setw(wu + 2) << "unit"
+  os << std::left << std::setw(wk + 2) << "key" << std::setw(wd + 2) << (values ? "value" : "default") << std::setw(wu + 2) << "unit"
      << "meaning\n";
   for (const auto& s : specs_) {
     std::string meaning = s.meaning;
@@ -274,9 +268,11 @@ void ParamSet::print(std::ostream& os) const {
       for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
       meaning += " (" + list + ")";
     }
+    if (!s.rangeText().empty()) meaning += " [" + s.rangeText() + "]";
+    if (s.any_size) meaning += " (one value for every axis, or one per axis)";
     os << std::left << std::setw(wk + 2) << s.key << std::setw(wd + 2) << defaultOf(s) << std::setw(wu + 2)
        << (s.unit.empty() ? "-" : s.unit) << meaning << "\n";
   }
 }
 
-}  // namespace robosim::scenarios
+}  // namespace robosim::core

@@ -1,10 +1,10 @@
-#include "scenarios/params.h"
+#include "core/params.h"
 
-#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
-namespace robosim::scenarios {
+namespace robosim::core {
 namespace {
 
 ParamSet make() {
@@ -29,7 +29,7 @@ TEST(Params, DefaultsAndOverrides) {
   EXPECT_EQ(p.vector("q0")[1], -1);
   EXPECT_EQ(p.text("integrator"), "euler");
   EXPECT_TRUE(p.wasSet("q0"));
-  EXPECT_EQ(p.toJson()["q0"][0], 0.5);
+  EXPECT_EQ(p.numbers("q0")[0], 0.5);
 }
 
 TEST(Params, ErrorsNameTheKeyAndWhatWasExpected) {
@@ -51,49 +51,32 @@ TEST(Params, ErrorsNameTheKeyAndWhatWasExpected) {
   EXPECT_EQ(p.number("m2"), 10) << "a rejected value leaves the old one";
 }
 
-TEST(Params, YamlConfig) {
-  const std::string path = ::testing::TempDir() + "/cfg.yaml";
-  std::ofstream(path) << "q0: [0.1, 3]\nm2: 4.5\nintegrator: euler\n";
-  ParamSet p = make();
-  p.loadYaml(path);
-  EXPECT_EQ(p.vector("q0")[1], 3);
-  EXPECT_EQ(p.number("m2"), 4.5);
-  std::ofstream(path) << "m3: 1\n";
+TEST(Params, RangesPerAxisValuesAndTypedSetters) {
+  ParamSet p({ParamSpec::vector("kp", {25}, "1/s^2", "gain").anySize().positive().atMost(1e6),
+              ParamSpec::choice("norm", "23", {"23", "26"}, "norm")});
+  p.setAssignment("kp=1,2,3", "--controller-set");
+  EXPECT_EQ(p.numbers("kp").size(), 3u) << "a per-axis parameter takes any number of values";
+  EXPECT_NE(errorOf(p, "kp=").find("at least 1 number"), std::string::npos) << errorOf(p, "kp=");
+  EXPECT_NE(errorOf(p, "kp=2e6").find("must be > 0 and <= 1e+06"), std::string::npos) << errorOf(p, "kp=2e6");
+  p.setNumbers("kp", std::vector<double>{4, 16}, "the exercise");
+  EXPECT_EQ(p.numbers("kp")[1], 16);
   try {
-    make().loadYaml(path);
+    p.setNumbers("kp", std::vector<double>{-1}, "the exercise");
     FAIL();
   } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown parameter 'm3'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("(from the exercise)"), std::string::npos) << e.what();
   }
-  std::ofstream(path) << "q0: [1, 2\n";
-  EXPECT_THROW(make().loadYaml(path), ParamError);
-  EXPECT_THROW(make().loadYaml(path + ".missing"), ParamError);
-}
-
-std::string yamlError(const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/robosim_params.yaml";
-  std::ofstream(path) << text;
-  ParamSet p = make();
   try {
-    p.loadYaml(path);
-  } catch (const ParamError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-TEST(Params, YamlDuplicatesDocumentsAndFolders) {
-  EXPECT_NE(yamlError("m2: 3\nm2: 4\n").find("key 'm2' appears twice"), std::string::npos);
-  EXPECT_NE(yamlError("m2: 3\n---\nm2: 4\n").find("2 YAML documents"), std::string::npos);
-  EXPECT_EQ(yamlError("m2: 3\nq0: [1, 2]\n"), "");
-  ParamSet p = make();
-  try {
-    p.loadYaml(::testing::TempDir());
+    p.setAssignment("nope=1", "--controller-set");
     FAIL();
   } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("it is a folder"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown parameter 'nope'; valid keys: kp, norm"), std::string::npos) << e.what();
   }
+  std::ostringstream listed;
+  p.print(listed, true);
+  EXPECT_NE(listed.str().find("4,16"), std::string::npos) << "values in effect:\n" << listed.str();
+  EXPECT_NE(listed.str().find("[> 0 and <= 1e+06]"), std::string::npos) << listed.str();
 }
 
 }  // namespace
-}  // namespace robosim::scenarios
+}  // namespace robosim::core

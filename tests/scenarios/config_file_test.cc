@@ -1,0 +1,82 @@
+// --config files: exercise parameters, and the controller section (--controller and
+// --controller-set in a file).
+#include "scenarios/config_file.h"
+
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace robosim::scenarios {
+namespace {
+
+ParamSet make() {
+  return ParamSet({ParamSpec::vector("q0", {0, 2}, "rad,m", "initial q"), ParamSpec::number("m2", 10, "kg", "mass").positive(),
+                   ParamSpec::choice("integrator", "rk4", {"rk4", "euler"}, "integrator")});
+}
+
+TEST(ConfigFile, YamlConfig) {
+  const std::string path = ::testing::TempDir() + "/cfg.yaml";
+  std::ofstream(path) << "q0: [0.1, 3]\nm2: 4.5\nintegrator: euler\n";
+  ParamSet p = make();
+  readConfigFile(path).applyTo(p);
+  EXPECT_EQ(p.vector("q0")[1], 3);
+  EXPECT_EQ(p.number("m2"), 4.5);
+  std::ofstream(path) << "m3: 1\n";
+  try {
+    ParamSet q = make();
+    readConfigFile(path).applyTo(q);
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown parameter 'm3'"), std::string::npos);
+  }
+  std::ofstream(path) << "q0: [1, 2\n";
+  EXPECT_THROW(readConfigFile(path), ParamError);
+  EXPECT_THROW(readConfigFile(path + ".missing"), ParamError);
+}
+
+std::string yamlError(const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/robosim_params.yaml";
+  std::ofstream(path) << text;
+  ParamSet p = make();
+  try {
+    readConfigFile(path).applyTo(p);
+  } catch (const ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigFile, YamlDuplicatesDocumentsAndFolders) {
+  EXPECT_NE(yamlError("m2: 3\nm2: 4\n").find("key 'm2' appears twice"), std::string::npos);
+  EXPECT_NE(yamlError("m2: 3\n---\nm2: 4\n").find("2 YAML documents"), std::string::npos);
+  EXPECT_EQ(yamlError("m2: 3\nq0: [1, 2]\n"), "");
+  ParamSet p = make();
+  try {
+    readConfigFile(::testing::TempDir());
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("it is a folder"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ConfigFile, TheControllerSectionNamesAControllerAndItsParameters) {
+  const std::string path = ::testing::TempDir() + "/robosim_controller.yaml";
+  std::ofstream(path) << "m2: 3\ncontroller:\n  name: computed_torque\n  kp: [4, 16]\n  kd: 8\n";
+  const ConfigFile c = readConfigFile(path);
+  EXPECT_EQ(c.controller, "computed_torque");
+  ASSERT_EQ(c.controller_params.size(), 2u);
+  EXPECT_EQ(c.controller_params[0].first, "kp");
+  EXPECT_EQ(c.controller_params[0].second, "4,16");
+  ParamSet p = make();
+  c.applyTo(p);
+  EXPECT_EQ(p.number("m2"), 3) << "the exercise's keys go to the exercise";
+  std::ofstream(path) << "controller: pid\n";
+  EXPECT_EQ(readConfigFile(path).controller, "pid");
+  std::ofstream(path) << "controller: [1, 2]\n";
+  EXPECT_THROW(readConfigFile(path), ParamError);
+  std::ofstream(path) << "controller:\n  kp: 1\n  kp: 2\n";
+  EXPECT_THROW(readConfigFile(path), ParamError) << "a duplicate key in the section";
+}
+
+}  // namespace
+}  // namespace robosim::scenarios

@@ -1,0 +1,160 @@
+// Another controller on an exercise (--controller, --controller-set, a config file's controller
+// section): computed_torque on rp_task_frame_fl (task space) and mass_pulley_pid (joint space),
+// graded by what the plant did — what it achieves passes, what it cannot fails, what only the
+// exercise's law means is not applicable with its reason — and the bad choices, each exit 2.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/support/run_binary.h"
+
+namespace robosim {
+namespace {
+
+namespace fs = std::filesystem;
+using test::freshDir;
+using test::readSummary;
+
+// The checks of a summary by name: "pass", "FAIL" or "n/a" (skipped, with its reason).
+std::map<std::string, std::string> verdicts(const nlohmann::json& s) {
+  std::map<std::string, std::string> v;
+  for (const auto& c : s["checks"]) {
+    v[c["name"]] = c.value("skipped", false) ? "n/a" : c["pass"].get<bool>() ? "pass" : "FAIL";
+  }
+  return v;
+}
+
+TEST(ControllerChoice, ComputedTorqueOnTheRpPathFailsWhatItsWorldGainsCannotRealize) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("rp_task_frame_fl", "--quiet --render none --check --controller computed_torque --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["controller"], "computed_torque");
+  EXPECT_EQ(s["controller_source"], "--controller");
+  EXPECT_EQ(s["controller_params"]["kp"], nlohmann::json::array({25.0}));
+  EXPECT_EQ(s["status"], "checks_failed");
+  const auto v = verdicts(s);
+  // Isotropic world-axis gains (25, 10) cannot give the exercise's (4, 4) tangent and (16, 8)
+  // normal dynamics: the closed-form checks and the force they imply at t = 0 fail.
+  EXPECT_EQ(v.at("p_half"), "FAIL");
+  EXPECT_EQ(v.at("e_task_max_dev"), "FAIL");
+  EXPECT_EQ(v.at("u0"), "FAIL");
+  EXPECT_EQ(v.at("M_q0"), "pass");
+  EXPECT_EQ(v.at("Ts"), "pass");
+  // The log holds the controller's own signals, and the exercise's columns computed from the plant.
+  const auto cols = test::readCsvColumns(dir + "/log.csv", {"e_x", "err_t", "ref_x"});
+  for (const auto& c : cols) EXPECT_FALSE(c.empty());
+}
+
+TEST(ControllerChoice, ComputedTorquePassesWhereItRealizesTheExercisesDynamics) {
+  // Equal tangent and normal gains: then world-axis gains are task-frame gains, and every check
+  // of eq. (6) holds for computed torque too.
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("rp_task_frame_fl", "--quiet --render none --check --set kp_n=4 --set kd_n=4 "
+                                                     "--controller computed_torque --controller-set kp=4 --controller-set kd=4 --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["counts"]["passed"], 5);
+  EXPECT_EQ(s["counts"]["failed"], 0);
+}
+
+TEST(ControllerChoice, ComputedTorqueOnTheMassPulleyIsGradedByThePlant) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("mass_pulley_pid", "--quiet --render png --check --controller computed_torque --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto s = readSummary(dir);
+  const auto v = verdicts(s);
+  EXPECT_EQ(v.at("theta_reaches_theta_d"), "pass");
+  EXPECT_EQ(v.at("force_balances_gravity"), "pass");
+  for (const char* name : {"stable", "poles", "theta_max_dev", "F_final", "theta_to_theta_d", "integral_force_to_gravity"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "n/a") << name;
+  }
+  for (const auto& c : s["checks"]) {
+    if (c.value("skipped", false)) {
+      EXPECT_NE(c["reason"].get<std::string>().find("computed_torque"), std::string::npos) << c.dump();
+      EXPECT_FALSE(c["required"].get<bool>()) << "not applicable is not held against --check";
+    }
+  }
+  EXPECT_TRUE(s["values"]["F_integral_final"].is_null()) << "the PID's integral action does not exist here";
+  EXPECT_TRUE(fs::exists(dir + "/plots/force.png"));
+  // The plant's error decays with computed torque's own poles: e(t) = e0 (1 + 5 t) e^-5t for kp = 25, kd = 10.
+  const auto cols = test::readCsvColumns(dir + "/log.csv", {"t", "theta_error"});
+  ASSERT_FALSE(cols[0].empty());
+  for (size_t k = 0; k < cols[0].size(); k += 500) {
+    const double t = cols[0][k], e = 0.5 * (1 + 5 * t) * std::exp(-5 * t);
+    EXPECT_NEAR(cols[1][k], e, 2e-4) << "t = " << t;  // the rigid cable is stiff but soft (1e-4 of the gap)
+  }
+}
+
+TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --check --controller computed_torque "
+                                                    "--controller-set kp=0.01 --controller-set kd=0.2 --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_EQ(verdicts(readSummary(dir)).at("theta_reaches_theta_d"), "FAIL");
+}
+
+TEST(ControllerChoice, AConfigFilesControllerSection) {
+  const std::string dir = freshDir(test::testName()), cfg = dir + ".yaml";
+  std::ofstream(cfg) << "kp_n: 4\nkd_n: 4\ncontroller:\n  name: computed_torque\n  kp: 4\n  kd: [4, 4]\n";
+  const auto r = test::runBinary("rp_task_frame_fl", "--quiet --render none --check --config " + cfg + " --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["controller"], "computed_torque");
+  EXPECT_EQ(s["controller_params"]["kd"], nlohmann::json::array({4.0, 4.0}));
+}
+
+TEST(ControllerChoice, TheExercisesOwnLawIsBuiltThroughTheRegistryWithTheExercisesValues) {
+  const std::string dir = freshDir(test::testName());
+  ASSERT_EQ(test::runBinary("mass_pulley_pid", "--quiet --render none --set KI=25 --out " + dir).code, 0);
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["controller"], "pid");
+  EXPECT_EQ(s["controller_source"], "exercise");
+  EXPECT_EQ(s["controller_params"]["ki"], nlohmann::json::array({25.0}));
+}
+
+TEST(ControllerChoice, ListParamsShowsTheControllersParameters) {
+  const auto own = test::runBinary("mass_pulley_pid", "--list-params");
+  EXPECT_EQ(own.code, 0) << own.output;
+  EXPECT_NE(own.output.find("Controller 'pid' (the exercise's own law"), std::string::npos) << own.output;
+  EXPECT_NE(own.output.find("computed_torque"), std::string::npos) << "the registered controllers are listed";
+  const auto other = test::runBinary("mass_pulley_pid", "--list-params --controller computed_torque --controller-set kp=9");
+  EXPECT_EQ(other.code, 0) << other.output;
+  EXPECT_NE(other.output.find("Controller 'computed_torque' (picked with --controller)"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("space"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("kp     9"), std::string::npos) << "the value in effect:\n" << other.output;
+}
+
+struct BadChoice {
+  const char* scenario;
+  const char* args;
+  const char* message;
+};
+
+void PrintTo(const BadChoice& b, std::ostream* os) { *os << b.scenario << " " << b.args; }
+
+class BadChoices : public ::testing::TestWithParam<BadChoice> {};
+TEST_P(BadChoices, AreBadInputThatWritesNothing) {
+  const BadChoice& b = GetParam();
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary(b.scenario, std::string("--quiet --render none ") + b.args + " --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(b.message), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "a refused run leaves no folder";
+}
+INSTANTIATE_TEST_SUITE_P(
+    Cli, BadChoices,
+    ::testing::Values(
+        BadChoice{"rp_task_frame_fl", "--controller no_such", "unknown controller 'no_such' (registered: task_frame_fl"},
+        BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
+        BadChoice{"planar2r_circle", "--controller computed_torque", "--controller works on: rp_task_frame_fl, mass_pulley_pid"},
+        BadChoice{"mass_pulley_pid", "--controller-set ki=0", "'ki' of pid is the exercise's"},
+        BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set kp=1,2", "has 2 values, the task 1 axes"},
+        BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set nope=1", "unknown parameter 'nope'; valid keys: kp, kd, space"},
+        BadChoice{"ft_contact", "--controller pid", "has no controller"}),
+    [](const auto& info) { return std::string(info.param.scenario) + "_" + std::to_string(info.index); });
+
+}  // namespace
+}  // namespace robosim
