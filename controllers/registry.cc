@@ -155,9 +155,7 @@ ControllerFactory pdIterativeFeedforward() {
     c.joints = t.joints;
     c.kp = perAxis(p, "kp", n, who);
     c.kd = perAxis(p, "kd", n, who);
-    const VectorXd ratio = perAxis(p, "learning_ratio", n, who);
-    // KL = KP exactly (not 1.0 * KP computed otherwise) when the ratio is 1, as the seed has it.
-    c.learning_gain = (ratio.array() == 1).all() ? c.kp : VectorXd(ratio.cwiseProduct(c.kp));
+    c.learning_gain = perAxis(p, "learning_ratio", n, who).cwiseProduct(c.kp);  // KL = ratio KP
     c.v0 = perAxis(p, "v0", n, who);
     c.reference = t.joint_reference;
     return std::make_unique<PdIterativeFeedforward>(c);

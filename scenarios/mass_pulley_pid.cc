@@ -197,12 +197,10 @@ class MassPulleyPid final : public Scenario {
     }
     const RigidCableTolerance cable = rigidCableTolerance(run);
     const double step = std::max(std::abs(theta_d_ - x0_[0]), 1e-3), weight = plant_.M * plant_.g0;
-    const auto final_theta = [](const Run& x) { return VectorXd::Constant(1, x.last()["theta"]); };
-    r.check("theta_reaches_theta_d", theta_d_, final_theta(run)[0], 1e-3 * step + cable.tol + 1e-12,
+    r.check("theta_reaches_theta_d", theta_d_, run.last()["theta"], 1e-3 * step + cable.tol + 1e-12,
             "the set point theta_d at the end of the run; tolerance 1e-3 of the step (no closed form of another law's "
             "transient) and the cable's");
-    const auto final_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_theta"]); };
-    r.check("force_balances_gravity", -weight, final_force(run)[0], 1e-3 * std::max(weight, 1e-3) + 1e-9,
+    r.check("force_balances_gravity", -weight, run.last()["u_theta"], 1e-3 * std::max(weight, 1e-3) + 1e-9,
             "-M g0: at rest the force on B holds the hanging mass (the exercise's statics); tolerance 1e-3 of M g0");
     noteCableTension(run, r);
   }

@@ -203,7 +203,7 @@ class RpTaskFrameFL final : public Scenario {
  private:
   // p_d(t) of the task's reference.
   Vector2d pd(double t) const {
-    VectorXd x(2), xd(2), xdd(2);
+    Vector2d x, xd, xdd;
     reference_->evaluate(t, x, xd, xdd);
     return x;
   }

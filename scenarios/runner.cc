@@ -212,25 +212,20 @@ void Runner::buildControllers() {
       for (const auto& [key, values] : choice.numbers) p->setNumbers(key, values, "the exercise");
       for (const auto& [key, value] : choice.texts) p->setText(key, value, "the exercise");
     }
-    // The exercise's own law takes the exercise's values: its closed forms are computed from them,
-    // so they are changed through the exercise's parameters (--set), not behind its back.
-    const auto prescribed = [&](const std::string& key) {
-      if (!exercise) return;
-      for (const auto& kv : choice.numbers) {
-        if (kv.first == key) throw ParamError("controller parameter '" + key + "' of " + name + " is the exercise's (its checks' closed forms use it): change it with --set (see --list-params)");
+    // The user's settings: the config file's controller section, then --controller-set. Keys the
+    // exercise gave its own law are refused: its checks' closed forms are computed from them.
+    ParamSet user = controllers::controllerParams(factory);
+    const std::string section = selection_.config_path + ", controller section";
+    for (const auto& [key, value] : selection_.config) user.set(key, value, section);
+    for (const std::string& s : selection_.sets) user.setAssignment(s, "--controller-set");
+    for (const std::string& key : user.setKeys()) {
+      if (exercise && p->wasSet(key)) {
+        throw ParamError("controller parameter '" + key + "' of " + name +
+                         " is the exercise's (its checks' closed forms use it): change it with --set (see --list-params)");
       }
-      for (const auto& kv : choice.texts) {
-        if (kv.first == key) throw ParamError("controller parameter '" + key + "' of " + name + " is the exercise's (its checks' closed forms use it): change it with --set (see --list-params)");
-      }
-    };
-    for (const auto& [key, value] : selection_.config) {
-      prescribed(key);
-      p->set(key, value, selection_.config_path + ", controller section");
     }
-    for (const std::string& s : selection_.sets) {
-      prescribed(s.substr(0, s.find('=')));
-      p->setAssignment(s, "--controller-set");
-    }
+    for (const auto& [key, value] : selection_.config) p->set(key, value, section);
+    for (const std::string& s : selection_.sets) p->setAssignment(s, "--controller-set");
     std::unique_ptr<core::Controller> c = factory.make(plan_.task, *p);
     if (c->commandKind() != plan_.task.command) {
       const auto kind = [](core::CommandKind k) { return k == core::CommandKind::kTorque ? "joint torques" : "joint velocities"; };
@@ -241,7 +236,6 @@ void Runner::buildControllers() {
     if (!controller_params_) controller_params_ = std::move(p);
     if (!exercise) break;  // another controller: one instance, every trial
   }
-  // A variant's own values are in its trial's controller; the summary records the first trial's.
 }
 
 void Runner::prepare() {
