@@ -191,11 +191,11 @@ class MassPulleyPid final : public Scenario {
   // What the exercise asks of any law, from the plant alone: theta reaches theta_d, and at rest the
   // force on B balances the hanging mass's weight (M g0 through the cable), to 1e-3 of each.
   void lawIndependentChecks(const Run& run, Report& r) const {
-    if (!run.completed()) {
-      r.note("the run diverged at t = " + std::to_string(run.last().t()) + " s");
-      return;
-    }
-    const RigidCableTolerance cable = rigidCableTolerance(run);
+    // A run that diverged is graded on its last finite state (it fails), not left without checks; the
+    // cable's violation there says nothing about a rigid cable, so no allowance for it.
+    RigidCableTolerance cable{0, "a diverged run: no cable allowance"};
+    if (run.completed()) cable = rigidCableTolerance(run);
+    else r.note("the run diverged at t = " + std::to_string(run.last().t()) + " s");
     const double step = std::max(std::abs(theta_d_ - x0_[0]), 1e-3), weight = plant_.M * plant_.g0;
     r.check("theta_reaches_theta_d", theta_d_, run.last()["theta"], 1e-3 * step + cable.tol + 1e-12,
             "the set point theta_d at the end of the run; tolerance 1e-3 of the step (no closed form of another law's "

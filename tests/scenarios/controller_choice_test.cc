@@ -96,6 +96,19 @@ TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
   EXPECT_EQ(verdicts(readSummary(dir)).at("theta_reaches_theta_d"), "FAIL");
 }
 
+TEST(ControllerChoice, ADivergingControllerFailsThePlantChecksRatherThanSkippingThem) {
+  // kd < 0: e'' - 50 e' + 25 e = 0 grows like e^(49.5 t) until the state is no longer finite.
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --controller computed_torque "
+                                                    "--controller-set kd=-50 --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "simulation_failed");
+  const auto v = verdicts(s);
+  ASSERT_EQ(v.count("theta_reaches_theta_d"), 1u) << s["checks"].dump();
+  EXPECT_EQ(v.at("theta_reaches_theta_d"), "FAIL");
+}
+
 TEST(ControllerChoice, AConfigFilesControllerSection) {
   const std::string dir = freshDir(test::testName()), cfg = dir + ".yaml";
   std::ofstream(cfg) << "kp_n: 4\nkd_n: 4\ncontroller:\n  name: computed_torque\n  kp: 4\n  kd: [4, 4]\n";
