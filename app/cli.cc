@@ -416,7 +416,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
                 << " frames at " << o.width << " x " << o.height << ")" << std::endl;
     }
     try {
-      render::renderRun(run, runner->visuals(), info.name, ro, stage.string(), written);
+      // The caption says which law ran when it is not the exercise's own.
+      const std::string caption =
+          runner->exerciseController() ? info.name : info.name + " / " + runner->controllerName();
+      render::renderRun(run, runner->visuals(), caption, ro, stage.string(), written);
     } catch (const sim::UnknownColumnError& e) {
       // The pictures name a column the log lacks: a programming error, not a failed output.
       std::cerr << info.name << ": error: " << e.what() << "\n";
