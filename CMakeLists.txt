@@ -7,6 +7,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# -O2 rather than CMake's -O3 for Release: as fast a simulation here (bench/), less compile time.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "C++ flags of a Release build")
 
 # Every dependency is a Debian package (scripts/install-deps.sh installs them).
 find_package(mujoco 2.2 REQUIRED)
@@ -38,6 +40,16 @@ add_library(robosim_warnings INTERFACE)
 # -Wextra warning is off; everything else of -Wall -Wextra stays on.
 target_compile_options(robosim_warnings INTERFACE -Wall -Wextra -Wno-missing-field-initializers)
 
+# The front end spends most of a file's compile time parsing the third-party headers (Eigen,
+# nlohmann/json, gtest): each target parses them once, into a precompiled header, instead of once
+# per file. -DROBOSIM_PCH=OFF compiles without, to check that every file includes what it uses.
+option(ROBOSIM_PCH "precompile the third-party headers once per target" ON)
+function(robosim_pch target)
+  if(ROBOSIM_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
 # Model files are found relative to the working directory first, then to the source tree.
 add_compile_definitions(ROBOSIM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -56,6 +68,16 @@ function(robosim_layer target folder)
   endif()
   target_include_directories(${target} PUBLIC ${root})
 endfunction()
+
+# The one list of scenarios (scenarios/catalog.def, which the catalog expands too): the scenario
+# sources, the links build/scenarios/<name>, the report's order and the tests' fixtures derive from it.
+file(STRINGS ${CMAKE_SOURCE_DIR}/scenarios/catalog.def _catalog_lines REGEX "^ROBOSIM_SCENARIO\\(")
+set(ROBOSIM_SCENARIOS "")
+foreach(_line ${_catalog_lines})
+  string(REGEX REPLACE "^ROBOSIM_SCENARIO\\(([a-z0-9_]+),.*$" "\\1" _name "${_line}")
+  list(APPEND ROBOSIM_SCENARIOS ${_name})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/catalog.def)
 
 add_subdirectory(core)
 add_subdirectory(sim)

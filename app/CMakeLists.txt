@@ -5,17 +5,25 @@ target_link_libraries(robosim_app
   PRIVATE robosim_report robosim_warnings CLI11::CLI11)
 robosim_layer(robosim_app app)
 
-# One binary per scenario of the catalog; the list feeds scripts/robosim.sh run.
-set(ROBOSIM_SCENARIOS rp_task_frame_fl mass_pulley_pid mass_pulley_ilc polar2r_adaptive
-  planar3r_joint_range planar3r_task_frame planar2r_circle
-  rp_min_time spatial4r_kinematics nao_left_arm energy_decay
-  task_priority_energy elastic_joint_energy ft_contact)
+# One binary for every scenario (app/scenario_main.cc picks the scenario by the name it is called
+# by): build/robosim, and build/scenarios/<name> a link to it for each name of the catalog
+# (scenarios/catalog.def), with build/scenarios/scenarios.txt listing them for the run command.
+add_executable(robosim scenario_main.cc)
+target_link_libraries(robosim PRIVATE robosim_app robosim_warnings)
+set_target_properties(robosim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/scenarios)
+set(_links "")
 foreach(name ${ROBOSIM_SCENARIOS})
-  add_executable(${name} scenario_main.cc)
-  target_compile_definitions(${name} PRIVATE ROBOSIM_SCENARIO_NAME="${name}")
-  target_link_libraries(${name} PRIVATE robosim_app robosim_warnings)
-  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/scenarios)
+  set(_link ${CMAKE_BINARY_DIR}/scenarios/${name})
+  # Remade whenever robosim is: a file left there by an older build (a binary per scenario) goes.
+  add_custom_command(OUTPUT ${_link}
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${_link}
+    COMMAND ${CMAKE_COMMAND} -E create_symlink ../robosim ${_link}
+    DEPENDS robosim
+    COMMENT "build/scenarios/${name} -> robosim" VERBATIM)
+  list(APPEND _links ${_link})
 endforeach()
+# The links, made once; a test or tool that starts a scenario depends on this target.
+add_custom_target(robosim_scenario_links ALL DEPENDS ${_links} robosim)
 string(REPLACE ";" "\n" _scenario_lines "${ROBOSIM_SCENARIOS}")
 file(WRITE ${CMAKE_BINARY_DIR}/scenarios/scenarios.txt "${_scenario_lines}\n")
-set(ROBOSIM_SCENARIOS ${ROBOSIM_SCENARIOS} PARENT_SCOPE)

@@ -260,7 +260,14 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
   // rather than killing the process half-way through a file.
   std::signal(SIGXFSZ, SIG_IGN);
-  const scenarios::ScenarioEntry& entry = scenarios::findScenario(name);
+  const scenarios::ScenarioEntry* found = nullptr;
+  try {
+    found = &scenarios::findScenario(name);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "robosim: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const scenarios::ScenarioEntry& entry = *found;
   const std::unique_ptr<scenarios::Scenario> probe = entry.make();
   const scenarios::ScenarioInfo info = probe->info();
   Options o;

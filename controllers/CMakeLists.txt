@@ -21,3 +21,4 @@ target_link_libraries(robosim_controllers
   PUBLIC robosim_core
   PRIVATE robosim_warnings)
 robosim_layer(robosim_controllers controllers)
+robosim_pch(robosim_controllers "<Eigen/Dense>" "<mujoco/mujoco.h>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

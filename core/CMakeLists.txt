@@ -11,3 +11,4 @@ target_link_libraries(robosim_core
   PUBLIC mujoco::mujoco Eigen3::Eigen
   PRIVATE robosim_warnings)
 robosim_layer(robosim_core core)
+robosim_pch(robosim_core "<Eigen/Dense>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

@@ -33,3 +33,4 @@ target_link_libraries(robosim_report
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE robosim_warnings yaml-cpp)
 robosim_layer(robosim_report report)
+robosim_pch(robosim_report "<nlohmann/json.hpp>" "<filesystem>" "<map>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

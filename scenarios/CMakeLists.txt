@@ -12,22 +12,13 @@ add_library(robosim_scenarios STATIC
   modes.cc
   planar_task_error.cc
   catalog.cc
-  rp_task_frame_fl.cc
-  mass_pulley_pid.cc
-  mass_pulley_ilc.cc
-  polar2r_adaptive.cc
-  planar3r_joint_range.cc
-  planar3r_task_frame.cc
-  planar2r_circle.cc
-  rp_min_time.cc
-  spatial4r_kinematics.cc
-  nao_left_arm.cc
-  energy_decay.cc
-  task_priority_energy.cc
-  elastic_joint_energy.cc
-  ft_contact.cc
 )
+# One file per scenario of the catalog (scenarios/catalog.def).
+foreach(name ${ROBOSIM_SCENARIOS})
+  target_sources(robosim_scenarios PRIVATE ${name}.cc)
+endforeach()
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json
   PRIVATE robosim_warnings yaml-cpp)
 robosim_layer(robosim_scenarios scenarios)
+robosim_pch(robosim_scenarios "<Eigen/Dense>" "<mujoco/mujoco.h>" "<nlohmann/json.hpp>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

@@ -6,20 +6,9 @@ namespace robosim::scenarios {
 
 const std::vector<ScenarioEntry>& scenarioCatalog() {
   static const std::vector<ScenarioEntry> entries = {
-      {"rp_task_frame_fl", makeRpTaskFrameFL},
-      {"mass_pulley_pid", makeMassPulleyPid},
-      {"mass_pulley_ilc", makeMassPulleyIlc},
-      {"polar2r_adaptive", makePolar2rAdaptive},
-      {"planar3r_joint_range", makePlanar3rJointRange},
-      {"planar3r_task_frame", makePlanar3rTaskFrame},
-      {"planar2r_circle", makePlanar2rCircle},
-      {"rp_min_time", makeRpMinTime},
-      {"spatial4r_kinematics", makeSpatial4rKinematics},
-      {"nao_left_arm", makeNaoLeftArm},
-      {"energy_decay", makeEnergyDecay},
-      {"task_priority_energy", makeTaskPriorityEnergy},
-      {"elastic_joint_energy", makeElasticJointEnergy},
-      {"ft_contact", makeFtContact},
+#define ROBOSIM_SCENARIO(name, factory) {#name, factory},
+#include "scenarios/catalog.def"
+#undef ROBOSIM_SCENARIO
   };
   return entries;
 }

@@ -97,7 +97,17 @@ class MassPulleyIlc final : public Scenario {
     plan.trials = trials_;
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
-    plan.derived = {closedFormColumn("theta_cf", "m", [this](double t, int trial) { return closedForm(t, trial)[0]; })};
+    plan.derived = {{"theta_cf", "m", [this](const Run& r) {
+                       // Trial after trial (the log's order), each along its own times with its own loop.
+                       std::vector<double> theta;
+                       theta.reserve(r.log().rows());
+                       for (int i = 0; i < r.trials(); ++i) {
+                         const mp::LinearLoop L = trialLoop(i);
+                         const Eigen::MatrixXd X = reference::affineResponses(L.A, L.b, x0_, r.series("t", i));
+                         theta.insert(theta.end(), X.row(0).begin(), X.row(0).end());
+                       }
+                       return theta;
+                     }}};
     return plan;
   }
 
@@ -190,11 +200,11 @@ class MassPulleyIlc final : public Scenario {
   }
 
  private:
-  VectorXd closedForm(double t, int trial) const {
-    // v of the trial, from the closed-form sequence of the trials before it.
+  // The closed loop of a trial: the PD with the feedforward v learned in the trials before it (the
+  // closed-form sequence).
+  mp::LinearLoop trialLoop(int trial) const {
     const double v = trial == 0 ? 0.0 : cf_.v[trial - 1];
-    const mp::LinearLoop L = mp::pdFeedforward(plant_, KP_, KD_, theta_d_, v);
-    return reference::affineResponse(L.A, L.b, x0_, t);
+    return mp::pdFeedforward(plant_, KP_, KD_, theta_d_, v);
   }
   int firstConverged(const VectorXd& theta) const {
     for (Eigen::Index i = 0; i < theta.size(); ++i) {

@@ -68,8 +68,12 @@ class MassPulleyPid final : public Scenario {
     plan.controller.set("kp", KP_).set("kd", KD_).set("ki", KI_);
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
-    plan.derived = {closedFormColumn("theta_cf", "m", [this](double t, int) { return closedForm(t)[0]; }),
-                    closedFormColumn("e_cf", "m", [this](double t, int) { return theta_d_ - closedForm(t)[0]; }),
+    plan.derived = {{"theta_cf", "m", [this](const Run& r) { return closedFormTheta(r); }},
+                    {"e_cf", "m", [this](const Run& r) {
+                       auto e = closedFormTheta(r);
+                       for (double& x : e) x = theta_d_ - x;
+                       return e;
+                     }},
                     closedFormColumn("gravity_load", "N", [this](double, int) { return -plant_.M * plant_.g0; }),
                     // The error theta_d - theta of the plant (what the checks read, whichever law runs).
                     {"theta_error", "m", [this](const Run& r) {
@@ -146,8 +150,8 @@ class MassPulleyPid final : public Scenario {
     const RigidCableTolerance cable = rigidCableTolerance(run);
     const auto deviation = [this](const Run& x) {
       double dev = 0;
-      const auto t = x.series("t"), th = x.series("theta");
-      for (size_t k = 0; k < t.size(); ++k) dev = std::max(dev, std::abs(th[k] - closedForm(t[k])[0]));
+      const auto th = x.series("theta"), th_cf = closedFormTheta(x);
+      for (size_t k = 0; k < th.size(); ++k) dev = std::max(dev, std::abs(th[k] - th_cf[k]));
       return VectorXd::Constant(1, dev);
     };
     r.value("theta_max_dev", deviation(run)[0]);
@@ -240,6 +244,11 @@ class MassPulleyPid final : public Scenario {
 
  private:
   VectorXd closedForm(double t) const { return reference::affineResponse(loop_.A, loop_.b, x0_, t); }
+  // The closed-form theta at every logged time of a run (one exponential per step, not per row).
+  std::vector<double> closedFormTheta(const Run& run) const {
+    const Eigen::MatrixXd X = reference::affineResponses(loop_.A, loop_.b, x0_, run.series("t"));
+    return std::vector<double>(X.row(0).begin(), X.row(0).end());
+  }
 
   mp::Plant plant_;
   double KP_ = 0, KD_ = 0, KI_ = 0, theta_d_ = 0, duration_ = 0;

@@ -18,7 +18,7 @@ namespace robosim::scenarios {
 namespace {
 
 constexpr double kMaxSteps = 1e7;  // per run, all trials
-// log.csv: about 22 bytes a cell (17 significant digits and a comma); the log is also held in memory
+// log.csv: at most about 22 bytes a cell (up to 17 significant digits, exponent and a comma); the log is also held in memory
 // (8 bytes a cell) until written.
 constexpr double kMaxLogBytes = 2e9;
 constexpr double kCsvBytesPerCell = 22;

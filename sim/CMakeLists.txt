@@ -10,3 +10,4 @@ target_link_libraries(robosim_sim
   PUBLIC robosim_core
   PRIVATE robosim_warnings)
 robosim_layer(robosim_sim sim)
+robosim_pch(robosim_sim "<Eigen/Dense>" "<mujoco/mujoco.h>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

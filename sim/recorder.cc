@@ -1,5 +1,7 @@
 #include "sim/recorder.h"
 
+#include <charconv>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -72,16 +74,25 @@ void Recorder::writeCsv(const std::string& path, const std::vector<bool>& keep) 
   if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
   for (size_t i = 0; i < columns_.size(); ++i) f << (i ? "," : "") << columns_[i];
   f << "\n";
+  // One row at a time into a buffer; each number as the shortest text that reads back as the same
+  // double (std::to_chars: exact, and several times faster than printf's %.17g).
+  std::string line;
   char buf[32];
   for (size_t r = 0; r < rows() && f; ++r) {
     if (!keep.empty() && !keep[r]) continue;
+    line.clear();
     for (size_t c = 0; c < columns_.size(); ++c) {
+      if (c) line += ',';
       const double v = at(r, c);
-      if (std::isnan(v)) std::snprintf(buf, sizeof(buf), "nan");  // not "-nan"
-      else std::snprintf(buf, sizeof(buf), "%.17g", v);
-      f << (c ? "," : "") << buf;
+      if (std::isnan(v)) {
+        line += "nan";  // not "-nan"
+        continue;
+      }
+      const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
+      line.append(buf, ec == std::errc() ? end : buf);
     }
-    f << "\n";
+    line += '\n';
+    f << line;
   }
   f.flush();
   if (!f) throw std::runtime_error("error while writing " + path + ": " + std::strerror(errno ? errno : EIO));

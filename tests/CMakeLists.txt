@@ -1,19 +1,47 @@
 include(GoogleTest)
 
-# robosim_test(NAME SOURCE LIBS...): one gtest binary per test file, each test a CTest entry.
+# The test files' own code needs no more than -O1 (what they test is built with the project's flags):
+# half the code generation of -O2.
+set(ROBOSIM_TEST_OPTIMIZATION -O1)
+# Every test file includes gtest and most Eigen and nlohmann/json: one precompiled header for all,
+# built with this target (the same definitions and options as a test) and reused by each test.
+add_library(robosim_test_pch OBJECT support/precompiled.cc)
+target_link_libraries(robosim_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco
+                      robosim_warnings)
+target_compile_options(robosim_test_pch PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
+set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${CMAKE_BINARY_DIR}" ROBOSIM_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
+target_compile_definitions(robosim_test_pch PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
+robosim_pch(robosim_test_pch "<gtest/gtest.h>" "<Eigen/Dense>" "<nlohmann/json.hpp>" "<mujoco/mujoco.h>"
+            "<string>" "<vector>" "<memory>" "<functional>" "<cmath>" "<filesystem>" "<fstream>" "<sstream>")
+
+# robosim_test(NAME SOURCE LIBS... [DEFAULT_RUNS]): one gtest binary per test file, each test a CTest
+# entry. DEFAULT_RUNS: its tests read the scenarios' default runs (the fixture below), made first.
 function(robosim_test name source)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "DEFAULT_RUNS" "" "")
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main robosim_warnings)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main robosim_warnings
+                        Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco)
   # Tests sit above every layer; they reach tests/support/ through the source root.
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE
-    ROBOSIM_BINARY_DIR="${CMAKE_BINARY_DIR}"
-    ROBOSIM_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
-  if(ROBOSIM_TEST_ENVIRONMENT)
-    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
-                         PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
+  # The same definitions as the precompiled header's: GCC uses it only then.
+  target_compile_definitions(${name} PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
+  target_compile_options(${name} PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
+  if(ROBOSIM_PCH)
+    target_precompile_headers(${name} REUSE_FROM robosim_test_pch)
+  endif()
+  set(props WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(arg_DEFAULT_RUNS)
+    add_dependencies(${name} robosim_scenario_links)
+  endif()
+  if(ROBOSIM_TEST_ENVIRONMENT AND arg_DEFAULT_RUNS)
+    gtest_discover_tests(${name} ${props}
+                         PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}" FIXTURES_REQUIRED scenario_defaults)
+  elseif(ROBOSIM_TEST_ENVIRONMENT)
+    gtest_discover_tests(${name} ${props} PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
+  elseif(arg_DEFAULT_RUNS)
+    gtest_discover_tests(${name} ${props} PROPERTIES FIXTURES_REQUIRED scenario_defaults)
   else()
-    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} ${props})
   endif()
 endfunction()
 
@@ -25,6 +53,22 @@ if(ROBOSIM_SANITIZE)
       "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1"
       "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0")
 endif()
+
+# Each scenario's default run, once per suite (the fixture scenario_defaults): the tests about the
+# defaults read build/scenario_defaults/<name>/ (tests/support/run_binary.h, defaultRun) instead of
+# running them again. With --check and without --quiet: a default check that fails fails this test,
+# with the checks listed.
+foreach(name ${ROBOSIM_SCENARIOS})
+  set(_dir ${CMAKE_BINARY_DIR}/scenario_defaults/${name})
+  add_test(NAME scenario_defaults/${name}
+    COMMAND sh -c "rm -rf \"$1\" && exec \"$2\" --check --render none --out \"$1\"" sh ${_dir}
+            ${CMAKE_BINARY_DIR}/scenarios/${name}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(scenario_defaults/${name} PROPERTIES FIXTURES_SETUP scenario_defaults)
+  if(ROBOSIM_TEST_ENVIRONMENT)
+    set_tests_properties(scenario_defaults/${name} PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
+  endif()
+endforeach()
 
 add_library(robosim_test_alloc STATIC support/alloc_counter.cc)
 target_include_directories(robosim_test_alloc PRIVATE ${CMAKE_SOURCE_DIR})
@@ -62,24 +106,25 @@ robosim_test(urdf_twins_test models/urdf_twins_test.cc robosim_sim PkgConfig::UR
 robosim_test(params_test core/params_test.cc robosim_core)
 robosim_test(config_file_test scenarios/config_file_test.cc robosim_scenarios)
 robosim_test(runner_test scenarios/runner_test.cc robosim_scenarios)
-robosim_test(scenario_binaries_test scenarios/scenario_binaries_test.cc robosim_scenarios)
+robosim_test(scenario_binaries_test scenarios/scenario_binaries_test.cc robosim_app DEFAULT_RUNS)
 robosim_test(controller_choice_test scenarios/controller_choice_test.cc robosim_scenarios)
-robosim_test(rp_task_frame_fl_test scenarios/rp_task_frame_fl_test.cc robosim_scenarios)
-robosim_test(mass_pulley_pid_test scenarios/mass_pulley_pid_test.cc robosim_scenarios)
+robosim_test(rp_task_frame_fl_test scenarios/rp_task_frame_fl_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(mass_pulley_pid_test scenarios/mass_pulley_pid_test.cc robosim_scenarios DEFAULT_RUNS)
 robosim_test(mass_pulley_ilc_test scenarios/mass_pulley_ilc_test.cc robosim_scenarios)
-robosim_test(polar2r_adaptive_test scenarios/polar2r_adaptive_test.cc robosim_scenarios)
-robosim_test(planar3r_joint_range_test scenarios/planar3r_joint_range_test.cc robosim_scenarios)
-robosim_test(planar3r_task_frame_test scenarios/planar3r_task_frame_test.cc robosim_scenarios)
-robosim_test(planar2r_circle_test scenarios/planar2r_circle_test.cc robosim_scenarios)
-robosim_test(rp_min_time_test scenarios/rp_min_time_test.cc robosim_scenarios)
-robosim_test(spatial4r_kinematics_test scenarios/spatial4r_kinematics_test.cc robosim_scenarios)
-robosim_test(nao_left_arm_test scenarios/nao_left_arm_test.cc robosim_scenarios)
-robosim_test(energy_decay_test scenarios/energy_decay_test.cc robosim_scenarios)
-robosim_test(task_priority_energy_test scenarios/task_priority_energy_test.cc robosim_scenarios)
-robosim_test(elastic_joint_energy_test scenarios/elastic_joint_energy_test.cc robosim_scenarios)
-robosim_test(ft_contact_test scenarios/ft_contact_test.cc robosim_scenarios)
-foreach(t scenario_binaries_test controller_choice_test rp_task_frame_fl_test mass_pulley_pid_test mass_pulley_ilc_test polar2r_adaptive_test)
-  add_dependencies(${t} ${ROBOSIM_SCENARIOS})
+robosim_test(polar2r_adaptive_test scenarios/polar2r_adaptive_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(planar3r_joint_range_test scenarios/planar3r_joint_range_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(planar3r_task_frame_test scenarios/planar3r_task_frame_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(planar2r_circle_test scenarios/planar2r_circle_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(rp_min_time_test scenarios/rp_min_time_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(spatial4r_kinematics_test scenarios/spatial4r_kinematics_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(nao_left_arm_test scenarios/nao_left_arm_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(energy_decay_test scenarios/energy_decay_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(task_priority_energy_test scenarios/task_priority_energy_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(elastic_joint_energy_test scenarios/elastic_joint_energy_test.cc robosim_scenarios DEFAULT_RUNS)
+robosim_test(ft_contact_test scenarios/ft_contact_test.cc robosim_scenarios DEFAULT_RUNS)
+# Every scenario test starts the scenarios (build/scenarios/<name>).
+foreach(t config_file_test runner_test controller_choice_test mass_pulley_ilc_test)
+  add_dependencies(${t} robosim_scenario_links)
 endforeach()
 
 robosim_test(render_test render/render_test.cc robosim_render robosim_sim PkgConfig::FFMPEG)

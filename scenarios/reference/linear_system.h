@@ -12,6 +12,14 @@ namespace robosim::reference {
 // both from one exponential of the augmented matrix [[A, b], [0, 0]] (Eigen's Pade scaling and squaring).
 Eigen::VectorXd affineResponse(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x0, double t_s);
 
+// x(t_k) at every time of `t_s` (n x K), the closed form along a log: where the times advance by
+// one step h, one exponential of h and a matrix-vector product per sample (with a first-order
+// correction for the rounding of each logged step, and a direct exponential every 256 samples, so
+// rounding does not accumulate); any other time (a first, a trial's restart) by its own exponential.
+// Agrees with affineResponse at each t_k to rounding.
+Eigen::MatrixXd affineResponses(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x0,
+                                const std::vector<double>& t_s);
+
 // Roots of c[0] s^n + c[1] s^(n-1) + ... + c[n] (c[0] != 0): eigenvalues of the companion matrix.
 Eigen::VectorXcd polynomialRoots(const std::vector<double>& coefficients_highest_first);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,26 @@ TEST(AffineResponse, MatchesNumericalIntegration) {
   }
   EXPECT_LT((affineResponse(A, b, x0, 3.0) - x).norm(), 1e-10);
   EXPECT_LT((affineResponse(A, b, x0, 0.0) - x0).norm(), 1e-15);
+}
+
+// Along a log's times (a uniform grid rounded as a log writes it, a second trial starting again at
+// 0, an uneven stretch) the propagated closed form is each time's own exponential, to rounding.
+TEST(AffineResponses, AlongALogAgreeWithEachTimesOwnExponential) {
+  Eigen::Matrix3d A;
+  A << 0, 1, 0, -20, -6.6, 10, -1, 0, 0;
+  const Eigen::Vector3d b(0, 4.9, 0.5), x0(0.1, -0.2, 0.3);
+  std::vector<double> t;
+  for (int k = 0; k <= 3000; ++k) t.push_back(k * 1e-3);        // trial 1
+  for (int k = 0; k <= 1000; ++k) t.push_back(k * 2.5e-3);      // trial 2: again from 0, another step
+  for (double s : {2.6, 2.61, 2.7, 2.71, 3.5}) t.push_back(s);  // uneven
+  const Eigen::MatrixXd X = affineResponses(A, b, x0, t);
+  ASSERT_EQ(X.cols(), static_cast<Eigen::Index>(t.size()));
+  double worst = 0;
+  for (size_t k = 0; k < t.size(); ++k) {
+    worst = std::max(worst, (X.col(static_cast<Eigen::Index>(k)) - affineResponse(A, b, x0, t[k])).norm());
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(X.col(3000).norm(), 0.1) << "a state that is not trivially zero";
 }
 
 TEST(PolynomialRoots, OfAKnownFactorization) {

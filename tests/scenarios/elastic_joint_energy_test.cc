@@ -16,8 +16,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("elastic_joint_energy", args); }
 
 TEST(ElasticJointEnergy, TheDefaultsDecayUntilTheMotorsAlmostStop) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("elastic_joint_energy");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   // T_tot(0) = 1/2 qd^T M(q) qd + 1/2 thetad^T Mm thetad at q = (0.3, -0.5), qd = (1, -1), thetad = (2, -2).
   EXPECT_NEAR(v["Ttot0"].get<double>(), 0.8667166666666667, 1e-12);

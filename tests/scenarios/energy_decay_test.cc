@@ -15,8 +15,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("energy_decay", args); }
 
 TEST(EnergyDecay, TheDefaultsDecayAtAlpha) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("energy_decay");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   EXPECT_NEAR(v["T_final"].get<double>() / v["T0"].get<double>(), std::exp(-2.0 * 3), 1e-10);
   EXPECT_LT(v["max_rel_dev"].get<double>(), 1e-9);

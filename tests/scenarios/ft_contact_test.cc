@@ -17,8 +17,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("ft_contact", args); }
 
 TEST(FtContact, TheExercisesContactIsRecovered) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("ft_contact");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto s = readSummary(dir);
   const auto v = s["values"];
   const double f[3] = {1, 2, 1}, mu[3] = {-1.1, 0.55, 0}, r[3] = {-11.0 / 120, -11.0 / 60, 11.0 / 24};

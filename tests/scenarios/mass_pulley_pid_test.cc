@@ -17,8 +17,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("mass_pulley_pid", args); }
 
 TEST(MassPulleyPid, DefaultValues) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("mass_pulley_pid");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   for (const char* key : {"theta_final", "F_final", "routh_margin", "stable", "poles", "poles_identified"}) {
     EXPECT_TRUE(v.contains(key)) << key;
@@ -47,7 +47,7 @@ TEST_P(Variants, ChecksPass) {
   EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
 }
 INSTANTIATE_TEST_SUITE_P(Settings, Variants,
-                         ::testing::Values("--set KP=5 --duration 2000 --dt 0.002", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
+                         ::testing::Values("--set KP=5 --duration 800 --dt 0.002", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
                                            "--set B=4 --set M=2 --set theta_d=-0.3", "--set g0=1.62",
                                            "--set integrator=euler", "--set timing=sampled --set control_period=0.01",
                                            "--set q0=0.2,0.2 --set qd0=-1,-1"),

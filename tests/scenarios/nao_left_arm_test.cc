@@ -14,8 +14,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("nao_left_arm", args); }
 
 TEST(NaoLeftArm, StretchedPoseAndTorsoTransform) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("nao_left_arm");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto s = readSummary(dir);
   const auto v = s["values"];
   EXPECT_NEAR(v["hand_stretch"][0].get<double>(), 0.16095, 1e-12);

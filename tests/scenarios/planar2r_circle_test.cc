@@ -15,8 +15,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("planar2r_circle", args); }
 
 TEST(Planar2rCircle, InverseKinematicsAndFeedForwardAtTheDefaults) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("planar2r_circle");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   EXPECT_NEAR(v["q0_up"][0].get<double>(), 1.8003265095, 1e-9);
   EXPECT_NEAR(v["q0_up"][1].get<double>(), -2.1834004748, 1e-9);

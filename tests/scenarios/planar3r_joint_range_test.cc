@@ -28,8 +28,8 @@ TEST(Planar3rJointRange, TheLeftArmClassConvergesToItsOwnConfiguration) {
 }
 
 TEST(Planar3rJointRange, DefaultsGiveTheClosedFormLimit) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("planar3r_joint_range");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   EXPECT_NEAR(v["H_bar"].get<double>(), 16.0 / 243, 1e-15);
   EXPECT_NEAR(v["gradH_final"][2].get<double>(), 8 / (81 * M_PI), 1e-12);

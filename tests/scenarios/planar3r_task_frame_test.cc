@@ -17,8 +17,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("planar3r_task_frame", args); }
 
 TEST(Planar3rTaskFrame, GainsCommandAndRatioAtTheDefaults) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("planar3r_task_frame");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   EXPECT_NEAR(v["k_t"].get<double>(), 0.5 * std::log(10.0), 1e-15);
   EXPECT_NEAR(v["k_n"].get<double>(), 1.5 * std::log(10.0), 1e-15);

@@ -14,8 +14,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("polar2r_adaptive", args); }
 
 TEST(Polar2rAdaptive, EstimatesConvergeToTheTrueCoefficients) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("polar2r_adaptive");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto s = readSummary(dir);
   EXPECT_EQ(s["params"]["controller_model"], "models/polar2r.xml") << "the known part has no payload";
   const auto v = s["values"];

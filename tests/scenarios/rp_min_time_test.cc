@@ -16,8 +16,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("rp_min_time", args); }
 
 TEST(RpMinTime, TheSeedsData) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("rp_min_time");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   EXPECT_NEAR(v["T"].get<double>(), 3.092264084, 1e-9);
   EXPECT_NEAR(v["T_joint"][0].get<double>(), 1.523013357, 1e-9);

@@ -48,8 +48,8 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return "v" + std::to_string(info.index); });
 
 TEST(RpTaskFrameFL, SeedValuesAndAnIndependentU0) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("rp_task_frame_fl");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto s = readSummary(dir);
   for (const char* key : {"u0", "p_half", "e_task_half", "A", "Ts", "e_task_max_dev"}) EXPECT_TRUE(s["values"].contains(key)) << key;
   for (const auto& c : s["checks"]) {

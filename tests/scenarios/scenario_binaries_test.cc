@@ -21,6 +21,7 @@
 
 #include "scenarios/catalog.h"
 #include "tests/support/run_binary.h"
+#include "tests/support/run_in_process.h"
 
 namespace robosim {
 namespace {
@@ -38,10 +39,9 @@ std::vector<std::string> names() {
 
 class Each : public ::testing::TestWithParam<std::string> {};
 
+// The suite's one default run of each scenario (test::defaultRun, a ctest fixture).
 TEST_P(Each, DefaultsPassEveryCheckWithHonestCounts) {
-  const std::string dir = freshDir(test::testName() + GetParam());
-  const test::Result r = runBinary(GetParam(), "--check --quiet --render none --out " + dir);
-  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string dir = test::defaultRun(GetParam());
   const auto s = readSummary(dir);
   EXPECT_EQ(s["scenario"], GetParam());
   EXPECT_EQ(s["status"], "ok");
@@ -62,9 +62,8 @@ TEST_P(Each, DefaultsPassEveryCheckWithHonestCounts) {
 }
 
 TEST_P(Each, GoldenFinalState) {
-  const std::string dir = freshDir(test::testName() + GetParam());
-  ASSERT_EQ(runBinary(GetParam(), "--quiet --render none --out " + dir).code, 0);
-  const auto fin = readSummary(dir)["final"];
+  const auto fin = readSummary(test::defaultRun(GetParam()))["final"];
+  ASSERT_TRUE(fin.contains("q")) << "no default run of " << GetParam();
   const std::string golden = std::string(ROBOSIM_GOLDEN_DIR) + "/" + GetParam() + ".json";
   if (std::getenv("ROBOSIM_UPDATE_GOLDEN")) {
     std::ofstream(golden) << fin.dump(2) << "\n";
@@ -116,65 +115,78 @@ struct BadInput {
   const char* message;  // must appear in the output
 };
 
-class BadInputs : public ::testing::TestWithParam<std::tuple<std::string, BadInput>> {};
+// Every bad input of the list below, on one scenario: refused with exit code 2 and a message that
+// names the problem, nothing written. Run in the test process (test::runInProcess: the binary's
+// own code path, refused before anything is simulated), one test per scenario.
+class BadInputs : public ::testing::TestWithParam<std::string> {};
 
 void replaceAll(std::string& s, const std::string& what, const std::string& with) {
   for (size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + with.size())) s.replace(at, what.size(), with);
+}
+
+const std::vector<BadInput>& badInputs() {
+  static const std::vector<BadInput> cases = {
+      {"missing_model", "--set model=models/nope.xml", "model file not found: 'models/nope.xml'"},
+      {"malformed_xml", "--set model={broken}", "Line number=3"},
+      {"wrong_robot", "--set model={other_model}", "has nq = {other_nq}"},
+      {"unknown_key", "--set kp=3", "unknown parameter 'kp'; valid keys:"},
+      {"non_numeric", "--set q0=fast,0", "'fast' is not a number"},
+      {"nan", "--set qd0=nan,0", "must be finite"},
+      {"wrong_length", "--set q0={q0_long}", "parameter 'q0' needs {nq} numbers"},
+      {"negative_dt", "--dt -0.001", "--dt must be a finite number > 0"},
+      {"bad_render", "--render gif", "--render"},
+      {"odd_width", "--width 641", "even"},
+      {"unknown_flag", "--frobnicate", "frobnicate"},
+      {"period_not_multiple", "--dt 0.001 --set timing=sampled --set control_period=0.0025", "must be a whole multiple of dt"},
+      {"bad_integrator", "--set integrator=leapfrog", "is not one of rk4, euler"},
+      {"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"},
+      {"nan_duration", "--duration nan", "--duration must be a finite number > 0 s"},
+      {"hex_dt", "--dt 0x10", "--dt must be a number of seconds"},
+      {"fractional_steps", "--dt 0.001 --duration 1.0005", "must be a whole multiple of --dt"},
+      {"too_many_steps", "--dt 0.001 --duration 20000", "above the limit of 1e+07"},
+      {"too_many_frames", "--dt 0.001 --render mp4 --duration 600 --fps 240", "frames"},
+      {"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"},
+  };
+  return cases;
 }
 
 // Placeholders in a case's arguments and message, per scenario: {broken} a malformed model file,
 // written by the test itself (test processes run in parallel: each writes its own); {other_model}
 // a model with another number of joints; {q0_long} a q0 one entry too long, {nq} its right length.
 TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
-  const auto& [scenario, bad] = GetParam();
-  const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
-  std::string args = bad.args, message = bad.message;
-  const auto at = args.find("{broken}");
-  if (at != std::string::npos) {
-    const std::string path = ::testing::TempDir() + "/robosim_broken_" + scenario + ".xml";
-    std::ofstream(path) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
-    args.replace(at, 8, path);
-  }
+  const std::string& scenario = GetParam();
   const size_t nq = scenarios::findScenario(scenario).make()->info().q0.size();
-  replaceAll(args, "{other_model}", nq == 4 ? "models/rp_planar.xml" : "models/spatial4r.xml");
-  replaceAll(message, "{other_nq}", nq == 4 ? "2" : "4");
+  const std::string broken = ::testing::TempDir() + "/robosim_broken_" + scenario + ".xml";
+  std::ofstream(broken) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
   std::string q0_long = "0";
   for (size_t i = 0; i < nq; ++i) q0_long += ",0";
-  replaceAll(args, "{q0_long}", q0_long);
-  replaceAll(message, "{nq}", std::to_string(nq));
-  const test::Result r = runBinary(scenario, args + " --out " + dir);
-  EXPECT_EQ(r.code, 2) << r.output;
-  EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << "crashed: " << r.output;
-  EXPECT_FALSE(fs::exists(dir)) << "nothing may be written for bad input";
+  for (const BadInput& bad : badInputs()) {
+    SCOPED_TRACE(std::string(bad.name) + ": " + bad.args);
+    const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
+    std::string args = bad.args, message = bad.message;
+    replaceAll(args, "{broken}", broken);
+    replaceAll(args, "{other_model}", nq == 4 ? "models/rp_planar.xml" : "models/spatial4r.xml");
+    replaceAll(message, "{other_nq}", nq == 4 ? "2" : "4");
+    replaceAll(args, "{q0_long}", q0_long);
+    replaceAll(message, "{nq}", std::to_string(nq));
+    const test::Result r = test::runInProcess(scenario, args + " --out " + dir);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir)) << "nothing may be written for bad input";
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Catalog, BadInputs,
-    ::testing::Combine(
-        ::testing::ValuesIn(names()),
-        ::testing::Values(BadInput{"missing_model", "--set model=models/nope.xml", "model file not found: 'models/nope.xml'"},
-                          BadInput{"malformed_xml", "--set model={broken}", "Line number=3"},
-                          BadInput{"wrong_robot", "--set model={other_model}", "has nq = {other_nq}"},
-                          BadInput{"unknown_key", "--set kp=3", "unknown parameter 'kp'; valid keys:"},
-                          BadInput{"non_numeric", "--set q0=fast,0", "'fast' is not a number"},
-                          BadInput{"nan", "--set qd0=nan,0", "must be finite"},
-                          BadInput{"wrong_length", "--set q0={q0_long}", "parameter 'q0' needs {nq} numbers"},
-                          BadInput{"negative_dt", "--dt -0.001", "--dt must be a finite number > 0"},
-                          BadInput{"bad_render", "--render gif", "--render"},
-                          BadInput{"odd_width", "--width 641", "even"},
-                          BadInput{"unknown_flag", "--frobnicate", "frobnicate"},
-                          BadInput{"period_not_multiple", "--dt 0.001 --set timing=sampled --set control_period=0.0025",
-                                   "must be a whole multiple of dt"},
-                          BadInput{"bad_integrator", "--set integrator=leapfrog", "is not one of rk4, euler"},
-                          BadInput{"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"},
-                          BadInput{"nan_duration", "--duration nan", "--duration must be a finite number > 0 s"},
-                          BadInput{"hex_dt", "--dt 0x10", "--dt must be a number of seconds"},
-                          BadInput{"fractional_steps", "--dt 0.001 --duration 1.0005", "must be a whole multiple of --dt"},
-                          BadInput{"too_many_steps", "--dt 0.001 --duration 20000", "above the limit of 1e+07"},
-                          BadInput{"too_many_frames", "--dt 0.001 --render mp4 --duration 600 --fps 240", "frames"},
-                          BadInput{"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"})),
-    [](const auto& info) { return std::get<0>(info.param) + "_" + std::get<1>(info.param).name; });
+// One scenario's refusal through the binary itself, as a user meets it (the process, its exit code).
+TEST(Scenarios, ABadInputIsRefusedByTheBinaryToo) {
+  const std::string dir = freshDir("bad_binary");
+  const test::Result r = runBinary("rp_task_frame_fl", "--set kp=3 --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("unknown parameter 'kp'; valid keys:"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << "crashed: " << r.output;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+INSTANTIATE_TEST_SUITE_P(Catalog, BadInputs, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
 
 INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
 
@@ -218,24 +230,48 @@ TEST(Scenarios, AModelPathThatIsNotUtf8StillGivesAValidSummary) {
   EXPECT_NE(s["model"].get<std::string>().find("bad\xef\xbf\xbd"), std::string::npos) << "U+FFFD in place of the byte";
 }
 
+// Starts a scenario through the shell, returns its stream (its output, then "rc=N").
+FILE* startRun(const std::string& name, const std::string& args) {
+  return popen(("sh -c '" + test::scenarioBinary(name) + " " + args + "; echo rc=$?' 2>&1").c_str(), "r");
+}
+
+// The pid in the folder's lock file once it differs from `not_pid` (the run that holds it now).
+std::string lockHolder(const std::string& dir, const std::string& not_pid) {
+  for (int i = 0; i < 500; ++i) {
+    std::string pid;
+    std::ifstream(dir + "/.robosim.lock") >> pid;
+    if (!pid.empty() && pid != not_pid) return pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return "";
+}
+
 TEST(Scenarios, ASecondRunIntoABusyFolderIsRefusedOrWaits) {
   const std::string dir = freshDir("busy");
   // A long first run in the background; its pid appears in the lock file once it holds the lock.
-  ASSERT_EQ(std::system((test::scenarioBinary("mass_pulley_pid") + " --quiet --render none --duration 400 --out " + dir +
-                         " > /dev/null 2>&1 &").c_str()), 0);
-  std::string pid;
-  for (int i = 0; i < 300 && pid.empty(); ++i) {
-    std::ifstream(dir + "/.robosim.lock") >> pid;
-    if (pid.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
+  FILE* first = startRun("mass_pulley_pid", "--quiet --render none --duration 400 --out " + dir);
+  ASSERT_NE(first, nullptr);
+  const std::string pid = lockHolder(dir, "");
   ASSERT_FALSE(pid.empty()) << "the first run never took the lock";
   const test::Result busy = runBinary("rp_task_frame_fl", "--quiet --render none --out " + dir);
   EXPECT_EQ(busy.code, 2) << busy.output;
   EXPECT_NE(busy.output.find("is in use by another run (pid " + pid + ")"), std::string::npos) << busy.output;
-  const test::Result waited = runBinary("rp_task_frame_fl", "--quiet --render none --wait --out " + dir);
+  // A run with --wait waits while the first holds the lock; once the first ends (stopped here with
+  // SIGTERM rather than waited for), the waiting run writes its own files.
+  test::Result waited{-1, ""};
+  std::thread waiter([&] { waited = runBinary("rp_task_frame_fl", "--quiet --render none --wait --out " + dir); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  EXPECT_FALSE(fs::exists(dir + "/summary.json")) << "the waiting run wrote while the first still held the lock";
+  ::kill(std::stoi(pid), SIGTERM);
+  std::string out;
+  char line[512];
+  while (fgets(line, sizeof(line), first)) out += line;
+  pclose(first);
+  EXPECT_NE(out.find("rc=143"), std::string::npos) << out;
+  waiter.join();
   EXPECT_EQ(waited.code, 0) << waited.output;
   EXPECT_EQ(readSummary(dir)["scenario"], "rp_task_frame_fl") << "the waiting run wrote after the first";
-  EXPECT_EQ(fs::file_size(dir + "/log.csv") > 0, true);
+  EXPECT_GT(fs::file_size(dir + "/log.csv"), 0u);
 }
 
 TEST(Scenarios, ASummaryPathTakenByAFolderIsExitFourNotACrash) {
@@ -305,29 +341,13 @@ TEST(Scenarios, LogEveryKeepsEveryNthStepAndEachTrialsLastRow) {
   EXPECT_EQ(s["steps"], 3000) << "the checks used every step";
 }
 
-// Starts a scenario through the shell, returns its stream (its output, then "rc=N").
-FILE* startRun(const std::string& name, const std::string& args) {
-  return popen(("sh -c '" + test::scenarioBinary(name) + " " + args + "; echo rc=$?' 2>&1").c_str(), "r");
-}
-
-// The pid in the folder's lock file once it differs from `not_pid` (the run that holds it now).
-std::string lockHolder(const std::string& dir, const std::string& not_pid) {
-  for (int i = 0; i < 500; ++i) {
-    std::string pid;
-    std::ifstream(dir + "/.robosim.lock") >> pid;
-    if (!pid.empty() && pid != not_pid) return pid;
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return "";
-}
-
 TEST(Scenarios, SigtermWhileRenderingLeavesAWholeInterruptedRunWithAPlayableVideo) {
   const std::string dir = freshDir("sigterm");
   ASSERT_EQ(runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --out " + dir).code, 0);
   std::string first;
   std::ifstream(dir + "/.robosim.lock") >> first;
   // A long run with a long video; SIGTERM once it renders.
-  FILE* p = startRun("mass_pulley_pid", "--render all --width 320 --height 240 --duration 100 --out " + dir);
+  FILE* p = startRun("mass_pulley_pid", "--render all --width 320 --height 240 --duration 30 --out " + dir);
   ASSERT_NE(p, nullptr);
   const std::string pid = lockHolder(dir, first);
   ASSERT_FALSE(pid.empty());

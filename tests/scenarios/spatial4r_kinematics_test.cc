@@ -14,8 +14,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("spatial4r_kinematics", args); }
 
 TEST(Spatial4rKinematics, TheDefaults) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("spatial4r_kinematics");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   EXPECT_NEAR(v["qd_b"][1].get<double>(), -1.777777777778, 1e-11);
   EXPECT_NEAR(v["qd_b"][2].get<double>(), -0.2222222222222, 1e-11);

@@ -17,8 +17,8 @@ using test::readSummary;
 test::Result run(const std::string& args) { return test::runBinary("task_priority_energy", args); }
 
 TEST(TaskPriorityEnergy, EachVariantIsCheapestInItsOwnNormAtTheStart) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--check --quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("task_priority_energy");
+  ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto s = readSummary(dir);
   const auto v = s["values"];
   // Variants in the order (23), (26), (28); cost_Hk[i] = H_k of variant i's torque at t = 0.
@@ -44,8 +44,8 @@ TEST(TaskPriorityEnergy, EachVariantIsCheapestInItsOwnNormAtTheStart) {
 }
 
 TEST(TaskPriorityEnergy, TorquesAtTheStartAndEnergiesAtTheEndMatchTheDerivation) {
-  const std::string dir = freshDir(test::testName());
-  ASSERT_EQ(run("--quiet --render none --out " + dir).code, 0);
+  const std::string dir = test::defaultRun("task_priority_energy");
+  ASSERT_TRUE(std::filesystem::exists(dir + "/log.csv"));
   const double tau0[3][3] = {{10.601014830742624, 1.808961174424894, -3.021324714506266},     // (23)
                              {39.219631782293995, 10.534061973202325, -1.516777719240281},    // (26)
                              {18.575070179359628, 4.24005128648365, -2.602110150952873}};     // (28)

@@ -48,6 +48,21 @@ inline std::string freshDir(std::string name) {
   return d.string();
 }
 
+// The folder of a scenario's default run (--quiet --render none, the defaults of every parameter),
+// made once per suite: ctest's fixture tests scenario_defaults/<name> (tests/CMakeLists.txt) run
+// each binary into build/scenario_defaults/<name>/ before any test that reads it. A test binary run
+// by hand makes it itself when it is missing or older than the scenario binary.
+inline std::string defaultRun(const std::string& name) {
+  namespace fs = std::filesystem;
+  const std::string dir = std::string(ROBOSIM_BINARY_DIR) + "/scenario_defaults/" + name;
+  std::error_code ec;
+  const auto made = fs::last_write_time(dir + "/summary.json", ec);
+  if (ec || made < fs::last_write_time(scenarioBinary(name), ec)) {
+    runBinary(name, "--quiet --render none --wait --out " + dir);
+  }
+  return dir;
+}
+
 inline nlohmann::json readSummary(const std::string& dir) {
   std::ifstream f(dir + "/summary.json");
   if (!f) return nlohmann::json();
