@@ -42,11 +42,16 @@ target_compile_options(robosim_warnings INTERFACE -Wall -Wextra -Wno-missing-fie
 
 # The front end spends most of a file's compile time parsing the third-party headers (Eigen,
 # nlohmann/json, gtest): each target parses them once, into a precompiled header, instead of once
-# per file. -DROBOSIM_PCH=OFF compiles without, to check that every file includes what it uses.
+# per file. -DROBOSIM_PCH=OFF compiles without (and without the batches below), to check that every
+# file includes what it uses.
 option(ROBOSIM_PCH "precompile the third-party headers once per target" ON)
+# A library's files are also compiled in batches of 8 as one translation unit each (CMake's unity
+# build), so the templates they share are instantiated and compiled once per batch; file-local names
+# (anonymous namespaces) must then differ between the files of a library.
 function(robosim_pch target)
   if(ROBOSIM_PCH)
     target_precompile_headers(${target} PRIVATE ${ARGN})
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
 endfunction()
 

@@ -1,5 +1,5 @@
 # The top layer: the command line of the scenario binaries (runs, renders, writes, exit codes).
-add_library(robosim_app STATIC cli.cc output_lock.cc)
+add_library(robosim_app STATIC cli.cc output_lock.cc output_transaction.cc run_status.cc)
 target_link_libraries(robosim_app
   PUBLIC robosim_run_render robosim_scenarios
   PRIVATE robosim_report robosim_warnings CLI11::CLI11)

@@ -15,7 +15,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/output_lock.h"
+#include "app/output_transaction.h"
+#include "app/run_status.h"
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "render/run_renderer.h"
@@ -96,106 +97,6 @@ void installStopHandlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-// Moves a staged run's files into the output folder, each by rename (atomic on one file system):
-// a folder holds the earlier run's files until the new ones are complete. Returns the errors.
-// `files` keeps the ones moved.
-std::string moveIntoPlace(const fs::path& stage, const fs::path& dir, std::vector<std::string>& files) {
-  std::string errors;
-  std::vector<std::string> moved;
-  for (const std::string& f : files) {
-    std::error_code ec;
-    fs::create_directories((dir / f).parent_path(), ec);
-    fs::rename(stage / f, dir / f, ec);
-    if (ec) {
-      errors += (errors.empty() ? "" : "; ") + ("cannot write " + (dir / f).string() + ": " + ec.message());
-    } else {
-      moved.push_back(f);
-    }
-  }
-  files = moved;
-  return errors;
-}
-
-// Removes folders a refused run created, innermost first; only empty ones (fs::remove does not
-// remove a folder with something in it), so nothing another process put there is lost.
-void removeCreatedFolders(const std::vector<fs::path>& created) {
-  std::error_code ec;
-  for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ec);
-}
-
-// Creates the output folder and proves it writable, before anything is computed. Returns the
-// folders it created, outermost first, so that a run refused afterwards can remove them again.
-std::vector<fs::path> prepareOutDir(const fs::path& dir) {
-  std::vector<fs::path> created;
-  for (fs::path p = fs::absolute(dir).lexically_normal(); !p.empty() && !fs::exists(p); p = p.parent_path()) {
-    created.insert(created.begin(), p);
-    if (p == p.parent_path()) break;
-  }
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    removeCreatedFolders(created);
-    throw ParamError("cannot create output folder '" + dir.string() + "': " + (ec ? ec.message() : "not a directory"));
-  }
-  // A file written and flushed through the system calls, so the reason of a failure is known.
-  const fs::path probe = dir / ".robosim-write-probe";
-  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  const bool wrote = fd >= 0 && ::write(fd, "x", 1) == 1 && ::fsync(fd) == 0;
-  const int err = errno;
-  if (fd >= 0) ::close(fd);
-  fs::remove(probe, ec);
-  if (!wrote) {
-    removeCreatedFolders(created);
-    throw ParamError("output folder '" + dir.string() + "' is not writable: " + std::strerror(err));
-  }
-  return created;
-}
-
-// Removes outputs of an earlier run that this run does not rewrite, so a folder never mixes two runs:
-// the fixed files, and the plots the earlier run's summary.json lists as its own (other files in
-// plots/, a user's, stay).
-void removeStaleOutputs(const fs::path& dir) {
-  std::error_code ec;
-  std::vector<fs::path> plots;
-  if (fs::is_regular_file(dir / "summary.json", ec)) try {
-    std::ifstream f(dir / "summary.json");
-    const nlohmann::json previous = nlohmann::json::parse(f, nullptr, false);
-    if (previous.is_object() && previous.contains("outputs") && previous["outputs"].is_array()) {
-      for (const auto& o : previous["outputs"]) {
-        if (!o.is_string()) continue;
-        const fs::path p = o.get<std::string>();
-        // Only plain names under plots/: a hand-edited summary cannot point outside the folder.
-        if (p.parent_path() == "plots" && p.extension() == ".png" && p.filename() != "..") plots.push_back(dir / p);
-      }
-    }
-  } catch (const std::exception&) {
-    // An unreadable earlier summary: its plots stay (they may not be ours).
-  }
-  for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4", "report.html"}) fs::remove(dir / f, ec);
-  for (const fs::path& p : plots) fs::remove(p, ec);
-}
-
-void writeTextAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << text;
-    f.flush();
-    if (!f) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path.string());
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
-  }
-}
-
 // The exercise's parameters from --config then --set (into `params`), and the controller's
 // selection from --controller, the config file's controller section and --controller-set.
 scenarios::ControllerSelection configure(const Options& o, scenarios::ParamSet& params) {
@@ -252,27 +153,14 @@ int listParams(const scenarios::ScenarioEntry& entry, const Options& o, scenario
 
 }  // namespace
 
-int runScenarioCli(const std::string& name, int argc, char** argv) {
-  const auto started = std::chrono::steady_clock::now();
-  auto since = [](std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
-  // rather than killing the process half-way through a file.
-  std::signal(SIGXFSZ, SIG_IGN);
-  const scenarios::ScenarioEntry* found = nullptr;
-  try {
-    found = &scenarios::findScenario(name);
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "robosim: error: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  const scenarios::ScenarioEntry& entry = *found;
-  const std::unique_ptr<scenarios::Scenario> probe = entry.make();
-  const scenarios::ScenarioInfo info = probe->info();
-  Options o;
+// ---- The stages of a run: parse -> configure -> simulate and evaluate -> write -> status. ----
+
+namespace {
+
+// Parse: the command line into `o`. Returns an exit code when the run ends here (--help, a usage
+// error), -1 to go on.
+int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv, Options& o, bool& out_given) {
   CLI::App app(info.description + "\n(seed " + info.seed + "; robot: " + info.robot + ")", info.name);
-  bool out_given = false;
   app.add_option("--out", o.out, "output folder (default: out/" + info.name + ")")->each([&](const std::string&) { out_given = true; });
   app.add_option("--set", o.sets, "override a parameter, KEY=VALUE; vectors as comma lists (--set q0=0,2); repeatable");
   app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it");
@@ -316,182 +204,230 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     std::cerr << info.name << ": " << e.what() << "\nRun with --help for usage.\n";
     return kExitBadInput;
   }
+  return -1;
+}
 
+// Configure: the options checked, the models loaded and bound, the plan and the controller built, the
+// cost limits applied. Throws for bad input (exit 2); nothing is written yet.
+std::unique_ptr<scenarios::Runner> configureRun(const scenarios::ScenarioEntry& entry, const scenarios::ScenarioInfo& info,
+                                                const Options& o, scenarios::ParamSet& params) {
+  double duration = 0, dt = 0;
+  validateOptions(o, info, duration, dt);
+  auto runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt, 0, configure(o, params));
+  runner->setCostOptions({o.force, o.log_every});
+  runner->prepare();
+  const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
+  if ((o.render == "mp4" || o.render == "all") && frames > static_cast<double>(o.max_frames)) {
+    throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
+                     std::to_string(o.max_frames) + " of --max-frames (about " + fmt("%.0f", o.max_frames / 30.0 / 60) +
+                     " min of rendering): lower --fps or --duration, raise --max-frames, or --render png");
+  }
+  return runner;
+}
+
+// Bad input that shows only once the run is under way (a command on a passive dof) and a log column
+// a scenario or its pictures read but the log lacks (a programming error): exit 2, like a refusal.
+bool isBadInput(const std::exception& e) {
+  return dynamic_cast<const core::ConfigError*>(&e) != nullptr || dynamic_cast<const sim::UnknownColumnError*>(&e) != nullptr;
+}
+
+// Where the run's wall time went [s], for summary.json "timing".
+struct Timing {
+  double simulate_s = 0, evaluate_s = 0, log_s = 0;
+  render::RenderTiming render;
+};
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Write: log.csv and the renders into the staging folder. Returns the files written (relative to the
+// stage); output errors go to `error`. A render that names a column the log lacks rethrows.
+std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Options& o, OutputTransaction& out,
+                                      Timing& timing, std::string& error) {
+  const scenarios::Run& run = runner.run();
+  const scenarios::ScenarioInfo& info = runner.info();
+  std::vector<std::string> written;
+  const fs::path stage = out.stage(error);
+  const auto phase = std::chrono::steady_clock::now();
+  try {
+    if (error.empty()) {
+      run.log().writeCsv((stage / "log.csv").string(), runner.csvRows());
+      written.push_back("log.csv");
+    }
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  timing.log_s = secondsSince(phase);
+  // Interrupted while simulating: the log and the summary of what was computed, no renders.
+  if (o.render == "none" || !error.empty() || g_stop_signal != 0) return written;
+  render::RunRenderOptions ro;
+  ro.png = o.render == "png" || o.render == "all";
+  ro.mp4 = o.render == "mp4" || o.render == "all";
+  ro.width = o.width;
+  ro.height = o.height;
+  ro.fps = o.fps;
+  ro.time_scale = info.video_time_scale;
+  ro.stop = [] { return g_stop_signal != 0; };
+  ro.timing = &timing.render;
+  if (!o.quiet && ro.mp4) {
+    std::cout << info.name << ": rendering rollout.mp4 ("
+              << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps * info.video_time_scale + 1e-9))
+              << " frames at " << o.width << " x " << o.height << ")" << std::endl;
+  }
+  try {
+    // The caption says which law ran when it is not the exercise's own.
+    const std::string caption = runner.exerciseController() ? info.name : info.name + " / " + runner.controllerName();
+    render::renderRun(run, runner.visuals(), caption, ro, stage.string(), written);
+  } catch (const sim::UnknownColumnError&) {
+    throw;
+  } catch (const std::exception& e) {
+    error = std::string("render: ") + e.what();
+  }
+  return written;
+}
+
+// The one place summary.json is assembled: what the run decided (scenarios::summaryJson), then the
+// status, the files and the timing.
+nlohmann::json assembleSummary(const scenarios::Runner& runner, const scenarios::Report& report, const RunStatus& status,
+                               const std::string& output_error, const std::vector<std::string>& outputs,
+                               const Timing& timing, double total_s) {
+  nlohmann::json summary = scenarios::summaryJson(runner, report);
+  summary["status"] = status.status;
+  if (!status.error.empty()) summary["error"] = status.error;
+  if (!output_error.empty()) summary["output_error"] = output_error;
+  summary["outputs"] = outputs;
+  summary["timing"] = {{"simulate_s", timing.simulate_s},
+                       {"evaluate_s", timing.evaluate_s},
+                       {"log_s", timing.log_s},
+                       {"render_setup_s", timing.render.setup_s},
+                       {"video_draw_s", timing.render.video_draw_s},
+                       {"video_encode_wait_s", timing.render.video_encode_wait_s},
+                       {"video_frames", timing.render.video_frames},
+                       {"final_png_s", timing.render.final_png_s},
+                       {"plots_s", timing.render.plots_s},
+                       {"total_s", total_s}};  // the process until summary.json, start-up included
+  return summary;
+}
+
+void printChecks(const scenarios::Report& report, const scenarios::Runner& runner, const fs::path& dir) {
+  for (const auto& c : report.checks()) {
+    if (c.skippedCheck()) {
+      std::cout << "  [" << (c.required ? "SKIP" : "n/a ") << "] " << c.name << "  " << c.reason << "\n";
+    } else {
+      std::cout << "  [" << (c.passed() ? "pass" : "FAIL") << "] " << c.name << "  err " << fmt("%.3g", c.error())
+                << (c.passed() ? " <= tol " : " > tol ") << fmt("%.3g", c.tol) << "\n";
+    }
+  }
+  for (const auto& n : report.notes()) std::cout << "  note: " << n << "\n";
+  std::cout << runner.info().name << ": " << report.passed() << " passed, " << report.failed() << " failed, "
+            << report.skipped() << " skipped; wrote " << dir.string() << "/ (" << fmt("%.2f", runner.wallSeconds())
+            << " s of simulation)\n";
+}
+
+}  // namespace
+
+int runScenarioCli(const std::string& name, int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();
+  // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
+  // rather than killing the process half-way through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
+  const scenarios::ScenarioEntry* found = nullptr;
+  try {
+    found = &scenarios::findScenario(name);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "robosim: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  const scenarios::ScenarioEntry& entry = *found;
+  const std::unique_ptr<scenarios::Scenario> probe = entry.make();
+  const scenarios::ScenarioInfo info = probe->info();
+
+  // Parse.
+  Options o;
+  bool out_given = false;
+  if (const int code = parseCommandLine(info, argc, argv, o, out_given); code >= 0) return code;
   scenarios::ParamSet params = scenarios::makeParamSet(*probe);
   if (o.list_params) return listParams(entry, o, params);
-
   if (out_given && o.out.empty()) {
     std::cerr << info.name << ": error: --out must name a folder, got an empty string\n";
     return kExitBadInput;
   }
-  const fs::path out_dir = o.out.empty() ? fs::path("out") / info.name : fs::path(o.out);
+
+  // Configure, then open the output folder: a refusal up to here writes nothing.
   std::unique_ptr<scenarios::Runner> runner;
-  std::unique_ptr<OutputLock> lock;  // held until the run's files are written
-  std::vector<fs::path> created;     // output folders this run created (removed if it is refused)
+  std::unique_ptr<OutputTransaction> out;
   try {
-    double duration = 0, dt = 0;
-    validateOptions(o, info, duration, dt);
-    runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt, 0, configure(o, params));
-    runner->setCostOptions({o.force, o.log_every});
-    runner->prepare();
-    const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
-    if ((o.render == "mp4" || o.render == "all") && frames > static_cast<double>(o.max_frames)) {
-      throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
-                       std::to_string(o.max_frames) + " of --max-frames (about " + fmt("%.0f", o.max_frames / 30.0 / 60) +
-                       " min of rendering): lower --fps or --duration, raise --max-frames, or --render png");
-    }
-    created = prepareOutDir(out_dir);
-    lock = std::make_unique<OutputLock>(out_dir.string(), o.wait);
-    // Staging folders of runs that were killed (the lock is ours: no run is using them).
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(out_dir, ec)) {
-      if (e.path().filename().string().rfind(".staging-", 0) == 0) fs::remove_all(e.path(), ec);
-    }
+    runner = configureRun(entry, info, o, params);
+    out = std::make_unique<OutputTransaction>(o.out.empty() ? fs::path("out") / info.name : fs::path(o.out), o.wait);
   } catch (const std::exception& e) {
-    lock.reset();
-    removeCreatedFolders(created);
     std::cerr << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;
   }
-
   const scenarios::Run& run = runner->run();
   if (!o.quiet) {
     std::cout << info.name << ": simulating " << run.trials() << (run.trials() > 1 ? " trials of " : " trial of ")
               << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s (log.csv about "
               << fmt("%.2g", runner->estimatedLogBytes() / 1e6) << " MB)" << std::endl;
   }
+
+  // Simulate and evaluate (with the reruns at dt/2, dt/4 that size the tolerances).
   installStopHandlers();
   runner->setStopRequest([] { return g_stop_signal != 0; },
                          [] { return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); });
   scenarios::Report report;
-  std::string eval_error;
-  nlohmann::json timing = nlohmann::json::object();  // where the run's wall time went [s]
+  RunOutcome outcome;
+  Timing timing;
   auto phase = std::chrono::steady_clock::now();
   try {
     runner->simulate();
-    timing["simulate_s"] = since(phase);
+    timing.simulate_s = secondsSince(phase);
     phase = std::chrono::steady_clock::now();
-    runner->evaluate(report);  // with the reruns at dt/2, dt/4 that size the tolerances
+    runner->evaluate(report);
   } catch (const std::exception& e) {
-    // Bad input found while running (a command on a passive dof) and a misspelt log column are
-    // exit 2, like every refused run: nothing is written, the folders this run made are removed.
-    if (dynamic_cast<const core::ConfigError*>(&e) || dynamic_cast<const sim::UnknownColumnError*>(&e)) {
+    if (isBadInput(e)) {
       std::cerr << info.name << ": error: " << e.what() << "\n";
-      lock.reset();
-      removeCreatedFolders(created);
-      return kExitBadInput;
+      return kExitBadInput;  // `out` aborts: nothing written, the folders this run made removed
     }
-    eval_error = std::string("evaluation failed: ") + e.what();
+    outcome.evaluation_error = std::string("evaluation failed: ") + e.what();
   }
-  timing["evaluate_s"] = since(phase);
+  timing.evaluate_s = secondsSince(phase);
 
-  int code = kExitOk;
-  nlohmann::json summary = scenarios::summaryJson(*runner, report);
-  std::vector<std::string> written;
-  std::string output_error;
-  // Everything is written into a staging folder and moved into place at the end.
-  const fs::path stage = out_dir / (".staging-" + std::to_string(::getpid()));
-  {
-    std::error_code ec;
-    fs::create_directories(stage, ec);
-    if (ec) output_error = "cannot create " + stage.string() + ": " + ec.message();
-  }
-  phase = std::chrono::steady_clock::now();
+  // Write into the staging folder, then into place.
+  std::vector<std::string> files;
   try {
-    if (output_error.empty()) {
-      run.log().writeCsv((stage / "log.csv").string(), runner->csvRows());
-      written.push_back("log.csv");
-    }
-  } catch (const std::exception& e) {
-    output_error = e.what();
+    files = writeOutputs(*runner, o, *out, timing, outcome.output_error);
+  } catch (const sim::UnknownColumnError& e) {
+    std::cerr << info.name << ": error: " << e.what() << "\n";
+    return kExitBadInput;
   }
-  timing["log_s"] = since(phase);
-  render::RenderTiming render_timing;
-  // Interrupted while simulating: the log and the summary of what was computed, no renders.
-  if (o.render != "none" && output_error.empty() && g_stop_signal == 0) {
-    render::RunRenderOptions ro;
-    ro.png = o.render == "png" || o.render == "all";
-    ro.mp4 = o.render == "mp4" || o.render == "all";
-    ro.width = o.width;
-    ro.height = o.height;
-    ro.fps = o.fps;
-    ro.time_scale = info.video_time_scale;
-    ro.stop = [] { return g_stop_signal != 0; };
-    ro.timing = &render_timing;
-    if (!o.quiet && ro.mp4) {
-      std::cout << info.name << ": rendering rollout.mp4 (" << fmt("%.0f", run.trials() * std::floor(run.settings().duration_s * o.fps * info.video_time_scale + 1e-9))
-                << " frames at " << o.width << " x " << o.height << ")" << std::endl;
-    }
-    try {
-      // The caption says which law ran when it is not the exercise's own.
-      const std::string caption =
-          runner->exerciseController() ? info.name : info.name + " / " + runner->controllerName();
-      render::renderRun(run, runner->visuals(), caption, ro, stage.string(), written);
-    } catch (const sim::UnknownColumnError& e) {
-      // The pictures name a column the log lacks: a programming error, not a failed output.
-      std::cerr << info.name << ": error: " << e.what() << "\n";
-      std::error_code ec;
-      fs::remove_all(stage, ec);
-      lock.reset();
-      removeCreatedFolders(created);
-      return kExitBadInput;
-    } catch (const std::exception& e) {
-      output_error = std::string("render: ") + e.what();
-    }
-  }
-  // Into place: the earlier run's files go, the staged ones replace them.
-  removeStaleOutputs(out_dir);
-  {
-    const std::string move_error = moveIntoPlace(stage, out_dir, written);
-    if (!move_error.empty()) output_error += (output_error.empty() ? "" : "; ") + move_error;
-    std::error_code ec;
-    fs::remove_all(stage, ec);
-  }
-  const std::string sim_error = !run.completed() ? run.failure() : eval_error;
-  if (runner->interrupted() || g_stop_signal != 0) {
-    summary["status"] = "interrupted";
-    summary["error"] = !run.completed() ? run.failure()
-                                         : std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") +
-                                               " while writing the outputs";
-    std::cerr << info.name << ": " << summary["error"].get<std::string>() << "\n";
-    code = 128 + (g_stop_signal ? g_stop_signal : SIGTERM);
-  } else if (!sim_error.empty()) {
-    summary["status"] = "simulation_failed";
-    summary["error"] = sim_error;
-    std::cerr << info.name << ": error: " << sim_error << "\n";
-    code = kExitSimulationFailed;
-  } else if (!output_error.empty()) {
-    summary["status"] = "output_failed";
-    summary["error"] = output_error;
-  } else {
-    // A check the defaults evaluate but this run had to skip leaves the run unverified, like a failure.
-    summary["status"] = report.failed() > 0 || report.requiredSkipped() > 0 ? "checks_failed" : "ok";
-  }
-  if (!output_error.empty()) {
-    summary["output_error"] = output_error;
-    std::cerr << info.name << ": error while writing outputs: " << output_error << "\n";
-    if (summary["status"] != "interrupted") code = kExitOutputFailed;
-  }
-  written.insert(written.begin(), "summary.json");
-  summary["outputs"] = written;
-  timing["render_setup_s"] = render_timing.setup_s;
-  timing["video_draw_s"] = render_timing.video_draw_s;
-  timing["video_encode_wait_s"] = render_timing.video_encode_wait_s;
-  timing["video_frames"] = render_timing.video_frames;
-  timing["final_png_s"] = render_timing.final_png_s;
-  timing["plots_s"] = render_timing.plots_s;
-  timing["total_s"] = since(started);  // the process until summary.json, start-up included
-  summary["timing"] = timing;
-  // The run's page (report.html) is drawn from summary.json and the files beside it, so it is
-  // written last; listed in the outputs beforehand, and taken out again if it cannot be written.
+  const std::string move_error = out->commit(files);
+  if (!move_error.empty()) outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + move_error;
+
+  // Status and summary.json, then the run's page (drawn from summary.json and the files beside it, so
+  // it is written last; listed in the outputs beforehand, and taken out again if it cannot be).
+  outcome.stop_signal = g_stop_signal;
+  outcome.interrupted = runner->interrupted();
+  if (!run.completed()) outcome.run_failure = run.failure();
+  outcome.failed_checks = report.failed();
+  outcome.required_skipped = report.requiredSkipped();
+  outcome.check = o.check;
+  RunStatus status = runStatus(outcome);
+  files.insert(files.begin(), "summary.json");
   const bool page = o.render != "none";
-  if (page) summary["outputs"].push_back("report.html");
+  if (page) files.push_back("report.html");
   auto writeSummary = [&] {
+    const nlohmann::json summary =
+        assembleSummary(*runner, report, status, outcome.output_error, files, timing, secondsSince(started));
     // Strings from outside (a model path, a --set text) may hold bytes that are not UTF-8: written
     // with U+FFFD in their place, so that summary.json is always valid JSON.
-    writeTextAtomically(out_dir / "summary.json",
-                        summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    out->writeAtomically("summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   };
+  if (status.status == "interrupted") std::cerr << info.name << ": " << status.error << "\n";
+  if (status.status == "simulation_failed") std::cerr << info.name << ": error: " << status.error << "\n";
+  if (!outcome.output_error.empty()) {
+    std::cerr << info.name << ": error while writing outputs: " << outcome.output_error << "\n";
+  }
   try {
     writeSummary();
   } catch (const std::exception& e) {
@@ -500,45 +436,26 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   }
   if (page) {
     try {
-      report::writeScenarioReport(out_dir);
+      report::writeScenarioReport(out->dir());
     } catch (const std::exception& e) {
       std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
-      summary["outputs"].erase(summary["outputs"].size() - 1);
-      if (summary["status"] != "interrupted" && summary["status"] != "simulation_failed") {
-        summary["status"] = "output_failed";
-        summary["error"] = e.what();
-      }
-      summary["output_error"] = e.what();
+      files.pop_back();
+      outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + std::string(e.what());
+      status = runStatus(outcome);
       try {
         writeSummary();
       } catch (const std::exception&) {
       }
-      if (code == kExitOk) code = kExitOutputFailed;
     }
   }
+  out->release();
 
-  if (!o.quiet) {
-    for (const auto& c : report.checks()) {
-      if (c.skippedCheck()) {
-        std::cout << "  [" << (c.required ? "SKIP" : "n/a ") << "] " << c.name << "  " << c.reason << "\n";
-      } else {
-        std::cout << "  [" << (c.passed() ? "pass" : "FAIL") << "] " << c.name << "  err " << fmt("%.3g", c.error())
-                  << (c.passed() ? " <= tol " : " > tol ") << fmt("%.3g", c.tol) << "\n";
-      }
-    }
-    for (const auto& n : report.notes()) std::cout << "  note: " << n << "\n";
-    std::cout << info.name << ": " << report.passed() << " passed, " << report.failed() << " failed, "
-              << report.skipped() << " skipped; wrote " << out_dir.string() << "/ (" << fmt("%.2f", runner->wallSeconds())
-              << " s of simulation)\n";
+  if (!o.quiet) printChecks(report, *runner, out->dir());
+  if (status.exit_code == kExitCheckFailed && report.requiredSkipped() > 0) {
+    std::cerr << info.name << ": " << report.requiredSkipped()
+              << " check(s) that the default settings evaluate were skipped (see summary.json)\n";
   }
-  if (code == kExitOk && o.check && (report.failed() > 0 || report.requiredSkipped() > 0)) {
-    if (report.requiredSkipped() > 0) {
-      std::cerr << info.name << ": " << report.requiredSkipped()
-                << " check(s) that the default settings evaluate were skipped (see summary.json)\n";
-    }
-    code = kExitCheckFailed;
-  }
-  return code;
+  return status.exit_code;
 }
 
 }  // namespace robosim::app

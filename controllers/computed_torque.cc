@@ -11,7 +11,6 @@
 namespace robosim::controllers {
 
 namespace {
-std::string sz(long v) { return std::to_string(v); }
 const char* kWorldAxis[3] = {"x", "y", "z"};
 }  // namespace
 
@@ -24,13 +23,13 @@ ComputedTorque::ComputedTorque(ComputedTorqueParams params) : p_(std::move(param
   if (point) {
     const core::PointTask& t = *p_.point;
     m_ = static_cast<int>(t.axes.size());
-    if (m_ < 1 || m_ > 3) throw core::ConfigError("computed_torque: a point task has 1 to 3 axes, got " + sz(m_));
+    if (m_ < 1 || m_ > 3) throw core::ConfigError("computed_torque: a point task has 1 to 3 axes, got " + std::to_string(m_));
     for (int i = 0; i < m_; ++i) {
       if (t.axes[i] < 0 || t.axes[i] > 2) {
-        throw core::ConfigError("computed_torque: task axis " + sz(t.axes[i]) + " is not 0 (x), 1 (y) or 2 (z)");
+        throw core::ConfigError("computed_torque: task axis " + std::to_string(t.axes[i]) + " is not 0 (x), 1 (y) or 2 (z)");
       }
       for (int j = 0; j < i; ++j) {
-        if (t.axes[j] == t.axes[i]) throw core::ConfigError("computed_torque: task axis " + sz(t.axes[i]) + " repeated");
+        if (t.axes[j] == t.axes[i]) throw core::ConfigError("computed_torque: task axis " + std::to_string(t.axes[i]) + " repeated");
       }
     }
     if (!t.reference) throw core::ConfigError("computed_torque: the point task has no reference");
@@ -39,7 +38,7 @@ ComputedTorque::ComputedTorque(ComputedTorqueParams params) : p_(std::move(param
     if (m_ < 1) throw core::ConfigError("computed_torque: a joint reference over no joints");
   }
   if (reference().dim() != m_) {
-    throw core::ConfigError("computed_torque: the reference has dimension " + sz(reference().dim()) + ", the task " + sz(m_));
+    throw core::ConfigError("computed_torque: the reference has dimension " + std::to_string(reference().dim()) + ", the task " + std::to_string(m_));
   }
   requireGain("computed_torque", "kp", p_.kp, m_);
   requireGain("computed_torque", "kd", p_.kd, m_);
@@ -80,7 +79,7 @@ void ComputedTorque::configure(const core::ModelTerms& model) {
   for (int e = 0; e < m->neq; ++e) {
     if (!m->eq_active[e]) continue;
     const char* name = mj_id2name(m, mjOBJ_EQUALITY, e);
-    const std::string label = name ? std::string("'") + name + "'" : "#" + sz(e);
+    const std::string label = name ? std::string("'") + name + "'" : "#" + std::to_string(e);
     if (m->eq_type[e] != mjEQ_JOINT) {
       throw core::ConfigError("computed_torque handles joint equality constraints only; the controller model's equality " +
                               label + " is of another type");
@@ -97,8 +96,8 @@ void ComputedTorque::configure(const core::ModelTerms& model) {
   ne_ = static_cast<int>(equalities_.size());
   // Unknowns q̈ (nv), u (na), λ (ne); equations: dynamics (nv), reference (m), constraints (ne).
   if (m_ != na_) {
-    throw core::ConfigError("computed_torque: the reference has " + sz(m_) + " coordinate(s) and the plant actuates " +
-                            sz(na_) + " dof(s): the torques are determined only when the two are equal");
+    throw core::ConfigError("computed_torque: the reference has " + std::to_string(m_) + " coordinate(s) and the plant actuates " +
+                            std::to_string(na_) + " dof(s): the torques are determined only when the two are equal");
   }
   const int n = nv_ + na_ + ne_;
   K_.setZero(n, n);

@@ -6,7 +6,6 @@
 namespace robosim::controllers {
 
 namespace {
-std::string sz(long v) { return std::to_string(v); }
 }  // namespace
 
 SlotineLi::SlotineLi(SlotineLiParams params) : p_(std::move(params)) {
@@ -17,8 +16,8 @@ SlotineLi::SlotineLi(SlotineLiParams params) : p_(std::move(params)) {
   requireGain("slotine_li", "kd", p_.kd, n);
   if (!(p_.kp.minCoeff() > 0) || !(p_.kd.minCoeff() > 0)) throw core::ConfigError("slotine_li: kp and kd must be > 0");
   if (p_.gamma.rows() != r || p_.gamma.cols() != r) {
-    throw core::ConfigError("slotine_li: Gamma must be " + sz(r) + " x " + sz(r) + " (one row per coefficient), got " +
-                            sz(p_.gamma.rows()) + " x " + sz(p_.gamma.cols()));
+    throw core::ConfigError("slotine_li: Gamma must be " + std::to_string(r) + " x " + std::to_string(r) + " (one row per coefficient), got " +
+                            std::to_string(p_.gamma.rows()) + " x " + std::to_string(p_.gamma.cols()));
   }
   if (!p_.gamma.allFinite() || !p_.gamma.isApprox(p_.gamma.transpose(), 1e-12) ||
       Eigen::LLT<Eigen::MatrixXd>(p_.gamma).info() != Eigen::Success) {
@@ -27,7 +26,7 @@ SlotineLi::SlotineLi(SlotineLiParams params) : p_(std::move(params)) {
   if (p_.rho0.size() == 0) p_.rho0 = Eigen::VectorXd::Zero(r);
   requireGain("slotine_li", "rho0", p_.rho0, r);
   if (p_.reference->dim() != n) {
-    throw core::ConfigError("slotine_li: reference has dimension " + sz(p_.reference->dim()) + ", the regressor " + sz(n));
+    throw core::ConfigError("slotine_li: reference has dimension " + std::to_string(p_.reference->dim()) + ", the regressor " + std::to_string(n));
   }
   lambda_ = p_.kp.cwiseQuotient(p_.kd);
   for (auto* v : {&qd_, &vd_, &ad_, &e_, &s_, &v_, &a_, &known_, &cv_}) v->setZero(n);
@@ -37,8 +36,8 @@ SlotineLi::SlotineLi(SlotineLiParams params) : p_(std::move(params)) {
 
 void SlotineLi::configure(const core::ModelTerms& model) {
   if (model.nv() != p_.regressor->dofs() || model.nq() != model.nv()) {
-    throw core::ConfigError("slotine_li: the regressor has " + sz(p_.regressor->dofs()) +
-                            " dofs, the robot nq = " + sz(model.nq()) + ", nv = " + sz(model.nv()));
+    throw core::ConfigError("slotine_li: the regressor has " + std::to_string(p_.regressor->dofs()) +
+                            " dofs, the robot nq = " + std::to_string(model.nq()) + ", nv = " + std::to_string(model.nv()));
   }
   dof_names_.clear();
   dof_units_.clear();

@@ -11,27 +11,26 @@
 namespace robosim::controllers {
 
 namespace {
-std::string sz(long v) { return std::to_string(v); }
 }  // namespace
 
 TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
   m_ = static_cast<int>(p_.task_axes.size());
-  if (m_ < 1 || m_ > 3) throw core::ConfigError("task_frame_fl: task_axes must name 1 to 3 axes, got " + sz(m_));
+  if (m_ < 1 || m_ > 3) throw core::ConfigError("task_frame_fl: task_axes must name 1 to 3 axes, got " + std::to_string(m_));
   for (size_t i = 0; i < p_.task_axes.size(); ++i) {
     const int a = p_.task_axes[i];
-    if (a < 0 || a > 2) throw core::ConfigError("task_frame_fl: task axis " + sz(a) + " is not 0 (x), 1 (y) or 2 (z)");
+    if (a < 0 || a > 2) throw core::ConfigError("task_frame_fl: task axis " + std::to_string(a) + " is not 0 (x), 1 (y) or 2 (z)");
     for (size_t j = 0; j < i; ++j) {
-      if (p_.task_axes[j] == a) throw core::ConfigError("task_frame_fl: task axis " + sz(a) + " repeated");
+      if (p_.task_axes[j] == a) throw core::ConfigError("task_frame_fl: task axis " + std::to_string(a) + " repeated");
     }
   }
   if (p_.R.rows() != m_ || p_.R.cols() != m_) {
-    throw core::ConfigError("task_frame_fl: R must be " + sz(m_) + " x " + sz(m_) + ", got " + sz(p_.R.rows()) +
-                                " x " + sz(p_.R.cols()));
+    throw core::ConfigError("task_frame_fl: R must be " + std::to_string(m_) + " x " + std::to_string(m_) + ", got " + std::to_string(p_.R.rows()) +
+                                " x " + std::to_string(p_.R.cols()));
   }
   if (!(p_.R.transpose() * p_.R).isIdentity(1e-9)) throw core::ConfigError("task_frame_fl: R is not orthonormal");
   if (p_.kp.size() != m_ || p_.kd.size() != m_) {
-    throw core::ConfigError("task_frame_fl: gains must have the task dimension: |kp| = " + sz(p_.kp.size()) +
-                                ", |kd| = " + sz(p_.kd.size()) + ", m = " + sz(m_));
+    throw core::ConfigError("task_frame_fl: gains must have the task dimension: |kp| = " + std::to_string(p_.kp.size()) +
+                                ", |kd| = " + std::to_string(p_.kd.size()) + ", m = " + std::to_string(m_));
   }
   if (!p_.kp.allFinite() || !p_.kd.allFinite()) throw core::ConfigError("task_frame_fl: gains must be finite");
   if (!(p_.min_singular_value > 0)) throw core::ConfigError("task_frame_fl: min_singular_value must be > 0");
@@ -40,12 +39,12 @@ TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
     for (int i = 0; i < m_; ++i) p_.axis_names.push_back(std::to_string(i + 1));
   }
   if (static_cast<int>(p_.axis_names.size()) != m_) {
-    throw core::ConfigError("task_frame_fl: axis_names must have the task dimension: " + sz(p_.axis_names.size()) +
-                            " names, m = " + sz(m_));
+    throw core::ConfigError("task_frame_fl: axis_names must have the task dimension: " + std::to_string(p_.axis_names.size()) +
+                            " names, m = " + std::to_string(m_));
   }
   if (p_.reference->dim() != m_) {
-    throw core::ConfigError("task_frame_fl: reference has dimension " + sz(p_.reference->dim()) +
-                                ", the task " + sz(m_));
+    throw core::ConfigError("task_frame_fl: reference has dimension " + std::to_string(p_.reference->dim()) +
+                                ", the task " + std::to_string(m_));
   }
   for (auto* v : {&pd_, &vd_, &ad_}) v->setZero(m_);
   R3_.setZero();
@@ -58,8 +57,8 @@ TaskFrameFL::TaskFrameFL(TaskFrameFLParams params) : p_(std::move(params)) {
 
 void TaskFrameFL::configure(const core::ModelTerms& model) {
   if (model.nv() != m_) {
-    throw core::ConfigError("task_frame_fl needs a square task Jacobian: task dimension " + sz(m_) +
-                            ", robot nv = " + sz(model.nv()));
+    throw core::ConfigError("task_frame_fl needs a square task Jacobian: task dimension " + std::to_string(m_) +
+                            ", robot nv = " + std::to_string(model.nv()));
   }
   for (int i = 0; i < model.nv(); ++i) {
     if (!model.actuated()[i]) throw core::ConfigError("task_frame_fl needs every dof actuated; '" + model.dofName(i) + "' is passive");

@@ -7,7 +7,6 @@
 namespace robosim::controllers {
 
 namespace {
-std::string sz(long v) { return std::to_string(v); }
 
 // out = S^{-1} r for the symmetric positive definite (m x m) S, m <= 3: cofactors, exact and cheaper
 // than a factorization at this size.
@@ -36,11 +35,11 @@ TaskPriorityEnergy::TaskPriorityEnergy(TaskPriorityEnergyParams params) : p_(std
   m_ = static_cast<int>(p_.task_axes.size());
   if (!p_.reference) throw core::ConfigError(who + ": no task reference");
   if (p_.reference->dim() != m_) {
-    throw core::ConfigError(who + ": reference has dimension " + sz(p_.reference->dim()) + ", the task " + sz(m_));
+    throw core::ConfigError(who + ": reference has dimension " + std::to_string(p_.reference->dim()) + ", the task " + std::to_string(m_));
   }
   if (p_.kp.size() != m_ || p_.kd.size() != m_) {
-    throw core::ConfigError(who + ": gains must have the task dimension: |kp| = " + sz(p_.kp.size()) +
-                            ", |kd| = " + sz(p_.kd.size()) + ", m = " + sz(m_));
+    throw core::ConfigError(who + ": gains must have the task dimension: |kp| = " + std::to_string(p_.kp.size()) +
+                            ", |kd| = " + std::to_string(p_.kd.size()) + ", m = " + std::to_string(m_));
   }
   if (!p_.kp.allFinite() || !p_.kd.allFinite() || (p_.kp.array() < 0).any() || (p_.kd.array() < 0).any()) {
     throw core::ConfigError(who + ": gains must be finite and >= 0");
@@ -55,8 +54,8 @@ TaskPriorityEnergy::TaskPriorityEnergy(TaskPriorityEnergyParams params) : p_(std
 void TaskPriorityEnergy::configure(const core::ModelTerms& model) {
   n_ = model.nv();
   if (n_ < m_ || n_ > kMaxDofs) {
-    throw core::ConfigError("task_priority_energy needs m <= n <= " + sz(kMaxDofs) + ": task dimension " + sz(m_) +
-                            ", robot nv = " + sz(n_));
+    throw core::ConfigError("task_priority_energy needs m <= n <= " + std::to_string(kMaxDofs) + ": task dimension " + std::to_string(m_) +
+                            ", robot nv = " + std::to_string(n_));
   }
   for (int i = 0; i < n_; ++i) {
     if (!model.actuated()[i]) {

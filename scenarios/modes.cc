@@ -2,6 +2,9 @@
 
 #include <complex>
 #include <stdexcept>
+#include <vector>
+
+#include "scenarios/reference/linear_system.h"
 
 namespace robosim::scenarios {
 
@@ -16,11 +19,10 @@ Eigen::VectorXcd identifyModes(const std::vector<double>& y, double h, int n) {
     b[k] = y[k + n];
   }
   const Eigen::VectorXd a = A.colPivHouseholderQr().solve(b);
-  // Roots of z^n - a_1 z^(n-1) - ... - a_n: eigenvalues of the companion matrix.
-  Eigen::MatrixXd C = Eigen::MatrixXd::Zero(n, n);
-  for (int j = 0; j < n; ++j) C(0, j) = a[j];
-  for (int i = 1; i < n; ++i) C(i, i - 1) = 1;
-  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(C, false).eigenvalues();
+  // Roots of z^n - a_1 z^(n-1) - ... - a_n (the eigenvalues of its companion matrix).
+  std::vector<double> c = {1.0};
+  for (int j = 0; j < n; ++j) c.push_back(-a[j]);
+  const Eigen::VectorXcd z = reference::polynomialRoots(c);
   Eigen::VectorXcd p(n);
   for (int i = 0; i < n; ++i) p[i] = std::log(z[i]) / h;
   return p;

@@ -13,6 +13,7 @@ packages=(
   libplplot-dev plplot-driver-cairo
   ffmpeg
   libkainjow-mustache-dev chromium
+  python3
 )
 
 missing=()

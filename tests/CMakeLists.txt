@@ -127,8 +127,22 @@ foreach(t config_file_test runner_test controller_choice_test mass_pulley_ilc_te
   add_dependencies(${t} robosim_scenario_links)
 endforeach()
 
+robosim_test(run_status_test app/run_status_test.cc robosim_app)
+
 robosim_test(render_test render/render_test.cc robosim_render robosim_sim PkgConfig::FFMPEG)
 robosim_test(report_cli_test tools/report_cli_test.cc)
 add_dependencies(report_cli_test report)
 robosim_test(rgb_to_yuv_test render/rgb_to_yuv_test.cc robosim_render PkgConfig::FFMPEG)
 add_subdirectory(report)
+
+# The independent derivations of the figures the scenario tests hard-code (docs/derivations/, Python's
+# standard library only): each script must still agree with its test's values.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+file(GLOB _derivations RELATIVE ${CMAKE_SOURCE_DIR}/docs/derivations ${CMAKE_SOURCE_DIR}/docs/derivations/*.py)
+list(REMOVE_ITEM _derivations common.py check_all.py)
+foreach(script ${_derivations})
+  string(REPLACE ".py" "" _name ${script})
+  add_test(NAME derivations/${_name} COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_SOURCE_DIR}/docs/derivations/${script}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(derivations/${_name} PROPERTIES LABELS derivations TIMEOUT 120)
+endforeach()

@@ -1,5 +1,5 @@
 // elastic_joint_energy (seed 003 ex. 2c): T_tot(0) and tau(0) against an independent derivation (a
-// helper's Lagrangian in /work/derivations/003ex2c, not the C++ code), the decay exp(-beta t) wherever the exact
+// helper's Lagrangian in docs/derivations/elastic_joint_energy.py, not the C++ code), the decay exp(-beta t) wherever the exact
 // factor is in use for other rates, stiffnesses, starts and integrators, and bad input refused.
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // ft_contact (seed 003 ex. 1): the wrench and the recovered contact point against an independent
-// derivation (a helper's hand computation in /work/derivations/003ex1, not the C++ code), for the
+// derivation (a helper's hand computation in docs/derivations/ft_contact.py, not the C++ code), for the
 // exercise's contact and for contacts on other faces, with noise against the first-order
 // prediction, and bad contacts refused.
 #include <cmath>

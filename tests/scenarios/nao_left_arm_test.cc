@@ -1,5 +1,5 @@
 // nao_left_arm (seed 002 ex. 1): the DH table and the stretched pose, the hand base at other
-// poses (independent elementary-rotation chain, /work/derivations/seed002), and targets outside
+// poses (independent elementary-rotation chain, docs/derivations/nao_left_arm.py), and targets outside
 // the datasheet's limits refused.
 #include <gtest/gtest.h>
 

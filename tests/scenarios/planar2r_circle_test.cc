@@ -1,7 +1,7 @@
 // planar2r_circle (seed 004 ex. 3): both inverse kinematics solutions and their feed-forward
 // velocities, q̇(0) from q_off with the rotating-frame law, the decay for other speeds, radii and
-// time constants, and bad input. Expected figures from an independent derivation (scipy,
-// /work/derivations/seed004); the printed (22) and (23) differ (docs/seed-errata.md).
+// time constants, and bad input. Expected figures from an independent derivation
+// (docs/derivations/planar2r_circle.py); the printed (22) and (23) differ (docs/seed-errata.md).
 #include <gtest/gtest.h>
 
 #include "tests/support/run_binary.h"

@@ -1,7 +1,7 @@
 // planar3r_joint_range (seed 000 ex. 1): both arm classes converge to (0, ±2π/3, ±2π/3), other
 // ranges and steps keep every check, the servo realization is reported as such, and a start off
 // the task p = 0 is refused. Expected figures from an independent derivation (closed form
-// q1 = q1(0) exp(-alpha t / (12 Delta^2)), checked by scipy in /work/derivations/planar3r).
+// q1 = q1(0) exp(-alpha t / (12 Delta^2)), checked in docs/derivations/planar3r_joint_range.py).
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // planar3r_task_frame (seed 002 ex. 3): the gains from the requirement, q̇(0), the decay for other
 // starts and motion times, and bad input. Expected figures from an independent derivation
-// (scipy, /work/derivations/planar3r): the printed q̇(0) is right; the default start's error is
+// (docs/derivations/planar3r_task_frame.py): the printed q̇(0) is right; the default start's error is
 // purely normal, so ||e(T/2)||/||e(0)|| = exp(-2 k_n) = 1e-3.
 #include <cmath>
 

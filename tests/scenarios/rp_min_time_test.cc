@@ -1,6 +1,6 @@
 // rp_min_time (seed 002 ex. 2): minimum time, scaling and the measured peaks for the seed's data
 // and a second data set, a run shorter than the motion, and an offset start. Expected figures from
-// an independent derivation (scipy, /work/derivations/seed002).
+// an independent derivation (docs/derivations/rp_min_time.py).
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // spatial4r_kinematics (seed 004 ex. 1-2): the minimum-norm joint velocity for the defaults and
 // for other DH lengths, and the singularity the second set meets while holding v_b. Expected
-// figures from an independent derivation (sympy/scipy, /work/derivations/seed004).
+// figures from an independent derivation (docs/derivations/spatial4r_kinematics.py).
 #include <gtest/gtest.h>
 
 #include "tests/support/run_binary.h"

@@ -1,6 +1,6 @@
 // task_priority_energy (seed 003 ex. 2b): the three torque solutions at the exercise's start against
-// an independent derivation (a helper's sympy Lagrangian, KKT solves and SLSQP in
-// /work/derivations/003ex2b, not the C++ code), and the checks holding for other gains, rates,
+// an independent derivation (the Lagrangian, KKT solves and RK4 of
+// docs/derivations/task_priority_energy.py, not the C++ code), and the checks holding for other gains, rates,
 // circles and a single variant.
 #include <cmath>
 
