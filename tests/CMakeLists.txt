@@ -14,13 +14,25 @@ target_compile_definitions(robosim_test_pch PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
 robosim_pch(robosim_test_pch "<gtest/gtest.h>" "<Eigen/Dense>" "<nlohmann/json.hpp>" "<mujoco/mujoco.h>"
             "<string>" "<vector>" "<memory>" "<functional>" "<cmath>" "<filesystem>" "<fstream>" "<sstream>")
 
+# What the scenario tests share (running a binary, reading its summary.json and log.csv), compiled once
+# rather than in every test file.
+add_library(robosim_test_support STATIC support/run_binary.cc)
+target_include_directories(robosim_test_support PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(robosim_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE robosim_warnings)
+target_compile_definitions(robosim_test_support PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
+target_compile_options(robosim_test_support PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
+target_link_libraries(robosim_test_support PRIVATE Eigen3::Eigen mujoco::mujoco)  # the precompiled header's
+if(ROBOSIM_PCH)
+  target_precompile_headers(robosim_test_support REUSE_FROM robosim_test_pch)
+endif()
+
 # robosim_test(NAME SOURCE LIBS... [DEFAULT_RUNS]): one gtest binary per test file, each test a CTest
 # entry. DEFAULT_RUNS: its tests read the scenarios' default runs (the fixture below), made first.
 function(robosim_test name source)
   cmake_parse_arguments(PARSE_ARGV 2 arg "DEFAULT_RUNS" "" "")
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest GTest::gtest_main robosim_warnings
-                        Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} robosim_test_support GTest::gtest GTest::gtest_main
+                        robosim_warnings Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco)
   # Tests sit above every layer; they reach tests/support/ through the source root.
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
   # The same definitions as the precompiled header's: GCC uses it only then.

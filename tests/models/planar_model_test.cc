@@ -27,6 +27,8 @@ struct Case {
   bool vertical;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.n << " links" << (c.vertical ? ", vertical)" : ")"); }
+
 class Planar : public ::testing::TestWithParam<Case> {};
 
 std::vector<reference::DhLink> rods(int n, double L = 1, double m = 1) {

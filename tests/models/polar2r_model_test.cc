@@ -37,6 +37,8 @@ pr::Params params(bool payload) {
   return p;
 }
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.path << (c.payload ? " with the payload" : ""); }
+
 class Polar2R : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Polar2R, DynamicsAndKinematicsMatchClosedFormAndDh) {

@@ -23,6 +23,8 @@ struct ModelCase {
   const char* point;  // the MJCF has a site "ee", the URDF a body "ee"
 };
 
+void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.path << " (" << c.point << ")"; }
+
 class RpPlanarModel : public ::testing::TestWithParam<ModelCase> {};
 
 using test::relErr;
@@ -70,7 +72,8 @@ TEST_P(RpPlanarModel, SetParametersChangeThePlant) {
 
 INSTANTIATE_TEST_SUITE_P(MjcfAndUrdf, RpPlanarModel,
                          ::testing::Values(ModelCase{"models/rp_planar.xml", "ee"},
-                                           ModelCase{"models/rp_planar.urdf", "ee"}));
+                                           ModelCase{"models/rp_planar.urdf", "ee"}),
+                         [](const auto& info) { return std::string(info.param.path).find(".urdf") != std::string::npos ? "urdf" : "mjcf"; });
 
 TEST(RpPlanarTwins, MjcfAndUrdfAgree) {
   auto a = sim::loadModel("models/rp_planar.xml");

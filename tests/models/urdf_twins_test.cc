@@ -17,6 +17,8 @@ struct Twin {
   const char* point;  // site in the MJCF, body of the same name in the URDF
 };
 
+void PrintTo(const Twin& t, std::ostream* os) { *os << t.name << " (" << t.point << ")"; }
+
 class UrdfTwin : public ::testing::TestWithParam<Twin> {};
 
 TEST_P(UrdfTwin, JointsAndDynamicsAgree) {

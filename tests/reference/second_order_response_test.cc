@@ -12,6 +12,17 @@ struct Case {
   SecondOrderResponse::Regime regime;
 };
 
+const char* regimeName(SecondOrderResponse::Regime r) {
+  switch (r) {
+    case SecondOrderResponse::Regime::kCritical: return "critical";
+    case SecondOrderResponse::Regime::kUnderdamped: return "underdamped";
+    case SecondOrderResponse::Regime::kOverdamped: return "overdamped";
+  }
+  return "?";
+}
+// The case as ctest lists it ("kp 4, kd 4, critical"), not as raw bytes.
+void PrintTo(const Case& c, std::ostream* os) { *os << "kp " << c.kp << ", kd " << c.kd << ", " << regimeName(c.regime); }
+
 class SecondOrder : public ::testing::TestWithParam<Case> {};
 
 // Against a fine RK4 integration of the ODE, independent of the closed form.
@@ -46,7 +57,11 @@ INSTANTIATE_TEST_SUITE_P(Regimes, SecondOrder,
                                            Case{4, 1, SecondOrderResponse::Regime::kUnderdamped},
                                            Case{4, 10, SecondOrderResponse::Regime::kOverdamped},
                                            Case{0, 3, SecondOrderResponse::Regime::kOverdamped},
-                                           Case{9, 0, SecondOrderResponse::Regime::kUnderdamped}));
+                                           Case{9, 0, SecondOrderResponse::Regime::kUnderdamped}),
+                         [](const auto& info) {
+                           return "kp" + std::to_string(static_cast<int>(info.param.kp)) + "_kd" +
+                                  std::to_string(static_cast<int>(info.param.kd)) + "_" + regimeName(info.param.regime);
+                         });
 
 }  // namespace
 }  // namespace robosim::reference

@@ -57,11 +57,9 @@ TEST(ElasticJointEnergy, AMotorStartBelowTheDampedSpeedHasNoDecayToCheck) {
   const std::string dir = freshDir(test::testName());
   ASSERT_EQ(run("--quiet --render none --set qd0=1,-1,0,0 --out " + dir).code, 0);
   const auto summary = readSummary(dir);  // kept: a range-for over a temporary's member would dangle
-  for (const auto& c : summary["checks"]) {
-    if (c["name"] == "max_rel_dev") {
-      EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
-    }
-  }
+  const auto c = test::findCheck(summary, "max_rel_dev");
+  ASSERT_FALSE(c.is_null()) << "no check max_rel_dev";
+  EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
 }
 
 TEST(ElasticJointEnergy, WithoutTheDampedFactorTheLoopFailsAtZeroMotorSpeed) {

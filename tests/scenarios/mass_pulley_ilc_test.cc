@@ -41,12 +41,10 @@ TEST(MassPulleyIlc, ShortTrialsDoNotSettleAndTheSeedsArgumentIsNotApplied) {
   const std::string dir = freshDir(test::testName());
   ASSERT_EQ(run("--check --quiet --render none --duration 2 --out " + dir).code, 0);
   const auto s = readSummary(dir);
-  for (const auto& c : s["checks"]) {
-    if (c["name"] == "steady_state_iterations") {
-      EXPECT_TRUE(c["skipped"].get<bool>());
-      EXPECT_FALSE(c["required"].get<bool>());
-    }
-  }
+  const auto c = test::findCheck(s, "steady_state_iterations");
+  ASSERT_FALSE(c.is_null()) << "no check steady_state_iterations";
+  EXPECT_TRUE(c["skipped"].get<bool>());
+  EXPECT_FALSE(c["required"].get<bool>());
   EXPECT_EQ(s["values"]["iterations_to_converge"], 3);
 }
 

@@ -29,18 +29,12 @@ TEST(Polar2rAdaptive, ASingleSinusoidTracksButNeedNotIdentify) {
   const std::string dir = freshDir(test::testName());
   ASSERT_EQ(run("--check --quiet --render none --set excitation=single --out " + dir).code, 0);
   const auto s = readSummary(dir);
-  bool seen = false;
-  for (const auto& c : s["checks"]) {
-    if (c["name"] == "rho_converges") {
-      seen = true;
-      EXPECT_TRUE(c["skipped"].get<bool>());
-      EXPECT_FALSE(c["required"].get<bool>());
-    }
-    if (c["name"] == "tracking_converges") {
-      EXPECT_TRUE(c["pass"].get<bool>());
-    }
-  }
-  EXPECT_TRUE(seen);
+  const auto rho = test::findCheck(s, "rho_converges"), tracking = test::findCheck(s, "tracking_converges");
+  ASSERT_FALSE(rho.is_null()) << "no check rho_converges";
+  ASSERT_FALSE(tracking.is_null()) << "no check tracking_converges";
+  EXPECT_TRUE(rho["skipped"].get<bool>());
+  EXPECT_FALSE(rho["required"].get<bool>());
+  EXPECT_TRUE(tracking["pass"].get<bool>());
 }
 
 TEST(Polar2rAdaptive, OtherPayloadsAndGains) {

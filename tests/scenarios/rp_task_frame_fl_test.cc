@@ -52,12 +52,10 @@ TEST(RpTaskFrameFL, SeedValuesAndAnIndependentU0) {
   ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto s = readSummary(dir);
   for (const char* key : {"u0", "p_half", "e_task_half", "A", "Ts", "e_task_max_dev"}) EXPECT_TRUE(s["values"].contains(key)) << key;
-  for (const auto& c : s["checks"]) {
-    if (c["name"] == "u0") {
-      EXPECT_NE(c["source"].get<std::string>().find("closed-form solution"), std::string::npos);
-    }
-    EXPECT_NE(c["name"], "pd_T") << "a check that could not fail";
-  }
+  const auto u0 = test::findCheck(s, "u0");
+  ASSERT_FALSE(u0.is_null()) << "no check u0";
+  EXPECT_NE(u0["source"].get<std::string>().find("closed-form solution"), std::string::npos);
+  EXPECT_TRUE(test::findCheck(s, "pd_T").is_null()) << "a check that could not fail";
   EXPECT_EQ(s["steps"], 3000);
 }
 
@@ -68,13 +66,11 @@ TEST(RpTaskFrameFL, AShortRunListsTheChecksItSkippedAndFailsCheck) {
   const auto s = readSummary(dir);
   EXPECT_EQ(s["counts"]["skipped"], 1);
   EXPECT_EQ(s["status"], "checks_failed") << "an unverified run is not ok";
-  for (const auto& c : s["checks"]) {
-    if (c["name"] == "p_half") {
-      EXPECT_TRUE(c["skipped"].get<bool>());
-      EXPECT_TRUE(c["required"].get<bool>());
-      EXPECT_NE(c["reason"].get<std::string>().find("before T/2"), std::string::npos);
-    }
-  }
+  const auto p_half = test::findCheck(s, "p_half");
+  ASSERT_FALSE(p_half.is_null()) << "no check p_half";
+  EXPECT_TRUE(p_half["skipped"].get<bool>());
+  EXPECT_TRUE(p_half["required"].get<bool>());
+  EXPECT_NE(p_half["reason"].get<std::string>().find("before T/2"), std::string::npos);
   // A variant without the check (a quintic law has no ramp) is not held against --check.
   EXPECT_EQ(run("--check --quiet --render none --set timing_law=quintic --out " + dir).code, 0);
 }
