@@ -26,12 +26,15 @@ if(ROBOSIM_PCH)
   target_precompile_headers(robosim_test_support REUSE_FROM robosim_test_pch)
 endif()
 
-# robosim_test(NAME SOURCE LIBS... [DEFAULT_RUNS]): one gtest binary per test file, each test a CTest
-# entry. DEFAULT_RUNS: its tests read the scenarios' default runs (the fixture below), made first.
-function(robosim_test name source)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "DEFAULT_RUNS" "" "")
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} robosim_test_support GTest::gtest GTest::gtest_main
+# robosim_test(NAME SOURCES files... LIBS libs... [DEFAULT_RUNS]): one gtest binary per folder of
+# tests/ (the files of a folder test one layer), each test a CTest entry. Its files are compiled in
+# batches of 8 as one translation unit each (a unity build: gtest, Eigen and json templates instantiated
+# once per batch), so file-local names must differ between the files of a folder. DEFAULT_RUNS: its
+# tests read the scenarios' default runs (the fixture below), made first.
+function(robosim_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "DEFAULT_RUNS" "" "SOURCES;LIBS")
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} robosim_test_support GTest::gtest GTest::gtest_main
                         robosim_warnings Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco)
   # Tests sit above every layer; they reach tests/support/ through the source root.
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
@@ -40,6 +43,7 @@ function(robosim_test name source)
   target_compile_options(${name} PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
   if(ROBOSIM_PCH)
     target_precompile_headers(${name} REUSE_FROM robosim_test_pch)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
   set(props WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   if(arg_DEFAULT_RUNS)
@@ -55,6 +59,12 @@ function(robosim_test name source)
   else()
     gtest_discover_tests(${name} ${props})
   endif()
+endfunction()
+
+# The test files of one folder of tests/ (a new file there is picked up at the next configure).
+function(robosim_test_files out folder)
+  file(GLOB files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
+  set(${out} ${files} PARENT_SCOPE)
 endfunction()
 
 # The sanitizer build's runtime options, inherited by the scenario binaries the tests start.
@@ -85,66 +95,27 @@ endforeach()
 add_library(robosim_test_alloc STATIC support/alloc_counter.cc)
 target_include_directories(robosim_test_alloc PRIVATE ${CMAKE_SOURCE_DIR})
 
-robosim_test(model_terms_test core/model_terms_test.cc robosim_sim robosim_reference robosim_test_alloc)
-robosim_test(trajectory_test core/trajectory_test.cc robosim_core)
-robosim_test(joint_references_test core/joint_references_test.cc robosim_core)
-robosim_test(readme_example_test core/readme_example_test.cc robosim_sim)
-
-robosim_test(model_loader_test sim/model_loader_test.cc robosim_sim)
-robosim_test(simulation_test sim/simulation_test.cc robosim_sim robosim_reference Threads::Threads)
-robosim_test(integration_order_test sim/integration_order_test.cc robosim_sim robosim_controllers robosim_reference)
-robosim_test(lifecycle_test sim/lifecycle_test.cc robosim_sim)
-robosim_test(recorder_test sim/recorder_test.cc robosim_sim)
-
-robosim_test(controller_conformance_test controllers/conformance_test.cc robosim_controllers robosim_sim robosim_test_alloc)
-robosim_test(task_frame_fl_test controllers/task_frame_fl_test.cc robosim_controllers robosim_sim robosim_reference)
-robosim_test(pid_test controllers/pid_test.cc robosim_controllers robosim_sim)
-robosim_test(pd_iterative_feedforward_test controllers/pd_iterative_feedforward_test.cc robosim_controllers robosim_sim)
-robosim_test(slotine_li_test controllers/slotine_li_test.cc robosim_controllers robosim_sim robosim_reference)
-
-robosim_test(second_order_response_test reference/second_order_response_test.cc robosim_reference)
-robosim_test(linear_system_test reference/linear_system_test.cc robosim_reference)
-robosim_test(mass_pulley_reference_test reference/mass_pulley_test.cc robosim_reference)
-
-robosim_test(rp_planar_model_test models/rp_planar_model_test.cc robosim_sim robosim_reference PkgConfig::URDFDOM)
-robosim_test(polar2r_model_test models/polar2r_model_test.cc robosim_sim robosim_reference PkgConfig::URDFDOM)
-robosim_test(mass_pulley_model_test models/mass_pulley_model_test.cc robosim_sim)
-robosim_test(spatial4r_model_test models/spatial4r_model_test.cc robosim_sim robosim_reference PkgConfig::URDFDOM)
-robosim_test(planar_model_test models/planar_model_test.cc robosim_sim robosim_reference PkgConfig::URDFDOM)
-robosim_test(elastic_joint_ft_model_test models/elastic_joint_ft_model_test.cc robosim_sim robosim_reference)
-robosim_test(nao_left_arm_model_test models/nao_left_arm_model_test.cc robosim_sim robosim_reference PkgConfig::URDFDOM)
-robosim_test(urdf_twins_test models/urdf_twins_test.cc robosim_sim PkgConfig::URDFDOM)
-
-robosim_test(params_test core/params_test.cc robosim_core)
-robosim_test(config_file_test scenarios/config_file_test.cc robosim_scenarios)
-robosim_test(runner_test scenarios/runner_test.cc robosim_scenarios)
-robosim_test(scenario_binaries_test scenarios/scenario_binaries_test.cc robosim_app DEFAULT_RUNS)
-robosim_test(controller_choice_test scenarios/controller_choice_test.cc robosim_scenarios)
-robosim_test(rp_task_frame_fl_test scenarios/rp_task_frame_fl_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(mass_pulley_pid_test scenarios/mass_pulley_pid_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(mass_pulley_ilc_test scenarios/mass_pulley_ilc_test.cc robosim_scenarios)
-robosim_test(polar2r_adaptive_test scenarios/polar2r_adaptive_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(planar3r_joint_range_test scenarios/planar3r_joint_range_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(planar3r_task_frame_test scenarios/planar3r_task_frame_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(planar2r_circle_test scenarios/planar2r_circle_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(rp_min_time_test scenarios/rp_min_time_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(spatial4r_kinematics_test scenarios/spatial4r_kinematics_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(nao_left_arm_test scenarios/nao_left_arm_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(energy_decay_test scenarios/energy_decay_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(task_priority_energy_test scenarios/task_priority_energy_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(elastic_joint_energy_test scenarios/elastic_joint_energy_test.cc robosim_scenarios DEFAULT_RUNS)
-robosim_test(ft_contact_test scenarios/ft_contact_test.cc robosim_scenarios DEFAULT_RUNS)
-# Every scenario test starts the scenarios (build/scenarios/<name>).
-foreach(t config_file_test runner_test controller_choice_test mass_pulley_ilc_test)
-  add_dependencies(${t} robosim_scenario_links)
-endforeach()
-
-robosim_test(run_status_test app/run_status_test.cc robosim_app)
-
-robosim_test(render_test render/render_test.cc robosim_render robosim_sim PkgConfig::FFMPEG)
-robosim_test(report_cli_test tools/report_cli_test.cc)
-add_dependencies(report_cli_test report)
-robosim_test(rgb_to_yuv_test render/rgb_to_yuv_test.cc robosim_render PkgConfig::FFMPEG)
+robosim_test_files(_core core)
+robosim_test(core_tests SOURCES ${_core} LIBS robosim_sim robosim_reference robosim_test_alloc)
+robosim_test_files(_sim sim)
+robosim_test(sim_tests SOURCES ${_sim} LIBS robosim_sim robosim_controllers robosim_reference Threads::Threads)
+robosim_test_files(_controllers controllers)
+robosim_test(controllers_tests SOURCES ${_controllers}
+             LIBS robosim_controllers robosim_sim robosim_reference robosim_test_alloc)
+robosim_test_files(_reference reference)
+robosim_test(reference_tests SOURCES ${_reference} LIBS robosim_reference)
+robosim_test_files(_models models)
+robosim_test(models_tests SOURCES ${_models} LIBS robosim_sim robosim_reference PkgConfig::URDFDOM)
+# The scenario tests start the scenario binaries (build/scenarios/<name>) and read their default runs.
+robosim_test_files(_scenarios scenarios)
+robosim_test(scenarios_tests SOURCES ${_scenarios} LIBS robosim_app DEFAULT_RUNS)
+robosim_test_files(_app app)
+robosim_test(app_tests SOURCES ${_app} LIBS robosim_app)
+robosim_test_files(_render render)
+robosim_test(render_tests SOURCES ${_render} LIBS robosim_render robosim_sim PkgConfig::FFMPEG)
+robosim_test_files(_tools tools)
+robosim_test(tools_tests SOURCES ${_tools})
+add_dependencies(tools_tests report)
 add_subdirectory(report)
 
 # The independent derivations of the figures the scenario tests hard-code (docs/derivations/, Python's

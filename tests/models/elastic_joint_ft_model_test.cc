@@ -9,7 +9,8 @@
 #include "sim/model_loader.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::elastic_joint_ft_model_test {
 namespace {
 
 using Eigen::Vector2d;
@@ -114,4 +115,4 @@ TEST(FtLink, SensorReadsTheContactWrenchAboutTheProximalEnd) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::elastic_joint_ft_model_test

@@ -8,7 +8,8 @@
 #include "sim/model_loader.h"
 #include "sim/model_params.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::mass_pulley_model_test {
 namespace {
 
 constexpr double kG0 = 9.81;
@@ -82,4 +83,4 @@ TEST(MassPulleyElastic, AccelerationsSatisfyTheTwoEquations) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::mass_pulley_model_test

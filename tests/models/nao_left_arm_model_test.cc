@@ -12,7 +12,8 @@
 #include "tests/support/compare.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::nao_left_arm_model_test {
 namespace {
 
 namespace nao = reference::nao_left_arm;
@@ -110,4 +111,4 @@ TEST(NaoLeftArm, UrdfJointsAndLimitsMatchTheMjcf) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::nao_left_arm_model_test

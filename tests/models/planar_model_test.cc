@@ -13,7 +13,8 @@
 #include "sim/model_params.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::planar_model_test {
 namespace {
 
 using Eigen::Vector3d;
@@ -121,4 +122,4 @@ TEST(PlanarLinkLength, SetLengthAndMassChangeThePlant) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::planar_model_test

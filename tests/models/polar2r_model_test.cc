@@ -13,7 +13,8 @@
 #include "tests/support/compare.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::polar2r_model_test {
 namespace {
 
 namespace pr = reference::polar2r;
@@ -150,4 +151,4 @@ TEST(Polar2rPayload, CoefficientsParametrizeThePayloadsContribution) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::polar2r_model_test

@@ -12,7 +12,8 @@
 #include "sim/model_params.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::rp_planar_model_test {
 namespace {
 
 namespace rp = reference::rp_planar;
@@ -109,4 +110,4 @@ TEST(RpPlanarTwins, UrdfdomParsesTheTwinWithTheSameJoints) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::rp_planar_model_test

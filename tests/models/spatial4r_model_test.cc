@@ -14,7 +14,8 @@
 #include "tests/support/compare.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::spatial4r_model_test {
 namespace {
 
 using reference::DhLink;
@@ -125,4 +126,4 @@ TEST(Spatial4RTwins, UrdfdomParsesTheSameJoints) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::spatial4r_model_test

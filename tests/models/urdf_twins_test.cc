@@ -9,7 +9,8 @@
 #include "sim/model_loader.h"
 #include "tests/support/point_terms.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::urdf_twins_test {
 namespace {
 
 struct Twin {
@@ -79,4 +80,4 @@ INSTANTIATE_TEST_SUITE_P(Models, UrdfTwin,
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::urdf_twins_test

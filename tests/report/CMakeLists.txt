@@ -1,10 +1,7 @@
 # The report layer: unit tests, docs/seed-answers.yaml against docs/seed-errata.md, and the page
 # in a real browser (ctest -L browser).
-robosim_test(seed_answers_test seed_answers_test.cc robosim_report robosim_scenarios)
-robosim_test(printed_comparison_test printed_comparison_test.cc robosim_report)
-robosim_test(value_format_test value_format_test.cc robosim_report)
-robosim_test(page_data_test page_data_test.cc robosim_report)
-robosim_test(html_report_test html_report_test.cc robosim_report)
+robosim_test_files(_report .)
+robosim_test(report_tests SOURCES ${_report} LIBS robosim_report robosim_scenarios)
 
 # The browser test: three real runs (one with a failed check) rendered small into
 # build/report_fixture/, their index.html and one report.html written by build/tools/report, then

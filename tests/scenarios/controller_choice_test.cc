@@ -9,7 +9,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::controller_choice_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -170,4 +171,4 @@ INSTANTIATE_TEST_SUITE_P(
     [](const auto& info) { return std::string(info.param.scenario) + "_" + std::to_string(info.index); });
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::controller_choice_test

@@ -7,7 +7,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::elastic_joint_energy_test {
 namespace {
 
 using test::freshDir;
@@ -77,4 +78,4 @@ TEST(ElasticJointEnergy, BadParametersAreRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::elastic_joint_energy_test

@@ -6,7 +6,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::energy_decay_test {
 namespace {
 
 using test::freshDir;
@@ -38,4 +39,4 @@ TEST(EnergyDecay, ANonPositiveRateIsRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::energy_decay_test

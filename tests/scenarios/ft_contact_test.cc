@@ -8,7 +8,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::ft_contact_test {
 namespace {
 
 using test::freshDir;
@@ -119,4 +120,4 @@ TEST(FtContact, BadContactsAreRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::ft_contact_test

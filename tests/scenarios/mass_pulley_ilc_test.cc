@@ -7,7 +7,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::mass_pulley_ilc_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -67,4 +68,4 @@ TEST(MassPulleyIlc, RejectsAFractionalIterationCount) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::mass_pulley_ilc_test

@@ -7,7 +7,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::mass_pulley_pid_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -40,13 +41,13 @@ TEST(MassPulleyPid, UnstableGainsAreDetectedFromTheResponseAndStillWriteEverythi
   }
 }
 
-class Variants : public ::testing::TestWithParam<const char*> {};
-TEST_P(Variants, ChecksPass) {
+class MassPulleyPidVariants : public ::testing::TestWithParam<const char*> {};
+TEST_P(MassPulleyPidVariants, ChecksPass) {
   const std::string dir = freshDir(test::testName());
   const test::Result r = run(std::string("--check --quiet --render none --out ") + dir + " " + GetParam());
   EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
 }
-INSTANTIATE_TEST_SUITE_P(Settings, Variants,
+INSTANTIATE_TEST_SUITE_P(Settings, MassPulleyPidVariants,
                          ::testing::Values("--set KP=5 --duration 800 --dt 0.002", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
                                            "--set B=4 --set M=2 --set theta_d=-0.3", "--set g0=1.62",
                                            "--set integrator=euler", "--set timing=sampled --set control_period=0.01",
@@ -86,4 +87,4 @@ TEST(MassPulleyPid, RefusesAnInconsistentRigidCableStart) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::mass_pulley_pid_test

@@ -5,7 +5,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::nao_left_arm_test {
 namespace {
 
 using test::freshDir;
@@ -50,4 +51,4 @@ TEST(NaoLeftArm, TargetsOutsideTheLimitsAreRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::nao_left_arm_test

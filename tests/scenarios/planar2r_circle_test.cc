@@ -6,7 +6,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::planar2r_circle_test {
 namespace {
 
 using test::freshDir;
@@ -50,4 +51,4 @@ TEST(Planar2rCircle, CirclesOutOfReachAreRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::planar2r_circle_test

@@ -8,7 +8,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::planar3r_joint_range_test {
 namespace {
 
 using test::freshDir;
@@ -78,4 +79,4 @@ TEST(Planar3rJointRange, AStartOffTheTaskIsRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::planar3r_joint_range_test

@@ -8,7 +8,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::planar3r_task_frame_test {
 namespace {
 
 using test::freshDir;
@@ -61,4 +62,4 @@ TEST(Planar3rTaskFrame, BadRequirementsAndUnreachablePathsAreRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::planar3r_task_frame_test

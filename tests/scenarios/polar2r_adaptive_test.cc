@@ -5,7 +5,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::polar2r_adaptive_test {
 namespace {
 
 using test::freshDir;
@@ -56,4 +57,4 @@ TEST(Polar2rAdaptive, ThePlantOnlyPayloadDoesNotReachTheControllerModel) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::polar2r_adaptive_test

@@ -7,7 +7,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::rp_min_time_test {
 namespace {
 
 using test::freshDir;
@@ -66,4 +67,4 @@ TEST(RpMinTime, BadBoundsAreRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::rp_min_time_test

@@ -8,7 +8,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::rp_task_frame_fl_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -29,8 +30,8 @@ std::string modifiedModel(const std::string& name, const std::string& from, cons
   return path;
 }
 
-class Variants : public ::testing::TestWithParam<const char*> {};
-TEST_P(Variants, ChecksPass) {
+class RpTaskFrameFLVariants : public ::testing::TestWithParam<const char*> {};
+TEST_P(RpTaskFrameFLVariants, ChecksPass) {
   const std::string dir = freshDir(test::testName());
   const test::Result r = run(std::string("--check --quiet --render none --out ") + dir + " " + GetParam());
   EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
@@ -38,7 +39,7 @@ TEST_P(Variants, ChecksPass) {
   for (const auto& c : s["checks"]) EXPECT_TRUE(c["pass"].is_null() || c["pass"].get<bool>()) << c.dump();
 }
 INSTANTIATE_TEST_SUITE_P(
-    Settings, Variants,
+    Settings, RpTaskFrameFLVariants,
     ::testing::Values("--set kp_t=25 --set kd_t=10", "--set kp_t=9 --set kd_t=1 --set kp_n=4 --set kd_n=12",
                       "--set q0=0.4,2.5 --set qd0=-0.3,0.6", "--set timing_law=quintic --set T=3",
                       "--set model=models/rp_planar.urdf", "--set m2=3 --set dc2=1 --set I1=5 --set I2=1",
@@ -149,15 +150,15 @@ struct BadInput {
   const char* message;
 };
 void PrintTo(const BadInput& b, std::ostream* os) { *os << b.name << ": " << b.args; }
-class BadInputs : public ::testing::TestWithParam<BadInput> {};
-TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
+class RpTaskFrameFLBadInputs : public ::testing::TestWithParam<BadInput> {};
+TEST_P(RpTaskFrameFLBadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   const std::string dir = freshDir(std::string("rp_bad_") + GetParam().name);
   const test::Result r = run(GetParam().args + " --out " + dir);
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(dir));
 }
-INSTANTIATE_TEST_SUITE_P(Cases, BadInputs,
+INSTANTIATE_TEST_SUITE_P(Cases, RpTaskFrameFLBadInputs,
                          ::testing::Values(BadInput{"zero_mass", "--set m2=0", "parameter 'm2' must be > 0"},
                                            BadInput{"infeasible_speed", "--set V=1", "cruise speed V=1 m/s is too low"},
                                            BadInput{"same_points", "--set Pf=2,3", "zero length"},
@@ -168,4 +169,4 @@ INSTANTIATE_TEST_SUITE_P(Cases, BadInputs,
                          [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::rp_task_frame_fl_test

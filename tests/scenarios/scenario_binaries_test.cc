@@ -23,7 +23,8 @@
 #include "tests/support/run_binary.h"
 #include "tests/support/run_in_process.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::scenario_binaries_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -518,4 +519,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::scenario_binaries_test

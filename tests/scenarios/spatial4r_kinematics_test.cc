@@ -5,7 +5,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::spatial4r_kinematics_test {
 namespace {
 
 using test::freshDir;
@@ -45,4 +46,4 @@ TEST(Spatial4rKinematics, OtherVelocitiesAndStarts) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::spatial4r_kinematics_test

@@ -8,7 +8,8 @@
 
 #include "tests/support/run_binary.h"
 
-namespace robosim {
+// A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
+namespace robosim::task_priority_energy_test {
 namespace {
 
 using test::freshDir;
@@ -81,4 +82,4 @@ TEST(TaskPriorityEnergy, AnUnknownVariantIsRefused) {
 }
 
 }  // namespace
-}  // namespace robosim
+}  // namespace robosim::task_priority_energy_test
