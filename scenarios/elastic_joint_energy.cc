@@ -77,6 +77,8 @@ class ElasticJointEnergy final : public Scenario {
                     {"motor1_dir_z", "", [](const Run& r) { return direction(r, {"theta1"}, 1); }},
                     {"motor2_dir_x", "", [](const Run& r) { return direction(r, {"q1", "theta2"}, 0); }},
                     {"motor2_dir_z", "", [](const Run& r) { return direction(r, {"q1", "theta2"}, 1); }}};
+    plan.reads = {"u_theta1", "u_theta2"};  // the commands
+    plan.own_law_reads = {"T_tot_model", "motor_speed", "dls"};  // the controller model's energy, the motor speed, the damped factor's use
     return plan;
   }
 

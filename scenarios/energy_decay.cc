@@ -63,6 +63,8 @@ class EnergyDecay final : public Scenario {
                        for (size_t k = 0; k < t.size(); ++k) v[k] = T.front() * std::exp(-alpha_ * t[k]);
                        return v;
                      }}};
+    plan.reads = {"u_q1", "u_q2", "u_q3"};  // the commands
+    plan.own_law_reads = {"T_model"};  // the controller model's kinetic energy
     return plan;
   }
 

@@ -108,6 +108,8 @@ class MassPulleyIlc final : public Scenario {
                        }
                        return theta;
                      }}};
+    plan.reads = {"u_theta"};  // the commands
+    plan.own_law_reads = {"v_theta"};  // the learned feedforward
     return plan;
   }
 

@@ -81,8 +81,8 @@ class MassPulleyPid final : public Scenario {
                        for (double& x : e) x = theta_d_ - x;
                        return e;
                      }}};
-    // (The PID's own integral action u_i_theta, shown when the PID runs, is resolved when drawn.)
     plan.reads = {"theta", "theta_dot", "u_theta", "theta_error", "theta_cf", "e_cf", "gravity_load"};
+    plan.own_law_reads = {"u_i_theta"};  // the PID's integral action, shown when the PID runs
     return plan;
   }
 

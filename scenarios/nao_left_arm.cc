@@ -75,6 +75,7 @@ class NaoLeftArm final : public Scenario {
     plan.controller = {"joint_velocity_tracking"};
     plan.controller.set("k", p.number("k"));
     plan.traced = {"hand_base", "LElbow"};
+    plan.own_law_reads = {"LShoulderPitch_d", "LShoulderRoll_d", "LElbowYaw_d", "LElbowRoll_d"};  // the planned joint angles
     return plan;
   }
 

@@ -92,6 +92,8 @@ class Planar2rCircle final : public Scenario {
                     closedFormColumn("xr_x", "", axis(0, 0)), closedFormColumn("xr_y", "", axis(0, 1)),
                     closedFormColumn("yr_x", "", axis(1, 0)), closedFormColumn("yr_y", "", axis(1, 1))};
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double t) { return frame(t); }};
+    plan.reads = {"u_q1", "u_q2"};  // the commands
+    plan.own_law_reads = {"e_rx", "e_ry", "pd_x", "pd_y"};  // the rotating-frame errors and the desired point
     return plan;
   }
 

@@ -82,6 +82,7 @@ class Planar3rJointRange final : public Scenario {
                        for (size_t k = 0; k < x.size(); ++k) n[k] = std::hypot(x[k], y[k]);
                        return n;
                      }}};
+    plan.own_law_reads = {"H", "proj_grad_norm"};  // the joint-range function and its projected gradient
     return plan;
   }
 

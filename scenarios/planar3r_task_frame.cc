@@ -98,6 +98,8 @@ class Planar3rTaskFrame final : public Scenario {
     plan.derived = {closedFormColumn("e_t_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),
                     closedFormColumn("e_n_cf", "m", [this](double t, int trial) { return expected(t, trial)[1]; })};
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double) { return R_; }};
+    plan.reads = {"u_q1", "u_q2", "u_q3"};  // the commands
+    plan.own_law_reads = {"e_n", "e_t", "pd_x", "pd_y"};  // the task-frame errors and the desired point
     return plan;
   }
 

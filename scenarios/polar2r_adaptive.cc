@@ -103,6 +103,7 @@ class Polar2rAdaptive final : public Scenario {
       const double rk = rho_[k];
       plan.derived.push_back(closedFormColumn("rho" + std::to_string(k + 1), "", [rk](double, int) { return rk; }));
     }
+    plan.own_law_reads = {"e_q1", "e_q2", "s_q1", "s_q2", "rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"};  // the tracking errors, the sliding variable and the estimates
     return plan;
   }
 

@@ -101,6 +101,7 @@ class RpMinTime final : public Scenario {
            return d;
          }},
     };
+    plan.own_law_reads = {"q1_dot_d", "q2_dot_d", "q1_ddot_d", "q2_ddot_d"};  // the planned joint velocities and accelerations
     return plan;
   }
 

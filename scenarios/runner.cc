@@ -476,7 +476,9 @@ void Runner::buildLog() {
   {
     std::vector<std::string> schema = cols;
     for (const DerivedColumn& d : plan_.derived) schema.push_back(d.name);
-    sim::Recorder(schema).requireColumns(plan_.reads, info_.name + "'s checks or pictures");
+    const sim::Recorder resolved(schema);
+    resolved.requireColumns(plan_.reads, info_.name + "'s checks or pictures");
+    if (run_->exercise_controller_) resolved.requireColumns(plan_.own_law_reads, info_.name + "'s checks or pictures of its own law");
   }
   run_->trial_col_ = 1;
   run_->t_col_ = 0;

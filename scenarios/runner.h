@@ -80,6 +80,8 @@ class Runner {
   // The exercise's own law (true), or another controller picked with --controller.
   bool exerciseController() const { return run_->exercise_controller_; }
   double wallSeconds() const { return wall_s_; }
+  // The scenario's plan (after prepare()): its declared reads, traced frames, derived columns.
+  const Plan& plan() const { return plan_; }
   long steps() const { return steps_; }
 
  private:

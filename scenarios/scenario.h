@@ -131,6 +131,9 @@ struct Plan {
   // derived columns) once the controllers are configured and before anything runs, so a misspelt
   // name is a programming error (exit 2) naming it and the columns there are, not a failed run.
   std::vector<std::string> reads;
+  // Columns read only when the exercise's own law runs (its signals, e.g. a PID's integral action):
+  // resolved like `reads` then, and not read for another controller (--controller).
+  std::vector<std::string> own_law_reads;
 };
 
 class Scenario {

@@ -75,6 +75,8 @@ class Spatial4rKinematics final : public Scenario {
         std::make_shared<core::BlendedVelocityReference>(Vector4d::Zero(), Vector4d(0, 0, 0, rho_), t_vb_, blend_s_);
     plan.controller = {"min_norm_velocity"};
     plan.traced = {"frame4", "tcp"};
+    plan.reads = {"u_q1", "u_q2", "u_q3", "u_q4"};  // the commands
+    plan.own_law_reads = {"v_x", "v_z"};  // the commanded tip velocity
     return plan;
   }
 

@@ -158,6 +158,7 @@ class TaskPriorityEnergy final : public Scenario {
                       return T0_[trial] * std::exp(-alpha_ * t);
                     })};
     replay_valid_ = false;
+    plan.own_law_reads = {"yd_x", "yd_z"};  // the desired point
     return plan;
   }
 

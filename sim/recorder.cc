@@ -44,6 +44,7 @@ void Recorder::appendColumn(const std::string& name, const std::vector<double>& 
 bool Recorder::hasColumn(const std::string& name) const { return index_.count(name) > 0; }
 
 size_t Recorder::column(const std::string& name) const {
+  if (traced_) traced_->insert(name);
   const auto it = index_.find(name);
   if (it != index_.end()) return it->second;
   requireColumns({name}, "a reader");

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace robosim::sim {
@@ -34,6 +35,9 @@ class Recorder {
   // Throws UnknownColumnError for the first of `names` the log lacks; `who` says who reads it.
   void requireColumns(const std::vector<std::string>& names, const std::string& who) const;
   bool hasColumn(const std::string& name) const;
+  // While `names` is set (not null), every name column() is asked for is added to it: how the test
+  // of declared reads (tests/scenarios/declared_reads_test.cc) learns what a scenario reads.
+  void traceLookups(std::unordered_set<std::string>* names) const { traced_ = names; }
   double at(size_t row, size_t col) const { return data_[row * columns_.size() + col]; }
   std::vector<double> series(const std::string& name) const;
 
@@ -45,6 +49,7 @@ class Recorder {
   std::vector<std::string> columns_;
   std::unordered_map<std::string, size_t> index_;  // column name -> position
   std::vector<double> data_;  // row-major (rows x columns)
+  mutable std::unordered_set<std::string>* traced_ = nullptr;
 };
 
 }  // namespace robosim::sim
