@@ -10,16 +10,11 @@
 #include <gtest/gtest.h>
 
 #include "scenarios/catalog.h"
+#include "tests/support/scenario_names.h"
 #include "scenarios/runner.h"
 
 namespace robosim::declared_reads_test {
 namespace {
-
-std::vector<std::string> names() {
-  std::vector<std::string> n;
-  for (const auto& e : scenarios::scenarioCatalog()) n.push_back(e.name);
-  return n;
-}
 
 class DeclaredReads : public ::testing::TestWithParam<std::string> {};
 
@@ -75,7 +70,7 @@ TEST_P(DeclaredReads, EveryColumnReadIsDeclared) {
   EXPECT_TRUE(undeclared.empty()) << GetParam() << " reads columns its plan does not declare (Plan::reads):" << list;
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, DeclaredReads, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Catalog, DeclaredReads, ::testing::ValuesIn(test::scenarioNames()), [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace robosim::declared_reads_test

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include "scenarios/catalog.h"
+#include "tests/support/scenario_names.h"
 #include "tests/support/run_binary.h"
 #include "tests/support/run_in_process.h"
 
@@ -31,12 +32,6 @@ namespace fs = std::filesystem;
 using test::freshDir;
 using test::readSummary;
 using test::runBinary;
-
-std::vector<std::string> names() {
-  std::vector<std::string> n;
-  for (const auto& e : scenarios::scenarioCatalog()) n.push_back(e.name);
-  return n;
-}
 
 class Each : public ::testing::TestWithParam<std::string> {};
 
@@ -187,9 +182,9 @@ TEST(Scenarios, ABadInputIsRefusedByTheBinaryToo) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, BadInputs, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Catalog, BadInputs, ::testing::ValuesIn(test::scenarioNames()), [](const auto& info) { return info.param; });
 
-INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(test::scenarioNames()), [](const auto& info) { return info.param; });
 
 TEST(Scenarios, AnOutputThatCannotBeWrittenIsExitFourAndTheRestIsKept) {
   // final.png is taken by a folder: the picture fails, the plots, log and summary are written.
