@@ -57,12 +57,10 @@ class Tiny final : public Scenario {
   std::string last_how;
 };
 
-Tiny* g_last = nullptr;
-std::unique_ptr<Scenario> makeTiny() {
-  auto s = std::make_unique<Tiny>();
-  g_last = s.get();
-  return s;
-}
+std::unique_ptr<Scenario> makeTiny() { return std::make_unique<Tiny>(); }
+
+// The runner's own instance (the reruns at dt/2, dt/4 build scenarios of their own).
+const Tiny& runnersTiny(const Runner& runner) { return dynamic_cast<const Tiny&>(runner.scenario()); }
 
 // A scenario that reads a column the log does not have (a typo): refused by prepare(), before
 // anything runs, as a programming error naming the column and listing the log's columns.
@@ -109,7 +107,7 @@ TEST(Runner, TrialsLogQueriesAndBindings) {
   p.setAssignment("controller_model=models/mass_pulley_rigid.xml");
   Runner runner(makeTiny, p, 0.5, 1e-3);
   runner.prepare();
-  Tiny* sc = g_last;
+  const Tiny* sc = &runnersTiny(runner);
   EXPECT_EQ(sc->plant_B, 3);
   EXPECT_EQ(sc->plant_M, 1.5);
   EXPECT_EQ(sc->controller_M, 1.0) << "a plant-only binding leaves the controller model as loaded";
@@ -141,7 +139,7 @@ TEST(Runner, TrialsLogQueriesAndBindings) {
   Report report;
   runner.evaluate(report);
   // RK4 with continuous control is measured too: its rerun at dt/2 agrees, nothing is widened
-  // (sc, not g_last: the reruns build scenarios of their own).
+  // (sc is the runner's instance, not a rerun's).
   EXPECT_EQ(sc->last_tol, 1e-12) << sc->last_how;
   EXPECT_NE(sc->last_how.find("agrees"), std::string::npos) << sc->last_how;
 }
@@ -153,7 +151,7 @@ TEST(Runner, ToleranceOfAnEulerRunFromItsMeasuredOrder) {
   p.setAssignment("trials=1");
   Runner runner(makeTiny, p, 0.5, 1e-3);
   runner.prepare();
-  Tiny* sc = g_last;
+  const Tiny* sc = &runnersTiny(runner);
   runner.simulate();
   Report report;
   runner.evaluate(report);
