@@ -7,9 +7,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
-# -O2 rather than CMake's -O3 for Release: less compile time; bench/ (--quick --costs-only, runs of each
-# interleaved) shows no difference from -O3 beyond the 2-core machine's run-to-run noise.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "C++ flags of a Release build")
 
 # Every dependency is a Debian package (scripts/install-deps.sh installs them).
 find_package(mujoco 2.2 REQUIRED)
