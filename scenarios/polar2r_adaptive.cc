@@ -1,12 +1,12 @@
 // Scenario polar2r_adaptive (seed 003 ex. 3): a polar 2R robot carrying an unknown payload tracks
 // a joint trajectory under Slotine-Li adaptive control with the minimal regressor of the payload
 // (four coefficients, the controller's integrated state). The known part of the dynamics comes
-// from the model without payload; only the plant carries the payload. Checked: the Lyapunov
-// function never increases and obeys its identity V(t) - V(0) = -int W, tracking converges, and
-// with a rich excitation the estimates converge to the true coefficients.
+// from the model without payload; only the plant carries the payload. Checked: tracking converges
+// (q_d - q from the plant and the task's reference, so any torque controller is graded); for the
+// adaptive law also: the Lyapunov function never increases and obeys its identity
+// V(t) - V(0) = -int W, and with a rich excitation the estimates converge to the true coefficients.
 #include <cmath>
 
-#include "controllers/polar2r_payload_regressor.h"
 #include "controllers/polar2r_payload_regressor.h"
 #include "core/task_frame.h"
 #include "core/trajectory.h"
@@ -30,8 +30,11 @@ class Polar2rAdaptive final : public Scenario {
                    "Polar 2R robot (seed 003 ex. 3) with an unknown payload at the tip, tracking q_d(t) under Slotine-Li\n"
                    "adaptive control: tau = M0 q''_r + C0 q'_r + g0 + Y rho_hat + KD s, rho_hat' = Gamma Y^T s, with the\n"
                    "minimal payload regressor (4 coefficients). The known part comes from the model without payload.\n"
-                   "excitation=single: one sinusoid on joint 1, joint 2 held: tracking converges, estimates need not.",
+                   "excitation=single: one sinusoid on joint 1, joint 2 held: tracking converges, estimates need not.\n"
+                   "Any torque controller can be graded on it (--controller computed_torque): tracking is checked from the\n"
+                   "plant; the Lyapunov function and the estimates belong to the adaptive law.",
                    30.0, 1e-3, {0, 0}, {0, 0}};
+    i.grades_any_controller = true;
     return i;
   }
 
@@ -90,15 +93,19 @@ class Polar2rAdaptive final : public Scenario {
     plan.controller = {"slotine_li"};
     plan.controller.set("kp", KP_).set("kd", KD_).set("gamma", gamma_).set("rho0", p.vector("rho0"));
     plan.traced = {"tip"};
-    plan.derived = {{"V", "J", [this](const Run& r) { return lyapunov(r); }},
-                    {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }},
+    // The tracking error q_d(t) - q of the plant against the task's reference, whichever law runs; the
+    // Lyapunov function and its identity from the adaptive law's estimates (its own runs only).
+    plan.derived = {{"err_q1", "rad", [this](const Run& r) { return trackingError(r, 0); }},
+                    {"err_q2", "rad", [this](const Run& r) { return trackingError(r, 1); }},
+                    {"V", "J", [this](const Run& r) { return lyapunov(r); }, true},
+                    {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }, true},
                     // Derived columns are added in order: V and V_identity are in the log by now.
                     {"V_residual", "J", [](const Run& r) {
                        auto a = r.series("V");
                        const auto b = r.series("V_identity");
                        for (size_t k = 0; k < a.size(); ++k) a[k] -= b[k];
                        return a;
-                     }}};
+                     }, true}};
     for (int k = 0; k < 4; ++k) {
       const double rk = rho_[k];
       plan.derived.push_back(closedFormColumn("rho" + std::to_string(k + 1), "", [rk](double, int) { return rk; }));
@@ -109,13 +116,22 @@ class Polar2rAdaptive final : public Scenario {
 
   void evaluate(const Run& run, Report& r) override {
     const Row end = run.last();
-    const Vector4d rho_hat = end.get({"rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"});
-    const Vector2d e_final = end.get({"e_q1", "e_q2"});
+    const Vector2d e_final = end.get({"err_q1", "err_q2"});
     r.value("e_final", VectorXd(e_final));
     r.value("rho_true", VectorXd(rho_));
+    r.value("pi_true", VectorXd(Vector4d(truth_.Ipx, truth_.Ipy, truth_.Ipz, truth_.mp)));
+    trackingCheck(run, r);
+    if (!run.exerciseController()) {
+      // Another law has no estimates and no Lyapunov function of them.
+      r.value("rho_hat_final", nullptr);
+      r.value("pi_hat_final", nullptr);
+      const std::string why = "the Slotine-Li law's Lyapunov function and estimates rho_hat do not exist for " + run.controllerName();
+      for (const char* name : {"lyapunov_max_increase", "lyapunov_identity", "rho_converges"}) r.notApplicable(name, why);
+      return;
+    }
+    const Vector4d rho_hat = end.get({"rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"});
     r.value("rho_hat_final", VectorXd(rho_hat));
     r.value("pi_hat_final", VectorXd(pr::payloadParameters(rho_hat, a2_)));
-    r.value("pi_true", VectorXd(Vector4d(truth_.Ipx, truth_.Ipy, truth_.Ipz, truth_.mp)));
 
     // V along the run: never increasing, and V(t) - V(0) = -int_0^t W (the seed's eq. (52) worked out).
     const auto V = run.series("V"), Vi = run.series("V_identity");
@@ -149,17 +165,6 @@ class Polar2rAdaptive final : public Scenario {
             "max over the run of |V(t) - (V(0) - int_0^t W dt)|, W = e'^T KD e' + e^T KP KD^-1 KP e (Simpson's rule); "
             "tolerance 1e-9 V(0) + 10x the quadrature's Richardson error; " + tol_id.how);
 
-    // Tracking converges: the error over the last tenth of the run against the first tenth.
-    const auto t = run.series("t"), e1 = run.series("e_q1"), e2 = run.series("e_q2");
-    double early = 0, late = 0;
-    for (size_t k = 0; k < t.size(); ++k) {
-      const double e = std::max(std::abs(e1[k]), std::abs(e2[k]));
-      if (t[k] <= 0.1 * t.back()) early = std::max(early, e);
-      if (t[k] >= 0.9 * t.back()) late = std::max(late, e);
-    }
-    r.value("tracking_error_reduction", late / early);
-    r.check("tracking_converges", 0.0, late, 1e-2 * early,
-            "e -> 0 (Barbalat, seed 003 ex. 3): max |e| over the last tenth of the run within 1% of the first tenth's");
     const auto estimates = [this](const Run& x) {
       return VectorXd(x.last().get({"rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"}).cwiseQuotient(VectorXd(rho_)));
     };
@@ -174,16 +179,19 @@ class Polar2rAdaptive final : public Scenario {
     }
   }
 
-  Visuals visuals(const Run&) const override {
+  Visuals visuals(const Run& run) const override {
     Visuals v;
     v.trace = "tip";
     v.trace_window_s = 3;
-    v.hud = {{"e1 [rad]", "e_q1"}, {"e2 [rad]", "e_q2"}, {"m_p hat [kg]", "rho4_hat"}};
+    const bool own = run.exerciseController();
+    v.hud = {{"e1 [rad]", "err_q1"}, {"e2 [rad]", "err_q2"}};
+    if (own) v.hud.push_back({"m_p hat [kg]", "rho4_hat"});
     v.view = View::kOblique;
     v.frame_points = {Eigen::Vector3d(-0.7, -0.7, 0), Eigen::Vector3d(0.7, 0.7, 1.1)};
     v.plots = {
-        {"tracking_error.png", "Tracking error (seed 003 ex. 3)", "e [rad]",
-         {{"e_1", "e_q1", kMeasured, 0}, {"e_2", "e_q2", kMeasured, 1}}},
+        {"tracking_error.png",
+         "Tracking error q_d - q (seed 003 ex. 3" + std::string(own ? ")" : ", " + run.controllerName() + ")"), "e [rad]",
+         {{"e_1", "err_q1", kMeasured, 0}, {"e_2", "err_q2", kMeasured, 1}}},
         {"estimates.png", "Estimates rho_hat against the true rho", "rho [kg m^2 (1-3), kg (4)]",
          {{"rho1_hat", "rho1_hat", kMeasured, 0}, {"rho2_hat", "rho2_hat", kMeasured, 1},
           {"rho3_hat", "rho3_hat", kMeasured, 2}, {"rho4_hat", "rho4_hat", kMeasured, 3},
@@ -192,10 +200,38 @@ class Polar2rAdaptive final : public Scenario {
         {"lyapunov.png", "Lyapunov function V and the residual of V(t) = V(0) - int W (log scale)", "V [J]",
          {{"V", "V", kMeasured, 0}, {"|V - (V(0) - int W)|: quadrature error", "V_residual", kMeasured, 3}}, "t [s]", true},
     };
+    // The estimates and the Lyapunov function belong to the adaptive law.
+    if (!own) v.plots.resize(1);
     return v;
   }
 
  private:
+  // Tracking converges, from the plant alone: the error over the last tenth of the run against the
+  // first tenth's.
+  void trackingCheck(const Run& run, Report& r) const {
+    const auto t = run.series("t"), e1 = run.series("err_q1"), e2 = run.series("err_q2");
+    double early = 0, late = 0;
+    for (size_t k = 0; k < t.size(); ++k) {
+      const double e = std::max(std::abs(e1[k]), std::abs(e2[k]));
+      if (t[k] <= 0.1 * t.back()) early = std::max(early, e);
+      if (t[k] >= 0.9 * t.back()) late = std::max(late, e);
+    }
+    r.value("tracking_error_reduction", late / early);
+    r.check("tracking_converges", 0.0, late, 1e-2 * early,
+            "e = q_d - q -> 0 (Barbalat, seed 003 ex. 3; q from the plant, q_d from the task's reference): max |e| over "
+            "the last tenth of the run within 1% of the first tenth's");
+  }
+  // q_d(t) - q of dof i at every logged row.
+  std::vector<double> trackingError(const Run& run, int i) const {
+    const auto t = run.series("t"), q = run.series(i == 0 ? "q1" : "q2");
+    std::vector<double> e(t.size());
+    Eigen::VectorXd qd(2), vd(2), ad(2);
+    for (size_t k = 0; k < t.size(); ++k) {
+      reference_->evaluate(t[k], qd, vd, ad);
+      e[k] = qd[i] - q[k];
+    }
+    return e;
+  }
   // V at every row, from the logged state, the controller's published e, s and estimates, and
   // the true model (hand-derived closed form with the payload).
   std::vector<double> lyapunov(const Run& run) const {

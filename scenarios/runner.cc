@@ -475,7 +475,9 @@ void Runner::buildLog() {
   // The typed log: what the scenario reads must be there (or be derived) before anything runs.
   {
     std::vector<std::string> schema = cols;
-    for (const DerivedColumn& d : plan_.derived) schema.push_back(d.name);
+    for (const DerivedColumn& d : plan_.derived) {
+      if (!d.own_law_only || run_->exercise_controller_) schema.push_back(d.name);
+    }
     const sim::Recorder resolved(schema);
     resolved.requireColumns(plan_.reads, info_.name + "'s checks or pictures");
     if (run_->exercise_controller_) resolved.requireColumns(plan_.own_law_reads, info_.name + "'s checks or pictures of its own law");
@@ -569,6 +571,7 @@ void Runner::simulate() {
 
 void Runner::appendDerived() {
   for (const DerivedColumn& d : plan_.derived) {
+    if (d.own_law_only && !run_->exercise_controller_) continue;
     run_->log_.appendColumn(d.name, d.values(*run_));
     run_->units_[d.name] = d.unit;
   }

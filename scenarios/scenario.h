@@ -96,6 +96,9 @@ struct Setup {
 struct DerivedColumn {
   std::string name, unit;
   std::function<std::vector<double>(const Run& run)> values;  // one per logged row
+  // Computed from the exercise's own law's signals (a Lyapunov function of its estimates): left out
+  // of the log when another controller (--controller) runs.
+  bool own_law_only = false;
 };
 
 // A derived column that is a function of (t, trial) alone.

@@ -2,6 +2,7 @@
 // section): computed_torque on rp_task_frame_fl (task space) and mass_pulley_pid (joint space),
 // graded by what the plant did — what it achieves passes, what it cannot fails, what only the
 // exercise's law means is not applicable with its reason — and the bad choices, each exit 2.
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -86,6 +87,46 @@ TEST(ControllerChoice, ComputedTorqueOnTheMassPulleyIsGradedByThePlant) {
   for (size_t k = 0; k < cols[0].size(); k += 500) {
     const double t = cols[0][k], e = 0.5 * (1 + 5 * t) * std::exp(-5 * t);
     EXPECT_NEAR(cols[1][k], e, 2e-4) << "t = " << t;  // the rigid cable is stiff but soft (1e-4 of the gap)
+  }
+}
+
+// The polar 2R with its unknown 2 kg payload: computed torque on the controller model (no payload)
+// cannot track the reference, even with stiff gains (the error shrinks with the gains but stays
+// above 1 % of the first tenth's), which is what the adaptive law is for; its Lyapunov and estimate
+// checks are not applicable; the error is computed from the plant and the task's reference.
+TEST(ControllerChoice, ComputedTorqueWithoutThePayloadDoesNotTrackThePolar2r) {
+  for (const char* gains : {"", " --controller-set kp=2500 --controller-set kd=100"}) {
+    SCOPED_TRACE(gains);
+    const std::string dir = freshDir(test::testName() + gains);
+    const auto r = test::runBinary("polar2r_adaptive", std::string("--quiet --render png --width 160 --height 120 --check "
+                                                                   "--controller computed_torque") + gains + " --out " + dir);
+    EXPECT_EQ(r.code, 1) << r.output;
+    const auto s = readSummary(dir);
+    const auto v = verdicts(s);
+    ASSERT_EQ(v.count("tracking_converges"), 1u);
+    EXPECT_EQ(v.at("tracking_converges"), "FAIL");
+    for (const char* name : {"lyapunov_max_increase", "lyapunov_identity", "rho_converges"}) {
+      ASSERT_EQ(v.count(name), 1u) << name;
+      EXPECT_EQ(v.at(name), "n/a") << name;
+      EXPECT_NE(test::findCheck(s, name)["reason"].get<std::string>().find("computed_torque"), std::string::npos);
+    }
+    EXPECT_TRUE(s["values"]["rho_hat_final"].is_null()) << "no estimates without the adaptive law";
+    EXPECT_GT(s["values"]["tracking_error_reduction"].get<double>(), 0.01);
+    EXPECT_TRUE(fs::exists(dir + "/plots/tracking_error.png"));
+    EXPECT_FALSE(fs::exists(dir + "/plots/estimates.png")) << "the estimates belong to the adaptive law";
+    // The logged error is the plant's, q_d(t) - q with the task's reference: for the rich excitation
+    // q_d1(0) = 1.5 sin(0) + 0.6 sin(0.5) rad (the scenario's rich excitation on joint 1: 1.5 sin(t) +
+    // 0.6 sin(2.7 t + 0.5), its --help and plan()).
+    const auto cols = test::readCsvColumns(dir + "/log.csv", {"t", "q1", "q2", "err_q1", "err_q2"});
+    ASSERT_FALSE(cols[0].empty());
+    EXPECT_NEAR(cols[3][0], 0.0 + 0.6 * std::sin(0.5) - cols[1][0], 1e-12);
+  }
+  // The adaptive law's own run has the same plant error as its own signal e = q_d - q.
+  const auto own = test::readCsvColumns(test::defaultRun("polar2r_adaptive") + "/log.csv", {"err_q1", "e_q1", "err_q2", "e_q2"});
+  ASSERT_FALSE(own[0].empty());
+  for (size_t k = 0; k < own[0].size(); k += 997) {
+    EXPECT_NEAR(own[0][k], own[1][k], 1e-12);
+    EXPECT_NEAR(own[2][k], own[3][k], 1e-12);
   }
 }
 
