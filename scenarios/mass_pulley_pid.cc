@@ -69,8 +69,9 @@ class MassPulleyPid final : public Scenario {
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
     plan.derived = {{"theta_cf", "m", [this](const Run& r) { return closedFormTheta(r); }},
+                    // Derived columns are added in order: theta_cf is in the log by now.
                     {"e_cf", "m", [this](const Run& r) {
-                       auto e = closedFormTheta(r);
+                       auto e = r.series("theta_cf");
                        for (double& x : e) x = theta_d_ - x;
                        return e;
                      }},
