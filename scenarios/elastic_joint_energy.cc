@@ -17,38 +17,10 @@ namespace {
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-class ElasticJointEnergy final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class ElasticJointEnergyAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"elastic_joint_energy", "003 ex. 2c", "2R with elastic joints, vertical plane (gravity -z)",
-            "models/elastic_joint_2r.xml", "plant",
-            "2R robot with elastic joints (links q, motors theta, springs K (theta - q)) in a vertical plane under\n"
-            "eq. (33): the motor torques make the total kinetic energy of links and motors (MuJoCo's own,\n"
-            "mj_energyVel) decay as T_tot(0) exp(-beta t) while the motors move; below a motor speed of\n"
-            "dls_speed the damped least-squares factor theta' / (|theta'|^2 + mu_eff^2) is used instead,\n"
-            "mu_eff^2 = mu^2 (1 - |theta'|^2 / dls_speed^2). Eq. (33) keeps theta'' parallel to theta': the\n"
-            "motors slow down along their first direction and, once the damped factor holds them near rest,\n"
-            "the links swing on the springs and T_tot no longer decays. q0, qd0 = (q1, q2, theta1, theta2).",
-            3.0, 1e-3, {0.3, -0.5, 0.4, -0.4}, {1, -1, 2, -2}};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("beta", 3, "1/s", "decay rate of the total kinetic energy").positive(),
-        ParamSpec::number("mu", 1, "rad/s", "damping of the least-squares factor at zero motor speed").positive(),
-        ParamSpec::number("dls_speed", 1, "rad/s", "motor speed |theta'| below which the damped factor is used (0: never)")
-            .nonNegative(),
-        ParamSpec::number("K", 100, "N m/rad", "stiffness of each elastic joint").positive(),
-        ParamSpec::number("Mm", 0.05, "kg m^2", "inertia of each motor rotor about its axis").positive(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::tendonStiffness("K", "spring1"), Binding::tendonStiffness("K", "spring2"),
-            Binding::bodyInertia("Mm", "rotor1"), Binding::bodyInertia("Mm", "rotor2")};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const ElasticJointEnergyAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"theta1", mjJNT_HINGE}, {"theta2", mjJNT_HINGE}});
     s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane", PlaneGravity::kInPlane);
     beta_ = s.params.number("beta");
@@ -62,10 +34,10 @@ class ElasticJointEnergy final : public Scenario {
     plan.actuated_joints = {"theta1", "theta2"};
     plan.traced = {"ee"};
     plan.derived = {kineticEnergyColumn("T_tot", plant),
-                    {"T_tot_cf", "J", [this](const Run& r) {
+                    {"T_tot_cf", "J", [self](const Run& r) {
                        const auto t = r.series("t"), T = r.series("T_tot");
                        std::vector<double> v(t.size());
-                       for (size_t k = 0; k < t.size(); ++k) v[k] = T.front() * std::exp(-beta_ * t[k]);
+                       for (size_t k = 0; k < t.size(); ++k) v[k] = T.front() * std::exp(-self->beta_ * t[k]);
                        return v;
                      }},
                     // Pointers along the motor angles: theta1 from the base, q1 + theta2 from the elbow (a
@@ -82,7 +54,7 @@ class ElasticJointEnergy final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const double T0 = run.first()["T_tot"];
     r.value("Ttot0", T0);
     // T_tot(0) by hand: 1/2 m |v_c|^2 + 1/2 I w^2 of the two rods, 1/2 Mm theta'^2 of the rotors.
@@ -145,7 +117,8 @@ class ElasticJointEnergy final : public Scenario {
 
     // T_tot(t) / (T_tot(t_s) exp(-beta (t - t_s))) - 1 over each stretch of steps with the exact
     // factor at both ends, t_s the stretch's start: Tdot = -beta T wherever theta' != 0.
-    const auto deviation = [this](const Run& x) {
+    // Also counts the steps with the exact factor at both ends into *exact_steps (when given).
+    const auto counted_deviation = [this](const Run& x, long* exact_steps) {
       const auto t = x.series("t"), T = x.series("T_tot"), f = x.series("dls");
       double d = 0;
       size_t start = 0;
@@ -154,15 +127,15 @@ class ElasticJointEnergy final : public Scenario {
           start = k;
           continue;
         }
-        ++exact_steps_;
+        if (exact_steps) ++*exact_steps;
         const double cf = T[start] * std::exp(-beta_ * (t[k] - t[start]));
         if (cf > 1e-9 * T.front()) d = std::max(d, std::abs(T[k] - cf) / cf);
       }
       return VectorXd::Constant(1, d);
     };
-    exact_steps_ = 0;
-    r.value("max_rel_dev", deviation(run)[0]);
-    const long exact_steps = exact_steps_;
+    const auto deviation = [&counted_deviation](const Run& x) { return counted_deviation(x, nullptr); };
+    long exact_steps = 0;
+    r.value("max_rel_dev", counted_deviation(run, &exact_steps)[0]);
     const bool held = run.settings().timing == sim::ControlTiming::kSampled &&
                       run.settings().control_period_s > run.settings().dt_s * (1 + 1e-9);
     if (exact_steps == 0) {
@@ -253,7 +226,40 @@ class ElasticJointEnergy final : public Scenario {
   }
 
   double beta_ = 1, K_ = 100, Mm_ = 0.05, dls_speed_ = 1;
-  long exact_steps_ = 0;  // steps with the exact factor at both ends, counted by the deviation
+};
+
+class ElasticJointEnergy final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"elastic_joint_energy", "003 ex. 2c", "2R with elastic joints, vertical plane (gravity -z)",
+            "models/elastic_joint_2r.xml", "plant",
+            "2R robot with elastic joints (links q, motors theta, springs K (theta - q)) in a vertical plane under\n"
+            "eq. (33): the motor torques make the total kinetic energy of links and motors (MuJoCo's own,\n"
+            "mj_energyVel) decay as T_tot(0) exp(-beta t) while the motors move; below a motor speed of\n"
+            "dls_speed the damped least-squares factor theta' / (|theta'|^2 + mu_eff^2) is used instead,\n"
+            "mu_eff^2 = mu^2 (1 - |theta'|^2 / dls_speed^2). Eq. (33) keeps theta'' parallel to theta': the\n"
+            "motors slow down along their first direction and, once the damped factor holds them near rest,\n"
+            "the links swing on the springs and T_tot no longer decays. q0, qd0 = (q1, q2, theta1, theta2).",
+            3.0, 1e-3, {0.3, -0.5, 0.4, -0.4}, {1, -1, 2, -2}};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("beta", 3, "1/s", "decay rate of the total kinetic energy").positive(),
+        ParamSpec::number("mu", 1, "rad/s", "damping of the least-squares factor at zero motor speed").positive(),
+        ParamSpec::number("dls_speed", 1, "rad/s", "motor speed |theta'| below which the damped factor is used (0: never)")
+            .nonNegative(),
+        ParamSpec::number("K", 100, "N m/rad", "stiffness of each elastic joint").positive(),
+        ParamSpec::number("Mm", 0.05, "kg m^2", "inertia of each motor rotor about its axis").positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::tendonStiffness("K", "spring1"), Binding::tendonStiffness("K", "spring2"),
+            Binding::bodyInertia("Mm", "rotor1"), Binding::bodyInertia("Mm", "rotor2")};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<ElasticJointEnergyAssessment>(s); }
 };
 
 }  // namespace

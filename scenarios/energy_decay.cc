@@ -18,27 +18,10 @@ namespace chain = reference::planar_chain;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-class EnergyDecay final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class EnergyDecayAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"energy_decay", "003 ex. 2a", "3R planar, vertical plane (gravity -z)", "models/planar3r_vertical.xml", "plant",
-            "Planar 3R in a vertical plane under tau = g(q) - (alpha/2) M(q) q': gravity is cancelled and the\n"
-            "kinetic energy (MuJoCo's own, mj_energyVel) decays as T(0) exp(-alpha t).",
-            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("alpha", 2, "1/s", "decay rate of the kinetic energy").positive(),
-        ParamSpec::number("L", 1, "m", "length of each link").positive(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::planarLinkLength("L", 1), Binding::planarLinkLength("L", 2), Binding::planarLinkLength("L", 3)};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const EnergyDecayAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
     s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane", PlaneGravity::kInPlane);
     alpha_ = s.params.number("alpha");
@@ -57,10 +40,10 @@ class EnergyDecay final : public Scenario {
     plan.traced = {"ee"};
     plan.derived = {kineticEnergyColumn("T", plant),
                     closedFormColumn("g_z", "m/s^2", [plant](double, int) { return plant->opt.gravity[2]; }),
-                    {"T_cf", "J", [this](const Run& r) {
+                    {"T_cf", "J", [self](const Run& r) {
                        const auto t = r.series("t"), T = r.series("T");
                        std::vector<double> v(t.size());
-                       for (size_t k = 0; k < t.size(); ++k) v[k] = T.front() * std::exp(-alpha_ * t[k]);
+                       for (size_t k = 0; k < t.size(); ++k) v[k] = T.front() * std::exp(-self->alpha_ * t[k]);
                        return v;
                      }}};
     plan.reads = {"u_q1", "u_q2", "u_q3"};  // the commands
@@ -68,7 +51,7 @@ class EnergyDecay final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const Row first = run.first();
     const VectorXd q0 = first.get(run.qColumns()), qd0 = first.get(run.qdColumns());
     const double T0 = first["T"];
@@ -127,6 +110,29 @@ class EnergyDecay final : public Scenario {
  private:
   double alpha_ = 1, L_ = 1;
   Vector3d mass_ = Vector3d::Ones(), inertia_ = Vector3d::Ones();
+};
+
+class EnergyDecay final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"energy_decay", "003 ex. 2a", "3R planar, vertical plane (gravity -z)", "models/planar3r_vertical.xml", "plant",
+            "Planar 3R in a vertical plane under tau = g(q) - (alpha/2) M(q) q': gravity is cancelled and the\n"
+            "kinetic energy (MuJoCo's own, mj_energyVel) decays as T(0) exp(-alpha t).",
+            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("alpha", 2, "1/s", "decay rate of the kinetic energy").positive(),
+        ParamSpec::number("L", 1, "m", "length of each link").positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::planarLinkLength("L", 1), Binding::planarLinkLength("L", 2), Binding::planarLinkLength("L", 3)};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<EnergyDecayAssessment>(s); }
 };
 
 }  // namespace

@@ -91,33 +91,10 @@ Estimate estimate(const LinkBox& box, const Vector3d& f, const Vector3d& mu, con
   return e;
 }
 
-class FtContact final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class FtContactAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"ft_contact", "003 ex. 1", "link with a F/T sensor at its proximal end", "models/ft_link.xml", "plant",
-            "A contact force on a face of a link (L = 1 m, D = 0.2 m) with a force/torque sensor at its\n"
-            "proximal end: MuJoCo's sensor readings, the link's weight removed by a tare, turned into the\n"
-            "exercise's convention (f_s = f_c, mu_s = p_c x f_c); the contact point recovered as the point of\n"
-            "the line of action r_min + lambda f on the chosen face (face=auto: the face where f pushes in).\n"
-            "The sensor is read at every dt while the force acts, with Gaussian noise of std 'noise'.",
-            2.0, 1e-3, {}, {}};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::vector("contact_force", {1, 2, 1}, "N", "contact force f_c, sensor frame"),
-        ParamSpec::vector("contact_point", {0.05, 0.1, 0.6}, "m", "contact point p_c on the link's surface, sensor frame"),
-        ParamSpec::choice("face", "+y", {"+y", "-y", "+x", "-x", "+z", "-z", "auto"},
-                          "face the contact is known to be on (+y: y = D/2, the upper side), or auto (where f pushes in)"),
-        ParamSpec::number("noise", 0, "N, N m", "standard deviation of the Gaussian noise on each wrench component").nonNegative(),
-        ParamSpec::number("seed", 1, "", "seed of the noise generator").nonNegative(),
-        ParamSpec::number("tare_samples", 500, "", "readings without contact averaged for the tare").positive(),
-        ParamSpec::number("bounds_tol", 1e-6, "m", "how far outside a face's bounds a point may lie and still count").nonNegative(),
-        ParamSpec::number("g0", 9.81, "m/s^2", "gravity on the link (its weight, removed by the tare)").nonNegative(),
-    };
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const FtContactAssessment>& self, const Setup& s) {
     const ParamSet& P = s.params;
     f_c_ = vec3(P, "contact_force");
     p_c_ = vec3(P, "contact_point");
@@ -149,7 +126,9 @@ class FtContact final : public Scenario {
     }
     Plan plan;
     plan.sample_at_rest = true;
-    const auto column = [this](int c) { return [this, c](const Run& r) { return samples(r).at(c); }; };
+    // The readings are drawn once (one seeded noise sequence) for all the columns.
+    const auto readings = sharedPass<Readings>([self](const Run& r) { return self->readings(r); });
+    const auto column = [readings](int c) { return [readings, c](const Run& r) { return readings(r).samples.at(c); }; };
     const char* names[kColumns] = {"f_x",     "f_y",       "f_z",       "mu_x",      "mu_y",      "mu_z",
                                    "p_est_x", "p_est_y",   "p_est_z",   "p_err",     "p_err_mean", "loa_x",
                                    "loa_y",   "loa_z",     "f_dir_x",   "f_dir_y",   "f_dir_z",   "f_mean_x",
@@ -160,7 +139,7 @@ class FtContact final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     // The exact wrench and estimate: one reading without noise (the tare exact too).
     const Wrench w = read(true) - read(false);  // contact minus tare, MuJoCo's convention
     const Vector3d f_s = -w.f, mu_s = -w.mu;
@@ -168,9 +147,10 @@ class FtContact final : public Scenario {
     // tare) and the checks are on the noise-free reading, named *_noise_free.
     const bool noisy = noise_ > 0;
     const std::string sfx = noisy ? "_noise_free" : "";
-    const Samples& S = samples(run);
-    r.value("tare_force", Vector3d(-tare_.f));
-    r.value("tare_torque", Vector3d(-tare_.mu));
+    const Readings R = readings(run);
+    const Samples& S = R.samples;
+    r.value("tare_force", Vector3d(-R.tare.f));
+    r.value("tare_torque", Vector3d(-R.tare.mu));
     r.check("tare_force", weight_, Vector3d(-read(false).f), 1e-9 * (1 + weight_.norm()),
             "the link's weight m g (model mass, g0) in the sensor frame vs MuJoCo's ft_force without contact (negated: "
             "the exercise's convention)");
@@ -388,9 +368,12 @@ class FtContact final : public Scenario {
   }
 
   // Every reading of the run: noisy wrench (tared, exercise convention), its estimate, the error,
-  // the estimate from the mean wrench so far, the line of action drawn.
-  const Samples& samples(const Run& run) {
-    if (samples_rows_ == run.log().rows() && !samples_.empty()) return samples_;
+  // the estimate from the mean wrench so far, the line of action drawn; and the (noisy) tare.
+  struct Readings {
+    Samples samples;
+    Wrench tare{Vector3d::Zero(), Vector3d::Zero()};
+  };
+  Readings readings(const Run& run) const {
     std::mt19937_64 rng(seed_);
     std::normal_distribution<double> N(0.0, 1.0);
     const auto noisy = [&](const Wrench& w) {
@@ -402,16 +385,16 @@ class FtContact final : public Scenario {
       return x;
     };
     const Wrench clean_tare = read(false), clean = read(true);
-    tare_ = {Vector3d::Zero(), Vector3d::Zero()};
+    Wrench tare{Vector3d::Zero(), Vector3d::Zero()};
     for (int k = 0; k < tare_n_; ++k) {
       const Wrench w = noisy(clean_tare);
-      tare_.f += w.f / tare_n_;
-      tare_.mu += w.mu / tare_n_;
+      tare.f += w.f / tare_n_;
+      tare.mu += w.mu / tare_n_;
     }
     Samples S(kColumns);
     Vector3d sum_f = Vector3d::Zero(), sum_mu = Vector3d::Zero();
     for (size_t k = 0; k < run.log().rows(); ++k) {
-      const Wrench w = noisy(clean) - tare_;
+      const Wrench w = noisy(clean) - tare;
       const Vector3d f = -w.f, mu = -w.mu;
       sum_f += f;
       sum_mu += mu;
@@ -426,9 +409,7 @@ class FtContact final : public Scenario {
                                      sum_mu[0] / (k + 1), sum_mu[1] / (k + 1), sum_mu[2] / (k + 1)};
       for (int c = 0; c < kColumns; ++c) S[c].push_back(vals[c]);
     }
-    samples_ = std::move(S);
-    samples_rows_ = run.log().rows();
-    return samples_;
+    return {std::move(S), tare};
   }
 
   // ||d p / d(f, mu)||_F of the estimator at (f, mu), by central differences: sigma times it is the
@@ -486,9 +467,35 @@ class FtContact final : public Scenario {
   Matrix3d site_R_ = Matrix3d::Identity();
   LinkBox box_;
   Vector3d com_ = Vector3d::Zero(), weight_ = Vector3d::Zero();
-  Wrench tare_{Vector3d::Zero(), Vector3d::Zero()};
-  Samples samples_;
-  size_t samples_rows_ = 0;
+};
+
+class FtContact final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"ft_contact", "003 ex. 1", "link with a F/T sensor at its proximal end", "models/ft_link.xml", "plant",
+            "A contact force on a face of a link (L = 1 m, D = 0.2 m) with a force/torque sensor at its\n"
+            "proximal end: MuJoCo's sensor readings, the link's weight removed by a tare, turned into the\n"
+            "exercise's convention (f_s = f_c, mu_s = p_c x f_c); the contact point recovered as the point of\n"
+            "the line of action r_min + lambda f on the chosen face (face=auto: the face where f pushes in).\n"
+            "The sensor is read at every dt while the force acts, with Gaussian noise of std 'noise'.",
+            2.0, 1e-3, {}, {}};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::vector("contact_force", {1, 2, 1}, "N", "contact force f_c, sensor frame"),
+        ParamSpec::vector("contact_point", {0.05, 0.1, 0.6}, "m", "contact point p_c on the link's surface, sensor frame"),
+        ParamSpec::choice("face", "+y", {"+y", "-y", "+x", "-x", "+z", "-z", "auto"},
+                          "face the contact is known to be on (+y: y = D/2, the upper side), or auto (where f pushes in)"),
+        ParamSpec::number("noise", 0, "N, N m", "standard deviation of the Gaussian noise on each wrench component").nonNegative(),
+        ParamSpec::number("seed", 1, "", "seed of the noise generator").nonNegative(),
+        ParamSpec::number("tare_samples", 500, "", "readings without contact averaged for the tare").positive(),
+        ParamSpec::number("bounds_tol", 1e-6, "m", "how far outside a face's bounds a point may lie and still count").nonNegative(),
+        ParamSpec::number("g0", 9.81, "m/s^2", "gravity on the link (its weight, removed by the tare)").nonNegative(),
+    };
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<FtContactAssessment>(s); }
 };
 
 }  // namespace

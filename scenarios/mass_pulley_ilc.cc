@@ -21,44 +21,10 @@ namespace {
 namespace mp = reference::mass_pulley;
 using Eigen::VectorXd;
 
-class MassPulleyIlc final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class MassPulleyIlcAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"mass_pulley_ilc", "000 ex. 3", "mass-pulley, rigid or elastic cable", "models/mass_pulley_rigid.xml",
-            "plant",
-            "Mass B pulled over a pulley by a hanging mass M under F = KP e - KD theta' + v_{i-1}, v_i = v_{i-1} + KP e_i\n"
-            "at the end of trial i (each restarts from q0; --duration is one trial); cable=elastic: the load side passive.",
-            5.0, 1e-3, {0, 0}, {0, 0}};
-  }
-
-  // The exercise's data: the cable model, the masses, the set point, the PD gains and the trials.
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::choice("cable", "rigid", {"rigid", "elastic"}, "cable model (models/mass_pulley_<cable>.xml)"),
-        ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
-        ParamSpec::number("M", 1, "kg", "hanging mass").positive(),
-        ParamSpec::number("g0", 9.81, "m/s^2", "gravity").nonNegative(),
-        ParamSpec::number("K", 200, "N/m", "stiffness of the elastic cable").positive(),
-        ParamSpec::number("theta_d", 0.5, "m", "set point of theta"),
-        ParamSpec::number("KP", 50, "N/m", "proportional gain, also the learning gain").positive(),
-        ParamSpec::number("KD", 20, "N s/m", "derivative gain").positive(),
-        ParamSpec::number("iterations", 4, "", "number of trials").positive(),
-        ParamSpec::number("converge_tol", 1e-5, "m", "|theta_i - theta_d| below which a trial counts as converged")
-            .positive(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet& p) const override {
-    std::vector<Binding> b = {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M"), Binding::gravity("g0")};
-    if (p.text("cable") == "elastic") b.push_back(Binding::tendonStiffness("K", "stretch"));
-    return b;
-  }
-
-  std::string defaultModel(const ParamSet& p) const override {
-    return p.text("cable") == "elastic" ? "models/mass_pulley_elastic.xml" : info().model;
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const MassPulleyIlcAssessment>& self, const Setup& s) {
     const ParamSet& p = s.params;
     elastic_ = p.text("cable") == "elastic";
     s.requireJoints({{"theta", mjJNT_SLIDE}, {elastic_ ? "q" : "drop", mjJNT_SLIDE}});
@@ -97,13 +63,13 @@ class MassPulleyIlc final : public Scenario {
     plan.trials = trials_;
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
-    plan.derived = {{"theta_cf", "m", [this](const Run& r) {
+    plan.derived = {{"theta_cf", "m", [self](const Run& r) {
                        // Trial after trial (the log's order), each along its own times with its own loop.
                        std::vector<double> theta;
                        theta.reserve(r.log().rows());
                        for (int i = 0; i < r.trials(); ++i) {
-                         const mp::LinearLoop L = trialLoop(i);
-                         const Eigen::MatrixXd X = reference::affineResponses(L.A, L.b, x0_, r.series("t", i));
+                         const mp::LinearLoop L = self->trialLoop(i);
+                         const Eigen::MatrixXd X = reference::affineResponses(L.A, L.b, self->x0_, r.series("t", i));
                          theta.insert(theta.end(), X.row(0).begin(), X.row(0).end());
                        }
                        return theta;
@@ -113,7 +79,7 @@ class MassPulleyIlc final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const mp::IlcSequence& cf = cf_;
     const mp::IlcSequence ideal = mp::ilcSteadyStates(plant_, KP_, KP_, theta_d_, trials_);
     VectorXd theta(trials_), v(trials_);
@@ -221,6 +187,46 @@ class MassPulleyIlc final : public Scenario {
   int trials_ = 1;
   VectorXd x0_;
   mp::IlcSequence cf_;  // closed-form theta_i, v_i of the finite trials
+};
+
+class MassPulleyIlc final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"mass_pulley_ilc", "000 ex. 3", "mass-pulley, rigid or elastic cable", "models/mass_pulley_rigid.xml",
+            "plant",
+            "Mass B pulled over a pulley by a hanging mass M under F = KP e - KD theta' + v_{i-1}, v_i = v_{i-1} + KP e_i\n"
+            "at the end of trial i (each restarts from q0; --duration is one trial); cable=elastic: the load side passive.",
+            5.0, 1e-3, {0, 0}, {0, 0}};
+  }
+
+  // The exercise's data: the cable model, the masses, the set point, the PD gains and the trials.
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::choice("cable", "rigid", {"rigid", "elastic"}, "cable model (models/mass_pulley_<cable>.xml)"),
+        ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
+        ParamSpec::number("M", 1, "kg", "hanging mass").positive(),
+        ParamSpec::number("g0", 9.81, "m/s^2", "gravity").nonNegative(),
+        ParamSpec::number("K", 200, "N/m", "stiffness of the elastic cable").positive(),
+        ParamSpec::number("theta_d", 0.5, "m", "set point of theta"),
+        ParamSpec::number("KP", 50, "N/m", "proportional gain, also the learning gain").positive(),
+        ParamSpec::number("KD", 20, "N s/m", "derivative gain").positive(),
+        ParamSpec::number("iterations", 4, "", "number of trials").positive(),
+        ParamSpec::number("converge_tol", 1e-5, "m", "|theta_i - theta_d| below which a trial counts as converged")
+            .positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet& p) const override {
+    std::vector<Binding> b = {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M"), Binding::gravity("g0")};
+    if (p.text("cable") == "elastic") b.push_back(Binding::tendonStiffness("K", "stretch"));
+    return b;
+  }
+
+  std::string defaultModel(const ParamSet& p) const override {
+    return p.text("cable") == "elastic" ? "models/mass_pulley_elastic.xml" : info().model;
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<MassPulleyIlcAssessment>(s); }
 };
 
 }  // namespace

@@ -19,35 +19,10 @@ namespace {
 namespace mp = reference::mass_pulley;
 using Eigen::VectorXd;
 
-class MassPulleyPid final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class MassPulleyPidAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"mass_pulley_pid", "000 ex. 3", "mass-pulley, rigid cable", "models/mass_pulley_rigid.xml", "plant",
-            "Mass B pulled over a pulley by a hanging mass M (rigid cable) under F = KP e - KD theta' + KI z, z' = e:\n"
-            "stable iff KD > 0, KI > 0 and KP - (B + M) KI / KD > 0; then theta -> theta_d and KI z -> -M g0.\n"
-            "Any torque controller can be graded on it (--controller computed_torque): the checks read the plant; those\n"
-            "of the PID's closed form are not applicable to another law.",
-            20.0, 1e-3, {0, 0}, {0, 0}, false, 1, /*grades_any_controller=*/true};
-  }
-
-  // The exercise's data: the two masses, gravity, the set point and the PID gains.
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
-        ParamSpec::number("M", 1, "kg", "hanging mass").positive(),
-        ParamSpec::number("g0", 9.81, "m/s^2", "gravity").nonNegative(),
-        ParamSpec::number("theta_d", 0.5, "m", "set point of theta"),
-        ParamSpec::number("KP", 60, "N/m", "proportional gain"),
-        ParamSpec::number("KD", 20, "N s/m", "derivative gain").positive(),
-        ParamSpec::number("KI", 30, "N/(m s)", "integral gain").nonNegative(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M"), Binding::gravity("g0")};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const MassPulleyPidAssessment>& self, const Setup& s) {
     s.requireJoints({{"theta", mjJNT_SLIDE}, {"drop", mjJNT_SLIDE}});
     const ParamSet& p = s.params;
     plant_ = {p.number("B"), p.number("M"), p.number("g0"), 0};
@@ -68,18 +43,18 @@ class MassPulleyPid final : public Scenario {
     plan.controller.set("kp", KP_).set("kd", KD_).set("ki", KI_);
     plan.actuated_joints = {"theta"};
     plan.traced = {"B", "M"};
-    plan.derived = {{"theta_cf", "m", [this](const Run& r) { return closedFormTheta(r); }},
+    plan.derived = {{"theta_cf", "m", [self](const Run& r) { return self->closedFormTheta(r); }},
                     // Derived columns are added in order: theta_cf is in the log by now.
-                    {"e_cf", "m", [this](const Run& r) {
+                    {"e_cf", "m", [self](const Run& r) {
                        auto e = r.series("theta_cf");
-                       for (double& x : e) x = theta_d_ - x;
+                       for (double& x : e) x = self->theta_d_ - x;
                        return e;
                      }},
-                    closedFormColumn("gravity_load", "N", [this](double, int) { return -plant_.M * plant_.g0; }),
+                    closedFormColumn("gravity_load", "N", [self](double, int) { return -self->plant_.M * self->plant_.g0; }),
                     // The error theta_d - theta of the plant (what the checks read, whichever law runs).
-                    {"theta_error", "m", [this](const Run& r) {
+                    {"theta_error", "m", [self](const Run& r) {
                        auto e = r.series("theta");
-                       for (double& x : e) x = theta_d_ - x;
+                       for (double& x : e) x = self->theta_d_ - x;
                        return e;
                      }}};
     plan.reads = {"theta", "theta_dot", "u_theta", "theta_error", "theta_cf", "e_cf", "gravity_load"};
@@ -90,7 +65,7 @@ class MassPulleyPid final : public Scenario {
   // A run that diverged is unstable for all to see: its values and the stability check still count.
   bool evaluatesFailedRuns() const override { return true; }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const Row end = run.last();
     const double t_end = end.t();
     const double margin = mp::routhMargin(plant_, KP_, KD_, KI_);
@@ -255,6 +230,37 @@ class MassPulleyPid final : public Scenario {
   double KP_ = 0, KD_ = 0, KI_ = 0, theta_d_ = 0, duration_ = 0;
   VectorXd x0_;
   mp::LinearLoop loop_;
+};
+
+class MassPulleyPid final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"mass_pulley_pid", "000 ex. 3", "mass-pulley, rigid cable", "models/mass_pulley_rigid.xml", "plant",
+            "Mass B pulled over a pulley by a hanging mass M (rigid cable) under F = KP e - KD theta' + KI z, z' = e:\n"
+            "stable iff KD > 0, KI > 0 and KP - (B + M) KI / KD > 0; then theta -> theta_d and KI z -> -M g0.\n"
+            "Any torque controller can be graded on it (--controller computed_torque): the checks read the plant; those\n"
+            "of the PID's closed form are not applicable to another law.",
+            20.0, 1e-3, {0, 0}, {0, 0}, false, 1, /*grades_any_controller=*/true};
+  }
+
+  // The exercise's data: the two masses, gravity, the set point and the PID gains.
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("B", 2, "kg", "driven mass on the table").positive(),
+        ParamSpec::number("M", 1, "kg", "hanging mass").positive(),
+        ParamSpec::number("g0", 9.81, "m/s^2", "gravity").nonNegative(),
+        ParamSpec::number("theta_d", 0.5, "m", "set point of theta"),
+        ParamSpec::number("KP", 60, "N/m", "proportional gain"),
+        ParamSpec::number("KD", 20, "N s/m", "derivative gain").positive(),
+        ParamSpec::number("KI", 30, "N/(m s)", "integral gain").nonNegative(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M"), Binding::gravity("g0")};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<MassPulleyPidAssessment>(s); }
 };
 
 }  // namespace

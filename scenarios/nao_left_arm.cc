@@ -30,26 +30,10 @@ using Eigen::VectorXd;
 const std::vector<std::string> kJoints = {"LShoulderPitch", "LShoulderRoll", "LElbowYaw", "LElbowRoll"};
 const std::vector<std::string>& kColumns = kJoints;
 
-class NaoLeftArm final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class NaoLeftArmAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"nao_left_arm", "002 ex. 1", "NAO left arm, 4 dof", "models/nao_left_arm.xml", "plant",
-            "NAO left arm: the DH frames and torso transform derived from the technical sheet against the MJCF,\n"
-            "the arm stretched forward (DH q = (0, pi/2, 0, -pi/2), NAO angles 0) and its hand-base position, and a\n"
-            "quintic joint motion from the rest pose q0 to the stretched pose within the datasheet's joint limits.",
-            2.5, 1e-3, {1.4, 0.3, -1.2, -0.5}, {0, 0, 0, 0}, true};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::vector("q_target", {0, 0, 0, -0.035}, "rad",
-                          "end pose (NAO angles): the stretched pose 0 with LElbowRoll just inside its limit -0.0349"),
-        ParamSpec::number("T", 2, "s", "motion time (quintic, rest to rest)").positive(),
-        ParamSpec::number("k", 5, "1/s", "joint tracking gain of q' = q'_d + k (q_d - q)").nonNegative(),
-    };
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const NaoLeftArmAssessment>& /*self: no column needs it*/, const Setup& s) {
     s.requireJoints({{kJoints[0], mjJNT_HINGE}, {kJoints[1], mjJNT_HINGE}, {kJoints[2], mjJNT_HINGE}, {kJoints[3], mjJNT_HINGE}});
     const ParamSet& p = s.params;
     q0_ = p.vector("q0"), target_ = p.vector("q_target"), T_ = p.number("T");
@@ -79,7 +63,7 @@ class NaoLeftArm final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const auto table = nao::dhTable();
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& link : table) {
@@ -218,6 +202,28 @@ class NaoLeftArm final : public Scenario {
  private:
   VectorXd q0_, target_;
   double T_ = 2;
+};
+
+class NaoLeftArm final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"nao_left_arm", "002 ex. 1", "NAO left arm, 4 dof", "models/nao_left_arm.xml", "plant",
+            "NAO left arm: the DH frames and torso transform derived from the technical sheet against the MJCF,\n"
+            "the arm stretched forward (DH q = (0, pi/2, 0, -pi/2), NAO angles 0) and its hand-base position, and a\n"
+            "quintic joint motion from the rest pose q0 to the stretched pose within the datasheet's joint limits.",
+            2.5, 1e-3, {1.4, 0.3, -1.2, -0.5}, {0, 0, 0, 0}, true};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::vector("q_target", {0, 0, 0, -0.035}, "rad",
+                          "end pose (NAO angles): the stretched pose 0 with LElbowRoll just inside its limit -0.0349"),
+        ParamSpec::number("T", 2, "s", "motion time (quintic, rest to rest)").positive(),
+        ParamSpec::number("k", 5, "1/s", "joint tracking gain of q' = q'_d + k (q_d - q)").nonNegative(),
+    };
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<NaoLeftArmAssessment>(s); }
 };
 
 }  // namespace

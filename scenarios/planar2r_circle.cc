@@ -24,33 +24,10 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-class Planar2rCircle final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class Planar2rCircleAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"planar2r_circle", "004 ex. 3", "2R planar, horizontal plane", "models/planar2r.xml", "plant",
-            "Planar 2R tracking a circle (centre C0, radius R) clockwise at speed v by joint velocities in the\n"
-            "task frame rotating with the path: the tangential and normal errors decay as exp(-t/tau_x) and\n"
-            "exp(-t/tau_y). Trials: matched start elbow up, elbow down, and the offset start q0 (q_off).",
-            0.5, 1e-4, {0, M_PI / 6}, {0, 0}, true, 4};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("L1", 0.5, "m", "length of link 1").positive(),
-        ParamSpec::number("L2", 0.5, "m", "length of link 2").positive(),
-        ParamSpec::vector("C0", {0.2, 0.3}, "m", "centre of the circle"),
-        ParamSpec::number("R", 0.15, "m", "radius of the circle").positive(),
-        ParamSpec::number("v", 3, "m/s", "speed along the path").positive(),
-        ParamSpec::number("tau_x", 0.1, "s", "time constant of the tangential error").positive(),
-        ParamSpec::number("tau_y", 0.05, "s", "time constant of the normal error").positive(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::planarLinkLength("L1", 1), Binding::planarLinkLength("L2", 2)};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const Planar2rCircleAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}});
     s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
@@ -86,18 +63,19 @@ class Planar2rCircle final : public Scenario {
     const VectorXd qd0 = p.vector("qd0");
     plan.starts = {{q_up_, qd0}, {q_down_, qd0}, {q_off_, qd0}};
     plan.traced = {"ee", "link2"};
-    const auto axis = [this](int col, int i) { return [this, col, i](double t, int) { return frame(t)(i, col); }; };
-    plan.derived = {closedFormColumn("e_rx_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),
-                    closedFormColumn("e_ry_cf", "m", [this](double t, int trial) { return expected(t, trial)[1]; }),
+    const auto axis = [self](int col, int i) { return [self, col, i](double t, int) { return self->frame(t)(i, col); }; };
+    plan.derived = {closedFormColumn("e_rx_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
+                    closedFormColumn("e_ry_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[1]; }),
                     closedFormColumn("xr_x", "", axis(0, 0)), closedFormColumn("xr_y", "", axis(0, 1)),
                     closedFormColumn("yr_x", "", axis(1, 0)), closedFormColumn("yr_y", "", axis(1, 1))};
+    // The assessment's own helper (not a column): `this` is the assessment, which owns it.
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double t) { return frame(t); }};
     plan.reads = {"u_q1", "u_q2"};  // the commands
     plan.own_law_reads = {"e_rx", "e_ry", "pd_x", "pd_y"};  // the rotating-frame errors and the desired point
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const auto J = [this](const Vector2d& q) { return Matrix2d(chain::jacobian(l_, q)); };
     const Vector2d pd0_dot(0, -v_);  // clockwise from C0 + (R, 0): straight down
     r.value("q0_up", q_up_);
@@ -218,6 +196,35 @@ class Planar2rCircle final : public Scenario {
   Vector2d l_, C0_, q_off_, q_up_, q_down_, k_, e0_;
   double R_ = 1, v_ = 1;
   PlanarTask task_;
+};
+
+class Planar2rCircle final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"planar2r_circle", "004 ex. 3", "2R planar, horizontal plane", "models/planar2r.xml", "plant",
+            "Planar 2R tracking a circle (centre C0, radius R) clockwise at speed v by joint velocities in the\n"
+            "task frame rotating with the path: the tangential and normal errors decay as exp(-t/tau_x) and\n"
+            "exp(-t/tau_y). Trials: matched start elbow up, elbow down, and the offset start q0 (q_off).",
+            0.5, 1e-4, {0, M_PI / 6}, {0, 0}, true, 4};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("L1", 0.5, "m", "length of link 1").positive(),
+        ParamSpec::number("L2", 0.5, "m", "length of link 2").positive(),
+        ParamSpec::vector("C0", {0.2, 0.3}, "m", "centre of the circle"),
+        ParamSpec::number("R", 0.15, "m", "radius of the circle").positive(),
+        ParamSpec::number("v", 3, "m/s", "speed along the path").positive(),
+        ParamSpec::number("tau_x", 0.1, "s", "time constant of the tangential error").positive(),
+        ParamSpec::number("tau_y", 0.05, "s", "time constant of the normal error").positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::planarLinkLength("L1", 1), Binding::planarLinkLength("L2", 2)};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<Planar2rCircleAssessment>(s); }
 };
 
 }  // namespace

@@ -20,34 +20,10 @@ namespace chain = reference::planar_chain;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-class Planar3rJointRange final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class Planar3rJointRangeAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"planar3r_joint_range", "000 ex. 1", "3R planar, equal links, horizontal plane", "models/planar3r.xml", "plant",
-            "Planar 3R with its end effector held at the origin (the links form an equilateral triangle) minimizes\n"
-            "the joint-range function H by the null-space gradient q' = -alpha P grad H: q1 -> 0 exponentially,\n"
-            "q2 = q3 = +-2pi/3 stay, and the motion stops where grad H != 0 lies outside the null space.",
-            10.0, 1e-3, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}, {0, 0, 0}, true, 0.5};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("L", 1, "m", "length of each link").positive(),
-        ParamSpec::number("Delta", 3 * M_PI / 4, "rad", "joint range [-Delta, Delta] of every joint").positive(),
-        ParamSpec::number("alpha", 100, "1/s", "gradient step").positive(),
-        ParamSpec::number("k_task", 0, "1/s", "task-error correction J# k e (0: the seed's law, drift uncorrected)")
-            .nonNegative(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    std::vector<Binding> b;
-    for (int i = 1; i <= 3; ++i) b.push_back(Binding::planarLinkLength("L", i));
-    for (const char* j : {"q1", "q2", "q3"}) b.push_back(Binding::symmetricJointRange("Delta", j));
-    return b;
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const Planar3rJointRangeAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
     s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
@@ -75,7 +51,7 @@ class Planar3rJointRange final : public Scenario {
     plan.controller = {"null_space_gradient"};
     plan.controller.set("alpha", alpha_).set("k_task", p.number("k_task"));
     plan.traced = {"ee", "link3"};
-    plan.derived = {closedFormColumn("q1_cf", "rad", [this](double t, int) { return q1(t); }),
+    plan.derived = {closedFormColumn("q1_cf", "rad", [self](double t, int) { return self->q1(t); }),
                     {"p_norm", "m", [](const Run& r) {
                        const auto x = r.series("ee_x"), y = r.series("ee_y");
                        std::vector<double> n(x.size());
@@ -86,7 +62,7 @@ class Planar3rJointRange final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const double T = run.last().t();
     const Vector3d q_T = run.last().get({"q1", "q2", "q3"});
     const Vector3d q_cf(q1(T), q0_[1], q0_[2]);
@@ -177,6 +153,36 @@ class Planar3rJointRange final : public Scenario {
 
   double L_ = 1, Delta_ = 1, alpha_ = 1, rate_ = 0;
   VectorXd q0_;
+};
+
+class Planar3rJointRange final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"planar3r_joint_range", "000 ex. 1", "3R planar, equal links, horizontal plane", "models/planar3r.xml", "plant",
+            "Planar 3R with its end effector held at the origin (the links form an equilateral triangle) minimizes\n"
+            "the joint-range function H by the null-space gradient q' = -alpha P grad H: q1 -> 0 exponentially,\n"
+            "q2 = q3 = +-2pi/3 stay, and the motion stops where grad H != 0 lies outside the null space.",
+            10.0, 1e-3, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}, {0, 0, 0}, true, 0.5};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("L", 1, "m", "length of each link").positive(),
+        ParamSpec::number("Delta", 3 * M_PI / 4, "rad", "joint range [-Delta, Delta] of every joint").positive(),
+        ParamSpec::number("alpha", 100, "1/s", "gradient step").positive(),
+        ParamSpec::number("k_task", 0, "1/s", "task-error correction J# k e (0: the seed's law, drift uncorrected)")
+            .nonNegative(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    std::vector<Binding> b;
+    for (int i = 1; i <= 3; ++i) b.push_back(Binding::planarLinkLength("L", i));
+    for (const char* j : {"q1", "q2", "q3"}) b.push_back(Binding::symmetricJointRange("Delta", j));
+    return b;
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<Planar3rJointRangeAssessment>(s); }
 };
 
 }  // namespace

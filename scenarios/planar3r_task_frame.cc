@@ -25,33 +25,10 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-class Planar3rTaskFrame final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class Planar3rTaskFrameAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"planar3r_task_frame", "002 ex. 3", "3R planar, equal links, horizontal plane", "models/planar3r.xml", "plant",
-            "Planar 3R tracking a linear rest-to-rest path (quintic timing) by joint velocities\n"
-            "q' = J# (pd' + R K R^T e) in the path frame: e_t, e_n decay as exp(-k_t t), exp(-k_n t) with\n"
-            "k_t = ln(reduction) / (T/2) and k_n = k_ratio k_t. Trials: a matched start, a start with tangential\n"
-            "and normal errors, and q0.",
-            4.0, 1e-3, {-M_PI / 2, 0, M_PI / 2}, {0, 0, 0}, true};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("l", 2, "m", "length of each link").positive(),
-        ParamSpec::vector("Pi", {4, 2}, "m", "path start point"),
-        ParamSpec::vector("Pf", {-2, 4}, "m", "path end point"),
-        ParamSpec::number("T", 4, "s", "motion time").positive(),
-        ParamSpec::number("reduction", 10, "", "||e|| must fall to 1/reduction of ||e(0)|| within T/2 (> 1)"),
-        ParamSpec::number("k_ratio", 3, "", "k_n / k_t: the normal error decays this many times faster (>= 1)"),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::planarLinkLength("l", 1), Binding::planarLinkLength("l", 2), Binding::planarLinkLength("l", 3)};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const Planar3rTaskFrameAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
     s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
@@ -95,15 +72,16 @@ class Planar3rTaskFrame final : public Scenario {
     plan.trials = 3;
     plan.starts = {{q_matched_, p.vector("qd0")}, {q_mixed_, p.vector("qd0")}, {q0_, p.vector("qd0")}};
     plan.traced = {"ee"};
-    plan.derived = {closedFormColumn("e_t_cf", "m", [this](double t, int trial) { return expected(t, trial)[0]; }),
-                    closedFormColumn("e_n_cf", "m", [this](double t, int trial) { return expected(t, trial)[1]; })};
+    plan.derived = {closedFormColumn("e_t_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
+                    closedFormColumn("e_n_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[1]; })};
+    // The assessment's own helper (not a column): `this` is the assessment, which owns it.
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double) { return R_; }};
     plan.reads = {"u_q1", "u_q2", "u_q3"};  // the commands
     plan.own_law_reads = {"e_n", "e_t", "pd_x", "pd_y"};  // the task-frame errors and the desired point
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     r.value("k_t", k_t_);
     r.value("k_n", k_n_);
     r.value("R", VectorXd(Eigen::Map<const VectorXd>(R_.data(), 4)));
@@ -197,6 +175,35 @@ class Planar3rTaskFrame final : public Scenario {
   double T_ = 1, k_t_ = 0, k_n_ = 0, reduction_ = 10;
   Matrix2d R_;
   PlanarTask task_;
+};
+
+class Planar3rTaskFrame final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"planar3r_task_frame", "002 ex. 3", "3R planar, equal links, horizontal plane", "models/planar3r.xml", "plant",
+            "Planar 3R tracking a linear rest-to-rest path (quintic timing) by joint velocities\n"
+            "q' = J# (pd' + R K R^T e) in the path frame: e_t, e_n decay as exp(-k_t t), exp(-k_n t) with\n"
+            "k_t = ln(reduction) / (T/2) and k_n = k_ratio k_t. Trials: a matched start, a start with tangential\n"
+            "and normal errors, and q0.",
+            4.0, 1e-3, {-M_PI / 2, 0, M_PI / 2}, {0, 0, 0}, true};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("l", 2, "m", "length of each link").positive(),
+        ParamSpec::vector("Pi", {4, 2}, "m", "path start point"),
+        ParamSpec::vector("Pf", {-2, 4}, "m", "path end point"),
+        ParamSpec::number("T", 4, "s", "motion time").positive(),
+        ParamSpec::number("reduction", 10, "", "||e|| must fall to 1/reduction of ||e(0)|| within T/2 (> 1)"),
+        ParamSpec::number("k_ratio", 3, "", "k_n / k_t: the normal error decays this many times faster (>= 1)"),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::planarLinkLength("l", 1), Binding::planarLinkLength("l", 2), Binding::planarLinkLength("l", 3)};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<Planar3rTaskFrameAssessment>(s); }
 };
 
 }  // namespace

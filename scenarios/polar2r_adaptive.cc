@@ -22,42 +22,10 @@ using Eigen::Vector2d;
 using Eigen::Vector4d;
 using Eigen::VectorXd;
 
-class Polar2rAdaptive final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class Polar2rAdaptiveAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    ScenarioInfo i{"polar2r_adaptive", "003 ex. 3", "polar 2R + unknown payload", "models/polar2r_payload.xml",
-                   "models/polar2r.xml",
-                   "Polar 2R robot (seed 003 ex. 3) with an unknown payload at the tip, tracking q_d(t) under Slotine-Li\n"
-                   "adaptive control: tau = M0 q''_r + C0 q'_r + g0 + Y rho_hat + KD s, rho_hat' = Gamma Y^T s, with the\n"
-                   "minimal payload regressor (4 coefficients). The known part comes from the model without payload.\n"
-                   "excitation=single: one sinusoid on joint 1, joint 2 held: tracking converges, estimates need not.\n"
-                   "Any torque controller can be graded on it (--controller computed_torque): tracking is checked from the\n"
-                   "plant; the Lyapunov function and the estimates belong to the adaptive law.",
-                   30.0, 1e-3, {0, 0}, {0, 0}};
-    i.grades_any_controller = true;
-    return i;
-  }
-
-  // The unknown payload (plant only), the Slotine-Li gains, the initial estimates and the excitation.
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("m_p", 2, "kg", "payload mass (plant only: unknown to the controller)").positive(),
-        ParamSpec::vector("I_p", {0.01, 0.02, 0.03}, "kg m^2", "payload barycentric inertia, DH frame-2 axes (plant only)")
-            .positive(),
-        ParamSpec::vector("KP", {100, 100}, "N m/rad", "diagonal proportional gain").positive(),
-        ParamSpec::vector("KD", {20, 20}, "N m s/rad", "diagonal derivative gain").positive(),
-        ParamSpec::vector("Gamma", {10, 10, 10, 10}, "", "diagonal adaptation gain (rho1..rho4)").positive(),
-        ParamSpec::vector("rho0", {0, 0, 0, 0}, "", "initial estimate of rho"),
-        ParamSpec::choice("excitation", "rich", {"rich", "single"},
-                          "q_d(t): two sinusoids per joint, or one sinusoid on joint 1 with joint 2 held"),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::bodyMass("m_p", "payload").plantOnly(), Binding::bodyInertia("I_p", "payload").plantOnly()};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const Polar2rAdaptiveAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}});
     const ParamSet& p = s.params;
     KP_ = p.vector("KP");
@@ -95,10 +63,10 @@ class Polar2rAdaptive final : public Scenario {
     plan.traced = {"tip"};
     // The tracking error q_d(t) - q of the plant against the task's reference, whichever law runs; the
     // Lyapunov function and its identity from the adaptive law's estimates (its own runs only).
-    plan.derived = {{"err_q1", "rad", [this](const Run& r) { return trackingError(r, 0); }},
-                    {"err_q2", "rad", [this](const Run& r) { return trackingError(r, 1); }},
-                    {"V", "J", [this](const Run& r) { return lyapunov(r); }, true},
-                    {"V_identity", "J", [this](const Run& r) { return lyapunovIdentity(r); }, true},
+    plan.derived = {{"err_q1", "rad", [self](const Run& r) { return self->trackingError(r, 0); }},
+                    {"err_q2", "rad", [self](const Run& r) { return self->trackingError(r, 1); }},
+                    {"V", "J", [self](const Run& r) { return self->lyapunov(r); }, true},
+                    {"V_identity", "J", [self](const Run& r) { return self->lyapunovIdentity(r); }, true},
                     // Derived columns are added in order: V and V_identity are in the log by now.
                     {"V_residual", "J", [](const Run& r) {
                        auto a = r.series("V");
@@ -114,7 +82,7 @@ class Polar2rAdaptive final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const Row end = run.last();
     const Vector2d e_final = end.get({"err_q1", "err_q2"});
     r.value("e_final", VectorXd(e_final));
@@ -299,6 +267,44 @@ class Polar2rAdaptive final : public Scenario {
   double a2_ = 0;
   bool rich_ = true;
   std::shared_ptr<const core::Reference> reference_;
+};
+
+class Polar2rAdaptive final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    ScenarioInfo i{"polar2r_adaptive", "003 ex. 3", "polar 2R + unknown payload", "models/polar2r_payload.xml",
+                   "models/polar2r.xml",
+                   "Polar 2R robot (seed 003 ex. 3) with an unknown payload at the tip, tracking q_d(t) under Slotine-Li\n"
+                   "adaptive control: tau = M0 q''_r + C0 q'_r + g0 + Y rho_hat + KD s, rho_hat' = Gamma Y^T s, with the\n"
+                   "minimal payload regressor (4 coefficients). The known part comes from the model without payload.\n"
+                   "excitation=single: one sinusoid on joint 1, joint 2 held: tracking converges, estimates need not.\n"
+                   "Any torque controller can be graded on it (--controller computed_torque): tracking is checked from the\n"
+                   "plant; the Lyapunov function and the estimates belong to the adaptive law.",
+                   30.0, 1e-3, {0, 0}, {0, 0}};
+    i.grades_any_controller = true;
+    return i;
+  }
+
+  // The unknown payload (plant only), the Slotine-Li gains, the initial estimates and the excitation.
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("m_p", 2, "kg", "payload mass (plant only: unknown to the controller)").positive(),
+        ParamSpec::vector("I_p", {0.01, 0.02, 0.03}, "kg m^2", "payload barycentric inertia, DH frame-2 axes (plant only)")
+            .positive(),
+        ParamSpec::vector("KP", {100, 100}, "N m/rad", "diagonal proportional gain").positive(),
+        ParamSpec::vector("KD", {20, 20}, "N m s/rad", "diagonal derivative gain").positive(),
+        ParamSpec::vector("Gamma", {10, 10, 10, 10}, "", "diagonal adaptation gain (rho1..rho4)").positive(),
+        ParamSpec::vector("rho0", {0, 0, 0, 0}, "", "initial estimate of rho"),
+        ParamSpec::choice("excitation", "rich", {"rich", "single"},
+                          "q_d(t): two sinusoids per joint, or one sinusoid on joint 1 with joint 2 held"),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::bodyMass("m_p", "payload").plantOnly(), Binding::bodyInertia("I_p", "payload").plantOnly()};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<Polar2rAdaptiveAssessment>(s); }
 };
 
 }  // namespace

@@ -25,27 +25,10 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Eigen::VectorXd;
 
-class RpMinTime final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class RpMinTimeAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"rp_min_time", "002 ex. 2", "RP planar, horizontal plane", "models/rp_planar.xml", "plant",
-            "Planar RP robot moving rest-to-rest from Pi to Pf in minimum time under joint velocity and\n"
-            "acceleration bounds: each joint bang-bang or bang-coast-bang, all scaled to the slowest joint's\n"
-            "time T. The end effector follows a curved path; q0 defaults to the inverse kinematics of Pi (q2 > 0).",
-            3.5, 1e-3, {std::atan2(3.0, 4.0), 5}, {0, 0}, true};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::vector("Pi", {4, 3}, "m", "start point"),
-        ParamSpec::vector("Pf", {-1, 1}, "m", "end point"),
-        ParamSpec::vector("Vmax", {2, 2.5}, "rad/s, m/s", "joint velocity bounds"),
-        ParamSpec::vector("Amax", {3, 1.5}, "rad/s^2, m/s^2", "joint acceleration bounds"),
-        ParamSpec::number("k", 5, "1/s", "joint tracking gain of q' = q'_d + k (q_d - q)").nonNegative(),
-    };
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const RpMinTimeAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE, Eigen::Vector3d::UnitX()}});  // q2 along link 2's x
     s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
@@ -94,10 +77,10 @@ class RpMinTime final : public Scenario {
            return w;
          }},
         differenced("q1_dot", "q1_ddot", "rad/s^2"), differenced("q2_dot", "q2_ddot", "m/s^2"),
-        {"line_dev", "m", [this](const Run& r) {
+        {"line_dev", "m", [self](const Run& r) {
            const auto x = r.series("ee_x"), y = r.series("ee_y");
            std::vector<double> d(x.size());
-           for (size_t k = 0; k < x.size(); ++k) d[k] = segmentDistance(Vector2d(x[k], y[k]));
+           for (size_t k = 0; k < x.size(); ++k) d[k] = self->segmentDistance(Vector2d(x[k], y[k]));
            return d;
          }},
     };
@@ -105,7 +88,7 @@ class RpMinTime final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     // The textbook formulas, joint by joint.
     Vector2d Tj, Ta, Vp;
     for (int j = 0; j < 2; ++j) {
@@ -296,6 +279,29 @@ class RpMinTime final : public Scenario {
 
   Vector2d Pi_, Pf_, V_, A_, qi_, qf_;
   std::shared_ptr<core::MinTimeJointTrajectory> traj_;
+};
+
+class RpMinTime final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"rp_min_time", "002 ex. 2", "RP planar, horizontal plane", "models/rp_planar.xml", "plant",
+            "Planar RP robot moving rest-to-rest from Pi to Pf in minimum time under joint velocity and\n"
+            "acceleration bounds: each joint bang-bang or bang-coast-bang, all scaled to the slowest joint's\n"
+            "time T. The end effector follows a curved path; q0 defaults to the inverse kinematics of Pi (q2 > 0).",
+            3.5, 1e-3, {std::atan2(3.0, 4.0), 5}, {0, 0}, true};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::vector("Pi", {4, 3}, "m", "start point"),
+        ParamSpec::vector("Pf", {-1, 1}, "m", "end point"),
+        ParamSpec::vector("Vmax", {2, 2.5}, "rad/s, m/s", "joint velocity bounds"),
+        ParamSpec::vector("Amax", {3, 1.5}, "rad/s^2, m/s^2", "joint acceleration bounds"),
+        ParamSpec::number("k", 5, "1/s", "joint tracking gain of q' = q'_d + k (q_d - q)").nonNegative(),
+    };
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<RpMinTimeAssessment>(s); }
 };
 
 }  // namespace

@@ -18,41 +18,10 @@ namespace rp = reference::rp_planar;
 using Eigen::Vector2d;
 using Eigen::VectorXd;
 
-class RpTaskFrameFL final : public Scenario {
+// One plan of the exercise: the path, its timing law and frame, the closed-form task errors.
+class RpTaskFrameFLAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"rp_task_frame_fl", "000 ex. 2", "RP planar, horizontal plane", "models/rp_planar.xml", "plant",
-            "RP robot tracking a linear rest-to-rest path from Pi to Pf in T seconds under task-frame feedback\n"
-            "linearization: the tangential and normal errors obey e'' + kd e' + kp e = 0, decoupled, in closed form.\n"
-            "Any torque controller can be graded on it (--controller computed_torque): the checks read the plant.",
-            3.0, 1e-3, {0, 2}, {0, 0}, false, 1, /*grades_any_controller=*/true};
-  }
-
-  // The exercise's data: path and timing law, the task-frame gains of eq. (6), the RP dynamic parameters.
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::vector("Pi", {2, 3}, "m", "path start point"),
-        ParamSpec::vector("Pf", {-2, 0}, "m", "path end point"),
-        ParamSpec::number("T", 2, "s", "motion time").positive(),
-        ParamSpec::number("V", 3, "m/s", "cruise speed (bang_coast_bang)").positive(),
-        ParamSpec::choice("timing_law", "bang_coast_bang", {"bang_coast_bang", "quintic"}, "timing law on the path"),
-        ParamSpec::number("kp_t", 4, "1/s^2", "tangential proportional gain"),
-        ParamSpec::number("kd_t", 4, "1/s", "tangential derivative gain"),
-        ParamSpec::number("kp_n", 16, "1/s^2", "normal proportional gain"),
-        ParamSpec::number("kd_n", 8, "1/s", "normal derivative gain"),
-        ParamSpec::number("m2", 10, "kg", "mass of link 2").positive(),
-        ParamSpec::number("dc2", 2.5, "m", "centre of mass of link 2, distance behind the end effector"),
-        ParamSpec::number("I1", 20, "kg m^2", "inertia of link 1 about joint axis 1").positive(),
-        ParamSpec::number("I2", 20, "kg m^2", "barycentric inertia of link 2 about z").positive(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::bodyMass("m2", "link2"), Binding::bodyCom("dc2", "link2", Eigen::Vector3d(-1, 0, 0)),
-            Binding::bodyInertia("I1", "link1"), Binding::bodyInertia("I2", "link2")};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const RpTaskFrameFLAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_SLIDE, Eigen::Vector3d::UnitX()}});  // q2 along link 2's x
     s.requirePlane(Eigen::Vector3d::UnitZ(), "the horizontal x-y plane", PlaneGravity::kNormalOrOff);
     const ParamSet& p = s.params;
@@ -83,30 +52,30 @@ class RpTaskFrameFL final : public Scenario {
     // What the checks and pictures read, from the plant's end effector and the task's reference
     // alone (never from what a controller publishes): p_d(t), the errors p_d - p in the world and
     // in the task frame, and their closed forms.
-    const auto error = [this](int component) {
-      return [this, component](const Run& r) {
+    const auto error = [self](int component) {
+      return [self, component](const Run& r) {
         const auto t = r.series("t"), x = r.series("ee_x"), y = r.series("ee_y");
         std::vector<double> e(t.size());
         for (size_t k = 0; k < t.size(); ++k) {
-          const Vector2d e_W = pd(t[k]) - Vector2d(x[k], y[k]);
-          e[k] = component < 2 ? e_W[component] : (R_.transpose() * e_W)[component - 2];
+          const Vector2d e_W = self->pd(t[k]) - Vector2d(x[k], y[k]);
+          e[k] = component < 2 ? e_W[component] : (self->R_.transpose() * e_W)[component - 2];
         }
         return e;
       };
     };
-    plan.derived = {closedFormColumn("ref_x", "m", [this](double t, int) { return pd(t)[0]; }),
-                    closedFormColumn("ref_y", "m", [this](double t, int) { return pd(t)[1]; }),
+    plan.derived = {closedFormColumn("ref_x", "m", [self](double t, int) { return self->pd(t)[0]; }),
+                    closedFormColumn("ref_y", "m", [self](double t, int) { return self->pd(t)[1]; }),
                     {"err_x", "m", error(0)},
                     {"err_y", "m", error(1)},
                     {"err_t", "m", error(2)},
                     {"err_n", "m", error(3)},
-                    closedFormColumn("e_t_cf", "m", [this](double t, int) { return et_->value(t); }),
-                    closedFormColumn("e_n_cf", "m", [this](double t, int) { return en_->value(t); })};
+                    closedFormColumn("e_t_cf", "m", [self](double t, int) { return self->et_->value(t); }),
+                    closedFormColumn("e_n_cf", "m", [self](double t, int) { return self->en_->value(t); })};
     plan.reads = {"u_q1", "u_q2", "ee_x", "ee_y", "ref_x", "ref_y", "err_x", "err_y", "err_t", "err_n", "e_t_cf", "e_n_cf"};
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const std::string regimes = std::string(et_->regimeName()) + " tangent, " + en_->regimeName() + " normal";
     // u(0) against the force the closed-form error dynamics imply: e_R''(0) from the solution of
     // eq. (6), p'' = p_d'' - R e_R'', q'' = J^-1 (p'' - J'q'), u = M q'' + c (hand-derived RP model).
@@ -222,6 +191,43 @@ class RpTaskFrameFL final : public Scenario {
   std::shared_ptr<const core::Reference> reference_;
   Eigen::Matrix2d R_;
   std::optional<reference::SecondOrderResponse> et_, en_;
+};
+
+class RpTaskFrameFL final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"rp_task_frame_fl", "000 ex. 2", "RP planar, horizontal plane", "models/rp_planar.xml", "plant",
+            "RP robot tracking a linear rest-to-rest path from Pi to Pf in T seconds under task-frame feedback\n"
+            "linearization: the tangential and normal errors obey e'' + kd e' + kp e = 0, decoupled, in closed form.\n"
+            "Any torque controller can be graded on it (--controller computed_torque): the checks read the plant.",
+            3.0, 1e-3, {0, 2}, {0, 0}, false, 1, /*grades_any_controller=*/true};
+  }
+
+  // The exercise's data: path and timing law, the task-frame gains of eq. (6), the RP dynamic parameters.
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::vector("Pi", {2, 3}, "m", "path start point"),
+        ParamSpec::vector("Pf", {-2, 0}, "m", "path end point"),
+        ParamSpec::number("T", 2, "s", "motion time").positive(),
+        ParamSpec::number("V", 3, "m/s", "cruise speed (bang_coast_bang)").positive(),
+        ParamSpec::choice("timing_law", "bang_coast_bang", {"bang_coast_bang", "quintic"}, "timing law on the path"),
+        ParamSpec::number("kp_t", 4, "1/s^2", "tangential proportional gain"),
+        ParamSpec::number("kd_t", 4, "1/s", "tangential derivative gain"),
+        ParamSpec::number("kp_n", 16, "1/s^2", "normal proportional gain"),
+        ParamSpec::number("kd_n", 8, "1/s", "normal derivative gain"),
+        ParamSpec::number("m2", 10, "kg", "mass of link 2").positive(),
+        ParamSpec::number("dc2", 2.5, "m", "centre of mass of link 2, distance behind the end effector"),
+        ParamSpec::number("I1", 20, "kg m^2", "inertia of link 1 about joint axis 1").positive(),
+        ParamSpec::number("I2", 20, "kg m^2", "barycentric inertia of link 2 about z").positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::bodyMass("m2", "link2"), Binding::bodyCom("dc2", "link2", Eigen::Vector3d(-1, 0, 0)),
+            Binding::bodyInertia("I1", "link1"), Binding::bodyInertia("I2", "link2")};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<RpTaskFrameFLAssessment>(s); }
 };
 
 }  // namespace

@@ -151,10 +151,9 @@ ParamSet makeParamSet(const Scenario& sc) {
   return ParamSet(std::move(specs));
 }
 
-Runner::Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level,
-               ControllerSelection controller)
-    : factory_(std::move(factory)),
-      scenario_(factory_()),
+Runner::Runner(std::shared_ptr<const Scenario> scenario, const ParamSet& params, double duration_s, double dt_s,
+               int refine_level, ControllerSelection controller)
+    : scenario_(std::move(scenario)),
       info_(scenario_->info()),
       params_(std::make_shared<const ParamSet>(params)),
       duration_s_(duration_s),
@@ -271,6 +270,7 @@ void Runner::prepare() {
   if (run_->controller_model_) applyBindings(run_->controller_model_.get(), bindings, p, false);
   const Setup setup{p, plant, run_->controllerModel(), duration_s_, s.dt_s};
   plan_ = scenario_->plan(setup);
+  if (!plan_.assessment) throw std::logic_error(info_.name + "'s plan() returned no assessment (see planWith())");
   run_->trials_ = plan_.trials;
   if (plan_.trials < 1) throw std::invalid_argument("a scenario needs at least one trial");
   if (!plan_.starts.empty() && static_cast<int>(plan_.starts.size()) != plan_.trials) {
@@ -579,8 +579,8 @@ void Runner::appendDerived() {
 
 void Runner::evaluate(Report& report) {
   noteJointLimits(report);
-  if (!run_->completed() && !scenario_->evaluatesFailedRuns()) return;
-  scenario_->evaluate(*run_, report);
+  if (!run_->completed() && !plan_.assessment->evaluatesFailedRuns()) return;
+  plan_.assessment->evaluate(*run_, report);
 }
 
 // A joint that reaches its range's end meets MuJoCo's limit constraint, a force no closed form of
@@ -608,13 +608,13 @@ void Runner::noteJointLimits(Report& report) const {
   }
 }
 
-Visuals Runner::visuals() const { return scenario_->visuals(*run_); }
+Visuals Runner::visuals() const { return plan_.assessment->visuals(*run_); }
 
 std::unique_ptr<Run> Runner::refinedRun(int level) const {
-  // A fresh scenario instance: the one being evaluated keeps its state untouched.
+  // Another plan() of the same scenario: the rerun's assessment and controllers are its own.
   const double steps = duration_s_ / (dt_s_ * std::ldexp(1.0, -(refine_level_ + level))) * plan_.trials;
   if (steps > kMaxSteps) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
-  Runner r(factory_, *params_, duration_s_, dt_s_, refine_level_ + level, selection_);
+  Runner r(scenario_, *params_, duration_s_, dt_s_, refine_level_ + level, selection_);
   r.prepare();
   r.simulate();
   r.run_->refine_ = nullptr;  // it would call back into r, which ends here

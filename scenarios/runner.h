@@ -42,9 +42,13 @@ struct CostOptions {
 
 class Runner {
  public:
-  // refine_level: dt and the control period divided by 2^level (the reruns of Run::tolerance).
-  Runner(ScenarioFactory factory, const ParamSet& params, double duration_s, double dt_s, int refine_level = 0,
-         ControllerSelection controller = {});
+  // refine_level: dt and the control period divided by 2^level (the reruns of Run::tolerance,
+  // which plan the same const scenario again).
+  Runner(std::shared_ptr<const Scenario> scenario, const ParamSet& params, double duration_s, double dt_s,
+         int refine_level = 0, ControllerSelection controller = {});
+  Runner(const ScenarioFactory& factory, const ParamSet& params, double duration_s, double dt_s, int refine_level = 0,
+         ControllerSelection controller = {})
+      : Runner(std::shared_ptr<const Scenario>(factory()), params, duration_s, dt_s, refine_level, std::move(controller)) {}
   ~Runner();
 
   // Loads and binds the models, plans, configures the controller. Throws ParamError,
@@ -96,8 +100,7 @@ class Runner {
   void appendDerived();
   std::unique_ptr<Run> refinedRun(int level) const;
 
-  ScenarioFactory factory_;
-  std::unique_ptr<Scenario> scenario_;
+  std::shared_ptr<const Scenario> scenario_;
   ScenarioInfo info_;
   std::shared_ptr<const ParamSet> params_;
   double duration_s_, dt_s_;

@@ -1,6 +1,6 @@
 // A scenario states one exercise and nothing else: its parameters, how they bind to model
-// quantities, how to build its controller (and reference), its trials, and its values, checks
-// and pictures through the query API of the completed run (run.h). The runner (runner.h) adds
+// quantities, and its plan: the task and controller (and reference), its trials, and an assessment
+// that computes its values, checks and pictures through the query API of the completed run (run.h). The runner (runner.h) adds
 // the common parameters, loads and binds the models, simulates, logs and writes every output.
 #pragma once
 
@@ -101,6 +101,30 @@ struct DerivedColumn {
   bool own_law_only = false;
 };
 
+// One pass over the log that feeds several derived columns (a replay of every row on the plant):
+// the returned function computes it on a run's first call and keeps it while the run and its row
+// count stay the same; each column picks its part. The kept result belongs to the columns that share
+// the function (one plan's), never to a scenario or an assessment.
+template <class T>
+std::function<const T&(const Run&)> sharedPass(std::function<T(const Run&)> compute) {
+  struct Kept {
+    std::function<T(const Run&)> compute;
+    const Run* run = nullptr;
+    size_t rows = 0;
+    T value{};
+  };
+  auto kept = std::make_shared<Kept>();
+  kept->compute = std::move(compute);
+  return [kept](const Run& run) -> const T& {
+    if (kept->run != &run || kept->rows != run.log().rows()) {
+      kept->value = kept->compute(run);
+      kept->run = &run;
+      kept->rows = run.log().rows();
+    }
+    return kept->value;
+  };
+}
+
 // A derived column that is a function of (t, trial) alone.
 DerivedColumn closedFormColumn(std::string name, std::string unit, std::function<double(double t_s, int trial)> f);
 // MuJoCo's kinetic energy (mj_energyVel) of `model` at every logged state [J].
@@ -111,7 +135,24 @@ struct TrialStart {
   Eigen::VectorXd q0, qd0;  // (nq), (nv)
 };
 
+// What one plan() fixed for a rollout and what its checks and pictures are computed from: the
+// exercise's parameters as read, its references, closed forms and trials. Immutable once plan()
+// returns; the plan's derived columns share it (a std::shared_ptr, never a scenario's `this`), so a
+// rerun (dt/2, dt/4) is another plan() of the same const scenario with an assessment of its own.
+class Assessment {
+ public:
+  virtual ~Assessment() = default;
+  // The named values and checks of the completed run (of a failed one too if the next says so:
+  // run.completed() tells which).
+  virtual void evaluate(const Run& run, Report& report) const = 0;
+  virtual bool evaluatesFailedRuns() const { return false; }
+  virtual Visuals visuals(const Run& run) const = 0;
+};
+
 struct Plan {
+  // Owns what evaluate() and visuals() read; set by plan() (planWith() below does it).
+  std::shared_ptr<const Assessment> assessment;
+
   // What the exercise asks of a controller: references, frames, command kind, joint range, ...
   core::Task task;
   // The exercise's own law (empty name: a static scenario, no rollout). The runner builds it, or
@@ -156,15 +197,23 @@ class Scenario {
     (void)params;
     return info().model;
   }
-  // Builds the controller and trials from the parameters; called once per rollout (again for
-  // the runs at dt/2, dt/4 that measure discretization errors). Throws ParamError,
-  // core::ConfigError, core::ModelError or core::TrajectoryError for bad input (exit code 2).
-  virtual Plan plan(const Setup& setup) = 0;
-  // The named values and checks of the completed run (of a failed one too if the next says so:
-  // run.completed() tells which).
-  virtual void evaluate(const Run& run, Report& report) = 0;
-  virtual bool evaluatesFailedRuns() const { return false; }
-  virtual Visuals visuals(const Run& run) const = 0;
+  // Builds the task, the controller choice, the trials and the assessment from the parameters;
+  // called once per rollout (again for the runs at dt/2, dt/4 that measure discretization
+  // errors), and const: a scenario keeps no state between its phases or its runs. Throws
+  // ParamError, core::ConfigError, core::ModelError or core::TrajectoryError for bad input (exit 2).
+  virtual Plan plan(const Setup& setup) const = 0;
 };
+
+// The usual way to write plan(): `return planWith<MyAssessment>(setup);`, where MyAssessment
+// derives from Assessment and has `Plan make(const std::shared_ptr<const MyAssessment>& self,
+// const Setup& setup)`, which reads the parameters into its members and returns the plan; its
+// derived columns capture `self`. The plan then owns the assessment.
+template <class A>
+Plan planWith(const Setup& setup) {
+  auto assessment = std::make_shared<A>();
+  Plan plan = assessment->make(assessment, setup);
+  plan.assessment = std::move(assessment);
+  return plan;
+}
 
 }  // namespace robosim::scenarios

@@ -26,34 +26,10 @@ using Eigen::Vector4d;
 using Eigen::VectorXd;
 using J34 = Eigen::Matrix<double, 3, 4>;
 
-class Spatial4rKinematics final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class Spatial4rKinematicsAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"spatial4r_kinematics", "004 ex. 1-2", "4R spatial (Franka-like)", "models/spatial4r.xml", "plant",
-            "Spatial 4R: DH kinematics and geometric Jacobian against MuJoCo, singularities of J_L and J_A,\n"
-            "the stretched pose and the TCP at q = 0, the minimum-norm joint velocity realizing v_b at q = 0;\n"
-            "then q' = J_L# v_b for t_vb seconds (O4 moves on a line at v_b) and a pure null-space motion.",
-            1.5, 1e-3, {0, 0, 0, 0}, {0, 0, 0, 0}, true, 2};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::number("d1", 0.333, "m", "DH d1 (shoulder height)").positive(),
-        ParamSpec::number("a2", 0.45, "m", "DH a2 (upper arm)").positive(),
-        ParamSpec::number("a3", 0.1, "m", "DH a3 (elbow offset)").positive(),
-        ParamSpec::number("d4", 0.5, "m", "DH d4 (forearm)").positive(),
-        ParamSpec::vector("v_b", {1, 0, 1}, "m/s", "linear velocity of O4 to realize"),
-        ParamSpec::number("t_vb", 0.2, "s", "how long v_b is realized").positive(),
-        ParamSpec::number("rho", 4, "rad/s", "speed of the null-space motion (joint 4)"),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::linkOffset("d1", "link2", Vector3d::UnitZ()), Binding::linkOffset("a2", "link3", Vector3d::UnitX()),
-            Binding::linkOffset("a3", "link4", Vector3d::UnitX()), Binding::linkOffset("d4", "frame4", Vector3d::UnitZ())};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const Spatial4rKinematicsAssessment>& /*self: no column needs it*/, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}, {"q4", mjJNT_HINGE}});
     const ParamSet& p = s.params;
     l_ = {p.number("d1"), p.number("a2"), p.number("a3"), p.number("d4")};
@@ -80,7 +56,7 @@ class Spatial4rKinematics final : public Scenario {
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     core::ModelTerms terms(run.plant(), {"frame4", "tcp"});
     const auto at = [&terms](const Vector4d& q) {
       const Vector4d zero = Vector4d::Zero();
@@ -266,6 +242,36 @@ class Spatial4rKinematics final : public Scenario {
   Vector3d v_b_;
   VectorXd q0_;
   double t_vb_ = 0.2, rho_ = 1, blend_s_ = 0.1;
+};
+
+class Spatial4rKinematics final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"spatial4r_kinematics", "004 ex. 1-2", "4R spatial (Franka-like)", "models/spatial4r.xml", "plant",
+            "Spatial 4R: DH kinematics and geometric Jacobian against MuJoCo, singularities of J_L and J_A,\n"
+            "the stretched pose and the TCP at q = 0, the minimum-norm joint velocity realizing v_b at q = 0;\n"
+            "then q' = J_L# v_b for t_vb seconds (O4 moves on a line at v_b) and a pure null-space motion.",
+            1.5, 1e-3, {0, 0, 0, 0}, {0, 0, 0, 0}, true, 2};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::number("d1", 0.333, "m", "DH d1 (shoulder height)").positive(),
+        ParamSpec::number("a2", 0.45, "m", "DH a2 (upper arm)").positive(),
+        ParamSpec::number("a3", 0.1, "m", "DH a3 (elbow offset)").positive(),
+        ParamSpec::number("d4", 0.5, "m", "DH d4 (forearm)").positive(),
+        ParamSpec::vector("v_b", {1, 0, 1}, "m/s", "linear velocity of O4 to realize"),
+        ParamSpec::number("t_vb", 0.2, "s", "how long v_b is realized").positive(),
+        ParamSpec::number("rho", 4, "rad/s", "speed of the null-space motion (joint 4)"),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::linkOffset("d1", "link2", Vector3d::UnitZ()), Binding::linkOffset("a2", "link3", Vector3d::UnitX()),
+            Binding::linkOffset("a3", "link4", Vector3d::UnitX()), Binding::linkOffset("d4", "frame4", Vector3d::UnitZ())};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<Spatial4rKinematicsAssessment>(s); }
 };
 
 }  // namespace

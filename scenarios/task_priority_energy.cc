@@ -60,36 +60,10 @@ CirclePoint circlePoint(const Vector2d& C, double R, double v, double t) {
   return {C + R * Vector2d(c, s), v * Vector2d(-s, c), v * w * Vector2d(-c, -s)};
 }
 
-class TaskPriorityEnergy final : public Scenario {
+// One plan of the exercise: what plan() read and derived, which its checks and pictures use.
+class TaskPriorityEnergyAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"task_priority_energy", "003 ex. 2b", "3R planar, vertical plane (gravity -z)",
-            "models/planar3r_vertical.xml", "plant",
-            "Planar 3R in a vertical plane: the end effector tracks a circle (primary task acceleration\n"
-            "y''_d + KD e' + KP e, realized exactly) with the torque closest to energy shaping,\n"
-            "tau_N = g - (alpha/2) M q', in the norm of eq. (23) (M^-2), (26) (identity) or (28) (M^-1);\n"
-            "variant=all runs the three side by side, one trial each (video at double speed).",
-            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}, false, 0.5};
-  }
-
-  std::vector<ParamSpec> params() const override {
-    return {
-        ParamSpec::choice("variant", "all", {"all", "23", "26", "28"},
-                          "torque solution: eq. (23), (26), (28), or all three as trials"),
-        ParamSpec::number("alpha", 2, "1/s", "rate of the kinetic-energy decay T' = -alpha T that tau_N aims at").positive(),
-        ParamSpec::number("KP", 100, "1/s^2", "task PD proportional gain (both axes)").nonNegative(),
-        ParamSpec::number("KD", 20, "1/s", "task PD derivative gain (both axes)").nonNegative(),
-        ParamSpec::number("R", 0.25, "m", "radius of the end effector's circle: it starts at the start point, centre R to its -x side").positive(),
-        ParamSpec::number("v", 0.5, "m/s", "speed along the circle (counter-clockwise in x-z)").positive(),
-        ParamSpec::number("L", 1, "m", "length of each link").positive(),
-    };
-  }
-
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::planarLinkLength("L", 1), Binding::planarLinkLength("L", 2), Binding::planarLinkLength("L", 3)};
-  }
-
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const TaskPriorityEnergyAssessment>& self, const Setup& s) {
     s.requireJoints({{"q1", mjJNT_HINGE}, {"q2", mjJNT_HINGE}, {"q3", mjJNT_HINGE}});
     s.requirePlane(-Eigen::Vector3d::UnitY(), "the vertical x-z plane", PlaneGravity::kInPlane);
     alpha_ = s.params.number("alpha");
@@ -118,6 +92,7 @@ class TaskPriorityEnergy final : public Scenario {
     v_ = s.params.number("v");
     C_ = y0 - Vector2d(R_, 0);
     const auto circle = std::make_shared<core::CirclePath>(C_, R_, v_, false);
+    // The assessment's own helper (not a column): `this` is the assessment, which owns it.
     task_ = {"ee", [this](double t) { return circlePoint(C_, R_, v_, t).p; },
              [](double) { return Eigen::Matrix2d::Identity(); }, {'x', 'z'}};
 
@@ -134,8 +109,10 @@ class TaskPriorityEnergy final : public Scenario {
       plan.trial_controllers.push_back(c);
     }
     plan.traced = {"ee"};
-    // Every derived column comes from one replay of the log on the plant (see replay()).
-    const auto column = [this](std::vector<double> Replay::*c) { return [this, c](const Run& r) { return replay(r).*c; }; };
+    // Every derived column comes from one replay of the log on the plant (see replay()), computed for
+    // the first column and kept, for this plan's columns only, while the log is the same.
+    const auto of = sharedPass<Replay>([self](const Run& r) { return self->replay(r); });
+    const auto column = [of](std::vector<double> Replay::*c) { return [of, c](const Run& r) { return of(r).*c; }; };
     plan.derived = {{"acc_x", "m/s^2", column(&Replay::acc_x)},
                     {"acc_z", "m/s^2", column(&Replay::acc_z)},
                     {"acc_cmd_x", "m/s^2", column(&Replay::cmd_x)},
@@ -153,16 +130,22 @@ class TaskPriorityEnergy final : public Scenario {
                     {"e_cf_z", "m", column(&Replay::e_cf_z)},
                     {"e_cf_norm", "m", column(&Replay::e_cf_norm)},
                     {"T", "J", column(&Replay::T)},
-                    closedFormColumn("variant", "", [this](double, int trial) { return std::atof(variants_[trial].name); }),
-                    closedFormColumn("T_N_target", "J", [this](double t, int trial) {
-                      return T0_[trial] * std::exp(-alpha_ * t);
-                    })};
-    replay_valid_ = false;
+                    closedFormColumn("variant", "", [self](double, int trial) { return std::atof(self->variants_[trial].name); }),
+                    {"T_N_target", "J", [self, of](const Run& r) {
+                       // T_N(t) = T(0) e^(-alpha t), from each trial's first logged kinetic energy.
+                       const Replay& R = of(r);
+                       const auto t = r.series("t"), trial = r.series("trial");
+                       std::vector<double> v(t.size());
+                       for (size_t k = 0; k < t.size(); ++k) {
+                         v[k] = R.T0[static_cast<int>(trial[k]) - 1] * std::exp(-self->alpha_ * t[k]);
+                       }
+                       return v;
+                     }}};
     plan.own_law_reads = {"yd_x", "yd_z"};  // the desired point
     return plan;
   }
 
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     std::vector<std::string> names;
     for (const Variant& x : variants_) names.push_back(x.name);
     r.value("variants", names);
@@ -298,19 +281,19 @@ class TaskPriorityEnergy final : public Scenario {
   struct Replay {
     std::vector<double> acc_x, acc_z, cmd_x, cmd_z, acc_err, H1, H2, H3, excess_H1, excess_H2, excess_H3, H_own, e_norm,
         e_cf_x, e_cf_z, e_cf_norm, T;
+    std::vector<double> T0;  // each trial's kinetic energy at its first row [J]
   };
 
-  const Replay& replay(const Run& run) {
-    if (replay_valid_ && replay_rows_ == run.log().rows()) return replay_;
+  Replay replay(const Run& run) const {
     Replay R;
     const int nv = plant_->nv;
     const VectorXd l = VectorXd::Constant(3, L_);
     std::vector<std::string> u_cols;
     for (int i = 1; i <= 3; ++i) u_cols.push_back("u_q" + std::to_string(i));
     std::vector<reference::SecondOrderResponse> ex, ez;
-    T0_.assign(run.trials(), 0.0);
+    R.T0.assign(run.trials(), 0.0);
     MatrixXd M(nv, nv), Jfull(3, nv), J(2, nv);
-    T0_started_ = -1;
+    int started = -1;  // the trial whose first row the replay has seen last
     replayStates(run, plant_, [&](const Row& row, mjModel* m, mjData* d) {
       const int trial = row.trial();
       const VectorXd q = Eigen::Map<const VectorXd>(d->qpos, nv), qd = Eigen::Map<const VectorXd>(d->qvel, nv);
@@ -339,13 +322,13 @@ class TaskPriorityEnergy final : public Scenario {
       const Vector2d y(row["ee_x"], row["ee_z"]), yd_dot = J * qd;
       const CirclePoint ref = circlePoint(C_, R_, v_, row.t());
       const Vector2d cmd = ref.a + kd_ * (ref.v - yd_dot) + kp_ * (ref.p - y);
-      if (trial != static_cast<int>(T0_started_)) {  // the trial's first row
+      if (trial != started) {  // the trial's first row
         ex.resize(trial + 1, reference::SecondOrderResponse(kp_, kd_, 0, 0));
         ez.resize(trial + 1, reference::SecondOrderResponse(kp_, kd_, 0, 0));
         ex[trial] = reference::SecondOrderResponse(kp_, kd_, ref.p[0] - y[0], ref.v[0] - yd_dot[0]);
         ez[trial] = reference::SecondOrderResponse(kp_, kd_, ref.p[1] - y[1], ref.v[1] - yd_dot[1]);
-        T0_[trial] = T;
-        T0_started_ = trial;
+        R.T0[trial] = T;
+        started = trial;
       }
       const int own = variants_[trial].cost;
       R.acc_x.push_back(acc[0]);
@@ -368,10 +351,7 @@ class TaskPriorityEnergy final : public Scenario {
       R.e_cf_norm.push_back(e_cf.norm());
       R.T.push_back(T);
     });
-    replay_ = std::move(R);
-    replay_rows_ = run.log().rows();
-    replay_valid_ = true;
-    return replay_;
+    return R;
   }
 
   double alpha_ = 1, kp_ = 0, kd_ = 0, L_ = 1, R_ = 0.25, v_ = 0.5;
@@ -383,11 +363,38 @@ class TaskPriorityEnergy final : public Scenario {
     return ee_site_ >= 0 ? d->site_xpos + 3 * ee_site_ : d->xpos + 3 * ee_body_;
   }
   PlanarTask task_;
-  Replay replay_;
-  size_t replay_rows_ = 0;
-  bool replay_valid_ = false;
-  std::vector<double> T0_;
-  long T0_started_ = -1;  // the trial whose first row replay() has seen last
+};
+
+class TaskPriorityEnergy final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"task_priority_energy", "003 ex. 2b", "3R planar, vertical plane (gravity -z)",
+            "models/planar3r_vertical.xml", "plant",
+            "Planar 3R in a vertical plane: the end effector tracks a circle (primary task acceleration\n"
+            "y''_d + KD e' + KP e, realized exactly) with the torque closest to energy shaping,\n"
+            "tau_N = g - (alpha/2) M q', in the norm of eq. (23) (M^-2), (26) (identity) or (28) (M^-1);\n"
+            "variant=all runs the three side by side, one trial each (video at double speed).",
+            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}, false, 0.5};
+  }
+
+  std::vector<ParamSpec> params() const override {
+    return {
+        ParamSpec::choice("variant", "all", {"all", "23", "26", "28"},
+                          "torque solution: eq. (23), (26), (28), or all three as trials"),
+        ParamSpec::number("alpha", 2, "1/s", "rate of the kinetic-energy decay T' = -alpha T that tau_N aims at").positive(),
+        ParamSpec::number("KP", 100, "1/s^2", "task PD proportional gain (both axes)").nonNegative(),
+        ParamSpec::number("KD", 20, "1/s", "task PD derivative gain (both axes)").nonNegative(),
+        ParamSpec::number("R", 0.25, "m", "radius of the end effector's circle: it starts at the start point, centre R to its -x side").positive(),
+        ParamSpec::number("v", 0.5, "m/s", "speed along the circle (counter-clockwise in x-z)").positive(),
+        ParamSpec::number("L", 1, "m", "length of each link").positive(),
+    };
+  }
+
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::planarLinkLength("L", 1), Binding::planarLinkLength("L", 2), Binding::planarLinkLength("L", 3)};
+  }
+
+  Plan plan(const Setup& s) const override { return planWith<TaskPriorityEnergyAssessment>(s); }
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "controllers/registry.h"
+#include "scenarios/catalog.h"
 #include "core/joint_references.h"
 
 namespace robosim::scenarios {
@@ -15,20 +16,11 @@ namespace {
 
 using Eigen::VectorXd;
 
-// The rigid mass-pulley under a PID, with a binding of each kind.
-class Tiny final : public Scenario {
+// What Tiny's plan read from the bound models; its evaluation reports the tolerance its reruns
+// measured (a value and a note), since an assessment is const.
+class TinyAssessment final : public Assessment {
  public:
-  ScenarioInfo info() const override {
-    return {"tiny", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a test scenario", 0.5, 1e-3, {0, 0}, {0, 0}};
-  }
-  std::vector<ParamSpec> params() const override {
-    return {ParamSpec::number("B", 2, "kg", "driven mass").positive(), ParamSpec::number("M", 1, "kg", "hanging").positive(),
-            ParamSpec::number("trials", 2, "", "trials")};
-  }
-  std::vector<Binding> bindings(const ParamSet&) const override {
-    return {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M").plantOnly()};
-  }
-  Plan plan(const Setup& s) override {
+  Plan make(const std::shared_ptr<const TinyAssessment>&, const Setup& s) {
     s.requireJoints({{"theta", mjJNT_SLIDE}, {"drop", mjJNT_SLIDE}});
     plant_B = s.plant->body_mass[1];
     plant_M = s.plant->body_mass[2];
@@ -44,23 +36,43 @@ class Tiny final : public Scenario {
     p.derived = {closedFormColumn("twice_t", "s", [](double t, int trial) { return 2 * t + 100 * trial; })};
     return p;
   }
-  void evaluate(const Run& run, Report& r) override {
+  void evaluate(const Run& run, Report& r) const override {
     const auto theta_half = [](const Run& x) { return VectorXd::Constant(1, x.at(0.25)->operator[]("theta")); };
     const Run::Tolerance tol = run.tolerance(theta_half, 1e-12);
-    last_tol = tol.tol;
-    last_how = tol.how;
     r.value("theta_half", theta_half(run)[0]);
+    r.value("theta_half_tol", tol.tol);
+    r.note(tol.how);
   }
   Visuals visuals(const Run&) const override { return {}; }
 
-  double plant_B = 0, plant_M = 0, controller_M = 0, last_tol = 0;
-  std::string last_how;
+  double plant_B = 0, plant_M = 0, controller_M = 0;
+};
+
+// The rigid mass-pulley under a PID, with a binding of each kind.
+class Tiny final : public Scenario {
+ public:
+  ScenarioInfo info() const override {
+    return {"tiny", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a test scenario", 0.5, 1e-3, {0, 0}, {0, 0}};
+  }
+  std::vector<ParamSpec> params() const override {
+    return {ParamSpec::number("B", 2, "kg", "driven mass").positive(), ParamSpec::number("M", 1, "kg", "hanging").positive(),
+            ParamSpec::number("trials", 2, "", "trials")};
+  }
+  std::vector<Binding> bindings(const ParamSet&) const override {
+    return {Binding::bodyMass("B", "B"), Binding::bodyMass("M", "M").plantOnly()};
+  }
+  Plan plan(const Setup& s) const override { return planWith<TinyAssessment>(s); }
 };
 
 std::unique_ptr<Scenario> makeTiny() { return std::make_unique<Tiny>(); }
 
-// The runner's own instance (the reruns at dt/2, dt/4 build scenarios of their own).
-const Tiny& runnersTiny(const Runner& runner) { return dynamic_cast<const Tiny&>(runner.scenario()); }
+// The runner's own plan's assessment (the reruns at dt/2, dt/4 plan assessments of their own).
+const TinyAssessment& tinyAssessment(const Runner& runner) {
+  return dynamic_cast<const TinyAssessment&>(*runner.plan().assessment);
+}
+// The tolerance Tiny's evaluation measured, and how.
+double measuredTol(const Report& r) { return r.values().at("theta_half_tol").get<double>(); }
+std::string measuredHow(const Report& r) { return r.notes().empty() ? "" : r.notes().back(); }
 
 // A scenario that reads a column the log does not have (a typo): refused by prepare(), before
 // anything runs, as a programming error naming the column and listing the log's columns.
@@ -70,8 +82,9 @@ class Misspelt final : public Scenario {
     return {"misspelt", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a test scenario", 0.5, 1e-3, {0, 0}, {0, 0}};
   }
   std::vector<ParamSpec> params() const override { return {}; }
-  Plan plan(const Setup&) override {
+  Plan plan(const Setup&) const override {
     Plan p;
+    p.assessment = std::make_shared<Unevaluated>();
     p.task.joints = {"theta"};
     p.task.joint_reference = std::make_shared<core::ConstantReference>(VectorXd::Constant(1, 0.5));
     p.controller = {"pid"};
@@ -80,8 +93,12 @@ class Misspelt final : public Scenario {
     p.reads = {"theta", "theta_cf", "e_theta", "theta_dto"};  // the last one misspelt
     return p;
   }
-  void evaluate(const Run&, Report&) override { ADD_FAILURE() << "evaluated a run that should not have started"; }
-  Visuals visuals(const Run&) const override { return {}; }
+
+ private:
+  struct Unevaluated final : Assessment {
+    void evaluate(const Run&, Report&) const override { ADD_FAILURE() << "evaluated a run that should not have started"; }
+    Visuals visuals(const Run&) const override { return {}; }
+  };
 };
 
 TEST(Runner, AMisspeltColumnIsRefusedBeforeTheRun) {
@@ -107,7 +124,7 @@ TEST(Runner, TrialsLogQueriesAndBindings) {
   p.setAssignment("controller_model=models/mass_pulley_rigid.xml");
   Runner runner(makeTiny, p, 0.5, 1e-3);
   runner.prepare();
-  const Tiny* sc = &runnersTiny(runner);
+  const TinyAssessment* sc = &tinyAssessment(runner);
   EXPECT_EQ(sc->plant_B, 3);
   EXPECT_EQ(sc->plant_M, 1.5);
   EXPECT_EQ(sc->controller_M, 1.0) << "a plant-only binding leaves the controller model as loaded";
@@ -139,9 +156,9 @@ TEST(Runner, TrialsLogQueriesAndBindings) {
   Report report;
   runner.evaluate(report);
   // RK4 with continuous control is measured too: its rerun at dt/2 agrees, nothing is widened
-  // (sc is the runner's instance, not a rerun's).
-  EXPECT_EQ(sc->last_tol, 1e-12) << sc->last_how;
-  EXPECT_NE(sc->last_how.find("agrees"), std::string::npos) << sc->last_how;
+  // (the runner's own evaluation, not a rerun's).
+  EXPECT_EQ(measuredTol(report), 1e-12) << measuredHow(report);
+  EXPECT_NE(measuredHow(report).find("agrees"), std::string::npos) << measuredHow(report);
 }
 
 TEST(Runner, ToleranceOfAnEulerRunFromItsMeasuredOrder) {
@@ -151,12 +168,11 @@ TEST(Runner, ToleranceOfAnEulerRunFromItsMeasuredOrder) {
   p.setAssignment("trials=1");
   Runner runner(makeTiny, p, 0.5, 1e-3);
   runner.prepare();
-  const Tiny* sc = &runnersTiny(runner);
   runner.simulate();
   Report report;
   runner.evaluate(report);
-  EXPECT_GT(sc->last_tol, 1e-7) << "widened by the measured discretization error";
-  EXPECT_NE(sc->last_how.find("observed order 1."), std::string::npos) << sc->last_how;
+  EXPECT_GT(measuredTol(report), 1e-7) << "widened by the measured discretization error";
+  EXPECT_NE(measuredHow(report).find("observed order 1."), std::string::npos) << measuredHow(report);
   ASSERT_NE(runner.run().refined(1), nullptr);
   EXPECT_DOUBLE_EQ(runner.run().refined(1)->settings().dt_s, 5e-4);
   EXPECT_EQ(runner.run().refined(1)->log().rows(), 1001u);
@@ -182,13 +198,18 @@ class Still final : public Scenario {
     return {"still", "test", "mass-pulley", "models/mass_pulley_rigid.xml", "plant", "a static scenario", 1, 1e-3, {0.2, 0.2}, {0, 0}};
   }
   std::vector<ParamSpec> params() const override { return {}; }
-  Plan plan(const Setup&) override {
+  Plan plan(const Setup&) const override {
     Plan p;
+    p.assessment = std::make_shared<AtQ0>();
     p.traced = {"B"};
     return p;
   }
-  void evaluate(const Run& run, Report& r) override { r.check("B_x", 0.2, run.first()["B_x"], 1e-12, "q0"); }
-  Visuals visuals(const Run&) const override { return {}; }
+
+ private:
+  struct AtQ0 final : Assessment {
+    void evaluate(const Run& run, Report& r) const override { r.check("B_x", 0.2, run.first()["B_x"], 1e-12, "q0"); }
+    Visuals visuals(const Run&) const override { return {}; }
+  };
 };
 
 TEST(Runner, StaticScenariosNeedNoRollout) {
@@ -201,6 +222,37 @@ TEST(Runner, StaticScenariosNeedNoRollout) {
   runner.evaluate(report);
   EXPECT_EQ(report.passed(), 1);
   EXPECT_EQ(runner.controllerName(), "none");
+}
+
+// A scenario is const and keeps nothing between runs: planning it again (other values, the reruns at
+// dt/2 and dt/4 included) leaves an earlier plan's assessment, and so its values and checks, as they were.
+TEST(Runner, OneConstScenarioPlansEachRunAfresh) {
+  const std::shared_ptr<const Scenario> rp = findScenario("rp_task_frame_fl").make();
+  ParamSet first = makeParamSet(*rp), second = makeParamSet(*rp);
+  first.setAssignment("T=2");
+  second.setAssignment("T=2.5");
+  Runner a(rp, first, 3, 1e-3), b(rp, second, 3, 1e-3);
+  a.prepare();
+  a.simulate();
+  Report before;
+  a.evaluate(before);
+  b.prepare();  // the same scenario object, planned again with another motion time
+  b.simulate();
+  Report again, other;
+  a.evaluate(again);
+  b.evaluate(other);
+  const auto json = [](const Report& r) {
+    nlohmann::json j = {{"values", r.values()}, {"checks", nlohmann::json::array()}};
+    for (const Check& c : r.checks()) j["checks"].push_back(c.toJson());
+    return j;
+  };
+  EXPECT_EQ(json(before), json(again));
+  EXPECT_EQ(before.failed(), 0) << json(before).dump(1);
+  EXPECT_EQ(other.failed(), 0) << json(other).dump(1);
+  EXPECT_NE(a.plan().assessment, b.plan().assessment);
+  // Ts = T - L/V with L = |Pf - Pi| = 5 m, V = 3 m/s: each run's own T.
+  EXPECT_NEAR(before.values().at("Ts").get<double>(), 2 - 5.0 / 3, 1e-12);
+  EXPECT_NEAR(other.values().at("Ts").get<double>(), 2.5 - 5.0 / 3, 1e-12);
 }
 
 TEST(Report, CountsAndJson) {
