@@ -82,11 +82,16 @@ foreach(_line ${_catalog_lines})
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/catalog.def)
 
+# The layers up to the renderer are linked into the binaries and into the renderer module
+# (render/render_module.h), a shared object: their code is position-independent. (Only theirs: the
+# tests' precompiled header must match the executables' flags.)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(controllers)
 add_subdirectory(scenarios)
 add_subdirectory(render)
+set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
 add_subdirectory(app)
 # The report reads run folders only; it comes after app for the catalog's order of scenarios.
 add_subdirectory(report)

@@ -1,8 +1,11 @@
 # The top layer: the command line of the scenario binaries (runs, renders, writes, exit codes).
-add_library(robosim_app STATIC cli.cc output_lock.cc output_transaction.cc run_status.cc)
+# It does not link the renderer: render_loader.cc loads the module on the first render.
+add_library(robosim_app STATIC cli.cc output_lock.cc output_transaction.cc render_loader.cc run_status.cc)
 target_link_libraries(robosim_app
-  PUBLIC robosim_run_render robosim_scenarios
+  PUBLIC robosim_render_api robosim_scenarios ${CMAKE_DL_LIBS}
   PRIVATE robosim_report robosim_warnings CLI11::CLI11)
+target_compile_definitions(robosim_app PRIVATE ROBOSIM_RENDER_MODULE="$<TARGET_FILE:robosim_render_module>")
+add_dependencies(robosim_app robosim_render_module)
 robosim_layer(robosim_app app)
 
 # One binary for every scenario (app/scenario_main.cc picks the scenario by the name it is called

@@ -19,7 +19,7 @@
 #include "app/run_status.h"
 #include "core/errors.h"
 #include "core/trajectory.h"
-#include "render/run_renderer.h"
+#include "app/render_loader.h"
 #include "report/html_report.h"
 #include "controllers/registry.h"
 #include "scenarios/catalog.h"
@@ -278,7 +278,7 @@ std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Opt
   try {
     // The caption says which law ran when it is not the exercise's own.
     const std::string caption = runner.exerciseController() ? info.name : info.name + " / " + runner.controllerName();
-    render::renderRun(run, runner.visuals(), caption, ro, stage.string(), written);
+    renderRunInModule(run, runner.visuals(), caption, ro, stage.string(), written);
   } catch (const sim::UnknownColumnError&) {
     throw;
   } catch (const std::exception& e) {

@@ -17,3 +17,15 @@ add_library(robosim_run_render STATIC run_renderer.cc)
 target_link_libraries(robosim_run_render
   PUBLIC robosim_render robosim_scenarios
   PRIVATE robosim_warnings)
+
+# The renderer module the binaries load when they draw (render_module.h says why): the run renderer
+# and the layers under it, linked in; its own references bind to its own copies (-Bsymbolic), and
+# only its entry point is exported (the archives' symbols are hidden).
+add_library(robosim_render_module MODULE render_module.cc)
+target_link_libraries(robosim_render_module PRIVATE robosim_run_render robosim_warnings)
+target_link_options(robosim_render_module PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
+
+# The renderer's interface without its libraries, for the loader (app/render_loader.cc).
+add_library(robosim_render_api INTERFACE)
+target_include_directories(robosim_render_api INTERFACE ${CMAKE_BINARY_DIR}/include_roots/render)
+target_link_libraries(robosim_render_api INTERFACE robosim_scenarios)
