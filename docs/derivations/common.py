@@ -6,6 +6,7 @@ scenario defaults of SCENARIOS.md and the model files, then compares them with t
 numbers its test file hard-codes, through `Report`.
 """
 import math
+import operator
 import sys
 
 # ---------------------------------------------------------------- vectors
@@ -23,7 +24,7 @@ def vscale(s, a):
 
 
 def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
+    return sum(map(operator.mul, a, b))
 
 
 def norm(a):
@@ -55,11 +56,11 @@ def transpose(A):
 
 def matmul(A, B):
     Bt = transpose(B)
-    return [[sum(a * b for a, b in zip(row, col)) for col in Bt] for row in A]
+    return [[sum(map(operator.mul, row, col)) for col in Bt] for row in A]
 
 
 def matvec(A, x):
-    return [sum(a * b for a, b in zip(row, x)) for row in A]
+    return [sum(map(operator.mul, row, x)) for row in A]
 
 
 def madd(A, B):
