@@ -338,22 +338,29 @@ class PlanarChain:
             a.append(s)
         return a
 
-    def _jv(self, a, i):
-        """Jacobian (2 x n) of the centre of mass of link i."""
+    @staticmethod
+    def _sincos(a):
+        """sin and cos of the absolute angles, computed once for all the links' sums."""
+        return [math.sin(x) for x in a], [math.cos(x) for x in a]
+
+    def _jv(self, a, i, sc=None):
+        """Jacobian (2 x n) of the centre of mass of link i (sc: _sincos(a), if already computed)."""
+        sa, ca = sc or self._sincos(a)
         cols = []
         for j in range(self.n):
             if j > i:
                 cols.append([0.0, 0.0])
                 continue
-            dx = -sum(self.l[k] * math.sin(a[k]) for k in range(j, i)) - self.lc[i] * math.sin(a[i])
-            dy = sum(self.l[k] * math.cos(a[k]) for k in range(j, i)) + self.lc[i] * math.cos(a[i])
+            dx = -sum(self.l[k] * sa[k] for k in range(j, i)) - self.lc[i] * sa[i]
+            dy = sum(self.l[k] * ca[k] for k in range(j, i)) + self.lc[i] * ca[i]
             cols.append([dx, dy])
         return transpose(cols)
 
-    def _acc_vel(self, a, w, i):
+    def _acc_vel(self, a, w, i, sc=None):
         """dJv_i/dt q' of the centre of mass of link i: the centripetal terms -sum r w^2 (cos, sin)."""
-        ax = -sum(self.l[k] * math.cos(a[k]) * w[k] ** 2 for k in range(i)) - self.lc[i] * math.cos(a[i]) * w[i] ** 2
-        ay = -sum(self.l[k] * math.sin(a[k]) * w[k] ** 2 for k in range(i)) - self.lc[i] * math.sin(a[i]) * w[i] ** 2
+        sa, ca = sc or self._sincos(a)
+        ax = -sum(self.l[k] * ca[k] * w[k] ** 2 for k in range(i)) - self.lc[i] * ca[i] * w[i] ** 2
+        ay = -sum(self.l[k] * sa[k] * w[k] ** 2 for k in range(i)) - self.lc[i] * sa[i] * w[i] ** 2
         return [ax, ay]
 
     def M(self, q):
@@ -390,12 +397,13 @@ class PlanarChain:
     def dynamics(self, q, qd):
         """M(q), c(q, q'), g(q) in one pass over the links (the same sums as M, c, g)."""
         a, w = self.angles(q), self.angles(qd)
+        sc = self._sincos(a)
         n = self.n
         Mq = zeros(n, n)
         cq = [0.0] * n
         gq = [0.0] * n
         for i in range(n):
-            Jv, acc, mi = self._jv(a, i), self._acc_vel(a, w, i), self.m[i]
+            Jv, acc, mi = self._jv(a, i, sc), self._acc_vel(a, w, i, sc), self.m[i]
             for r in range(n):
                 jr0, jr1 = Jv[0][r], Jv[1][r]
                 cq[r] += mi * (jr0 * acc[0] + jr1 * acc[1])
