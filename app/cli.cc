@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -241,6 +242,13 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// A message about a staged file, naming the file the user will see (<out>/log.csv, not the stage's).
+std::string asUserSees(std::string message, const OutputTransaction& out) {
+  const std::string stage = out.stage().string(), dir = out.dir().string();
+  for (size_t at; (at = message.find(stage)) != std::string::npos;) message.replace(at, stage.size(), dir);
+  return message;
+}
+
 // Write: log.csv and the renders into the staging folder. Returns the files written (relative to the
 // stage); output errors go to `error`. A render that names a column the log lacks rethrows.
 std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Options& o, OutputTransaction& out,
@@ -248,15 +256,13 @@ std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Opt
   const scenarios::Run& run = runner.run();
   const scenarios::ScenarioInfo& info = runner.info();
   std::vector<std::string> written;
-  const fs::path stage = out.stage(error);
+  const fs::path stage = out.stage();
   const auto phase = std::chrono::steady_clock::now();
   try {
-    if (error.empty()) {
-      run.log().writeCsv((stage / "log.csv").string(), runner.csvRows());
-      written.push_back("log.csv");
-    }
+    run.log().writeCsv((stage / "log.csv").string(), runner.csvRows());
+    written.push_back("log.csv");
   } catch (const std::exception& e) {
-    error = e.what();
+    error = asUserSees(e.what(), out);
   }
   timing.log_s = secondsSince(phase);
   // Interrupted while simulating: the log and the summary of what was computed, no renders.
@@ -282,7 +288,7 @@ std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Opt
   } catch (const sim::UnknownColumnError&) {
     throw;
   } catch (const std::exception& e) {
-    error = std::string("render: ") + e.what();
+    error = std::string("render: ") + asUserSees(e.what(), out);
   }
   return written;
 }
@@ -393,7 +399,7 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   }
   timing.evaluate_s = secondsSince(phase);
 
-  // Write into the staging folder, then into place.
+  // Write everything into the staging folder, summary.json and the page last, then into place.
   std::vector<std::string> files;
   try {
     files = writeOutputs(*runner, o, *out, timing, outcome.output_error);
@@ -401,8 +407,21 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     std::cerr << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const std::string move_error = out->commit(files);
-  if (!move_error.empty()) outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + move_error;
+  const bool page = o.render != "none";
+  files.insert(files.begin(), "summary.json");
+  if (page) files.push_back("report.html");
+  for (const std::string& e : out->blockedTargets(files)) {
+    outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + e;
+  }
+  const auto failed = [&](const std::string& error) {
+    std::cerr << info.name << ": error while writing outputs: " << error << "\n";
+    if (out->holdsEarlierRun()) std::cerr << info.name << ": the earlier run in " << out->dir().string() << " is kept\n";
+    out->abort();
+    return kExitOutputFailed;
+  };
+  // A run whose outputs could not all be written does not replace a whole earlier run.
+  if (!outcome.output_error.empty() && out->holdsEarlierRun()) return failed(outcome.output_error);
+  if (std::find(files.begin(), files.end(), "summary.json") == files.end()) return failed(outcome.output_error);
 
   // Status and summary.json, then the run's page (drawn from summary.json and the files beside it, so
   // it is written last; listed in the outputs beforehand, and taken out again if it cannot be).
@@ -413,15 +432,12 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   outcome.required_skipped = report.requiredSkipped();
   outcome.check = o.check;
   RunStatus status = runStatus(outcome);
-  files.insert(files.begin(), "summary.json");
-  const bool page = o.render != "none";
-  if (page) files.push_back("report.html");
   auto writeSummary = [&] {
     const nlohmann::json summary =
         assembleSummary(*runner, report, status, outcome.output_error, files, timing, secondsSince(started));
     // Strings from outside (a model path, a --set text) may hold bytes that are not UTF-8: written
     // with U+FFFD in their place, so that summary.json is always valid JSON.
-    out->writeAtomically("summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    out->writeStaged("summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   };
   if (status.status == "interrupted") std::cerr << info.name << ": " << status.error << "\n";
   if (status.status == "simulation_failed") std::cerr << info.name << ": error: " << status.error << "\n";
@@ -431,22 +447,27 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   try {
     writeSummary();
   } catch (const std::exception& e) {
-    std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
-    return kExitOutputFailed;
+    return failed(e.what());
   }
-  if (page) {
+  if (page && std::find(files.begin(), files.end(), "report.html") != files.end()) {
     try {
-      report::writeScenarioReport(out->dir());
+      report::writeScenarioReport(out->stage());
     } catch (const std::exception& e) {
+      if (out->holdsEarlierRun()) return failed(e.what());
       std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
       files.pop_back();
       outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + std::string(e.what());
       status = runStatus(outcome);
       try {
         writeSummary();
-      } catch (const std::exception&) {
+      } catch (const std::exception& e2) {
+        return failed(e2.what());
       }
     }
+  }
+  if (const std::string error = out->commit(files); !error.empty()) {
+    std::cerr << info.name << ": error while writing outputs: " << error << "\n";
+    return kExitOutputFailed;
   }
   out->release();
 

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,10 +13,20 @@
 
 namespace robosim::app {
 
-OutputLock::OutputLock(const std::string& folder, bool wait) {
+OutputLock::OutputLock(int dirfd, const std::string& folder, bool wait) {
   const std::string path = folder + "/.robosim.lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = ::openat(dirfd, ".robosim.lock", O_RDWR | O_CREAT | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC, 0644);
+  if (fd_ < 0 && errno == ELOOP) {
+    throw scenarios::ParamError("the lock file '" + path + "' is a symbolic link: robosim does not follow links in an " +
+                                "output folder; remove it, or choose another --out");
+  }
   if (fd_ < 0) throw scenarios::ParamError("cannot create the lock file '" + path + "': " + std::strerror(errno));
+  struct stat st;
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw scenarios::ParamError("the lock file '" + path + "' is not a plain file: remove it, or choose another --out");
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     if (errno != EWOULDBLOCK) throw scenarios::ParamError("cannot lock '" + path + "': " + std::strerror(errno));
     if (!wait) {

@@ -14,6 +14,7 @@ packages=(
   ffmpeg
   libkainjow-mustache-dev chromium
   python3
+  strace
 )
 
 missing=()

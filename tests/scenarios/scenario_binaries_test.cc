@@ -365,7 +365,7 @@ TEST(Scenarios, SigtermWhileRenderingLeavesAWholeInterruptedRunWithAPlayableVide
   for (const auto& f : s["outputs"]) EXPECT_TRUE(fs::exists(dir + "/" + f.get<std::string>())) << f;
   EXPECT_FALSE(fs::exists(dir + "/final.png"));
   for (const auto& e : fs::directory_iterator(dir)) {
-    EXPECT_NE(e.path().filename().string().rfind(".staging-", 0), 0u) << "staging folder left: " << e.path();
+    EXPECT_NE(e.path().filename().string(), ".robosim-stage") << "staging folder left: " << e.path();
   }
   // The video of what was rendered plays.
   FILE* probe = popen(("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 " +
