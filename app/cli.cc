@@ -338,6 +338,9 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
   // rather than killing the process half-way through a file.
   std::signal(SIGXFSZ, SIG_IGN);
+  // Progress written to a pipe whose reader has gone (`| head`) is dropped (the stream's write
+  // fails), rather than the run killed half-way by SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
   const scenarios::ScenarioEntry* found = nullptr;
   try {
     found = &scenarios::findScenario(name);

@@ -189,6 +189,11 @@ SeedAnswers parseSeedAnswers(const std::string& yaml_text, const std::string& so
 }
 
 SeedAnswers loadSeedAnswers(const std::filesystem::path& file) {
+  std::error_code ec;
+  // A FIFO or a device would block or never end: only a regular file (or a link to one) is read.
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
+    throw std::runtime_error(file.string() + ": cannot be read: not a regular file");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   std::ostringstream ss;

@@ -42,6 +42,10 @@ std::vector<std::pair<std::string, std::string>> readPairs(const YAML::Node& map
 ConfigFile readConfigFile(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw ParamError("cannot read config file '" + path + "': it is a folder");
+  // A FIFO or a device would block or never end: only a regular file (or a link to one) is read.
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw ParamError("cannot read config file '" + path + "': not a regular file");
+  }
   std::vector<YAML::Node> docs;
   try {
     docs = YAML::LoadAllFromFile(path);

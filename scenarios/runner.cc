@@ -299,6 +299,12 @@ void Runner::prepare() {
     std::snprintf(msg, sizeof(msg), "control_period (%g s) exceeds --duration (%g s)", period, duration_s_);
     throw ParamError(msg);
   }
+  // A period without sampling would be ignored silently: refused (0, "dt", changes nothing).
+  if (s.timing == sim::ControlTiming::kContinuous && p.wasSet("control_period") && period != 0) {
+    throw ParamError("control_period applies only with timing=sampled (the zero-order hold's period); with timing=" +
+                     std::string("continuous the controller is evaluated at every integrator stage: add --set ") +
+                     "timing=sampled, or leave control_period out");
+  }
   if (s.timing == sim::ControlTiming::kSampled) {  // checked here for static scenarios too (no simulation)
     const double steps = s.control_period_s / s.dt_s;
     if (std::abs(std::round(steps) - steps) > 1e-9 * std::max(1.0, steps)) {

@@ -10,6 +10,8 @@
 #include <fstream>
 
 #include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -142,13 +144,16 @@ const std::vector<BadInput>& badInputs() {
       {"too_many_steps", "--dt 0.001 --duration 20000", "above the limit of 1e+07"},
       {"too_many_frames", "--dt 0.001 --render mp4 --duration 600 --fps 240", "frames"},
       {"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"},
+      {"period_without_sampling", "--set control_period=0.002", "control_period applies only with timing=sampled"},
+      {"fifo_config", "--config {fifo}", "not a regular file"},
   };
   return cases;
 }
 
 // Placeholders in a case's arguments and message, per scenario: {broken} a malformed model file,
 // written by the test itself (test processes run in parallel: each writes its own); {other_model}
-// a model with another number of joints; {q0_long} a q0 one entry too long, {nq} its right length.
+// a model with another number of joints; {q0_long} a q0 one entry too long, {nq} its right length;
+// {fifo} a named pipe (reading it would block forever).
 TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   const std::string& scenario = GetParam();
   const size_t nq = scenarios::findScenario(scenario).make()->info().q0.size();
@@ -156,6 +161,9 @@ TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   std::ofstream(broken) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
   std::string q0_long = "0";
   for (size_t i = 0; i < nq; ++i) q0_long += ",0";
+  const std::string fifo = ::testing::TempDir() + "/robosim_fifo_" + scenario + ".yaml";
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
   for (const BadInput& bad : badInputs()) {
     SCOPED_TRACE(std::string(bad.name) + ": " + bad.args);
     const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
@@ -164,6 +172,7 @@ TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
     replaceAll(args, "{other_model}", nq == 4 ? "models/rp_planar.xml" : "models/spatial4r.xml");
     replaceAll(message, "{other_nq}", nq == 4 ? "2" : "4");
     replaceAll(args, "{q0_long}", q0_long);
+    replaceAll(args, "{fifo}", fifo);
     replaceAll(message, "{nq}", std::to_string(nq));
     const test::Result r = test::runInProcess(scenario, args + " --out " + dir);
     EXPECT_EQ(r.code, 2) << r.output;
@@ -185,6 +194,30 @@ TEST(Scenarios, ABadInputIsRefusedByTheBinaryToo) {
 INSTANTIATE_TEST_SUITE_P(Catalog, BadInputs, ::testing::ValuesIn(test::scenarioNames()), [](const auto& info) { return info.param; });
 
 INSTANTIATE_TEST_SUITE_P(Catalog, Each, ::testing::ValuesIn(test::scenarioNames()), [](const auto& info) { return info.param; });
+
+// A reader of the progress that goes away (`| head -c 5`) does not end the run: it completes, whole.
+TEST(Scenarios, AClosedStdoutDoesNotKillTheRun) {
+  const std::string dir = freshDir("closed_stdout");
+  const test::Result r = test::runCommand("bash -c '" + test::scenarioBinary("rp_task_frame_fl") +
+                                          " --render none --out " + dir + " | head -c 5 > /dev/null; echo rc=${PIPESTATUS[0]}'");
+  EXPECT_NE(r.output.find("rc=0"), std::string::npos) << r.output;
+  EXPECT_EQ(readSummary(dir)["status"], "ok");
+  EXPECT_TRUE(fs::exists(dir + "/log.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/.robosim-stage"));
+}
+
+// Over an earlier run, an output that cannot be written replaces nothing: the earlier run stays.
+TEST(Scenarios, AnOutputFailureOverAnEarlierRunKeepsIt) {
+  const std::string dir = freshDir("failure_keeps_earlier");
+  ASSERT_EQ(runBinary("mass_pulley_pid", "--quiet --render none --out " + dir).code, 0);
+  const std::string earlier = test::runCommand("cat " + dir + "/summary.json " + dir + "/log.csv | md5sum").output;
+  fs::create_directories(dir + "/final.png/keep");  // the rerun's picture cannot go into place
+  const test::Result r = runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --set KP=50 --out " + dir);
+  EXPECT_EQ(r.code, 4) << r.output;
+  EXPECT_NE(r.output.find("the earlier run in " + dir + " is kept"), std::string::npos) << r.output;
+  EXPECT_EQ(test::runCommand("cat " + dir + "/summary.json " + dir + "/log.csv | md5sum").output, earlier);
+  EXPECT_FALSE(fs::exists(dir + "/plots")) << "none of the failed rerun's files";
+}
 
 TEST(Scenarios, AnOutputThatCannotBeWrittenIsExitFourAndTheRestIsKept) {
   // final.png is taken by a folder: the picture fails, the plots, log and summary are written.
