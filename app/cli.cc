@@ -392,7 +392,12 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     runner->simulate();
     timing.simulate_s = secondsSince(phase);
     phase = std::chrono::steady_clock::now();
+    if (!o.quiet && g_stop_signal == 0) {
+      std::cout << info.name << ": evaluating the checks (reruns at dt/2 and dt/4 size their tolerances)" << std::endl;
+    }
     runner->evaluate(report);
+  } catch (const scenarios::StopRequested&) {
+    outcome.stop_phase = "evaluating the checks";  // the checks evaluated so far are kept
   } catch (const std::exception& e) {
     if (isBadInput(e)) {
       std::cerr << info.name << ": error: " << e.what() << "\n";
@@ -400,6 +405,8 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     }
     outcome.evaluation_error = std::string("evaluation failed: ") + e.what();
   }
+  // A signal after the simulation and before the outputs came while the checks were evaluated.
+  if (g_stop_signal != 0 && !runner->interrupted()) outcome.stop_phase = "evaluating the checks";
   timing.evaluate_s = secondsSince(phase);
 
   // Write everything into the staging folder, summary.json and the page last, then into place.

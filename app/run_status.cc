@@ -12,7 +12,7 @@ RunStatus runStatus(const RunOutcome& o) {
     const int sig = o.stop_signal ? o.stop_signal : SIGTERM;
     s.error = !o.run_failure.empty() ? o.run_failure
                                      : std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
-                                           " while writing the outputs";
+                                           " while " + (o.stop_phase.empty() ? "writing the outputs" : o.stop_phase);
     s.exit_code = 128 + sig;
   } else if (!simulation_error.empty()) {
     s.status = "simulation_failed";
@@ -23,9 +23,13 @@ RunStatus runStatus(const RunOutcome& o) {
     s.status = "output_failed";
     s.error = o.output_error;
     s.exit_code = kExitOutputFailed;
-  } else if (o.failed_checks > 0 || o.required_skipped > 0) {
-    // A check the defaults evaluate but this run had to skip leaves the run unverified, like a failure.
+  } else if (o.failed_checks > 0) {
     s.status = "checks_failed";
+    s.exit_code = o.check ? kExitCheckFailed : kExitOk;
+  } else if (o.required_skipped > 0) {
+    // Nothing failed, but a check the defaults evaluate had to be skipped (the run too short for
+    // it): unverified, so not ok; under --check it fails like a failed check.
+    s.status = "incomplete";
     s.exit_code = o.check ? kExitCheckFailed : kExitOk;
   } else {
     s.status = "ok";

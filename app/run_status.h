@@ -16,6 +16,7 @@ constexpr int kExitOutputFailed = 4;     // an output (log, render, summary) cou
 struct RunOutcome {
   int stop_signal = 0;           // SIGINT or SIGTERM that asked the run to stop; 0: none
   bool interrupted = false;      // the simulation stopped at a stop request (run_failure says where)
+  std::string stop_phase;        // where a stop request after the simulation was met: "evaluating the checks"; "": writing
   std::string run_failure;       // why the simulation did not complete (divergence, ...); "" if it did
   std::string evaluation_error;  // the evaluation of a completed run threw; "" if not
   std::string output_error;     // the outputs that could not be written; "" if none
@@ -25,8 +26,8 @@ struct RunOutcome {
 };
 
 struct RunStatus {
-  std::string status;  // ok | checks_failed | simulation_failed | output_failed | interrupted
-  std::string error;   // summary.json "error" ("" for ok and checks_failed)
+  std::string status;  // ok | checks_failed | incomplete | simulation_failed | output_failed | interrupted
+  std::string error;   // summary.json "error" ("" for ok, checks_failed and incomplete)
   int exit_code = kExitOk;
 };
 

@@ -72,6 +72,7 @@ StatusLook statusLook(const std::string& status) {
   static const std::map<std::string, StatusLook> looks = {
       {"ok", {"ok", "ok"}},
       {"checks_failed", {"fail", "checks failed"}},
+      {"incomplete", {"warn", "incomplete: checks skipped"}},
       {"simulation_failed", {"error", "simulation failed"}},
       {"output_failed", {"error", "output failed"}},
       {"interrupted", {"warn", "interrupted"}},

@@ -621,8 +621,10 @@ std::unique_ptr<Run> Runner::refinedRun(int level) const {
   const double steps = duration_s_ / (dt_s_ * std::ldexp(1.0, -(refine_level_ + level))) * plan_.trials;
   if (steps > kMaxSteps) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
   Runner r(scenario_, *params_, duration_s_, dt_s_, refine_level_ + level, selection_);
+  r.setStopRequest(stop_, stop_reason_);  // a long rerun heeds SIGINT as the run itself does
   r.prepare();
   r.simulate();
+  if (r.interrupted()) throw StopRequested(r.run_->failure_);
   r.run_->refine_ = nullptr;  // it would call back into r, which ends here
   return std::move(r.run_);
 }

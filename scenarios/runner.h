@@ -20,6 +20,12 @@ namespace robosim::scenarios {
 
 using ScenarioFactory = std::function<std::unique_ptr<Scenario>()>;
 
+// A stop request (setStopRequest) met while a rerun at dt/2 or dt/4 simulated, during the
+// evaluation: the evaluation ends there.
+struct StopRequested : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The scenario's parameters with the common ones around them: model, controller_model, q0, qd0
 // first; integrator, timing, control_period (and velocity) last.
 ParamSet makeParamSet(const Scenario& scenario);

@@ -25,7 +25,7 @@ TEST(RunStatus, EachOutcomeHasTheDocumentedStatusAndCode) {
   RunOutcome skipped;
   skipped.required_skipped = 2;
   skipped.check = true;
-  EXPECT_EQ(runStatus(skipped).status, "checks_failed") << "a check the defaults evaluate, skipped: unverified";
+  EXPECT_EQ(runStatus(skipped).status, "incomplete") << "a check the defaults evaluate, skipped: unverified";
   EXPECT_EQ(runStatus(skipped).exit_code, 1);
 
   RunOutcome diverged;
@@ -69,6 +69,12 @@ TEST(RunStatus, AnInterruptedRunSaysWhereAndExitsWithTheSignal) {
   EXPECT_EQ(runStatus(writing).status, "interrupted");
   EXPECT_EQ(runStatus(writing).error, "interrupted by SIGTERM while writing the outputs");
   EXPECT_EQ(runStatus(writing).exit_code, 143);
+
+  RunOutcome evaluating;
+  evaluating.stop_signal = SIGINT;
+  evaluating.stop_phase = "evaluating the checks";
+  EXPECT_EQ(runStatus(evaluating).error, "interrupted by SIGINT while evaluating the checks");
+  EXPECT_EQ(runStatus(evaluating).exit_code, 130);
 }
 
 }  // namespace

@@ -60,13 +60,13 @@ TEST(RpTaskFrameFL, SeedValuesAndAnIndependentU0) {
   EXPECT_EQ(s["steps"], 3000);
 }
 
-TEST(RpTaskFrameFL, AShortRunListsTheChecksItSkippedAndFailsCheck) {
+TEST(RpTaskFrameFL, AShortRunIsIncompleteListsTheChecksItSkippedAndFailsCheck) {
   const std::string dir = freshDir(test::testName());
   const test::Result r = run("--check --quiet --render none --duration 0.5 --out " + dir);
   EXPECT_EQ(r.code, 1) << "a check the defaults evaluate was skipped\n" << r.output;
   const auto s = readSummary(dir);
   EXPECT_EQ(s["counts"]["skipped"], 1);
-  EXPECT_EQ(s["status"], "checks_failed") << "an unverified run is not ok";
+  EXPECT_EQ(s["status"], "incomplete") << "an unverified run is not ok";
   const auto p_half = test::findCheck(s, "p_half");
   ASSERT_FALSE(p_half.is_null()) << "no check p_half";
   EXPECT_TRUE(p_half["skipped"].get<bool>());

@@ -370,6 +370,30 @@ TEST(Scenarios, LogEveryKeepsEveryNthStepAndEachTrialsLastRow) {
   EXPECT_EQ(s["steps"], 3000) << "the checks used every step";
 }
 
+// SIGINT while the checks' reruns simulate: heeded there (the rerun polls it as the run does), and
+// the summary names the phase.
+TEST(Scenarios, SigintWhileEvaluatingStopsTheRerunsAndSaysSo) {
+  const std::string dir = freshDir("sigint_evaluating");
+  FILE* p = startRun("polar2r_adaptive", "--render none --dt 2.5e-4 --duration 40 --out " + dir);
+  ASSERT_NE(p, nullptr);
+  const std::string pid = lockHolder(dir, "");
+  ASSERT_FALSE(pid.empty());
+  std::string out;
+  char line[512];
+  while (fgets(line, sizeof(line), p)) {
+    out += line;
+    if (out.find("evaluating the checks") != std::string::npos) break;
+  }
+  ::kill(std::stoi(pid), SIGINT);
+  while (fgets(line, sizeof(line), p)) out += line;
+  pclose(p);
+  EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "interrupted") << s.dump();
+  EXPECT_EQ(s["error"], "interrupted by SIGINT while evaluating the checks") << s.dump();
+  EXPECT_TRUE(fs::exists(dir + "/log.csv")) << "the completed simulation's log is kept";
+}
+
 TEST(Scenarios, SigtermWhileRenderingLeavesAWholeInterruptedRunWithAPlayableVideo) {
   const std::string dir = freshDir("sigterm");
   ASSERT_EQ(runBinary("mass_pulley_pid", "--quiet --render png --width 160 --height 120 --out " + dir).code, 0);
