@@ -81,7 +81,20 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
       ymax = std::max(ymax, s.y[i]);
     }
   }
-  if (!(xmax >= xmin)) throw std::invalid_argument("plot " + path + " has no finite data");
+  // Nothing finite to draw (an undefined estimate, a log axis of zeros): the frame, its title and
+  // legend, and a label saying so; not an error, the run is valid.
+  const bool no_data = !(xmax >= xmin);
+  if (no_data) {
+    xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+    // The x range of the points there are (a time axis keeps its span), if any is finite.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& s : spec.series) {
+      for (double x : s.x) {
+        if (std::isfinite(x)) lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+    }
+    if (hi > lo) xmin = lo, xmax = hi;
+  }
   if (xmax == xmin) xmax = xmin + 1;
   const double pad = (ymax > ymin ? 0.06 * (ymax - ymin) : std::max(1e-9, 0.1 * std::abs(ymax)) + 1e-9);
   ymin -= pad;
@@ -129,6 +142,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   // The y label further out than pllab puts it: tick labels written in full ("1.5e-13") are wide.
   pllab(escapeText(spec.xlabel).c_str(), "", escapeText(spec.title).c_str());
   plmtex("l", 6.5, 0.5, 0.5, escapeText(spec.ylabel).c_str());
+  if (no_data) plptex(0.5 * (xmin + xmax), 0.5 * (ymin + ymax), 1, 0, 0.5, "no finite data");
 
   const int n = static_cast<int>(spec.series.size());
   std::vector<PLINT> opts(n, PL_LEGEND_LINE), colours(n), styles(n), text_colours(n, 1), dot_numbers(n, 4);

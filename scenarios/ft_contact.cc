@@ -237,6 +237,12 @@ class FtContactAssessment final : public Assessment {
         r.note(std::to_string(n - valid) + " of " + std::to_string(n) + " readings give no contact point (the line of "
                "action misses the face) and are left out of the statistics");
       }
+      if (valid == 0 || !measured.p.allFinite()) {
+        // Every headline value of the noisy run is undefined: a failed check says so, not an ok run of nulls.
+        r.check("noisy_estimate_defined", 1.0, 0.0, 0,
+                "a contact point from the noisy readings (1 = defined) vs none: with noise " + std::to_string(noise_) +
+                    " no reading's line of action, nor the mean wrench's, gives one");
+      }
       const double rms = valid ? std::sqrt(sq / valid) : NAN, spread_rms = valid ? std::sqrt(spread / valid) : NAN;
       r.value("p_c_err_rms", rms);
       r.value("p_c_spread_rms", spread_rms);

@@ -73,6 +73,30 @@ TEST(LinePlot, LogarithmicAxisLeavesZerosOut) {
   EXPECT_FALSE(readPng(tmp("log.png"), w, h).empty());
 }
 
+// A series with no finite point (an undefined estimate at every reading) is a valid plot: the frame,
+// the legend and "no finite data", never an error that would fail the run.
+TEST(LinePlot, NoFiniteDataIsDrawnAndSaidNotAnError) {
+  PlotSpec spec;
+  spec.title = "undefined";
+  spec.xlabel = "t [s]";
+  spec.ylabel = "p [m]";
+  PlotSeries s{"p_x", {}, {}};
+  for (int i = 0; i < 10; ++i) {
+    s.x.push_back(i * 0.1);
+    s.y.push_back(NAN);
+  }
+  spec.series = {s};
+  spec.width = 400;
+  spec.height = 300;
+  ASSERT_NO_THROW(writeLinePlot(tmp("nan.png"), spec));
+  int w, h;
+  const auto rgb = readPng(tmp("nan.png"), w, h);
+  EXPECT_EQ(w, 400);
+  size_t dark = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) dark += rgb[i] < 100;
+  EXPECT_GT(dark, 500u) << "axes and labels are drawn";
+}
+
 TEST(SceneRenderer, DrawsTheModelAndLines) {
   auto m = sim::loadModel("models/rp_planar.xml");
   SceneRenderer r(m.get(), 320, 240);

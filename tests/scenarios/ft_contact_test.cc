@@ -119,5 +119,23 @@ TEST(FtContact, BadContactsAreRefused) {
   }
 }
 
+// A valid run whose plots have nothing finite to show is still a valid run, and one whose every
+// estimate is undefined says so with a failed check instead of an ok of nulls.
+TEST(FtContact, UndefinedEstimatesAreDrawnAndSaid) {
+  const std::string tangent = freshDir(test::testName() + "_tangent");
+  const test::Result t = run("--quiet --render png --width 160 --height 120 --set contact_force=1,0,0 --out " + tangent);
+  EXPECT_EQ(t.code, 0) << t.output;
+  EXPECT_EQ(readSummary(tangent)["status"], "ok");
+  EXPECT_TRUE(std::filesystem::exists(tangent + "/plots/p_c_estimates.png"));
+  const std::string swamped = freshDir(test::testName() + "_noise");
+  const test::Result n = run("--quiet --render none --set noise=1e300 --out " + swamped);
+  EXPECT_EQ(n.code, 0) << "without --check: " << n.output;
+  const auto s = readSummary(swamped);
+  EXPECT_EQ(s["status"], "checks_failed");
+  const auto c = test::findCheck(s, "noisy_estimate_defined");
+  ASSERT_FALSE(c.is_null()) << s.dump(1);
+  EXPECT_FALSE(c["pass"].get<bool>());
+}
+
 }  // namespace
 }  // namespace robosim::ft_contact_test
