@@ -8,7 +8,7 @@
 namespace robosim::render {
 
 namespace {
-constexpr int kMaxGeoms = 6000;
+constexpr int kMaxGeoms = 6000;  // the overlays: path and trace capsules, markers
 constexpr int kMaxLineSegments = 60;  // per polyline; longer ones are subsampled (each geom costs ~0.5 ms in llvmpipe)
 }  // namespace
 
@@ -22,7 +22,10 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
   mjv_defaultCamera(&cam_);
   mjv_defaultOption(&opt_);
   mjr_defaultContext(&con_);
-  mjv_makeScene(model_copy_.get(), &scn_, kMaxGeoms);
+  // Room for the model's own geoms (each geom, site, tendon and body frame may add one) on top of
+  // the overlays' budget: a model of thousands of geoms is drawn whole, with its path and trace.
+  const mjModel* mc = model_copy_.get();
+  mjv_makeScene(mc, &scn_, kMaxGeoms + 2 * (mc->ngeom + mc->nsite + mc->ntendon + mc->nbody));
   // HUD text sized to the image: 150 % at 720 p, smaller below, so that it never hides the robot.
   const int font = height >= 640 ? mjFONTSCALE_150 : height >= 400 ? mjFONTSCALE_100 : mjFONTSCALE_50;
   mjr_makeContext(model_copy_.get(), &con_, font);

@@ -1,6 +1,7 @@
 // PNG, plots, the offscreen scene and the MP4 encoder, read back with independent decoders
 // (libpng's simplified API, libavformat/libavcodec).
 #include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,28 @@ TEST(SceneRenderer, DrawsTheModelAndLines) {
   size_t magenta = 0;
   for (size_t i = 0; i < rgb.size(); i += 3) magenta += rgb[i] > 150 && rgb[i + 1] < 100 && rgb[i + 2] > 150;
   EXPECT_GT(magenta, 50u) << "the marker is visible";
+}
+
+// A model of more geoms than the overlays' budget (7000 small spheres, then a red box): all of
+// it is drawn, the last geom too.
+TEST(SceneRenderer, AModelOfManyGeomsIsDrawnWhole) {
+  const std::string path = tmp("many_geoms.xml");
+  {
+    std::ofstream f(path);
+    f << "<mujoco><worldbody>\n";
+    for (int i = 0; i < 7000; ++i) {
+      f << "<geom type=\"sphere\" size=\"0.001\" pos=\"" << 5 + (i % 100) * 0.01 << " " << (i / 100) * 0.01 << " 0\"/>\n";
+    }
+    f << "<geom type=\"box\" size=\"0.5 0.5 0.5\" rgba=\"1 0 0 1\"/>\n</worldbody></mujoco>\n";
+  }
+  auto m = sim::loadModel(path);
+  SceneRenderer r(m.get(), 160, 120);
+  r.frame({Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 0)}, true);
+  std::vector<unsigned char> rgb;
+  r.render(nullptr, {}, "", "", "", rgb);
+  size_t red = 0;
+  for (size_t i = 0; i < rgb.size(); i += 3) red += rgb[i] > 150 && rgb[i + 1] < 80 && rgb[i + 2] < 80;
+  EXPECT_GT(red, 100u) << "the model's last geom is drawn";
 }
 
 TEST(Mp4Writer, ProducesH264Yuv420pWithEveryFrame) {
