@@ -125,6 +125,22 @@ class MassPulleyIlcAssessment final : public Assessment {
         r.note("the rigid cable pushes the hanging mass (tension down to " + std::to_string(tension) +
                " N): the exercise's cable is bilateral; a real one would go slack");
       }
+    } else {
+      // The elastic cable's tension K (q - theta) from the logged state: a spring that pushes too.
+      const auto q = run.series("q"), theta = run.series("theta");
+      double tension = INFINITY;
+      size_t compressed = 0;
+      for (size_t k = 0; k < q.size(); ++k) {
+        const double T = plant_.K * (q[k] - theta[k]);
+        tension = std::min(tension, T);
+        compressed += T < 0;
+      }
+      r.value("min_cable_tension", tension);
+      if (tension < 0) {
+        r.note("the elastic cable is compressed (tension K (q - theta) down to " + std::to_string(tension) + " N in " +
+               std::to_string(compressed) + " of " + std::to_string(q.size()) +
+               " rows): the model's spring pushes as well as pulls; a real cable would go slack");
+      }
     }
     if (unsettled <= tol_) {
       r.check("steady_state_iterations", n_ideal, n_sim, 0,

@@ -49,6 +49,22 @@ TEST(MassPulleyIlc, ShortTrialsDoNotSettleAndTheSeedsArgumentIsNotApplied) {
   EXPECT_EQ(s["values"]["iterations_to_converge"], 3);
 }
 
+// The elastic cable in compression is said, as the rigid one's would-be slack is (issue 17's case).
+TEST(MassPulleyIlc, ACompressedElasticCableIsNoted) {
+  const std::string dir = freshDir(test::testName());
+  const test::Result r = run("--quiet --render none --set cable=elastic --set K=80 --set B=1 --set M=2 --set KP=30 "
+                             "--set KD=5 --set theta_d=0.2 --set q0=0.1,0 --set qd0=0.5,0 --out " + dir);
+  ASSERT_NE(r.code, 2) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_LT(s["values"]["min_cable_tension"].get<double>(), 0);
+  bool noted = false;
+  for (const auto& n : s["notes"]) noted = noted || n.get<std::string>().find("elastic cable is compressed") != std::string::npos;
+  EXPECT_TRUE(noted) << s["notes"].dump();
+  // The defaults keep it in tension: no such note.
+  const auto d = readSummary(test::defaultRun("mass_pulley_ilc"));
+  for (const auto& n : d["notes"]) EXPECT_EQ(n.get<std::string>().find("compressed"), std::string::npos) << n;
+}
+
 TEST(MassPulleyIlc, TheVideoShowsEveryTrial) {
   const std::string dir = freshDir(test::testName());
   ASSERT_EQ(run("--quiet --render mp4 --duration 1 --set iterations=3 --width 160 --height 120 --fps 10 --out " + dir).code, 0);
