@@ -35,6 +35,7 @@ using scenarios::ParamError;
 namespace {
 
 struct Options {
+  std::string empty_option;  // the first option given an empty string ("--config ''"): refused, not absent
   std::string out;
   std::vector<std::string> sets;
   std::string config;
@@ -78,8 +79,9 @@ void validateOptions(const Options& o, const scenarios::ScenarioInfo& info, doub
   if (dt > duration) bad("--dt (" + fmt("%g", dt) + " s) exceeds --duration (" + fmt("%g", duration) + " s)");
   const double steps = duration / dt;
   if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
-    bad("--duration (" + fmt("%g", duration) + " s) must be a whole multiple of --dt (" + fmt("%g", dt) + " s): " +
-        fmt("%.6g", steps) + " steps");
+    // Enough digits that the message shows the fraction (0.0100000001 s: 10.0000001 steps).
+    bad("--duration (" + fmt("%.12g", duration) + " s) must be a whole multiple of --dt (" + fmt("%.12g", dt) + " s): " +
+        fmt("%.12g", steps) + " steps");
   }
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) bad("--width and --height must be within 16..7680 x 16..4320");
   if (o.width % 2 || o.height % 2) bad("--width and --height must be even (H.264 yuv420p video)");
@@ -164,16 +166,25 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
   CLI::App app(info.description + "\n(seed " + info.seed + "; robot: " + info.robot + ")", info.name);
   app.add_option("--out", o.out, "output folder (default: out/" + info.name + ")")->each([&](const std::string&) { out_given = true; });
   app.add_option("--set", o.sets, "override a parameter, KEY=VALUE; vectors as comma lists (--set q0=0,2); repeatable");
-  app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it");
+  // An option given as "" is refused, not taken as absent (a script's unset variable).
+  const auto notEmpty = [&o](const char* name) {
+    return [&o, name](const std::string& v) {
+      if (v.empty() && o.empty_option.empty()) o.empty_option = name;
+    };
+  };
+  app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it")
+      ->each(notEmpty("--config"));
   app.add_option("--controller", o.controller,
                  "run another registered controller on the exercise (default: the exercise's own law; "
-                 "--list-params lists its parameters)");
+                 "--list-params lists its parameters)")
+      ->each(notEmpty("--controller"));
   app.add_option("--controller-set", o.controller_sets,
                  "set a parameter of the controller, KEY=VALUE (a per-axis gain: one value, or one per axis); repeatable");
   app.add_flag("--list-params", o.list_params,
                "print every parameter (key, default, unit, meaning), then the controller's; then exit");
-  app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default " + fmt("%g", info.duration_s) + ")");
-  app.add_option("--dt", o.dt_s, "integration step [s] (default " + fmt("%g", info.dt_s) + ")");
+  app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default " + fmt("%g", info.duration_s) + ")")
+      ->each(notEmpty("--duration"));
+  app.add_option("--dt", o.dt_s, "integration step [s] (default " + fmt("%g", info.dt_s) + ")")->each(notEmpty("--dt"));
   app.add_option("--render", o.render, "none | png (final.png + plots/*.png) | mp4 (rollout.mp4) | all")
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "png", "mp4", "all"}));
@@ -220,8 +231,9 @@ std::unique_ptr<scenarios::Runner> configureRun(const scenarios::ScenarioEntry& 
   const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
   if ((o.render == "mp4" || o.render == "all") && frames > static_cast<double>(o.max_frames)) {
     throw ParamError("rollout.mp4 would have " + fmt("%.0f", frames) + " frames (trials x duration x fps), above the " +
-                     std::to_string(o.max_frames) + " of --max-frames (about " + fmt("%.0f", o.max_frames / 30.0 / 60) +
-                     " min of rendering): lower --fps or --duration, raise --max-frames, or --render png");
+                     std::to_string(o.max_frames) + " of --max-frames (about " +
+                     (o.max_frames < 90 * 30 ? fmt("%.2g", o.max_frames / 30.0) + " s" : fmt("%.0f", o.max_frames / 30.0 / 60) + " min") +
+                     " of rendering): lower --fps or --duration, raise --max-frames, or --render png");
   }
   return runner;
 }
@@ -360,6 +372,10 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
   if (o.list_params) return listParams(entry, o, params);
   if (out_given && o.out.empty()) {
     std::cerr << info.name << ": error: --out must name a folder, got an empty string\n";
+    return kExitBadInput;
+  }
+  if (!o.empty_option.empty()) {
+    std::cerr << info.name << ": error: " << o.empty_option << " was given an empty string (leave the option out for its default)\n";
     return kExitBadInput;
   }
 

@@ -1,5 +1,7 @@
 #include "core/params.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cerrno>
 #include <cctype>
@@ -20,6 +22,14 @@ std::string trim(const std::string& s) {
   return s.substr(b, e - b + 1);
 }
 
+// An offending input as a message echoes it: whole when short, its start and its length when long
+// (a 100 KB --set value is not printed back).
+std::string shown(const std::string& v) {
+  constexpr size_t kMax = 80;
+  if (v.size() <= kMax) return v;
+  return v.substr(0, 60) + "... (" + std::to_string(v.size()) + " characters)";
+}
+
 std::string joined(const std::vector<double>& v) {
   std::ostringstream os;
   for (size_t i = 0; i < v.size(); ++i) os << (i ? "," : "") << v[i];
@@ -27,6 +37,12 @@ std::string joined(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
 
 bool parseNumber(const std::string& token, double& out) { return numberProblem(token, out) == nullptr; }
 
@@ -124,7 +140,7 @@ void ParamSet::set(const std::string& key, const std::string& value, const std::
       }
       std::string list;
       for (const auto& c : s.choices) list += (list.empty() ? "" : ", ") + c;
-      throw ParamError("parameter '" + key + "': '" + v + "' is not one of " + list + where);
+      throw ParamError("parameter '" + key + "': '" + shown(v) + "' is not one of " + list + where);
     }
     case ParamSpec::Kind::kText:
       if (trim(value).empty()) throw ParamError("parameter '" + key + "' must not be empty" + where);
@@ -139,12 +155,12 @@ void ParamSet::set(const std::string& key, const std::string& value, const std::
       while (std::getline(ss, token, ',')) {
         double x;
         if (const char* problem = numberProblem(token, x)) {
-          throw ParamError("parameter '" + key + "': '" + trim(token) + "' " + problem + where);
+          throw ParamError("parameter '" + key + "': '" + shown(trim(token)) + "' " + problem + where);
         }
         parsed.push_back(x);
       }
       if (!value.empty() && value.back() == ',') {
-        throw ParamError("parameter '" + key + "': trailing comma in '" + value + "'" + where);
+        throw ParamError("parameter '" + key + "': trailing comma in '" + shown(value) + "'" + where);
       }
       assignNumbers(s, std::move(parsed), value, where);
       return;
@@ -164,9 +180,12 @@ void ParamSet::assignNumbers(const ParamSpec& s, std::vector<double> values, con
   }
   const size_t want = s.number_default.size();
   if (s.any_size ? values.empty() : values.size() != want) {
-    throw ParamError("parameter '" + key + "' needs " + (s.any_size ? std::string("at least 1 number") : std::to_string(want) + (want == 1 ? " number" : " numbers")) +
-                     " (e.g. " + joined(s.number_default) + "), got " + std::to_string(values.size()) + ": '" + text +
-                     "'" + where);
+    const std::string needs = s.any_size ? std::string("at least 1 number (e.g. ") + joined(s.number_default) + ")"
+                              : want == 0 ? std::string("no numbers (the model has no joint for it)")
+                                          : std::to_string(want) + (want == 1 ? " number" : " numbers") + " (e.g. " +
+                                                joined(s.number_default) + ")";
+    throw ParamError("parameter '" + key + "' needs " + needs + ", got " + std::to_string(values.size()) + ": '" +
+                     shown(text) + "'" + where);
   }
   for (double x : values) {
     if (x < s.min || (s.min_exclusive && x == s.min) || x > s.max) {

@@ -28,6 +28,8 @@ bool parseNumber(const std::string& token, double& out);
 // What is wrong with token as a number ("is not a number", "is too large ...", "is too small ..."),
 // or nullptr when it parses (into out).
 const char* numberProblem(const std::string& token, double& out);
+// A number as messages and notes show it: six significant digits ("1e+300", not 300 digits).
+std::string shortNumber(double v);
 
 struct ParamSpec {
   enum class Kind { kNumber, kVector, kChoice, kText };

@@ -102,7 +102,7 @@ class FtContactAssessment final : public Assessment {
     noise_ = P.number("noise");
     for (const char* key : {"seed", "tare_samples"}) {
       const double v = P.number(key);
-      if (v != std::floor(v) || v > 1e9) throw ParamError(std::string(key) + " must be a whole number (up to 1e9), got " + std::to_string(v));
+      if (v != std::floor(v) || v > 1e9) throw ParamError(std::string(key) + " must be a whole number (up to 1e9), got " + core::shortNumber(v));
     }
     seed_ = static_cast<unsigned long>(P.number("seed"));
     tare_n_ = static_cast<int>(P.number("tare_samples"));
@@ -110,9 +110,9 @@ class FtContactAssessment final : public Assessment {
     setUp(s.plant, P.number("g0"));
     if (!(f_c_.norm() >= 1e-6 && f_c_.norm() <= 1e6)) {
       throw ParamError("contact_force must be between 1e-6 and 1e6 N in magnitude (smaller is lost against the tared "
-                       "weight, larger overflows the wrench's squares), got |f| = " + std::to_string(f_c_.norm()));
+                       "weight, larger overflows the wrench's squares), got |f| = " + core::shortNumber(f_c_.norm()));
     }
-    if (P.number("g0") > 1e3) throw ParamError("g0 must be at most 1e3 m/s^2, got " + std::to_string(P.number("g0")));
+    if (P.number("g0") > 1e3) throw ParamError("g0 must be at most 1e3 m/s^2, got " + core::shortNumber(P.number("g0")));
     const double off = box_.offSurface(p_c_);
     if (std::abs(off) > 1e-9) {
       char msg[320];
@@ -240,7 +240,7 @@ class FtContactAssessment final : public Assessment {
       if (valid == 0 || !measured.p.allFinite()) {
         // Every headline value of the noisy run is undefined: a failed check says so, not an ok run of nulls.
         r.check("noisy_estimate_defined", 1.0, 0.0, 0,
-                "a contact point from the noisy readings (1 = defined) vs none: with noise " + std::to_string(noise_) +
+                "a contact point from the noisy readings (1 = defined) vs none: with noise " + core::shortNumber(noise_) +
                     " no reading's line of action, nor the mean wrench's, gives one");
       }
       const double rms = valid ? std::sqrt(sq / valid) : NAN, spread_rms = valid ? std::sqrt(spread / valid) : NAN;

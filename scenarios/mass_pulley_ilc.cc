@@ -122,7 +122,7 @@ class MassPulleyIlcAssessment final : public Assessment {
       const double tension = minCableTension(run, plant_.M, plant_.g0);
       r.value("min_cable_tension", tension);
       if (tension < 0) {
-        r.note("the rigid cable pushes the hanging mass (tension down to " + std::to_string(tension) +
+        r.note("the rigid cable pushes the hanging mass (tension down to " + core::shortNumber(tension) +
                " N): the exercise's cable is bilateral; a real one would go slack");
       }
     } else {
@@ -137,7 +137,7 @@ class MassPulleyIlcAssessment final : public Assessment {
       }
       r.value("min_cable_tension", tension);
       if (tension < 0) {
-        r.note("the elastic cable is compressed (tension K (q - theta) down to " + std::to_string(tension) + " N in " +
+        r.note("the elastic cable is compressed (tension K (q - theta) down to " + core::shortNumber(tension) + " N in " +
                std::to_string(compressed) + " of " + std::to_string(q.size()) +
                " rows): the model's spring pushes as well as pulls; a real cable would go slack");
       }

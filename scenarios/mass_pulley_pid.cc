@@ -98,7 +98,7 @@ class MassPulleyPidAssessment final : public Assessment {
             "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI (KD, KI > 0, KP - (B + M) KI / KD > 0; 1 = stable) vs "
             "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
     if (!run.completed()) {
-      r.note("the run diverged at t = " + std::to_string(t_end) + " s: only the stability verdict is checked");
+      r.note("the run diverged at t = " + core::shortNumber(t_end) + " s: only the stability verdict is checked");
       return;
     }
 
@@ -182,7 +182,7 @@ class MassPulleyPidAssessment final : public Assessment {
     // cable's violation there says nothing about a rigid cable, so no allowance for it.
     RigidCableTolerance cable{0, "a diverged run: no cable allowance"};
     if (run.completed()) cable = rigidCableTolerance(run);
-    else r.note("the run diverged at t = " + std::to_string(run.last().t()) + " s");
+    else r.note("the run diverged at t = " + core::shortNumber(run.last().t()) + " s");
     const double step = std::max(std::abs(theta_d_ - x0_[0]), 1e-3), weight = plant_.M * plant_.g0;
     r.check("theta_reaches_theta_d", theta_d_, run.last()["theta"], 1e-3 * step + cable.tol + 1e-12,
             "the set point theta_d at the end of the run; tolerance 1e-3 of the step (no closed form of another law's "
@@ -196,7 +196,7 @@ class MassPulleyPidAssessment final : public Assessment {
     const double tension = minCableTension(run, plant_.M, plant_.g0);
     r.value("min_cable_tension", tension);
     if (tension < 0) {
-      r.note("the rigid cable pushes the hanging mass (tension down to " + std::to_string(tension) +
+      r.note("the rigid cable pushes the hanging mass (tension down to " + core::shortNumber(tension) +
              " N): the exercise's cable is bilateral; a real one would go slack");
     }
   }

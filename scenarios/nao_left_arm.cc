@@ -128,7 +128,7 @@ class NaoLeftArmAssessment final : public Assessment {
     const Vector4d q_end = run.last().get(kColumns);
     r.value("q_final", q_end);
     if (run.last().t() < T_) {
-      r.skip("q_final", "the run ends at " + std::to_string(run.last().t()) + " s, before the motion's end T = " + std::to_string(T_) + " s");
+      r.skip("q_final", "the run ends at " + core::shortNumber(run.last().t()) + " s, before the motion's end T = " + core::shortNumber(T_) + " s");
     } else {
       r.compareIdealVelocity(run, "q_final", target_, [](const Run& x) { return VectorXd(x.last().get(kColumns)); }, 1e-9,
                              "q_target: the quintic ends at rest there at T");

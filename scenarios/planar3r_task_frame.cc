@@ -36,8 +36,8 @@ class Planar3rTaskFrameAssessment final : public Assessment {
     Pi_ = p.vector("Pi"), Pf_ = p.vector("Pf"), T_ = p.number("T"), q0_ = p.vector("q0");
     reduction_ = p.number("reduction");
     const double reduction = reduction_, ratio = p.number("k_ratio");
-    if (!(reduction > 1)) throw ParamError("reduction must be > 1 (the error norm must shrink), got " + std::to_string(reduction));
-    if (!(ratio >= 1)) throw ParamError("k_ratio must be >= 1 (k_n >= k_t), got " + std::to_string(ratio));
+    if (!(reduction > 1)) throw ParamError("reduction must be > 1 (the error norm must shrink), got " + core::shortNumber(reduction));
+    if (!(ratio >= 1)) throw ParamError("k_ratio must be >= 1 (k_n >= k_t), got " + core::shortNumber(ratio));
     const double len = (Pf_ - Pi_).norm();
     if (!(len > 0)) throw ParamError("Pi and Pf coincide: the path has zero length");
     // With k_n >= k_t, ||e(t)|| <= exp(-k_t t) ||e(0)||, equal for a purely tangential e(0):

@@ -141,7 +141,7 @@ class RpMinTimeAssessment final : public Assessment {
     r.value("V1_bar", v_meas[0]);
     r.value("A1_bar", a_meas[0]);
     const std::string short_run =
-        "the run ends at " + std::to_string(run.last().t()) + " s, before the motion's end T = " + std::to_string(T) + " s";
+        "the run ends at " + core::shortNumber(run.last().t()) + " s, before the motion's end T = " + core::shortNumber(T) + " s";
     if (!complete) {
       r.skip("V_bar", short_run);
       r.skip("A_bar", short_run);

@@ -110,7 +110,7 @@ class RpTaskFrameFLAssessment final : public Assessment {
                 "p_d(T/2) - R e(T/2), e from the closed-form solution of eq. (6) (" + regimes + ")");
     } else {
       r.value("p_half", nullptr);
-      r.skip("p_half", "the run ends at " + std::to_string(run.last().t()) + " s, before T/2 = " + std::to_string(t_half) + " s");
+      r.skip("p_half", "the run ends at " + core::shortNumber(run.last().t()) + " s, before T/2 = " + core::shortNumber(t_half) + " s");
     }
     // The whole history: the plant's task-frame error against the closed form at every row.
     const auto deviation = [this](const Run& x) {

@@ -39,7 +39,7 @@ class Spatial4rKinematicsAssessment final : public Assessment {
     // The switch from v_b to the null-space motion is blended over 0.1 s (a quintic) so that the
     // joint velocities stay smooth and RK4 keeps its order.
     blend_s_ = std::min(0.1, s.duration_s / 4);
-    if (s.dt_s > t_vb_ / 10) throw ParamError("dt must resolve the v_b phase: dt <= t_vb / 10 = " + std::to_string(t_vb_ / 10) + " s");
+    if (s.dt_s > t_vb_ / 10) throw ParamError("dt must resolve the v_b phase: dt <= t_vb / 10 = " + core::shortNumber(t_vb_ / 10) + " s");
     if (t_vb_ + blend_s_ > s.duration_s) throw ParamError("t_vb + the 0.1 s blend must end before --duration");
     Plan plan;
     plan.task.command = core::CommandKind::kJointVelocity;

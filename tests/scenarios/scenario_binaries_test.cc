@@ -146,6 +146,9 @@ const std::vector<BadInput>& badInputs() {
       {"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"},
       {"period_without_sampling", "--set control_period=0.002", "control_period applies only with timing=sampled"},
       {"fifo_config", "--config {fifo}", "not a regular file"},
+      {"long_value", "--set q0={long}", "... (3000 characters)"},
+      {"fraction_shown", "--dt 0.001 --duration 1.0000001", "1000.0001 steps"},
+      {"few_frames", "--render mp4 --max-frames 10", "(about 0.33 s of rendering)"},
   };
   return cases;
 }
@@ -153,7 +156,7 @@ const std::vector<BadInput>& badInputs() {
 // Placeholders in a case's arguments and message, per scenario: {broken} a malformed model file,
 // written by the test itself (test processes run in parallel: each writes its own); {other_model}
 // a model with another number of joints; {q0_long} a q0 one entry too long, {nq} its right length;
-// {fifo} a named pipe (reading it would block forever).
+// {fifo} a named pipe (reading it would block forever); {long} a 3000-character number.
 TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   const std::string& scenario = GetParam();
   const size_t nq = scenarios::findScenario(scenario).make()->info().q0.size();
@@ -173,11 +176,24 @@ TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
     replaceAll(message, "{other_nq}", nq == 4 ? "2" : "4");
     replaceAll(args, "{q0_long}", q0_long);
     replaceAll(args, "{fifo}", fifo);
+    replaceAll(args, "{long}", std::string(3000, '7'));
+    replaceAll(message, "{nq} numbers", nq == 0 ? "no numbers" : std::to_string(nq) + " numbers");
     replaceAll(message, "{nq}", std::to_string(nq));
     const test::Result r = test::runInProcess(scenario, args + " --out " + dir);
     EXPECT_EQ(r.code, 2) << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir)) << "nothing may be written for bad input";
+  }
+}
+
+// An option given an empty string (a script's unset variable) is refused, not taken as absent.
+TEST(Scenarios, AnEmptyOptionIsRefusedNotIgnored) {
+  for (const char* option : {"--config", "--duration", "--dt", "--controller"}) {
+    const std::string dir = freshDir(std::string("empty_option") + option);
+    const test::Result r = runBinary("rp_task_frame_fl", std::string("--quiet --render none ") + option + " '' --out " + dir);
+    EXPECT_EQ(r.code, 2) << option << ": " << r.output;
+    EXPECT_NE(r.output.find(std::string(option) + " was given an empty string"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
   }
 }
 
