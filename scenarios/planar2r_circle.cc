@@ -64,14 +64,28 @@ class Planar2rCircleAssessment final : public Assessment {
     plan.starts = {{q_up_, qd0}, {q_down_, qd0}, {q_off_, qd0}};
     plan.traced = {"ee", "link2"};
     const auto axis = [self](int col, int i) { return [self, col, i](double t, int) { return self->frame(t)(i, col); }; };
-    plan.derived = {closedFormColumn("e_rx_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
+    // What the checks and pictures read comes from the plant's end effector and the task's path
+    // alone (never from what a controller publishes): p_d(t), and the error R^T (p_d - p) in the
+    // frame rotating with the path.
+    const auto error = [self](int axis) {
+      return [self, axis](const Run& r) {
+        const auto t = r.series("t"), x = r.series("ee_x"), y = r.series("ee_y");
+        std::vector<double> e(t.size());
+        for (size_t k = 0; k < t.size(); ++k) e[k] = (self->frame(t[k]).transpose() * (self->pd(t[k]) - Vector2d(x[k], y[k])))[axis];
+        return e;
+      };
+    };
+    plan.derived = {closedFormColumn("ref_x", "m", [self](double t, int) { return self->pd(t)[0]; }),
+                    closedFormColumn("ref_y", "m", [self](double t, int) { return self->pd(t)[1]; }),
+                    {"err_rx", "m", error(0)},
+                    {"err_ry", "m", error(1)},
+                    closedFormColumn("e_rx_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
                     closedFormColumn("e_ry_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[1]; }),
                     closedFormColumn("xr_x", "", axis(0, 0)), closedFormColumn("xr_y", "", axis(0, 1)),
                     closedFormColumn("yr_x", "", axis(1, 0)), closedFormColumn("yr_y", "", axis(1, 1))};
     // The assessment's own helper (not a column): `this` is the assessment, which owns it.
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double t) { return frame(t); }};
-    plan.reads = {"u_q1", "u_q2"};  // the commands
-    plan.own_law_reads = {"e_rx", "e_ry", "pd_x", "pd_y"};  // the rotating-frame errors and the desired point
+    plan.reads = {"u_q1", "u_q2", "ee_x", "ee_y", "ref_x", "ref_y", "err_rx", "err_ry", "e_rx_cf", "e_ry_cf"};
     return plan;
   }
 
@@ -143,11 +157,11 @@ class Planar2rCircleAssessment final : public Assessment {
     circle.width_m = 0.04 * R_;
     v.lines = {circle};
     v.trace = "ee";
-    v.marker_columns = {"pd_x", "pd_y", ""};
+    v.marker_columns = {"ref_x", "ref_y", ""};
     // The task frame at the desired point: x_r (tangent) red-orange, y_r (outward normal) blue.
-    v.segments = {{{"pd_x", "pd_y", ""}, {"xr_x", "xr_y", ""}, 0.6 * R_, {0.95f, 0.45f, 0.05f, 1}, 0.05 * R_, 0.1},
-                  {{"pd_x", "pd_y", ""}, {"yr_x", "yr_y", ""}, 0.6 * R_, {0.1f, 0.3f, 0.9f, 1}, 0.05 * R_, 0.1}};
-    v.hud = {{"e_rx [m]", "e_rx"}, {"e_ry [m]", "e_ry"}};
+    v.segments = {{{"ref_x", "ref_y", ""}, {"xr_x", "xr_y", ""}, 0.6 * R_, {0.95f, 0.45f, 0.05f, 1}, 0.05 * R_, 0.1},
+                  {{"ref_x", "ref_y", ""}, {"yr_x", "yr_y", ""}, 0.6 * R_, {0.1f, 0.3f, 0.9f, 1}, 0.05 * R_, 0.1}};
+    v.hud = {{"e_rx [m]", "err_rx"}, {"e_ry [m]", "err_ry"}};
     v.trace_width_m = 0.2 * circle.width_m + 0.01 * R_;
     v.marker_radius_m = 0.12 * R_;
     // The base, the circle and the offset start in view.
@@ -160,7 +174,7 @@ class Planar2rCircleAssessment final : public Assessment {
     for (const auto& p : circle.points_W) want.x.push_back(p[0]), want.y.push_back(p[1]);
     v.plots = {
         {"task_error.png", "Task-frame errors from q_off (trial 3)", "error [m]",
-         {trialSeries(run, "e_rx (tangent)", "e_rx", kMeasured, 0), trialSeries(run, "e_ry (normal)", "e_ry", kMeasured, 1),
+         {trialSeries(run, "e_rx (tangent)", "err_rx", kMeasured, 0), trialSeries(run, "e_ry (normal)", "err_ry", kMeasured, 1),
           trialSeries(run, "exp(-t/tau_x) e_rx(0)", "e_rx_cf", kClosedForm, 0),
           trialSeries(run, "exp(-t/tau_y) e_ry(0)", "e_ry_cf", kClosedForm, 1)}},
         {"path.png", "Path in the plane", "y [m]", {path, want}, "x [m]"},
@@ -204,8 +218,9 @@ class Planar2rCircle final : public Scenario {
     return {"planar2r_circle", "004 ex. 3", "2R planar, horizontal plane", "models/planar2r.xml", "plant",
             "Planar 2R tracking a circle (centre C0, radius R) clockwise at speed v by joint velocities in the\n"
             "task frame rotating with the path: the tangential and normal errors decay as exp(-t/tau_x) and\n"
-            "exp(-t/tau_y). Trials: matched start elbow up, elbow down, and the offset start q0 (q_off).",
-            0.5, 1e-4, {0, M_PI / 6}, {0, 0}, true, 4};
+            "exp(-t/tau_y). Trials: matched start elbow up, elbow down, and the offset start q0 (q_off).\n"
+            "Any joint-velocity controller can be graded on it (--controller): the checks read the plant.",
+            0.5, 1e-4, {0, M_PI / 6}, {0, 0}, true, 4, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {

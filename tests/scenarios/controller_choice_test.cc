@@ -130,6 +130,35 @@ TEST(ControllerChoice, ComputedTorqueWithoutThePayloadDoesNotTrackThePolar2r) {
   }
 }
 
+// A joint-velocity law without feedback on the circle: the exact feed-forward J^-1 p_d' keeps the
+// matched starts on the path (those checks pass, read from the plant), but nothing pulls the offset
+// start back (its decay checks fail), graded by the plant's end effector and the task's path.
+TEST(ControllerChoice, FeedforwardOnlyOnTheCircleKeepsTheMatchedStartsAndFailsTheOffsetOne) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("planar2r_circle", "--quiet --render png --width 160 --height 120 --check "
+                                                    "--controller min_norm_velocity --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["controller"], "min_norm_velocity");
+  const auto v = verdicts(s);
+  for (const char* name : {"q0_match", "qd0_up", "qd0_down", "max_err_matched"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "pass") << name;
+  }
+  for (const char* name : {"qd0", "task_err_ratio", "task_error_history"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "FAIL") << name;
+  }
+  EXPECT_TRUE(fs::exists(dir + "/plots/task_error.png"));
+  // The exercise's own law: its signal e_R equals the plant's error the checks read.
+  const auto own = test::readCsvColumns(test::defaultRun("planar2r_circle") + "/log.csv", {"err_rx", "e_rx", "err_ry", "e_ry"});
+  ASSERT_FALSE(own[0].empty());
+  for (size_t k = 0; k < own[0].size(); k += 997) {
+    EXPECT_NEAR(own[0][k], own[1][k], 1e-12);
+    EXPECT_NEAR(own[2][k], own[3][k], 1e-12);
+  }
+}
+
 TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
   const std::string dir = freshDir(test::testName());
   const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --check --controller computed_torque "
@@ -204,7 +233,9 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadChoice{"rp_task_frame_fl", "--controller no_such", "unknown controller 'no_such' (registered: task_frame_fl"},
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
-        BadChoice{"planar2r_circle", "--controller computed_torque", "--controller works on: rp_task_frame_fl, mass_pulley_pid"},
+        BadChoice{"planar3r_task_frame", "--controller computed_torque",
+                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar2r_circle"},
+        BadChoice{"planar2r_circle", "--controller computed_torque", "commands joint torques, but planar2r_circle's plant takes joint velocities"},
         BadChoice{"mass_pulley_pid", "--controller-set ki=0", "'ki' of pid is the exercise's"},
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set kp=1,2", "has 2 values, the task 1 axes"},
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set nope=1", "unknown parameter 'nope'; valid keys: kp, kd, space"},
