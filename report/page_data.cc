@@ -39,7 +39,7 @@ std::string anchorOf(const std::string& folder) {
 
 std::string seconds(double s) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, s < 100 ? "%.3g s" : "%.0f s", s);
+  std::snprintf(buf, sizeof buf, s < 100 || s >= 1e7 ? "%.3g s" : "%.0f s", s);  // never hundreds of digits
   return buf;
 }
 
@@ -380,7 +380,10 @@ json pageData(const std::vector<RunFolder>& runs, const SeedAnswers& answers, co
     const json t = f ? json::parse(f, nullptr, false) : json();
     if (t.is_object() && t.contains("elapsed_s") && t["elapsed_s"].is_number()) {
       page["totals"]["elapsed"] = seconds(t["elapsed_s"].get<double>());
-      page["totals"]["jobs"] = t.contains("jobs") && t["jobs"].is_number_integer() ? t["jobs"].get<int>() : 1;
+      // A count of parallel jobs a machine can have; anything else (a hand-edited 99999999999) is 1.
+      const bool jobs_ok = t.contains("jobs") && t["jobs"].is_number_unsigned() && t["jobs"].get<unsigned long long>() >= 1 &&
+                           t["jobs"].get<unsigned long long>() <= 4096;
+      page["totals"]["jobs"] = jobs_ok ? t["jobs"].get<int>() : 1;
     }
   }
 

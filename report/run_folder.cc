@@ -32,6 +32,10 @@ void checkSummary(const json& s, const std::string& file) {
   for (const char* k : {"wall_s", "dt", "duration", "trials", "steps"}) {
     if (s.contains(k) && !s[k].is_number()) bad(k, "a number");
   }
+  // Ranges a real run keeps, so that a hand-edited figure cannot wrap or print 300 digits.
+  if (s.contains("wall_s") && !(s["wall_s"].get<double>() >= 0 && s["wall_s"].get<double>() <= 1e9)) {
+    bad("wall_s", "a number of seconds within 0..1e9");
+  }
   for (const char* k : {"values", "params", "counts", "timing"}) {
     if (s.contains(k) && !s[k].is_object()) bad(k, "an object");
   }
@@ -40,12 +44,18 @@ void checkSummary(const json& s, const std::string& file) {
   }
   if (s.contains("counts")) {
     for (const char* k : {"passed", "failed", "skipped"}) {
-      if (s["counts"].contains(k) && !s["counts"][k].is_number_integer()) bad(std::string("counts.") + k, "an integer");
+      if (!s["counts"].contains(k)) continue;
+      const json& n = s["counts"][k];
+      if (!n.is_number_integer() || n.get<long long>() < 0 || n.get<long long>() > 1000000000) {
+        bad(std::string("counts.") + k, "an integer within 0..1e9");
+      }
     }
   }
   if (s.contains("timing")) {
     for (auto it = s["timing"].begin(); it != s["timing"].end(); ++it) {
-      if (!it->is_number()) bad("timing." + it.key(), "a number of seconds");
+      if (!it->is_number() || !(it->get<double>() >= 0 && it->get<double>() <= 1e9)) {
+        bad("timing." + it.key(), "a number of seconds within 0..1e9");
+      }
     }
   }
   if (s.contains("checks")) {
@@ -72,7 +82,10 @@ std::vector<std::string> plotsOf(const json& summary, const fs::path& dir) {
   if (summary.contains("outputs")) {
     for (const auto& o : summary["outputs"]) {
       const std::string p = o.get<std::string>();
-      if (p.rfind("plots/", 0) == 0 && isFile(dir / p)) plots.push_back(p);
+      // Only plots/<name>: a hand-edited summary cannot link out of the run folder (plots/../..).
+      const std::string base = p.rfind("plots/", 0) == 0 ? p.substr(6) : "";
+      if (base.empty() || base.find('/') != std::string::npos || base == "." || base == "..") continue;
+      if (isFile(dir / p)) plots.push_back(p);
     }
     return plots;
   }
@@ -110,7 +123,8 @@ RunFolder readRunFolder(const fs::path& dir) {
   std::error_code ec;
   r.dir = fs::weakly_canonical(fs::absolute(dir), ec);
   if (ec) r.dir = fs::absolute(dir);
-  r.name = r.dir.filename().string();
+  // A folder's name is bytes: shown as UTF-8, U+FFFD for what is not (the page stays valid text).
+  r.name = json::parse(json(r.dir.filename().string()).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
   const fs::path file = r.dir / "summary.json";
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read (is this a run's output folder?)");

@@ -218,5 +218,44 @@ TEST(PageData, ABrokenSummaryIsNamedWithItsFault) {
   }
 }
 
+// Every summary is untrusted input: counts and times out of any real run's range are refused naming
+// the field, links stay inside the run folder, and a folder name that is not UTF-8 is shown re-encoded.
+TEST(PageData, HostileSummariesAreRefusedOrDefused) {
+  const fs::path root = robosim::test::freshDir(robosim::test::testName());
+  const auto refusal = [&](const std::string& name, json s) {
+    writeRun(root / name, s, {});
+    try {
+      readRunFolder(root / name);
+      return std::string("accepted");
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+  };
+  json huge = summary("rp_task_frame_fl", 1, 0);
+  huge["counts"]["passed"] = 9223372036854775807LL;
+  EXPECT_NE(refusal("huge_count", huge).find("'counts.passed' must be an integer within 0..1e9"), std::string::npos);
+  json negative = summary("rp_task_frame_fl", 1, 0);
+  negative["counts"]["failed"] = -1;
+  EXPECT_NE(refusal("negative_count", negative).find("counts.failed"), std::string::npos);
+  json forever = summary("rp_task_frame_fl", 1, 0);
+  forever["timing"] = {{"total_s", 1e308}};
+  EXPECT_NE(refusal("forever", forever).find("'timing.total_s' must be a number of seconds within 0..1e9"), std::string::npos);
+
+  // A plot path out of the run folder is not linked.
+  json escape = summary("rp_task_frame_fl", 1, 0);
+  escape["outputs"] = {"summary.json", "plots/../../../../etc/hostname", "plots/ok.png"};
+  writeRun(root / "escape", escape, {"plots/ok.png"});
+  const RunFolder r = readRunFolder(root / "escape");
+  ASSERT_EQ(r.plots.size(), 1u);
+  EXPECT_EQ(r.plots[0], "plots/ok.png");
+
+  // A folder name with a byte no UTF-8 text has.
+  const fs::path odd = root / std::string("run\xff");
+  writeRun(odd, summary("rp_task_frame_fl", 1, 0), {});
+  const json page = pageData({readRunFolder(odd)}, test::fixtureAnswers(), root, false);
+  const std::string name = page["runs"][0]["name"];
+  EXPECT_EQ(name, "run\xef\xbf\xbd") << "U+FFFD in place of the byte";
+}
+
 }  // namespace
 }  // namespace robosim::report
