@@ -155,7 +155,7 @@ void Mp4Writer::workerLoop() {
       I.send(I.frame);
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lock(mu_);
-      error_ = e.what();
+      error_ = path_ + ": " + e.what();  // the file the user will see, then the reason
       queue_.clear();
       cv_.notify_all();
       return;

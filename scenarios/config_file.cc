@@ -1,13 +1,28 @@
 #include "scenarios/config_file.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 namespace robosim::scenarios {
 
 namespace {
+
+// YAML's own spellings of infinity and NaN (.inf, -.Inf, .NaN) as the parameters read them, so
+// that they are refused as "must be finite" rather than "not a number".
+std::string yamlNumber(const std::string& v) {
+  static const std::pair<const char*, const char*> special[] = {
+      {".inf", "inf"}, {".Inf", "inf"}, {".INF", "inf"}, {"+.inf", "inf"}, {"+.Inf", "inf"}, {"+.INF", "inf"},
+      {"-.inf", "-inf"}, {"-.Inf", "-inf"}, {"-.INF", "-inf"}, {".nan", "nan"}, {".NaN", "nan"}, {".NAN", "nan"}};
+  for (const auto& [yaml, ours] : special) {
+    if (v == yaml) return ours;
+  }
+  return v;
+}
 
 // KEY: VALUE pairs of a mapping, each a scalar or a list of scalars (comma-joined).
 std::vector<std::pair<std::string, std::string>> readPairs(const YAML::Node& map, const std::string& where,
@@ -25,10 +40,10 @@ std::vector<std::pair<std::string, std::string>> readPairs(const YAML::Node& map
     if (v.IsSequence()) {
       for (size_t i = 0; i < v.size(); ++i) {
         if (!v[i].IsScalar()) throw ParamError("config '" + where + "': '" + key + "' must be a list of numbers");
-        text += (i ? "," : "") + v[i].as<std::string>();
+        text += (i ? "," : "") + yamlNumber(v[i].as<std::string>());
       }
     } else if (v.IsScalar()) {
-      text = v.as<std::string>();
+      text = yamlNumber(v.as<std::string>());
     } else {
       throw ParamError("config '" + where + "': '" + key + "' must be a scalar or a list");
     }
@@ -46,11 +61,28 @@ ConfigFile readConfigFile(const std::string& path) {
   if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
     throw ParamError("cannot read config file '" + path + "': not a regular file");
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ParamError("cannot read config file '" + path + "'");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string text = bytes.str();
+  // What the YAML parser would misreport ("unknown escape character", "bad file") or recurse on.
+  if (text.size() > (1 << 20)) throw ParamError("config file '" + path + "' is larger than 1 MB: not a parameter file");
+  if (text.find('\0') != std::string::npos) {
+    throw ParamError("config file '" + path + "' is not a text file (it holds a NUL byte)");
+  }
+  int depth = 0, deepest = 0;
+  for (char ch : text) {
+    if (ch == '[' || ch == '{') deepest = std::max(deepest, ++depth);
+    else if ((ch == ']' || ch == '}') && depth > 0) --depth;
+  }
+  if (deepest > 32) {
+    throw ParamError("config file '" + path + "' is too deeply nested (" + std::to_string(deepest) +
+                     " levels of [ ] or { }; a parameter file needs 2)");
+  }
   std::vector<YAML::Node> docs;
   try {
-    docs = YAML::LoadAllFromFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ParamError("cannot read config file '" + path + "'");
+    docs = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ParamError("config file '" + path + "' is not valid YAML: " + e.what());
   }

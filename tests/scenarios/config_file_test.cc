@@ -59,6 +59,16 @@ TEST(ConfigFile, YamlDuplicatesDocumentsAndFolders) {
   }
 }
 
+// What the YAML parser would misreport or recurse on is said plainly (issue 17's inputs).
+TEST(ConfigFile, DeepNestingBinaryBytesAndYamlInfinityAreSaidPlainly) {
+  EXPECT_NE(yamlError("m2: " + std::string(100000, '[') + std::string(100000, ']') + "\n").find("too deeply nested"),
+            std::string::npos);
+  EXPECT_NE(yamlError(std::string("m2: 3\0\n", 7)).find("is not a text file (it holds a NUL byte)"), std::string::npos);
+  EXPECT_NE(yamlError("m2: .inf\n").find("value must be finite"), std::string::npos);
+  EXPECT_NE(yamlError("q0: [-.Inf, 1]\n").find("value must be finite"), std::string::npos);
+  EXPECT_EQ(yamlError("q0: [[1], 2]\n").find("too deeply"), std::string::npos) << "two levels are a parameter file's";
+}
+
 TEST(ConfigFile, TheControllerSectionNamesAControllerAndItsParameters) {
   const std::string path = ::testing::TempDir() + "/robosim_controller.yaml";
   std::ofstream(path) << "m2: 3\ncontroller:\n  name: computed_torque\n  kp: [4, 16]\n  kd: 8\n";
