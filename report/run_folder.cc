@@ -126,6 +126,10 @@ RunFolder readRunFolder(const fs::path& dir) {
   // A folder's name is bytes: shown as UTF-8, U+FFFD for what is not (the page stays valid text).
   r.name = json::parse(json(r.dir.filename().string()).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
   const fs::path file = r.dir / "summary.json";
+  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec)) {
+    throw std::runtime_error(file.string() + ": not a file (" + (fs::is_directory(file, ec) ? "a folder" : "a special file") +
+                             ")");
+  }
   std::ifstream in(file, std::ios::binary);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read (is this a run's output folder?)");
   // A summary.json nests a few levels (a matrix of values); far deeper is not one of ours, and the
@@ -140,7 +144,7 @@ RunFolder readRunFolder(const fs::path& dir) {
   };
   try {
     r.summary = json::parse(in, depth_guard);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, and a number out of range ('1e400') too
     throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
   }
   checkSummary(r.summary, file.string());

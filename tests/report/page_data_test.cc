@@ -220,6 +220,15 @@ TEST(PageData, ABrokenSummaryIsNamedWithItsFault) {
 
 // Every summary is untrusted input: counts and times out of any real run's range are refused naming
 // the field, links stay inside the run folder, and a folder name that is not UTF-8 is shown re-encoded.
+std::string folderError(const fs::path& dir) {
+  try {
+    readRunFolder(dir);
+    return "accepted";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
 TEST(PageData, HostileSummariesAreRefusedOrDefused) {
   const fs::path root = robosim::test::freshDir(robosim::test::testName());
   const auto refusal = [&](const std::string& name, json s) {
@@ -240,6 +249,12 @@ TEST(PageData, HostileSummariesAreRefusedOrDefused) {
   json forever = summary("rp_task_frame_fl", 1, 0);
   forever["timing"] = {{"total_s", 1e308}};
   EXPECT_NE(refusal("forever", forever).find("'timing.total_s' must be a number of seconds within 0..1e9"), std::string::npos);
+
+  // Errors name the file: a number out of range, a summary that is a folder.
+  test::writeFile(root / "overflow" / "summary.json", "{\"scenario\": \"rp_task_frame_fl\", \"dt\": 1e400}");
+  EXPECT_NE(folderError(root / "overflow").find("overflow/summary.json: not valid JSON"), std::string::npos);
+  fs::create_directories(root / "folder" / "summary.json");
+  EXPECT_NE(folderError(root / "folder").find("folder/summary.json: not a file (a folder)"), std::string::npos);
 
   // A plot path out of the run folder is not linked.
   json escape = summary("rp_task_frame_fl", 1, 0);
