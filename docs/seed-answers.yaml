@@ -496,7 +496,7 @@ scenarios:
         printed: [0.9850, 2.3192]
         tol: 0.0015
         where: "V1_bar = V_max,1 / k and V2_bar = |dq_2| / T_a,2"
-        note: "agreement within A_bar dt = 1.5e-3 (the check's own allowance): measured peaks of the logged joint velocities: joint 2 peaks at t = T_a,2 = 1.546133 s, between two 1 ms rows, so the logged peak 2.3190 is 1.5 m/s^2 x 1.3e-4 s below the seed's exact 2.3192 (no erratum: the seed is right)"
+        note: "the formulas' values; the plant's logged peaks are V_bar_measured, compared with them by the check V_bar within A_bar dt = 1.5e-3: joint 2 peaks at t = T_a,2 = 1.546133 s, between two 1 ms rows, so its logged peak 2.3190 is 1.5 m/s^2 x 1.3e-4 s below the exact 2.3192 (no erratum: the seed is right)"
       A_bar:
         unit: "rad/s^2, m/s^2"
         printed: [0.7277, null]

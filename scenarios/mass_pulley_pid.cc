@@ -89,7 +89,8 @@ class MassPulleyPidAssessment final : public Assessment {
     r.value("envelope_rate", rate);
     if (!pid) {
       lawIndependentChecks(run, r);
-      for (const char* name : {"stable", "poles", "theta_max_dev", "F_final", "theta_to_theta_d", "integral_force_to_gravity"}) {
+      for (const char* name : {"stable", "envelope_rate", "poles", "theta_max_dev", "F_final", "theta_to_theta_d",
+                               "integral_force_to_gravity"}) {
         r.notApplicable(name, other);
       }
       return;
@@ -100,6 +101,37 @@ class MassPulleyPidAssessment final : public Assessment {
     if (!run.completed()) {
       r.note("the run diverged at t = " + core::shortNumber(t_end) + " s: only the stability verdict is checked");
       return;
+    }
+    // envelope_rate: the slope of ln max |e| over 8 windows of the run's second half [1/s]. When one
+    // real pole dominates there (the others' modes decayed by e^-10 relative to it by t_end / 2), it
+    // is that pole's real part; an oscillatory dominant mode is sampled by windows shorter than its
+    // period, which biases the slope.
+    {
+      int dom = 0;
+      for (int i = 1; i < poles.size(); ++i) {
+        if (poles[i].real() > poles[dom].real()) dom = i;
+      }
+      double gap = INFINITY;  // how much faster the next mode decays [1/s]
+      for (int i = 0; i < poles.size(); ++i) {
+        if (i != dom) gap = std::min(gap, poles[dom].real() - poles[i].real());
+      }
+      const bool real_dominant = std::abs(poles[dom].imag()) <= 1e-9 * (1 + std::abs(poles[dom]));
+      const bool held = run.settings().timing == sim::ControlTiming::kSampled &&
+                        run.settings().control_period_s > run.settings().dt_s * (1 + 1e-9);
+      if (held) {
+        r.notApplicable("envelope_rate", "the force is held over the control period: a sampled-data loop, whose modes are "
+                                         "not the continuous characteristic polynomial's roots");
+      } else if (!real_dominant) {
+        r.notApplicable("envelope_rate", "the dominant poles are a complex pair: windows shorter than their period sample "
+                                         "the envelope unevenly");
+      } else if (!(gap * t_end / 2 >= 10)) {
+        r.notApplicable("envelope_rate", "the next mode has not decayed by e^-10 relative to the dominant one by t_end / 2 "
+                                         "(a longer run)");
+      } else {
+        r.check("envelope_rate", poles[dom].real(), rate, 1e-3 * std::abs(poles[dom].real()) + 1e-9,
+                "the dominant (real) root of (B + M) s^3 + KD s^2 + KP s + KI vs the slope of ln max |e| over 8 windows of "
+                "the run's second half; tolerance 1e-3 of it (the faster modes' remainder)");
+      }
     }
 
     // The loop's poles identified from the logged error (Prony, order 3; the gains are not used).

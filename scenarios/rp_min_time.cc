@@ -135,11 +135,17 @@ class RpMinTimeAssessment final : public Assessment {
       return Vector2d(std::abs(*std::max_element(pa.begin(), pa.end(), absLess)),
                       std::abs(*std::max_element(pb.begin(), pb.end(), absLess)));
     };
+    // One definition per value: V_bar, A_bar (and joint 1's V1_bar, A1_bar) are the exercise's
+    // figures, V_j / k_j and A_max,j / k_j^2 (the formulas); what the plant did is *_measured, the
+    // largest |q'|, |q''| over the logged rows (exact on a cruise plateau, up to A_bar dt below the
+    // peak of a bang-bang joint, which falls between rows).
     const Vector2d v_meas = peaks(run, "q1_dot", "q2_dot"), a_meas = peaks(run, "q1_ddot", "q2_ddot");
-    r.value("V_bar", v_meas);
-    r.value("A_bar", a_meas);
-    r.value("V1_bar", v_meas[0]);
-    r.value("A1_bar", a_meas[0]);
+    r.value("V_bar", V_bar);
+    r.value("A_bar", A_bar);
+    r.value("V1_bar", V_bar[0]);
+    r.value("A1_bar", A_bar[0]);
+    r.value("V_bar_measured", v_meas);
+    r.value("A_bar_measured", a_meas);
     const std::string short_run =
         "the run ends at " + core::shortNumber(run.last().t()) + " s, before the motion's end T = " + core::shortNumber(T) + " s";
     if (!complete) {

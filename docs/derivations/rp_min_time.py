@@ -110,6 +110,8 @@ def main():
     rep.near("scale[0] = T / T_1", k1, 2.030359136, 1e-9)
     rep.near("V1_bar = Vmax1 / k", Vmax[0] / k1, 0.9850474059, 1e-9)
     rep.near("A1_bar = Amax1 / k^2", Amax[0] / k1 ** 2, 0.7277387940, 1e-8)
+    # Joint 2 sets T (k = 1) and runs bang-bang: its peak speed |dq_2| / T_a,2 = A_2 T_a,2.
+    rep.near("V_bar[1] = |dq2| / Ta2 (bang-bang)", abs(joints[1].dq) / joints[1].Ta / joints[1].k, 2.3191980632, 1e-9)
     rep.same("profile[0]", joints[0].profile, "bang-coast-bang")
     rep.same("profile[1]", joints[1].profile, "bang-bang")
     dev, t_dev = line_deviation(pi, pf, q, T)

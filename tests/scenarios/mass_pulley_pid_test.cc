@@ -26,6 +26,12 @@ TEST(MassPulleyPid, DefaultValues) {
   }
   EXPECT_TRUE(v["stable"].get<bool>());
   EXPECT_GT(v["routh_margin"].get<double>(), 0);
+  // envelope_rate, the simulation's own decay rate, against the dominant real root (-0.6141 1/s,
+  // docs/derivations/mass_pulley_pid.py's poles): a check of its own.
+  const auto c = test::findCheck(readSummary(dir), "envelope_rate");
+  ASSERT_FALSE(c.is_null());
+  EXPECT_TRUE(c["pass"].get<bool>()) << c.dump();
+  EXPECT_NEAR(v["envelope_rate"].get<double>(), -0.6141414689, 1e-6);
 }
 
 TEST(MassPulleyPid, UnstableGainsAreDetectedFromTheResponseAndStillWriteEverything) {
@@ -36,6 +42,9 @@ TEST(MassPulleyPid, UnstableGainsAreDetectedFromTheResponseAndStillWriteEverythi
   EXPECT_FALSE(s["values"]["stable"].get<bool>());
   EXPECT_LT(s["values"]["routh_margin"].get<double>(), 0);
   EXPECT_GT(s["values"]["envelope_rate"].get<double>(), 0) << "the error envelope grows";
+  const auto c = test::findCheck(s, "envelope_rate");
+  ASSERT_FALSE(c.is_null());
+  EXPECT_NE(c["reason"].get<std::string>().find("complex pair"), std::string::npos) << "dominant oscillatory mode: n/a";
   for (const char* f : {"summary.json", "log.csv", "final.png", "rollout.mp4", "plots/theta.png"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }

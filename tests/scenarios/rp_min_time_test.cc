@@ -25,6 +25,14 @@ TEST(RpMinTime, TheSeedsData) {
   EXPECT_NEAR(v["scale"][0].get<double>(), 2.030359136, 1e-9);
   EXPECT_NEAR(v["V1_bar"].get<double>(), 0.9850474059, 1e-9);
   EXPECT_NEAR(v["A1_bar"].get<double>(), 0.7277387940, 1e-8);
+  // One definition per value: V_bar is the formulas' (joint 2 bang-bang: |dq_2| / T_a,2 = 2.3192 m/s,
+  // docs/derivations/rp_min_time.py), V_bar_measured the plant's logged peak, which for joint 2 falls
+  // between two rows, up to A_bar dt = 1.5e-3 m/s below.
+  EXPECT_EQ(v["V_bar"][0], v["V1_bar"]);
+  EXPECT_NEAR(v["V_bar"][1].get<double>(), 2.3191980632, 1e-9);
+  const double below = v["V_bar"][1].get<double>() - v["V_bar_measured"][1].get<double>();
+  EXPECT_GT(below, 0);
+  EXPECT_LE(below, 1.5 * 1e-3);
   EXPECT_EQ(v["profile"][0], "bang-coast-bang");
   EXPECT_EQ(v["profile"][1], "bang-bang");
   EXPECT_NEAR(v["max_line_deviation"].get<double>(), 1.626203020, 1e-5);
