@@ -127,8 +127,9 @@ void writeAt(int dirfd, const std::string& name, const std::string& text, const 
 }
 
 // Removes the folder `name` in `parentfd` and everything in it, not following links (a link in it
-// is removed as a link). Returns false with errno set on the first failure.
-bool removeTree(int parentfd, const std::string& name) {
+// is removed as a link). `last`, if given, is an entry of it removed only after everything else
+// was, and the folder only then. Returns false with errno set on the first failure.
+bool removeTree(int parentfd, const std::string& name, const char* last = nullptr) {
   const int fd = ::openat(parentfd, name.c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (fd < 0) return errno == ENOENT;
   DIR* d = ::fdopendir(fd);
@@ -139,41 +140,21 @@ bool removeTree(int parentfd, const std::string& name) {
   bool ok = true;
   while (const dirent* e = ::readdir(d)) {
     const std::string n = e->d_name;
-    if (n == "." || n == "..") continue;
+    if (n == "." || n == ".." || (last && n == last)) continue;
     struct stat st;
     if (!entryAt(fd, n, st)) continue;
     if (S_ISDIR(st.st_mode)) ok = removeTree(fd, n) && ok;
     else if (sysUnlinkat(fd, n.c_str(), 0) != 0 && errno != ENOENT) ok = false;
   }
+  if (ok && last && sysUnlinkat(fd, last, 0) != 0 && errno != ENOENT) ok = false;
   ::closedir(d);  // closes fd
-  if (sysUnlinkat(parentfd, name.c_str(), AT_REMOVEDIR) != 0 && errno != ENOENT) ok = false;
+  if (ok && sysUnlinkat(parentfd, name.c_str(), AT_REMOVEDIR) != 0 && errno != ENOENT) ok = false;
   return ok;
 }
 
 // Removes the stage, its owner file last: a stage whose removal stopped half-way still says it is
 // robosim's, so the next open removes the rest.
-bool removeStage(int dirfd) {
-  const int fd = ::openat(dirfd, kStage, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
-  if (fd < 0) return errno == ENOENT;
-  DIR* d = ::fdopendir(fd);
-  if (!d) {
-    ::close(fd);
-    return false;
-  }
-  bool ok = true;
-  while (const dirent* e = ::readdir(d)) {
-    const std::string n = e->d_name;
-    if (n == "." || n == ".." || n == kStageOwner) continue;
-    struct stat st;
-    if (!entryAt(fd, n, st)) continue;
-    if (S_ISDIR(st.st_mode)) ok = removeTree(fd, n) && ok;
-    else if (sysUnlinkat(fd, n.c_str(), 0) != 0 && errno != ENOENT) ok = false;
-  }
-  if (ok && sysUnlinkat(fd, kStageOwner, 0) != 0 && errno != ENOENT) ok = false;
-  ::closedir(d);
-  if (ok && sysUnlinkat(dirfd, kStage, AT_REMOVEDIR) != 0 && errno != ENOENT) ok = false;
-  return ok;
-}
+bool removeStage(int dirfd) { return removeTree(dirfd, kStage, kStageOwner); }
 
 // The earlier run's outputs in the folder: the fixed files there, and the plots its summary.json
 // lists as its own (other files in plots/, a user's, are not listed, so they stay).
