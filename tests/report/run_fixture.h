@@ -50,6 +50,9 @@ scenarios:
   rp_task_frame_fl:
     exercise: "An RP robot tracks a line."
     values:
+      # Inputs of the report's printed-answer comparison, not expected values of the exercise: the
+      # scenario derives and checks u0 itself (rp_task_frame_fl.cc, M q'' + c from eq. (6)'s closed
+      # form); 629.85 printed as 629.8 is the half-unit rounding edge the report tests exercise.
       u0: {unit: "N m, N", printed: [629.8, -244.8], where: "eq. (9)"}
       qd0: {unit: "rad/s", printed: [7.6055, -12.2087], where: "eq. (22)", erratum: 24}
       p_half: {unit: "m", printed: [1.0, 2.0]}
