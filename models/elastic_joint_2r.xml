@@ -31,11 +31,11 @@
       <geom name="base" type="cylinder" size="0.08 0.04" rgba="0.3 0.3 0.3 1"/>
       <body name="link1">
         <joint name="q1" type="hinge" axis="0 0 1"/>
-        <inertial pos="0.5 0 0" mass="1" diaginertia="0.0002 0.0834333333333333 0.0834333333333333"/>
+        <inertial pos="0.5 0 0" mass="1" diaginertia="8.333333333333333e-11 0.08333333333333333 0.08333333333333333"/>
         <geom name="link1" type="capsule" fromto="0 0 0 1 0 0" size="0.04" rgba="0.25 0.45 0.75 1"/>
         <body name="link2" pos="1 0 0">
           <joint name="q2" type="hinge" axis="0 0 1"/>
-          <inertial pos="0.5 0 0" mass="1" diaginertia="0.0002 0.0834333333333333 0.0834333333333333"/>
+          <inertial pos="0.5 0 0" mass="1" diaginertia="8.333333333333333e-11 0.08333333333333333 0.08333333333333333"/>
           <geom name="link2" type="capsule" fromto="0 0 0 1 0 0" size="0.04" rgba="0.85 0.55 0.2 1"/>
           <site name="ee" pos="1 0 0" size="0.03" rgba="0.8 0.1 0.1 1"/>
         </body>

@@ -16,7 +16,7 @@
     <inertial>
       <origin xyz="0.5 0 0" rpy="0 0 0"/>
       <mass value="1.0"/>
-      <inertia ixx="0.0002" iyy="0.08343333333333333" izz="0.08343333333333333" ixy="0" ixz="0" iyz="0"/>
+      <inertia ixx="8.333333333333333e-11" iyy="0.08333333333333333" izz="0.08333333333333333" ixy="0" ixz="0" iyz="0"/>
     </inertial>
   </link>
   <joint name="q1" type="continuous">
@@ -29,7 +29,7 @@
     <inertial>
       <origin xyz="0.5 0 0" rpy="0 0 0"/>
       <mass value="1.0"/>
-      <inertia ixx="0.0002" iyy="0.08343333333333333" izz="0.08343333333333333" ixy="0" ixz="0" iyz="0"/>
+      <inertia ixx="8.333333333333333e-11" iyy="0.08333333333333333" izz="0.08333333333333333" ixy="0" ixz="0" iyz="0"/>
     </inertial>
   </link>
   <joint name="q2" type="continuous">

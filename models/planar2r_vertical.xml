@@ -1,6 +1,8 @@
 <!-- Planar 2R robot in a vertical plane, with gravity (for dynamic use).
      2 revolute joints about the base z axis, links of length L = 1.0 m, each a uniform rod of
-     1.0 kg (radius 0.02 m: inertia 0.0834333 kg m^2 about its centre, normal to the rod).
+     1.0 kg: a thin rod, inertia mL^2/12 = 0.0833333 kg m^2 about its centre, normal to the rod, as the
+     exercises state (the drawn capsule's radius adds none; the axial inertia, which planar motion never
+     excites, is 1e-9 of it because MuJoCo needs it positive).
      Body "link<i>" is frame i-1 rotated by q_i; site "ee" is the tip. The robot's plane is vertical: body "base" turns the x-y plane of the formulas
      into the world x-z plane, so gravity is -y in the base frame.
      Scenario parameters (link length, masses) rewrite these values. -->
@@ -27,11 +29,11 @@
       <geom name="base" type="cylinder" size="0.08 0.04" rgba="0.3 0.3 0.3 1"/>
       <body name="link1" pos="0 0 0">
         <joint name="q1" type="hinge" axis="0 0 1"/>
-        <inertial pos="0.5 0 0" mass="1.0" diaginertia="0.0002 0.08343333333333333 0.08343333333333333"/>
+        <inertial pos="0.5 0 0" mass="1.0" diaginertia="8.333333333333333e-11 0.08333333333333333 0.08333333333333333"/>
         <geom name="link1" type="capsule" fromto="0 0 0 1.0 0 0" size="0.04" rgba="0.25 0.45 0.75 1"/>
         <body name="link2" pos="1.0 0 0">
           <joint name="q2" type="hinge" axis="0 0 1"/>
-          <inertial pos="0.5 0 0" mass="1.0" diaginertia="0.0002 0.08343333333333333 0.08343333333333333"/>
+          <inertial pos="0.5 0 0" mass="1.0" diaginertia="8.333333333333333e-11 0.08333333333333333 0.08333333333333333"/>
           <geom name="link2" type="capsule" fromto="0 0 0 1.0 0 0" size="0.04" rgba="0.85 0.55 0.2 1"/>
           <site name="ee" pos="1.0 0 0" size="0.03" rgba="0.8 0.1 0.1 1"/>
         </body>

@@ -56,8 +56,7 @@ void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {
   if (!(L > 0)) throw ModelError("link length must be > 0, got " + std::to_string(L));
   const std::string name = "link" + std::to_string(i);
   const int body = bodyId(m, name);
-  // The drawn rod: a capsule geom of the link's name (the MJCF); a URDF twin may have none, and
-  // its link is then a thin rod (radius 0) for the inertia.
+  // The drawn rod: a capsule geom of the link's name (the MJCF); a URDF twin may have none.
   const int geom = mj_name2id(m, mjOBJ_GEOM, name.c_str());
   const bool capsule = geom >= 0 && m->geom_type[geom] == mjGEOM_CAPSULE;
   // The rod's end: the next link's joint, or the end-effector site on the last link.
@@ -71,11 +70,13 @@ void setPlanarLinkLength(mjModel* m, int i, double L, double mass) {
     else if (ee_body >= 0 && m->body_parentid[ee_body] == body) m->body_pos[3 * ee_body] = L;
     else throw ModelError("'" + name + "' has neither a child link nor the end effector 'ee'");
   }
-  const double r = capsule ? 0.5 * m->geom_size[3 * geom] : 0.0;  // the drawn capsule is twice the rod's radius
   setBodyMass(m, name, mass);
   setBodyCom(m, name, Eigen::Vector3d(L / 2, 0, 0));
-  const double perp = mass * L * L / 12 + mass * r * r / 4;
-  setBodyInertia(m, name, Eigen::Vector3d(std::max(mass * r * r / 2, 1e-9 * perp), perp, perp));
+  // A uniform thin rod, as the exercises state: mL^2/12 about its centre, normal to it, whatever
+  // radius the capsule is drawn with (so a URDF twin without geoms gets the same). Its axial
+  // inertia is zero; MuJoCo needs it positive, and motion in the plane never excites it.
+  const double perp = mass * L * L / 12;
+  setBodyInertia(m, name, Eigen::Vector3d(1e-9 * perp, perp, perp));
   if (!capsule) return;
   m->geom_pos[3 * geom] = L / 2;
   m->geom_size[3 * geom + 1] = L / 2;

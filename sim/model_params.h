@@ -30,9 +30,9 @@ void setTendonStiffness(mjModel* m, const std::string& tendon, double stiffness)
 void setGravityMagnitude(mjModel* m, double g0);
 
 // Planar chains (models/planar*.xml, elastic_joint_2r.xml): gives link `i` (1-based, body
-// "link<i>") the length L [m] and mass m [kg] of a uniform rod of its current radius:
+// "link<i>") the length L [m] and mass m [kg] of a uniform thin rod (mL^2/12 about its centre):
 // moves the next joint (body "link<i+1>") or the tip site "ee", the centre of mass and
-// the inertia, and stretches the drawn capsule. Throws ModelError if the model lacks them.
+// the inertia, and stretches the drawn capsule (whose radius adds no inertia). Throws ModelError if the model lacks them.
 void setPlanarLinkLength(mjModel* m, int i, double length_m, double mass_kg);
 // Places a body (or, if there is none of that name, a site) at value * direction (+ offset) in its
 // parent body's frame, the next

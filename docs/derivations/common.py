@@ -434,8 +434,8 @@ class PlanarChain:
         return 0.5 * dot(qd, matvec(self.M(q), qd))
 
 
-def uniform_rods(n, length=1.0, mass=1.0, radius=0.02, g0=9.81):
-    """n equal uniform rods, modelled as solid cylinders of the given radius (the models' inertia:
-    m (L^2 / 12 + r^2 / 4) about the centre, normal to the rod; 0.0834333 kg m^2 for 1 m, 1 kg, 0.02 m)."""
-    I = mass * (length ** 2 / 12 + radius ** 2 / 4)
+def uniform_rods(n, length=1.0, mass=1.0, g0=9.81):
+    """n equal uniform thin rods, as the exercises state: m L^2 / 12 about the centre, normal to the
+    rod (0.0833333 kg m^2 for 1 m, 1 kg)."""
+    I = mass * length ** 2 / 12
     return PlanarChain([length] * n, [mass] * n, [length / 2] * n, [I] * n, g0)

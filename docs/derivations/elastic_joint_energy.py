@@ -5,7 +5,7 @@ law integrated (RK4) to see when the motor speed first falls below dls_speed and
 as exp(-beta t) meanwhile.
 
 Model (SCENARIOS.md, models/elastic_joint_2r.xml): 2R in a vertical plane, links 1 m, 1 kg uniform
-rods (solid cylinders r = 0.02 m: I = 0.0834333 kg m^2 about the centre), gravity 9.81 m/s^2 along
+thin rods (I = m L^2/12 = 0.0833333 kg m^2 about the centre), gravity 9.81 m/s^2 along
 -y of the robot plane, motor inertias M_m = diag(0.05, 0.05) kg m^2, K = 100 N m/rad per joint,
 beta = 3 1/s, dls_speed = 1 rad/s. Start (docs/seed-errata.md, 003 ex. 2c): q = (0.3, -0.5),
 theta = (0.4, -0.4) rad, q' = (1, -1), theta' = (2, -2) rad/s.
@@ -62,10 +62,10 @@ def main():
     beta, dls_speed = 3.0, 1.0
     x0 = [0.3, -0.5, 0.4, -0.4, 1.0, -1.0, 2.0, -2.0]
     T0 = T_tot(x0)
-    rep.near("Ttot0", T0, 0.8667166666666667, 1e-12)
+    rep.near("Ttot0", T0, 0.8666666666666669, 1e-12)
     tau0 = tau_33(x0, beta)
-    rep.near("tau0[0] (eq. 33)", tau0[0], 12.864406609370823, 1e-9)
-    rep.near("tau0[1] (eq. 33)", tau0[1], 7.1355933906291768, 1e-9)
+    rep.near("tau0[0] (eq. 33)", tau0[0], 12.864444109370826, 1e-9)
+    rep.near("tau0[1] (eq. 33)", tau0[1], 7.135555890629177, 1e-9)
     rep.info("T_tot'(0) + beta T_tot(0) under (33) (should be 0)", Tdot_tot(x0, tau0) + beta * T0)
 
     # The exact law until |theta'| first drops below dls_speed: RK4 at 0.1 ms; T_tot against

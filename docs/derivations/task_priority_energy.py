@@ -12,7 +12,7 @@ coincide with these. The closed loop M q'' + n = tau is then integrated by RK4 f
 energy at t = 3 s of each variant.
 
 Data (SCENARIOS.md, models/planar3r_vertical.xml): 3R in a vertical plane, links 1 m, 1 kg uniform
-rods (solid cylinders r = 0.02 m), gravity 9.81 m/s^2 along -y of the robot plane; alpha = 2 1/s,
+thin rods (I = m L^2/12), gravity 9.81 m/s^2 along -y of the robot plane; alpha = 2 1/s,
 q0 = (0.3, -0.5, 0.8) rad, q'0 = (1, -1, 0.5) rad/s; the task y = tip position on a circle of
 R = 0.25 m traced at v = 0.5 m/s from the start point (summary params: R, v; KP = 100, KD = 20):
     y''_cmd = p_d'' + KD (p_d' - J q') + KP (p_d - f(q)).
@@ -121,17 +121,17 @@ def main():
     seed_gap = max(norm(vsub(tau[v], torque_seed(T0, v))) for v in VARIANTS)
     H = {v: costs(T0, tau[v]) for v in VARIANTS}                 # (H1, H2, H3) of each variant
 
-    rep.near("cost_H1[1]: H1 of (26)", H["26"][0], 30.9868819659304, 1e-9)
-    rep.near("cost_H2[0]: H2 of (23)", H["23"][1], 145.239349239133, 1e-8)
-    rep.near("cost_H3[2]: H3 of (28)", H["28"][2], 56.0395625505894, 1e-9)
+    rep.near("cost_H1[1]: H1 of (26)", H["26"][0], 30.959637370323414, 1e-9)
+    rep.near("cost_H2[0]: H2 of (23)", H["23"][1], 145.2221457523855, 1e-8)
+    rep.near("cost_H3[2]: H3 of (28)", H["28"][2], 56.01869164816198, 1e-9)
     own = {0: "26", 1: "23", 2: "28"}                             # H1 -> (26), H2 -> (23), H3 -> (28)
     for k in range(3):
         for v in VARIANTS:
             if v != own[k]:
                 rep.above("H%d of (%s) > 1.1 x H%d of (%s)" % (k + 1, v, k + 1, own[k]), H[v][k], 1.1 * H[own[k]][k])
-    expect_tau = {"23": [10.601014830742624, 1.808961174424894, -3.021324714506266],
-                  "26": [39.219631782293995, 10.534061973202325, -1.516777719240281],
-                  "28": [18.575070179359628, 4.24005128648365, -2.602110150952873]}
+    expect_tau = {"23": [10.60262614906739, 1.810526422207797, -3.01950059286375],
+                  "26": [39.21936726267088, 10.53648219638642, -1.5141547110638323],
+                  "28": [18.57984437633622, 4.242978572359494, -2.599869560840684]}
     for v in VARIANTS:
         for j in range(3):
             rep.near("tau(0) of (%s) [%d]" % (v, j), tau[v][j], expect_tau[v][j], 1e-9)
@@ -147,7 +147,7 @@ def main():
     rep.below("e_final = |e'(0)| 3 exp(-30) (closed form)", norm(ed0) * 3 * math.exp(-KD / 2 * 3), 2e-12)
 
     # Kinetic energy at t = 3 s: RK4 at 1 ms, with RK4 at 2 ms for an error estimate (h^4 scaling).
-    expect_T3 = {"23": 0.129948332452512, "26": 0.394347375355532, "28": 0.0545339771459632}
+    expect_T3 = {"23": 0.12995572089008334, "26": 0.39421736458382794, "28": 0.05449641929040799}
     for v in VARIANTS:
         E1, e1 = energy_at(v, 3.0, 1e-3)
         E2, _ = energy_at(v, 3.0, 2e-3)

@@ -24,14 +24,14 @@ TEST(ElasticJoint2R, AccelerationsSatisfyTheReducedModel) {
   sim::DataPtr d(mj_makeData(m.get()));
   const int iq[2] = {dof(m.get(), "q1"), dof(m.get(), "q2")};
   const int it[2] = {dof(m.get(), "theta1"), dof(m.get(), "theta2")};
-  // Link side: two 1 m, 1 kg uniform rods (radius 0.02 m) in the vertical plane, gravity -y
-  // of the base frame.
+  // Link side: two 1 m, 1 kg uniform thin rods (m L^2 / 12 about the centre) in the vertical
+  // plane, gravity -y of the base frame.
   std::vector<reference::DhLink> links(2);
   for (auto& l : links) {
     l.row = {0, 1, 0, 0};
     l.mass = 1;
     l.com_i = Vector3d(-0.5, 0, 0);
-    l.inertia_i = Vector3d(0.0002, 1.0 / 12 + 0.0001, 1.0 / 12 + 0.0001).asDiagonal();
+    l.inertia_i = Vector3d(0, 1.0 / 12, 1.0 / 12).asDiagonal();
   }
   const double K = 100, Mm = 0.05;
   std::mt19937 rng(21);

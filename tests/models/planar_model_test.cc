@@ -32,14 +32,15 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.n << 
 
 class Planar : public ::testing::TestWithParam<Case> {};
 
+// Uniform thin rods, as the exercises state: m L^2 / 12 about the centre, normal to the rod, none
+// about it.
 std::vector<reference::DhLink> rods(int n, double L = 1, double m = 1) {
-  const double r = 0.02;
   std::vector<reference::DhLink> links(n);
   for (auto& l : links) {
     l.row = {0, L, 0, 0};
     l.mass = m;
     l.com_i = Vector3d(-L / 2, 0, 0);  // in DH frame i, at the link's far end
-    l.inertia_i = Vector3d(m * r * r / 2, m * L * L / 12 + m * r * r / 4, m * L * L / 12 + m * r * r / 4).asDiagonal();
+    l.inertia_i = Vector3d(0, m * L * L / 12, m * L * L / 12).asDiagonal();
   }
   return links;
 }
@@ -96,29 +97,33 @@ INSTANTIATE_TEST_SUITE_P(Models, Planar,
                                            Case{"planar3r", 3, false}, Case{"planar3r_vertical", 3, true}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-// Seed 002 ex. 3 uses l = 2: the scenario parameter rewrites the plant's links.
-TEST(PlanarLinkLength, SetLengthAndMassChangeThePlant) {
-  auto m = sim::loadModel("models/planar3r_vertical.xml");
-  for (int i = 1; i <= 3; ++i) sim::setPlanarLinkLength(m.get(), i, 2.0, 1.5);
-  sim::finalizeParams(m.get());
-  test::PointTerms ee(m.get(), "ee");
-  const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix();
-  std::mt19937 rng(30);
-  std::uniform_real_distribution<double> u(-2, 2);
-  for (int k = 0; k < 100; ++k) {
-    VectorXd q(3), qd(3);
-    for (int i = 0; i < 3; ++i) {
-      q[i] = u(rng);
-      qd[i] = u(rng);
+// Seed 002 ex. 3 uses l = 2: the scenario parameter rewrites the plant's links, into the same thin
+// rods in the MJCF (whose capsules are drawn 4 cm thick) and its URDF twin (which draws none).
+TEST(PlanarLinkLength, SetLengthAndMassChangeThePlantOfBothTwins) {
+  for (const char* ext : {".xml", ".urdf"}) {
+    SCOPED_TRACE(ext);
+    auto m = sim::loadModel(std::string("models/planar3r_vertical") + ext);
+    for (int i = 1; i <= 3; ++i) sim::setPlanarLinkLength(m.get(), i, 2.0, 1.5);
+    sim::finalizeParams(m.get());
+    test::PointTerms ee(m.get(), "ee");
+    const Eigen::Matrix3d R_WB = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix();
+    std::mt19937 rng(30);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int k = 0; k < 100; ++k) {
+      VectorXd q(3), qd(3);
+      for (int i = 0; i < 3; ++i) {
+        q[i] = u(rng);
+        qd[i] = u(rng);
+      }
+      ee.evaluate(q, qd);
+      const auto dyn = reference::dhDynamics(rods(3, 2.0, 1.5), q, qd, R_WB.transpose() * Vector3d(0, 0, -9.81));
+      EXPECT_LT(relErr(ee.M(), dyn.M), 1e-9);
+      EXPECT_LT(relErr(ee.bias(), dyn.c + dyn.g), 1e-9);
+      EXPECT_LT(relErr((R_WB.transpose() * ee.J()).topRows(2), 2.0 * planarJacobian(q)), 1e-12);
     }
-    ee.evaluate(q, qd);
-    const auto dyn = reference::dhDynamics(rods(3, 2.0, 1.5), q, qd, R_WB.transpose() * Vector3d(0, 0, -9.81));
-    EXPECT_LT(relErr(ee.M(), dyn.M), 1e-9);
-    EXPECT_LT(relErr(ee.bias(), dyn.c + dyn.g), 1e-9);
-    EXPECT_LT(relErr((R_WB.transpose() * ee.J()).topRows(2), 2.0 * planarJacobian(q)), 1e-12);
+    EXPECT_THROW(sim::setPlanarLinkLength(m.get(), 4, 1.0, 1.0), sim::ModelError);
+    EXPECT_THROW(sim::setPlanarLinkLength(m.get(), 1, -1.0, 1.0), sim::ModelError);
   }
-  EXPECT_THROW(sim::setPlanarLinkLength(m.get(), 4, 1.0, 1.0), sim::ModelError);
-  EXPECT_THROW(sim::setPlanarLinkLength(m.get(), 1, -1.0, 1.0), sim::ModelError);
 }
 
 }  // namespace

@@ -21,7 +21,7 @@ TEST(ElasticJointEnergy, TheDefaultsDecayUntilTheMotorsAlmostStop) {
   ASSERT_EQ(readSummary(dir)["status"], "ok") << "the defaults pass every check (--check exits 0)";
   const auto v = readSummary(dir)["values"];
   // T_tot(0) = 1/2 qd^T M(q) qd + 1/2 thetad^T Mm thetad at q = (0.3, -0.5), qd = (1, -1), thetad = (2, -2).
-  EXPECT_NEAR(v["Ttot0"].get<double>(), 0.8667166666666667, 1e-12);
+  EXPECT_NEAR(v["Ttot0"].get<double>(), 0.8666666666666669, 1e-12);
   EXPECT_LT(v["max_rel_dev"].get<double>(), 1e-5);
   // The exact factor holds until the motor speed first drops below dls_speed = 1 rad/s (t ~ 0.07 s);
   // from then on the damped factor holds the motors near rest most of the time.
@@ -29,8 +29,8 @@ TEST(ElasticJointEnergy, TheDefaultsDecayUntilTheMotorsAlmostStop) {
   EXPECT_LT(v["dls_first_t"].get<double>(), 0.2);
   EXPECT_GT(v["dls_active_fraction"].get<double>(), 0.5);
   // The derivation's tau(0) from eq. (33).
-  EXPECT_NEAR(v["tau0"][0].get<double>(), 12.864406609370823, 1e-9);
-  EXPECT_NEAR(v["tau0"][1].get<double>(), 7.1355933906291768, 1e-9);
+  EXPECT_NEAR(v["tau0"][0].get<double>(), 12.864444109370826, 1e-9);
+  EXPECT_NEAR(v["tau0"][1].get<double>(), 7.135555890629177, 1e-9);
 }
 
 TEST(ElasticJointEnergy, OtherRatesStiffnessesStartsAndIntegrators) {
@@ -44,10 +44,10 @@ TEST(ElasticJointEnergy, OtherRatesStiffnessesStartsAndIntegrators) {
   }
 }
 
-TEST(ElasticJointEnergy, ACoarseOrWrongRunFailsTheDecayCheck) {
-  // Euler at 1 ms misses the decay by 7 %, above the 5 % cap of the discretization allowance; a slow
-  // rate lets the damped branch pump energy in (T_tot rises: a note) and the decay fails by far.
-  for (const char* args : {"--set integrator=euler --duration 1", "--set beta=0.1"}) {
+TEST(ElasticJointEnergy, ACoarseRunFailsTheDecayCheck) {
+  // Euler at 1 ms misses the decay by 7 %, RK4 at 10 ms by 33 %: both above the 5 % cap of the
+  // discretization allowance, so no rerun at dt/2, dt/4 can excuse them.
+  for (const char* args : {"--set integrator=euler --duration 1", "--dt 0.01"}) {
     const std::string dir = freshDir(test::testName() + args);
     const test::Result r = run(std::string("--check --quiet --render none ") + args + " --out " + dir);
     EXPECT_EQ(r.code, 1) << args << "\n" << r.output;

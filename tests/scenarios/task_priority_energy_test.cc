@@ -24,9 +24,9 @@ TEST(TaskPriorityEnergy, EachVariantIsCheapestInItsOwnNormAtTheStart) {
   const auto v = s["values"];
   // Variants in the order (23), (26), (28); cost_Hk[i] = H_k of variant i's torque at t = 0.
   // The derivation's minima: H1 by (26), H2 by (23), H3 by (28).
-  EXPECT_NEAR(v["cost_H1"][1].get<double>(), 30.9868819659304, 1e-9);
-  EXPECT_NEAR(v["cost_H2"][0].get<double>(), 145.239349239133, 1e-8);
-  EXPECT_NEAR(v["cost_H3"][2].get<double>(), 56.0395625505894, 1e-9);
+  EXPECT_NEAR(v["cost_H1"][1].get<double>(), 30.959637370323414, 1e-9);
+  EXPECT_NEAR(v["cost_H2"][0].get<double>(), 145.2221457523855, 1e-8);
+  EXPECT_NEAR(v["cost_H3"][2].get<double>(), 56.01869164816198, 1e-9);
   for (int k = 1; k <= 3; ++k) {
     const auto c = v["cost_H" + std::to_string(k)];
     const int own = k == 1 ? 1 : k == 2 ? 0 : 2;
@@ -39,18 +39,18 @@ TEST(TaskPriorityEnergy, EachVariantIsCheapestInItsOwnNormAtTheStart) {
   EXPECT_LT(v["task_acc_err_max"].get<double>(), 1e-11);
   // e(t) = e'(0) t exp(-10 t) with |e'(0)| = |(0.5778, -0.8680)|: |e(3)| ~ 3e-13.
   for (int i = 0; i < 3; ++i) EXPECT_LT(v["e_final"][i].get<double>(), 2e-12);
-  // The derivation's kinetic energies at t = 3 s: (23) 0.129948332452512, (26) 0.394347375355532,
-  // (28) 0.0545339771459632; the final state is variant (28)'s.
+  // The derivation's kinetic energies at t = 3 s: (23) 0.12995572089008334, (26) 0.39421736458382794,
+  // (28) 0.05449641929040799; the final state is variant (28)'s.
   EXPECT_EQ(s["final"]["trial"].get<int>(), 3);
 }
 
 TEST(TaskPriorityEnergy, TorquesAtTheStartAndEnergiesAtTheEndMatchTheDerivation) {
   const std::string dir = test::defaultRun("task_priority_energy");
   ASSERT_TRUE(std::filesystem::exists(dir + "/log.csv"));
-  const double tau0[3][3] = {{10.601014830742624, 1.808961174424894, -3.021324714506266},     // (23)
-                             {39.219631782293995, 10.534061973202325, -1.516777719240281},    // (26)
-                             {18.575070179359628, 4.24005128648365, -2.602110150952873}};     // (28)
-  const std::vector<double> T3 = {0.129948332452512, 0.394347375355532, 0.0545339771459632};
+  const double tau0[3][3] = {{10.60262614906739, 1.810526422207797, -3.01950059286375},     // (23)
+                             {39.21936726267088, 10.53648219638642, -1.5141547110638323},    // (26)
+                             {18.57984437633622, 4.242978572359494, -2.599869560840684}};     // (28)
+  const std::vector<double> T3 = {0.12995572089008334, 0.39421736458382794, 0.05449641929040799};
   const auto c = test::readCsvColumns(dir + "/log.csv", {"trial", "t", "T", "u_q1", "u_q2", "u_q3"});
   ASSERT_FALSE(c[0].empty());
   std::vector<double> last(3, NAN);
