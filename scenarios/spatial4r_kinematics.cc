@@ -139,7 +139,7 @@ class Spatial4rKinematicsAssessment final : public Assessment {
     const Vector3d v0 = terms.frame(0).J.topRows(3) * Vector4d(run.first().get({"q1_dot", "q2_dot", "q3_dot", "q4_dot"}));
     r.value("v_achieved", v0);
     r.compareIdealVelocity(run, "v_achieved", v_b_,
-                           [this](const Run& x) {
+                           [](const Run& x) {
                              core::ModelTerms t(x.plant(), {"frame4"});
                              const Vector4d q = x.first().get({"q1", "q2", "q3", "q4"});
                              const Vector4d qd = x.first().get({"q1_dot", "q2_dot", "q3_dot", "q4_dot"});

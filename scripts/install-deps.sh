@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential clang cmake pkg-config
   libmujoco-dev libeigen3-dev liburdfdom-dev libosmesa6-dev
   libpng-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libgtest-dev

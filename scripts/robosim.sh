@@ -13,7 +13,14 @@ case "$mode" in
 esac
 
 bash scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# clang++ compiles robosim's Eigen-heavy code in about two thirds of g++'s CPU time (README, "Build
+# and test times"); g++ builds it as well. A CXX of the caller's, or a build folder configured
+# before, keeps its compiler.
+compiler=()
+if [ -z "${CXX:-}" ] && [ ! -f build/CMakeCache.txt ] && command -v clang++ >/dev/null 2>&1; then
+  compiler=(-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)
+fi
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${compiler[@]}" >/dev/null
 cmake --build build -j "$(nproc)"
 
 if [ "$mode" = test ]; then

@@ -11,6 +11,20 @@ namespace fs = std::filesystem;
 namespace {
 void throwingError(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
 void printingWarning(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+
+// MuJoCo runs its collision pipeline (broad phase, the constraint set-up) at every evaluation even
+// when no two geoms can ever touch — a third of a small model's step. Where no pair can collide
+// (no geom's contype meets another's conaffinity, no explicit <pair>), switching contacts off
+// changes no result, bit for bit, and saves that time.
+ModelPtr withoutImpossibleContacts(ModelPtr m) {
+  int contype = 0, conaffinity = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    contype |= m->geom_contype[g];
+    conaffinity |= m->geom_conaffinity[g];
+  }
+  if ((contype & conaffinity) == 0 && m->npair == 0) m->opt.disableflags |= mjDSBL_CONTACT;
+  return m;
+}
 }  // namespace
 
 void installMujocoHandlers() {
@@ -42,7 +56,7 @@ ModelPtr loadModel(const std::string& path) {
     throw ModelError("cannot load model '" + path + "': " + e.what());
   }
   if (!m) throw ModelError("cannot load model '" + path + "': " + error);
-  return ModelPtr(m);
+  return withoutImpossibleContacts(ModelPtr(m));
 }
 
 ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
@@ -67,7 +81,7 @@ ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
   }
   mj_deleteVFS(vfs.get());
   if (!m) throw ModelError("cannot load model '" + name + "': " + error);
-  return ModelPtr(m);
+  return withoutImpossibleContacts(ModelPtr(m));
 }
 
 }  // namespace robosim::sim

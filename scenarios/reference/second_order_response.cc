@@ -5,7 +5,7 @@
 
 namespace robosim::reference {
 
-SecondOrderResponse::SecondOrderResponse(double kp, double kd, double e0, double ed0) : e0_(e0), ed0_(ed0) {
+SecondOrderResponse::SecondOrderResponse(double kp, double kd, double e0, double ed0) : e0_(e0) {
   const double disc = kd * kd - 4 * kp;
   const double scale = std::max({kd * kd, 4 * std::abs(kp), 1e-300});
   if (std::abs(disc) <= 1e-12 * scale) {

@@ -18,7 +18,7 @@ class SecondOrderResponse {
 
  private:
   Regime regime_;
-  double e0_, ed0_;
+  double e0_;  // e(0); e'(0) enters only through the coefficients below
   double r1_ = 0, r2_ = 0, c1_ = 0, c2_ = 0;  // overdamped: c1 e^{r1 t} + c2 e^{r2 t}
   double r_ = 0, b_ = 0;                      // critical:   (e0 + b t) e^{r t}
   double sigma_ = 0, omega_ = 0, B_ = 0;      // underdamped: e^{sigma t}(e0 cos wt + B sin wt)

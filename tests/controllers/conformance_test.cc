@@ -96,9 +96,11 @@ TEST_P(Conformance, TheClosedLoopStepAllocatesNothing) {
 // The counter itself must see allocations (by malloc, new and C code), or the test above could not fail.
 TEST(AllocationCounter, CountsAllocationsOfEveryKind) {
   test::AllocationCounter counter;
+  // Through volatile pointers: a compiler may elide an allocation whose result is never used.
   void* volatile p = std::malloc(24);
   std::free(p);
-  delete new std::vector<double>(100);
+  std::vector<double>* volatile v = new std::vector<double>(100);
+  delete v;
   EXPECT_GE(counter.count(), 3);
 }
 
