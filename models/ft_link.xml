@@ -20,7 +20,7 @@
     <geom contype="0" conaffinity="0"/>
   </default>
   <asset>
-    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.93 0.95 0.98" rgb2="0.62 0.72 0.84" width="512" height="512"/>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.93 0.95 0.98" rgb2="0.62 0.72 0.84" width="128" height="128"/>
   </asset>
   <worldbody>
     <light pos="1 -1 3" dir="-0.3 0.3 -1" directional="true" diffuse="0.4 0.4 0.4" castshadow="false"/>

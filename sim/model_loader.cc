@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <list>
 #include <memory>
 #include <mutex>
 
@@ -45,9 +48,66 @@ std::string resolveModelPath(const std::string& path) {
                    std::string(ROBOSIM_SOURCE_DIR) + ")");
 }
 
+namespace {
+// The file as it was read, its whole text: a model is compiled again when either differs (a
+// modification time can repeat within a clock tick; the text cannot lie).
+struct FileStamp {
+  std::string path;
+  std::string text;
+  bool operator==(const FileStamp& o) const { return path == o.path && text == o.text; }
+};
+
+// Models larger than this are not kept (their text would be compared at every load).
+constexpr std::uintmax_t kMaxCachedFileBytes = 4 << 20;
+
+// A few compiled models, most recently used first. A run loads its plant again for each rerun at
+// dt/2 and dt/4, and a test process or a sweep loads one model many times: compiling the XML (its
+// built-in textures above all) costs ~40 ms, mj_copyModel of the compiled model ~1 ms.
+class ModelCache {
+ public:
+  ModelPtr copyOf(const FileStamp& stamp) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->first == stamp) {
+        entries_.splice(entries_.begin(), entries_, it);
+        return ModelPtr(mj_copyModel(nullptr, it->second.get()));
+      }
+    }
+    return nullptr;
+  }
+  void keep(const FileStamp& stamp, const mjModel* m) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entries_.emplace_front(stamp, ModelPtr(mj_copyModel(nullptr, m)));
+    if (entries_.size() > kEntries) entries_.pop_back();
+  }
+
+ private:
+  static constexpr size_t kEntries = 8;
+  std::mutex mutex_;
+  std::list<std::pair<FileStamp, ModelPtr>> entries_;
+};
+
+ModelCache& modelCache() {
+  static ModelCache cache;
+  return cache;
+}
+}  // namespace
+
 ModelPtr loadModel(const std::string& path) {
   installMujocoHandlers();
   const std::string resolved = resolveModelPath(path);
+  FileStamp stamp{fs::absolute(resolved).lexically_normal().string(), ""};
+  std::error_code ec;
+  const auto size = fs::file_size(resolved, ec);
+  bool stamped = !ec && size <= kMaxCachedFileBytes;
+  if (stamped) {
+    std::ifstream in(resolved, std::ios::binary);
+    stamp.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    stamped = static_cast<bool>(in) || in.eof();
+  }
+  if (stamped) {
+    if (ModelPtr cached = modelCache().copyOf(stamp)) return cached;
+  }
   char error[1024] = "";
   mjModel* m = nullptr;
   try {
@@ -56,7 +116,9 @@ ModelPtr loadModel(const std::string& path) {
     throw ModelError("cannot load model '" + path + "': " + e.what());
   }
   if (!m) throw ModelError("cannot load model '" + path + "': " + error);
-  return withoutImpossibleContacts(ModelPtr(m));
+  ModelPtr model = withoutImpossibleContacts(ModelPtr(m));
+  if (stamped) modelCache().keep(stamp, model.get());
+  return model;
 }
 
 ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {

@@ -23,7 +23,8 @@ std::string resolveModelPath(const std::string& path);
 // Loads an MJCF (.xml) or URDF (.urdf) file. Throws ModelError with MuJoCo's
 // message (which carries the XML line) prefixed by the file name. A model in which no two geoms
 // can collide gets contacts disabled (mjDSBL_CONTACT): the same results, without the collision
-// pipeline's cost at every step.
+// pipeline's cost at every step. A file loaded before in this process, its text unchanged since,
+// is a copy of the model compiled then (files it includes are not compared).
 ModelPtr loadModel(const std::string& path);
 
 // Loads a model from XML text (tests embed small models this way).
