@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/param_name.h"
 #include "tests/support/run_binary.h"
 
 // A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
@@ -240,7 +241,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set kp=1,2", "has 2 values, the task 1 axes"},
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set nope=1", "unknown parameter 'nope'; valid keys: kp, kd, space"},
         BadChoice{"ft_contact", "--controller pid", "has no controller"}),
-    [](const auto& info) { return std::string(info.param.scenario) + "_" + std::to_string(info.index); });
+    [](const auto& info) { return std::string(info.param.scenario) + "_" + test::argsName(info.param.args); });
 
 }  // namespace
 }  // namespace robosim::controller_choice_test

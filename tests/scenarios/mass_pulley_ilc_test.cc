@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/param_name.h"
 #include "tests/support/run_binary.h"
 
 // A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
@@ -36,7 +37,7 @@ TEST_P(Cables, TrialsConvergeAsTheClosedFormSays) {
   std::getline(log, header);
   EXPECT_EQ(header.rfind("t,trial,", 0), 0u) << header;
 }
-INSTANTIATE_TEST_SUITE_P(Both, Cables, ::testing::Values("rigid", "elastic"));
+INSTANTIATE_TEST_SUITE_P(Both, Cables, ::testing::Values("rigid", "elastic"), test::NamedByArgs());
 
 TEST(MassPulleyIlc, ShortTrialsDoNotSettleAndTheSeedsArgumentIsNotApplied) {
   const std::string dir = freshDir(test::testName());

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/param_name.h"
 #include "tests/support/run_binary.h"
 
 // A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
@@ -61,7 +62,7 @@ INSTANTIATE_TEST_SUITE_P(Settings, MassPulleyPidVariants,
                                            "--set B=4 --set M=2 --set theta_d=-0.3", "--set g0=1.62",
                                            "--set integrator=euler", "--set timing=sampled --set control_period=0.01",
                                            "--set q0=0.2,0.2 --set qd0=-1,-1"),
-                         [](const auto& info) { return "v" + std::to_string(info.index); });
+                         test::NamedByArgs());
 
 TEST(MassPulleyPid, ADivergingRunStillSaysUnstable) {
   const std::string dir = freshDir(test::testName());

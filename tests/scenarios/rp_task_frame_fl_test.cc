@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/param_name.h"
 #include "tests/support/run_binary.h"
 
 // A namespace of its own: the folder's files are compiled together (tests/CMakeLists.txt).
@@ -46,7 +47,7 @@ INSTANTIATE_TEST_SUITE_P(
                       "--set controller_model=models/rp_planar.urdf --set m2=12",
                       "--set integrator=euler", "--set timing=sampled --set control_period=0.002",
                       "--dt 0.0007 --duration 2.45"),
-    [](const auto& info) { return "v" + std::to_string(info.index); });
+    test::NamedByArgs());
 
 TEST(RpTaskFrameFL, SeedValuesAndAnIndependentU0) {
   const std::string dir = test::defaultRun("rp_task_frame_fl");
