@@ -13,9 +13,10 @@ add_library(robosim_scenarios STATIC
   planar_task_error.cc
   catalog.cc
 )
-# One file per scenario of the catalog (scenarios/catalog.def).
+# One folder per scenario of the catalog (scenarios/catalog.def): scenarios/<name>/<name>.cc beside
+# its test (<name>_test.cc, in scenarios_tests) and its golden final state (golden.json).
 foreach(name ${ROBOSIM_SCENARIOS})
-  target_sources(robosim_scenarios PRIVATE ${name}.cc)
+  target_sources(robosim_scenarios PRIVATE ${name}/${name}.cc)
 endforeach()
 target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json

@@ -9,7 +9,8 @@ add_library(robosim_test_pch OBJECT support/precompiled.cc)
 target_link_libraries(robosim_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco
                       robosim_warnings)
 target_compile_options(robosim_test_pch PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
-set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${CMAKE_BINARY_DIR}" ROBOSIM_GOLDEN_DIR="${CMAKE_SOURCE_DIR}/tests/golden")
+# ROBOSIM_SCENARIOS_DIR: scenarios/, whose folder of each exercise holds its golden.json.
+set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${CMAKE_BINARY_DIR}" ROBOSIM_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios")
 target_compile_definitions(robosim_test_pch PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
 robosim_pch(robosim_test_pch "<gtest/gtest.h>" "<Eigen/Dense>" "<nlohmann/json.hpp>" "<mujoco/mujoco.h>"
             "<string>" "<vector>" "<memory>" "<functional>" "<cmath>" "<filesystem>" "<fstream>" "<sstream>")
@@ -106,8 +107,14 @@ robosim_test_files(_reference reference)
 robosim_test(reference_tests SOURCES ${_reference} LIBS robosim_reference)
 robosim_test_files(_models models)
 robosim_test(models_tests SOURCES ${_models} LIBS robosim_sim robosim_reference PkgConfig::URDFDOM)
-# The scenario tests start the scenario binaries (build/scenarios/<name>) and read their default runs.
+# The scenario tests start the scenario binaries (build/scenarios/<name>) and read their default runs:
+# the generic ones of tests/scenarios/ and each exercise's own, scenarios/<name>/<name>_test.cc.
 robosim_test_files(_scenarios scenarios)
+foreach(name ${ROBOSIM_SCENARIOS})
+  if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/${name}/${name}_test.cc)
+    list(APPEND _scenarios ${CMAKE_SOURCE_DIR}/scenarios/${name}/${name}_test.cc)
+  endif()
+endforeach()
 robosim_test(scenarios_tests SOURCES ${_scenarios} LIBS robosim_app DEFAULT_RUNS)
 robosim_test_files(_app app)
 robosim_test(app_tests SOURCES ${_app} LIBS robosim_app)

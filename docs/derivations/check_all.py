@@ -13,15 +13,15 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPTS = [  # script -> the test file whose numbers it derives
-    ("planar3r_joint_range.py", "tests/scenarios/planar3r_joint_range_test.cc"),
-    ("planar3r_task_frame.py", "tests/scenarios/planar3r_task_frame_test.cc"),
-    ("planar2r_circle.py", "tests/scenarios/planar2r_circle_test.cc"),
-    ("rp_min_time.py", "tests/scenarios/rp_min_time_test.cc"),
-    ("spatial4r_kinematics.py", "tests/scenarios/spatial4r_kinematics_test.cc"),
-    ("nao_left_arm.py", "tests/scenarios/nao_left_arm_test.cc"),
-    ("ft_contact.py", "tests/scenarios/ft_contact_test.cc"),
-    ("elastic_joint_energy.py", "tests/scenarios/elastic_joint_energy_test.cc"),
-    ("task_priority_energy.py", "tests/scenarios/task_priority_energy_test.cc"),
+    ("planar3r_joint_range.py", "scenarios/planar3r_joint_range/planar3r_joint_range_test.cc"),
+    ("planar3r_task_frame.py", "scenarios/planar3r_task_frame/planar3r_task_frame_test.cc"),
+    ("planar2r_circle.py", "scenarios/planar2r_circle/planar2r_circle_test.cc"),
+    ("rp_min_time.py", "scenarios/rp_min_time/rp_min_time_test.cc"),
+    ("spatial4r_kinematics.py", "scenarios/spatial4r_kinematics/spatial4r_kinematics_test.cc"),
+    ("nao_left_arm.py", "scenarios/nao_left_arm/nao_left_arm_test.cc"),
+    ("ft_contact.py", "scenarios/ft_contact/ft_contact_test.cc"),
+    ("elastic_joint_energy.py", "scenarios/elastic_joint_energy/elastic_joint_energy_test.cc"),
+    ("task_priority_energy.py", "scenarios/task_priority_energy/task_priority_energy_test.cc"),
 ]
 
 

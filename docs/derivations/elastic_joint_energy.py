@@ -11,7 +11,7 @@ beta = 3 1/s, dls_speed = 1 rad/s. Start (docs/seed-errata.md, 003 ex. 2c): q = 
 theta = (0.4, -0.4) rad, q' = (1, -1), theta' = (2, -2) rad/s.
 Link side   M(q) q'' + c(q, q') + g(q) + K (q - theta) = 0                         (3)
 Motor side  M_m theta'' + K (theta - q) = tau                                       (4)
-Test file: tests/scenarios/elastic_joint_energy_test.cc.
+Test file: scenarios/elastic_joint_energy/elastic_joint_energy_test.cc.
 """
 import math
 import sys
@@ -58,7 +58,7 @@ def rhs(beta):
 
 
 def main():
-    rep = Report("elastic_joint_energy: derived vs tests/scenarios/elastic_joint_energy_test.cc")
+    rep = Report("elastic_joint_energy: derived vs scenarios/elastic_joint_energy/elastic_joint_energy_test.cc")
     beta, dls_speed = 3.0, 1.0
     x0 = [0.3, -0.5, 0.4, -0.4, 1.0, -1.0, 2.0, -2.0]
     T0 = T_tot(x0)

@@ -6,7 +6,7 @@ the tare removes, and the first-order spread of the estimate under sensor noise.
 Exercise / SCENARIOS.md data: link L = 1 m, square section D = 0.2 m, occupying
 [-D/2, D/2] x [-D/2, D/2] x [0, L] in the sensor frame (z along the link, models/ft_link.xml);
 contact force f_c = (1, 2, 1) N at p_c = (0.05, 0.1, 0.6) m on the upper face y = D/2; link mass
-2 kg (model), g0 = 9.81 m/s^2. Test file: tests/scenarios/ft_contact_test.cc.
+2 kg (model), g0 = 9.81 m/s^2. Test file: scenarios/ft_contact/ft_contact_test.cc.
 """
 import math
 import sys
@@ -59,7 +59,7 @@ def push_face(f, mu):
 
 
 def main():
-    rep = Report("ft_contact: derived vs tests/scenarios/ft_contact_test.cc")
+    rep = Report("ft_contact: derived vs scenarios/ft_contact/ft_contact_test.cc")
     f_c = [Fr(1), Fr(2), Fr(1)]
     p_c = [Fr(1, 20), Fr(1, 10), Fr(3, 5)]
     f_s, mu_s = wrench(f_c, p_c)                                   # exact fractions

@@ -6,7 +6,7 @@ Exercise / SCENARIOS.md data: B = 2 kg on the table, M = 1 kg hanging, a rigid c
 with KP = 60 N/m, KD = 20 N s/m, KI = 30 N/(m s). With the integral z of the error, the loop is
 (B + M) theta''' + KD theta'' + KP theta' + KI theta = KI theta_d (gravity M g0 enters as a constant
 the integral balances), so its poles are the roots of (B + M) s^3 + KD s^2 + KP s + KI.
-Test file: tests/scenarios/mass_pulley_pid_test.cc (DefaultValues).
+Test file: scenarios/mass_pulley_pid/mass_pulley_pid_test.cc (DefaultValues).
 """
 import sys
 
@@ -31,7 +31,7 @@ def real_root():
 
 
 def main():
-    rep = Report("mass_pulley_pid: derived vs tests/scenarios/mass_pulley_pid_test.cc")
+    rep = Report("mass_pulley_pid: derived vs scenarios/mass_pulley_pid/mass_pulley_pid_test.cc")
     r = real_root()
     # The other two roots from the quadratic left after dividing out (s - r).
     a, b = B + M, KD + (B + M) * r

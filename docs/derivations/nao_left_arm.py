@@ -7,7 +7,7 @@ Technical sheet (seed 002): Torso -> LShoulderPitch (0, 98, 100) mm, -> LShoulde
 -> LElbowYaw (105, 15, 0), -> LElbowRoll (0, 0, 0), -> LWristYaw (55.95, 0, 0) (the hand base).
 Axes (torso frame x forward, y left, z up, arm stretched forward at zero): ShoulderPitch about y,
 ShoulderRoll about z, ElbowYaw about x, ElbowRoll about z. Test file:
-tests/scenarios/nao_left_arm_test.cc (joint values are NAO's angles, as --set q0 / q_target take them).
+scenarios/nao_left_arm/nao_left_arm_test.cc (joint values are NAO's angles, as --set q0 / q_target take them).
 """
 import math
 import sys
@@ -56,7 +56,7 @@ def hand_dh(q):
 
 
 def main():
-    rep = Report("nao_left_arm: derived vs tests/scenarios/nao_left_arm_test.cc")
+    rep = Report("nao_left_arm: derived vs scenarios/nao_left_arm/nao_left_arm_test.cc")
     stretch, _ = hand_elementary([0.0, 0.0, 0.0, 0.0])            # all NAO angles zero: stretched forward
     rep.near("hand_stretch[0]", stretch[0], 0.16095, 1e-12)
     rep.near("hand_stretch[1]", stretch[1], 0.113, 1e-12)

@@ -4,7 +4,7 @@ q_off with the error decaying in the frame that rotates with the circle.
 
 Exercise data (defaults): L1 = L2 = 0.5 m, C0 = (0.2, 0.3) m, R = 0.15 m, v = 3 m/s clockwise
 from P0 = C0 + (R, 0); q_off = (0, pi/6) rad; time constants tau_x = 0.1 s (tangent),
-tau_y = 0.05 s (normal). Test file: tests/scenarios/planar2r_circle_test.cc.
+tau_y = 0.05 s (normal). Test file: scenarios/planar2r_circle/planar2r_circle_test.cc.
 """
 import math
 import sys
@@ -96,7 +96,7 @@ def derive(L1, L2, C0, R, v, tau_x, tau_y, q_off):
 
 
 def main():
-    rep = Report("planar2r_circle: derived vs tests/scenarios/planar2r_circle_test.cc")
+    rep = Report("planar2r_circle: derived vs scenarios/planar2r_circle/planar2r_circle_test.cc")
     d = derive(0.5, 0.5, [0.2, 0.3], 0.15, 3.0, 0.1, 0.05, [0.0, math.pi / 6])
     rep.near("q0_up[0]", d["up"][0], 1.8003265095, 1e-9)
     rep.near("q0_up[1]", d["up"][1], -2.1834004748, 1e-9)

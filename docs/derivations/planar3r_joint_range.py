@@ -4,7 +4,7 @@ that keeps p = f(q) = 0, integrated by RK4 with J# computed numerically at every
 closed form q1(t) = q1(0) exp(-alpha t / (12 Delta^2)) and the limit q_bar = (0, q2(0), q3(0)).
 
 Exercise data / SCENARIOS.md defaults: L = 1 m, joint ranges [-Delta, Delta] with Delta = 3 pi / 4,
-q0 = (1.0, 2 pi/3, 2 pi/3), alpha = 100, 10 s. Test file: tests/scenarios/planar3r_joint_range_test.cc.
+q0 = (1.0, 2 pi/3, 2 pi/3), alpha = 100, 10 s. Test file: scenarios/planar3r_joint_range/planar3r_joint_range_test.cc.
 """
 import math
 import sys
@@ -53,7 +53,7 @@ def run(q0, L, Delta, alpha, t_end, h=1e-2):
 
 
 def main():
-    rep = Report("planar3r_joint_range: derived vs tests/scenarios/planar3r_joint_range_test.cc")
+    rep = Report("planar3r_joint_range: derived vs scenarios/planar3r_joint_range/planar3r_joint_range_test.cc")
     L, Delta, alpha, t_end = 1.0, 3 * math.pi / 4, 100.0, 10.0
     rate = alpha / (12 * Delta ** 2)      # closed form: q1' = -alpha q1 / (12 Delta^2) on either class
 

@@ -6,7 +6,7 @@ kinematic closed loop), for the defaults and for q0 = (0.3, -0.4, 1.2), T = 6 s.
 Exercise data (defaults): l = 2 m, p_i = (4, 2), p_f = (-2, 4) m, T = 4 s, rest-to-rest timing
 continuous up to the acceleration (quintic s(t) = 6 tau^5 - 15 tau^4 + 10 tau^3), q0 = (-pi/2, 0, pi/2);
 requirements: e_n decays 3 times faster than e_t (k_ratio = 3), ||e(T/2)|| <= ||e(0)|| / 10
-(reduction = 10). Test file: tests/scenarios/planar3r_task_frame_test.cc.
+(reduction = 10). Test file: scenarios/planar3r_task_frame/planar3r_task_frame_test.cc.
 """
 import math
 import sys
@@ -84,7 +84,7 @@ class Design:
 
 
 def main():
-    rep = Report("planar3r_task_frame: derived vs tests/scenarios/planar3r_task_frame_test.cc")
+    rep = Report("planar3r_task_frame: derived vs scenarios/planar3r_task_frame/planar3r_task_frame_test.cc")
     D = Design(2.0, [4.0, 2.0], [-2.0, 4.0], 4.0)
     q0 = [-math.pi / 2, 0.0, math.pi / 2]
     rep.near("k_t", D.k_t, 0.5 * math.log(10.0), 1e-15)

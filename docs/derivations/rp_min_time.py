@@ -5,7 +5,7 @@ from the segment p_i p_f, the manipulability range, and the end point reached fr
 
 Exercise data (defaults): p_i = (4, 3), p_f = (-1, 1) m, Vmax = (2 rad/s, 2.5 m/s),
 Amax = (3 rad/s^2, 1.5 m/s^2). Second data set of the test: p_i = (1, 2), p_f = (3, -1),
-Vmax = (1, 1), Amax = (2, 0.5). Test file: tests/scenarios/rp_min_time_test.cc.
+Vmax = (1, 1), Amax = (2, 0.5). Test file: scenarios/rp_min_time/rp_min_time_test.cc.
 """
 import math
 import sys
@@ -101,7 +101,7 @@ def manipulability(q):
 
 
 def main():
-    rep = Report("rp_min_time: derived vs tests/scenarios/rp_min_time_test.cc")
+    rep = Report("rp_min_time: derived vs scenarios/rp_min_time/rp_min_time_test.cc")
     pi, pf, Vmax, Amax = [4.0, 3.0], [-1.0, 1.0], [2.0, 2.5], [3.0, 1.5]
     qi, qf, joints, T, T_joint, q = plan(pi, pf, Vmax, Amax)
     k1 = joints[0].k

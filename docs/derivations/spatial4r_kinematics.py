@@ -7,7 +7,7 @@ v_b from q = 0 before the arm meets a singularity (RK4 with step halving, and th
 Exercise data: DH Tab. 1 alpha = (-pi/2, 0, -pi/2, 0), a = (0, a2, a3, 0), d = (d1, 0, 0, d4),
 theta = q; SCENARIOS.md: d1 = 0.333, a2 = 0.45, a3 = 0.1, d4 = 0.5 m; v_b = (1, 0, 1) m/s at q = 0.
 The test's second set: d1 = 0.4, a2 = 0.5, a3 = 0.2, d4 = 0.3 m.
-Test file: tests/scenarios/spatial4r_kinematics_test.cc.
+Test file: scenarios/spatial4r_kinematics/spatial4r_kinematics_test.cc.
 """
 import math
 import sys
@@ -99,7 +99,7 @@ def reach_closed_form(rob, vb):
 
 
 def main():
-    rep = Report("spatial4r_kinematics: derived vs tests/scenarios/spatial4r_kinematics_test.cc")
+    rep = Report("spatial4r_kinematics: derived vs scenarios/spatial4r_kinematics/spatial4r_kinematics_test.cc")
     vb = [1.0, 0.0, 1.0]
     rob = Robot(0.333, 0.45, 0.1, 0.5)
     qdb = matvec(pinv_full_row_rank(rob.JL([0.0] * 4)), vb)       # minimum-norm solution of J_L q' = v_b

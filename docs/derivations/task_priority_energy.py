@@ -18,7 +18,7 @@ R = 0.25 m traced at v = 0.5 m/s from the start point (summary params: R, v; KP 
     y''_cmd = p_d'' + KD (p_d' - J q') + KP (p_d - f(q)).
 The circle's centre and sense are not stated in SCENARIOS.md: taken here as counter-clockwise,
 p_d(t) = C + R (cos(v t / R), sin(v t / R)) with C = f(q0) - (R, 0) (see README.md).
-Test file: tests/scenarios/task_priority_energy_test.cc.
+Test file: scenarios/task_priority_energy/task_priority_energy_test.cc.
 """
 import math
 import sys
@@ -115,7 +115,7 @@ def christoffel_check(q, qd, h=1e-6):
 
 
 def main():
-    rep = Report("task_priority_energy: derived vs tests/scenarios/task_priority_energy_test.cc")
+    rep = Report("task_priority_energy: derived vs scenarios/task_priority_energy/task_priority_energy_test.cc")
     T0 = terms(0.0, Q0, QD0)
     tau = {v: torque_kkt(T0, v) for v in VARIANTS}
     seed_gap = max(norm(vsub(tau[v], torque_seed(T0, v))) for v in VARIANTS)

@@ -34,7 +34,7 @@ TEST(PrintedComparison, CountsThePrintedDecimals) {
 
 TEST(PrintedComparison, AgreesWithinHalfAUnitOfTheLastPrintedDecimal) {
   // u(0) = 629.85 printed as 629.8: exactly half a unit, the printer's rounding. (The numbers are the
-  // comparison's inputs; the scenario derives u(0) itself, tests/scenarios/rp_task_frame_fl_test.cc.)
+  // comparison's inputs; the scenario derives u(0) itself, scenarios/rp_task_frame_fl/rp_task_frame_fl_test.cc.)
   EXPECT_EQ(comparePrinted(json::array({629.8500000000001, -244.80000000000004}), printed({"629.8", "-244.8"})).agreement,
             Agreement::kAgree);
   EXPECT_EQ(comparePrinted(629.86, printed({"629.8"})).agreement, Agreement::kDiffers);

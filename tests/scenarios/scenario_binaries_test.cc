@@ -2,7 +2,7 @@
 // check, the final state matches the golden file, --help and --list-params work, renders are
 // written, and bad input is refused with exit code 2 and nothing written.
 //
-// Golden files: tests/golden/<scenario>.json (final t, q, qd of the default run). Regenerate
+// Golden files: scenarios/<scenario>/golden.json (final t, q, qd of the default run). Regenerate
 // after an intended change with  ROBOSIM_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden
 #include <cctype>
 #include <cmath>
@@ -62,7 +62,7 @@ TEST_P(Each, DefaultsPassEveryCheckWithHonestCounts) {
 TEST_P(Each, GoldenFinalState) {
   const auto fin = readSummary(test::defaultRun(GetParam()))["final"];
   ASSERT_TRUE(fin.contains("q")) << "no default run of " << GetParam();
-  const std::string golden = std::string(ROBOSIM_GOLDEN_DIR) + "/" + GetParam() + ".json";
+  const std::string golden = std::string(ROBOSIM_SCENARIOS_DIR) + "/" + GetParam() + "/golden.json";
   if (std::getenv("ROBOSIM_UPDATE_GOLDEN")) {
     std::ofstream(golden) << fin.dump(2) << "\n";
     GTEST_SKIP() << "golden file rewritten: " << golden;
