@@ -8,13 +8,20 @@ set(_template ${CMAKE_CURRENT_SOURCE_DIR}/templates/report.mustache)
 set(_css ${CMAKE_CURRENT_SOURCE_DIR}/templates/report.css)
 set(_answers ${CMAKE_SOURCE_DIR}/docs/seed-answers.yaml)
 string(REPLACE ";" "," _order "${ROBOSIM_SCENARIOS}")
+set(_scenario_answers "")
+foreach(name ${ROBOSIM_SCENARIOS})
+  if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/${name}/seed_answers.yaml)
+    list(APPEND _scenario_answers ${CMAKE_SOURCE_DIR}/scenarios/${name}/seed_answers.yaml)
+  endif()
+endforeach()
 add_custom_command(
   OUTPUT ${_embedded}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_embedded} -DTEMPLATE=${_template} -DCSS=${_css}
           -DANSWERS=${_answers} -DANSWERS_NAME=docs/seed-answers.yaml -DSCENARIOS=${_order}
+          -DSCENARIOS_DIR=${CMAKE_SOURCE_DIR}/scenarios
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  DEPENDS ${_template} ${_css} ${_answers} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding the report's template, CSS and docs/seed-answers.yaml"
+  DEPENDS ${_template} ${_css} ${_answers} ${_scenario_answers} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding the report's template, CSS and the seed answers"
   VERBATIM)
 
 add_library(robosim_report STATIC

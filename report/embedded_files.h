@@ -6,8 +6,13 @@ namespace robosim::report::embedded {
 
 extern const char* const kReportTemplate;     // report/templates/report.mustache
 extern const char* const kReportCss;          // report/templates/report.css, inlined into the page
-extern const char* const kSeedAnswersYaml;    // docs/seed-answers.yaml
+extern const char* const kSeedAnswersYaml;    // docs/seed-answers.yaml: the seeds and the errata
 extern const char* const kSeedAnswersSource;  // its path in the source tree, for error messages
+// Each exercise's printed answers, scenarios/<name>/seed_answers.yaml, in the catalog's order (an
+// exercise without that file is not listed).
+extern const char* const kScenarioAnswersNames[];
+extern const char* const kScenarioAnswersYaml[];
+extern const int kScenarioAnswersCount;
 extern const char* const kScenarioOrder;      // the catalog's scenario names, one a line (the index's order)
 
 }  // namespace robosim::report::embedded

@@ -188,7 +188,8 @@ SeedAnswers parseSeedAnswers(const std::string& yaml_text, const std::string& so
   return a;
 }
 
-SeedAnswers loadSeedAnswers(const std::filesystem::path& file) {
+namespace {
+std::string readText(const std::filesystem::path& file) {
   std::error_code ec;
   // A FIFO or a device would block or never end: only a regular file (or a link to one) is read.
   if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
@@ -198,11 +199,47 @@ SeedAnswers loadSeedAnswers(const std::filesystem::path& file) {
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   std::ostringstream ss;
   ss << in.rdbuf();
-  return parseSeedAnswers(ss.str(), file.string());
+  return ss.str();
+}
+}  // namespace
+
+SeedAnswers loadSeedAnswers(const std::filesystem::path& file) { return parseSeedAnswers(readText(file), file.string()); }
+
+std::string assembleSeedAnswers(const std::string& errata_yaml, const std::vector<ScenarioAnswersText>& scenarios) {
+  std::string doc = errata_yaml;
+  if (!doc.empty() && doc.back() != '\n') doc += '\n';
+  if (scenarios.empty()) return doc;
+  doc += "scenarios:\n";
+  for (const auto& s : scenarios) {
+    doc += "  " + s.name + ":\n";
+    std::istringstream lines(s.yaml);
+    for (std::string line; std::getline(lines, line);) {
+      doc += line.empty() ? "\n" : "    " + line + "\n";
+    }
+  }
+  return doc;
+}
+
+SeedAnswers loadSeedAnswersTree(const std::filesystem::path& root, const std::vector<std::string>& names) {
+  const auto errata = root / "docs" / "seed-answers.yaml";
+  std::vector<ScenarioAnswersText> scenarios;
+  for (const auto& name : names) {
+    const auto file = root / "scenarios" / name / "seed_answers.yaml";
+    if (std::filesystem::exists(file)) scenarios.push_back({name, readText(file)});
+  }
+  return parseSeedAnswers(assembleSeedAnswers(readText(errata), scenarios),
+                          errata.string() + " with scenarios/<name>/seed_answers.yaml");
 }
 
 const SeedAnswers& embeddedSeedAnswers() {
-  static const SeedAnswers answers = parseSeedAnswers(embedded::kSeedAnswersYaml, embedded::kSeedAnswersSource);
+  static const SeedAnswers answers = [] {
+    std::vector<ScenarioAnswersText> scenarios;
+    for (int i = 0; i < embedded::kScenarioAnswersCount; ++i) {
+      scenarios.push_back({embedded::kScenarioAnswersNames[i], embedded::kScenarioAnswersYaml[i]});
+    }
+    return parseSeedAnswers(assembleSeedAnswers(embedded::kSeedAnswersYaml, scenarios),
+                            std::string(embedded::kSeedAnswersSource) + " with scenarios/<name>/seed_answers.yaml");
+  }();
   return answers;
 }
 

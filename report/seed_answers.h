@@ -1,4 +1,4 @@
-// The seeds' printed answers and the errata: docs/seed-answers.yaml, parsed.
+// The seeds' printed answers (scenarios/<name>/seed_answers.yaml) and the errata (docs/seed-answers.yaml), parsed.
 #pragma once
 
 #include <filesystem>
@@ -27,7 +27,7 @@ struct PrintedAnswer {
   std::optional<double> tol;
 };
 
-// One named value of a scenario's summary.json, as docs/seed-answers.yaml describes it.
+// One named value of a scenario's summary.json, as its seed_answers.yaml describes it.
 struct ValueAnswer {
   std::string key;   // the key in summary.json's "values"
   std::string unit;  // e.g. "N m, N"; "" when the file gives none
@@ -66,7 +66,19 @@ struct SeedAnswers {
 // misspelt 'erratum' does not pass silently); every erratum a value names must exist.
 SeedAnswers parseSeedAnswers(const std::string& yaml_text, const std::string& source);
 SeedAnswers loadSeedAnswers(const std::filesystem::path& file);
-// docs/seed-answers.yaml as it was when the binary was built.
+
+// One exercise's printed answers as its folder keeps them (scenarios/<name>/seed_answers.yaml).
+struct ScenarioAnswersText {
+  std::string name;
+  std::string yaml;
+};
+// The one document the parser reads: `errata_yaml` (docs/seed-answers.yaml: the seeds, the errata),
+// then "scenarios:" with each exercise's text under its name, indented.
+std::string assembleSeedAnswers(const std::string& errata_yaml, const std::vector<ScenarioAnswersText>& scenarios);
+// The same from a source tree: ROOT/docs/seed-answers.yaml and ROOT/scenarios/<name>/seed_answers.yaml
+// for each of `names` that has one, in that order.
+SeedAnswers loadSeedAnswersTree(const std::filesystem::path& root, const std::vector<std::string>& names);
+// The seed answers as they were when the binary was built (the embedded files, assembled).
 const SeedAnswers& embeddedSeedAnswers();
 
 }  // namespace robosim::report

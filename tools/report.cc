@@ -1,7 +1,8 @@
 // report: the HTML report of runs, from their output folders alone.
 //   build/tools/report OUT_DIR           OUT_DIR/index.html from every OUT_DIR/*/summary.json
 //   build/tools/report --single RUN_DIR  RUN_DIR/report.html for one run
-// --answers FILE replaces the docs/seed-answers.yaml compiled in (to try an edited table).
+// --answers FILE replaces the seed answers compiled in (to try an edited table): one document, the
+// form of docs/seed-answers.yaml followed by scenarios: <name>: with each exercise's answers.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -18,7 +19,8 @@ int main(int argc, char** argv) {
   bool single = false;
   app.add_option("DIR", dir, "the out/ folder (or, with --single, one run's folder)")->required();
   app.add_flag("--single", single, "write DIR/report.html for the one run in DIR");
-  app.add_option("--answers", answers_file, "seed answers and errata (default: docs/seed-answers.yaml as built)")
+  app.add_option("--answers", answers_file, "seed answers as one YAML document: docs/seed-answers.yaml, then "
+                 "scenarios: NAME: each exercise's seed_answers.yaml (default: those files as built)")
       ->check(CLI::ExistingFile);
   try {
     app.parse(argc, argv);

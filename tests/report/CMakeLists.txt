@@ -1,4 +1,4 @@
-# The report layer: unit tests, docs/seed-answers.yaml against docs/seed-errata.md, and the page
+# The report layer: unit tests, the seed answers against docs/seed-errata.md, and the page
 # in a real browser (ctest -L browser).
 robosim_test_files(_report .)
 robosim_test(report_tests SOURCES ${_report} LIBS robosim_report robosim_scenarios)

@@ -1,5 +1,6 @@
-// docs/seed-answers.yaml: its parser, and the file itself against docs/seed-errata.md (the prose
-// it is the machine-readable form of) and the catalog of scenarios.
+// docs/seed-answers.yaml and each scenarios/<name>/seed_answers.yaml: the parser, their assembly into
+// one document, and the files against docs/seed-errata.md (the prose they are the machine-readable form
+// of) and the catalog of scenarios.
 #include "report/seed_answers.h"
 
 #include <fstream>
@@ -136,8 +137,15 @@ std::vector<MdRow> errataRows(const std::string& file) {
   return rows;
 }
 
+// docs/seed-answers.yaml with each exercise's scenarios/<name>/seed_answers.yaml, as the source tree has them.
+SeedAnswers sourceTreeAnswers() {
+  std::vector<std::string> names;
+  for (const auto& e : scenarios::scenarioCatalog()) names.push_back(e.name);
+  return loadSeedAnswersTree(ROBOSIM_SOURCE_DIR, names);
+}
+
 TEST(SeedAnswersFile, HasEveryErratumOfSeedErrataMdVerbatimAndNoOther) {
-  const SeedAnswers a = loadSeedAnswers(kDocs + "seed-answers.yaml");
+  const SeedAnswers a = sourceTreeAnswers();
   const auto rows = errataRows(kDocs + "seed-errata.md");
   ASSERT_GE(rows.size(), 1u);
   std::set<int> md_ids;
@@ -158,7 +166,7 @@ TEST(SeedAnswersFile, HasEveryErratumOfSeedErrataMdVerbatimAndNoOther) {
 }
 
 TEST(SeedAnswersFile, NamesOnlyRegisteredScenariosAndListedErrata) {
-  const SeedAnswers a = loadSeedAnswers(kDocs + "seed-answers.yaml");  // throws on a missing erratum id
+  const SeedAnswers a = sourceTreeAnswers();  // throws on a missing erratum id
   std::set<std::string> names;
   for (const auto& e : scenarios::scenarioCatalog()) names.insert(e.name);
   ASSERT_FALSE(a.scenarios.empty());
@@ -178,11 +186,37 @@ TEST(SeedAnswersFile, NamesOnlyRegisteredScenariosAndListedErrata) {
   }
 }
 
+// Each exercise's file is that exercise's section, indented under its name; blank lines stay blank.
+TEST(SeedAnswers, AssemblyPutsEachExerciseUnderItsName) {
+  const std::string doc = assembleSeedAnswers("seeds:\n  \"000\": \"Robotics 2\"\nerrata: []",
+                                              {{"energy_decay", "exercise: \"e\"\n\nvalues:\n  T0:\n    unit: \"J\"\n"}});
+  EXPECT_EQ(doc, "seeds:\n  \"000\": \"Robotics 2\"\nerrata: []\nscenarios:\n  energy_decay:\n    exercise: \"e\"\n\n"
+                 "    values:\n      T0:\n        unit: \"J\"\n");
+  const SeedAnswers a = parseSeedAnswers(doc, "assembled");
+  ASSERT_NE(a.findScenario("energy_decay"), nullptr);
+  EXPECT_EQ(a.findScenario("energy_decay")->exercise, "e");
+  ASSERT_EQ(a.findScenario("energy_decay")->values.size(), 1u);
+  EXPECT_EQ(a.findScenario("energy_decay")->values[0].unit, "J");
+}
+
+TEST(SeedAnswersFile, EveryExerciseHasItsPrintedAnswers) {
+  for (const auto& e : scenarios::scenarioCatalog()) {
+    EXPECT_TRUE(std::filesystem::exists(std::string(ROBOSIM_SOURCE_DIR) + "/scenarios/" + e.name + "/seed_answers.yaml")) << e.name;
+  }
+}
+
 TEST(SeedAnswersFile, IsTheOneCompiledIn) {
-  const SeedAnswers file = loadSeedAnswers(kDocs + "seed-answers.yaml");
+  const SeedAnswers file = sourceTreeAnswers();
   const SeedAnswers& built = embeddedSeedAnswers();
   EXPECT_EQ(built.errata.size(), file.errata.size());
-  EXPECT_EQ(built.scenarios.size(), file.scenarios.size());
+  ASSERT_EQ(built.scenarios.size(), file.scenarios.size());
+  for (const auto& [name, s] : file.scenarios) {
+    const ScenarioAnswers* b = built.findScenario(name);
+    ASSERT_NE(b, nullptr) << name;
+    EXPECT_EQ(b->exercise, s.exercise) << name;
+    ASSERT_EQ(b->values.size(), s.values.size()) << name;
+    for (size_t i = 0; i < s.values.size(); ++i) EXPECT_EQ(b->values[i].key, s.values[i].key) << name;
+  }
 }
 
 }  // namespace
