@@ -72,12 +72,26 @@ class Planar3rTaskFrameAssessment final : public Assessment {
     plan.trials = 3;
     plan.starts = {{q_matched_, p.vector("qd0")}, {q_mixed_, p.vector("qd0")}, {q0_, p.vector("qd0")}};
     plan.traced = {"ee"};
-    plan.derived = {closedFormColumn("e_t_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
+    // What the checks and pictures read comes from the plant's end effector and the exercise's path
+    // alone (never from what a controller publishes): p_d(t), and the error R^T (p_d - p) in the
+    // path's frame, so any controller can run on the exercise and be graded.
+    const auto error = [self](int axis) {
+      return [self, axis](const Run& r) {
+        const auto t = r.series("t"), x = r.series("ee_x"), y = r.series("ee_y");
+        std::vector<double> e(t.size());
+        for (size_t k = 0; k < t.size(); ++k) e[k] = (self->R_.transpose() * (self->pd(t[k]) - Vector2d(x[k], y[k])))[axis];
+        return e;
+      };
+    };
+    plan.derived = {closedFormColumn("ref_x", "m", [self](double t, int) { return self->pd(t)[0]; }),
+                    closedFormColumn("ref_y", "m", [self](double t, int) { return self->pd(t)[1]; }),
+                    {"err_t", "m", error(0)},
+                    {"err_n", "m", error(1)},
+                    closedFormColumn("e_t_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
                     closedFormColumn("e_n_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[1]; })};
     // The assessment's own helper (not a column): `this` is the assessment, which owns it.
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double) { return R_; }};
-    plan.reads = {"u_q1", "u_q2", "u_q3"};  // the commands
-    plan.own_law_reads = {"e_n", "e_t", "pd_x", "pd_y"};  // the task-frame errors and the desired point
+    plan.reads = {"u_q1", "u_q2", "u_q3", "ee_x", "ee_y"};  // the commands, the plant's end effector
     return plan;
   }
 
@@ -132,27 +146,27 @@ class Planar3rTaskFrameAssessment final : public Assessment {
     Visuals v;
     v.lines = {{{Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0)}}};
     v.trace = "ee";
-    v.marker_columns = {"pd_x", "pd_y", ""};
-    v.hud = {{"e_t [m]", "e_t"}, {"e_n [m]", "e_n"}};
+    v.marker_columns = {"ref_x", "ref_y", ""};
+    v.hud = {{"e_t [m]", "err_t"}, {"e_n [m]", "err_n"}};
     v.frame_points = {Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0), Vector3d::Zero()};
     v.view = View::kTopDown;
     v.plots = {
         {"task_error.png", "Task-frame errors from the offset start q0 (trial 3)", "error [m]",
-         {trialSeries(run, "e_t", "e_t", kMeasured, 0), trialSeries(run, "e_n", "e_n", kMeasured, 1),
+         {trialSeries(run, "e_t", "err_t", kMeasured, 0), trialSeries(run, "e_n", "err_n", kMeasured, 1),
           trialSeries(run, "e_t closed form", "e_t_cf", kClosedForm, 0),
           trialSeries(run, "e_n closed form", "e_n_cf", kClosedForm, 1)}},
         {"mixed_error.png", "Task-frame errors from a start with both components (trial 2)", "error [m]",
-         {trialSeries(run, "e_t", "e_t", kMeasured, 0, 1), trialSeries(run, "e_n", "e_n", kMeasured, 1, 1),
+         {trialSeries(run, "e_t", "err_t", kMeasured, 0, 1), trialSeries(run, "e_n", "err_n", kMeasured, 1, 1),
           trialSeries(run, "e_t closed form", "e_t_cf", kClosedForm, 0, 1),
           trialSeries(run, "e_n closed form", "e_n_cf", kClosedForm, 1, 1)}},
         {"matched_error.png", "Task-frame errors from the matched start (trial 1)", "error [m]",
-         {trialSeries(run, "e_t", "e_t", kMeasured, 0, 0), trialSeries(run, "e_n", "e_n", kMeasured, 1, 0)}},
+         {trialSeries(run, "e_t", "err_t", kMeasured, 0, 0), trialSeries(run, "e_n", "err_n", kMeasured, 1, 0)}},
         {"joint_velocity.png", "Joint velocity commands from the offset start (trial 3)", "q' [rad/s]",
          {trialSeries(run, "q1'", "u_q1", kMeasured, 0), trialSeries(run, "q2'", "u_q2", kMeasured, 1),
           trialSeries(run, "q3'", "u_q3", kMeasured, 2)}},
         {"position.png", "End-effector position and the path (trial 3)", "position [m]",
          {trialSeries(run, "p_x", "ee_x", kMeasured, 0), trialSeries(run, "p_y", "ee_y", kMeasured, 1),
-          trialSeries(run, "p_d,x", "pd_x", kDesired, 0), trialSeries(run, "p_d,y", "pd_y", kDesired, 1)}},
+          trialSeries(run, "p_d,x", "ref_x", kDesired, 0), trialSeries(run, "p_d,y", "ref_y", kDesired, 1)}},
     };
     return v;
   }
@@ -185,7 +199,7 @@ class Planar3rTaskFrame final : public Scenario {
             "q' = J# (pd' + R K R^T e) in the path frame: e_t, e_n decay as exp(-k_t t), exp(-k_n t) with\n"
             "k_t = ln(reduction) / (T/2) and k_n = k_ratio k_t. Trials: a matched start, a start with tangential\n"
             "and normal errors, and q0.",
-            4.0, 1e-3, {-M_PI / 2, 0, M_PI / 2}, {0, 0, 0}, true};
+            4.0, 1e-3, {-M_PI / 2, 0, M_PI / 2}, {0, 0, 0}, true, 1, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {

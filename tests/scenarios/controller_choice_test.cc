@@ -160,6 +160,33 @@ TEST(ControllerChoice, FeedforwardOnlyOnTheCircleKeepsTheMatchedStartsAndFailsTh
   }
 }
 
+// The same on the 3R's straight path: the feedforward J# p_d' keeps the matched start on the path, but
+// from the offset starts no error decays, so the exercise's requirement (1/10 of the error at T/2)
+// and the designed decay fail; q'(0) is not the exercise's law's.
+TEST(ControllerChoice, FeedforwardOnlyOnThePathKeepsTheMatchedStartAndFailsTheRequirement) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("planar3r_task_frame", "--quiet --render png --width 160 --height 120 --check "
+                                                        "--controller min_norm_velocity --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["controller"], "min_norm_velocity");
+  const auto v = verdicts(s);
+  ASSERT_EQ(v.count("max_err_matched"), 1u);
+  EXPECT_EQ(v.at("max_err_matched"), "pass");
+  for (const char* name : {"qd0", "err_ratio_half", "err_ratio_half_bound", "task_error_history"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "FAIL") << name;
+  }
+  EXPECT_TRUE(fs::exists(dir + "/plots/task_error.png"));
+  // The exercise's own law: its signals e_t, e_n equal the plant's errors the checks and plots read.
+  const auto own = test::readCsvColumns(test::defaultRun("planar3r_task_frame") + "/log.csv", {"err_t", "e_t", "err_n", "e_n"});
+  ASSERT_FALSE(own[0].empty());
+  for (size_t k = 0; k < own[0].size(); k += 997) {
+    EXPECT_NEAR(own[0][k], own[1][k], 1e-9);
+    EXPECT_NEAR(own[2][k], own[3][k], 1e-9);
+  }
+}
+
 TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
   const std::string dir = freshDir(test::testName());
   const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --check --controller computed_torque "
@@ -234,8 +261,11 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadChoice{"rp_task_frame_fl", "--controller no_such", "unknown controller 'no_such' (registered: task_frame_fl"},
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
+        BadChoice{"energy_decay", "--controller computed_torque",
+                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar3r_task_frame, "
+                  "planar2r_circle"},
         BadChoice{"planar3r_task_frame", "--controller computed_torque",
-                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar2r_circle"},
+                  "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},
         BadChoice{"planar2r_circle", "--controller computed_torque", "commands joint torques, but planar2r_circle's plant takes joint velocities"},
         BadChoice{"mass_pulley_pid", "--controller-set ki=0", "'ki' of pid is the exercise's"},
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set kp=1,2", "has 2 values, the task 1 axes"},
