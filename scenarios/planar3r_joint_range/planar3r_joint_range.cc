@@ -57,8 +57,23 @@ class Planar3rJointRangeAssessment final : public Assessment {
                        std::vector<double> n(x.size());
                        for (size_t k = 0; k < x.size(); ++k) n[k] = std::hypot(x[k], y[k]);
                        return n;
+                     }},
+                    // The joint-range function and its gradient projected on the task's null space, of
+                    // the plant's logged q (never the law's signals), so any controller is graded:
+                    // H = 1/(2N) sum ((q_i - q̄_i) / (2 Delta))^2 with q̄ = 0, grad H = q / (12 Delta^2),
+                    // P = I - J# J with J of the 3R written by hand.
+                    {"H_q", "", [self](const Run& r) {
+                       const auto q = r.series("q1"), q2 = r.series("q2"), q3 = r.series("q3");
+                       std::vector<double> H(q.size());
+                       for (size_t k = 0; k < q.size(); ++k) H[k] = self->H(Vector3d(q[k], q2[k], q3[k]));
+                       return H;
+                     }},
+                    {"proj_gradH_q", "", [self](const Run& r) {
+                       const auto q = r.series("q1"), q2 = r.series("q2"), q3 = r.series("q3");
+                       std::vector<double> g(q.size());
+                       for (size_t k = 0; k < q.size(); ++k) g[k] = self->projectedGradient(Vector3d(q[k], q2[k], q3[k]));
+                       return g;
                      }}};
-    plan.own_law_reads = {"H", "proj_grad_norm"};  // the joint-range function and its projected gradient
     return plan;
   }
 
@@ -70,7 +85,7 @@ class Planar3rJointRangeAssessment final : public Assessment {
     const Vector3d grad_cf = q_cf / (12 * Delta_ * Delta_);
     r.value("arm_class", nlohmann::json(q0_[1] > 0 ? "right" : "left"));
     r.value("q_final", q_T);
-    r.value("H_final", run.last()["H"]);
+    r.value("H_final", run.last()["H_q"]);
     // ∇H at the final state from its definition, 1/(N (2 Delta)^2) q (q̄ = 0).
     r.value("gradH_final", Vector3d(q_T / (12 * Delta_ * Delta_)));
     r.value("q_bar", Vector3d(0, q0_[1], q0_[2]));
@@ -86,17 +101,17 @@ class Planar3rJointRangeAssessment final : public Assessment {
       for (size_t k = 0; k < t.size(); ++k) dev = std::max(dev, std::abs(q[k] - q1(t[k])));
       return VectorXd::Constant(1, dev);
     }, 1e-9, "max over the run of |q1 - q1(0) exp(-t alpha / (12 Delta^2))|", std::abs(q1(0)));
-    r.compareIdealVelocity(run, "H_final", VectorXd::Constant(1, H_cf), [](const Run& x) { return VectorXd::Constant(1, x.last()["H"]); },
-              1e-9, "H = |q|^2 / (24 Delta^2) at the closed-form final state (the controller's logged H)");
+    r.compareIdealVelocity(run, "H_final", VectorXd::Constant(1, H_cf), [](const Run& x) { return VectorXd::Constant(1, x.last()["H_q"]); },
+              1e-9, "H = |q|^2 / (24 Delta^2) at the closed-form final state (H of the plant's final q)");
     r.compareIdealVelocity(run, "gradH_final", grad_cf, [this](const Run& x) {
       return VectorXd(x.last().get({"q1", "q2", "q3"}) / (12 * Delta_ * Delta_));
     }, 1e-9, "grad H = q / (12 Delta^2) at the closed-form final state");
     // Stopped with grad H != 0: the projected gradient is grad H's first entry, which decays with q1.
-    r.value("proj_gradH_final", run.last()["proj_grad_norm"]);
+    r.value("proj_gradH_final", run.last()["proj_gradH_q"]);
     r.compareIdealVelocity(run, "proj_gradH_final", VectorXd::Constant(1, std::abs(grad_cf[0])),
-              [](const Run& x) { return VectorXd::Constant(1, x.last()["proj_grad_norm"]); }, 1e-9,
+              [](const Run& x) { return VectorXd::Constant(1, x.last()["proj_gradH_q"]); }, 1e-9,
               "|P grad H| = |q1| / (12 Delta^2) with P = diag(1, 0, 0): the motion stops while |grad H| stays "
-              "|(0, q2, q3)| / (12 Delta^2)");
+              "|(0, q2, q3)| / (12 Delta^2) (P = I - J# J and grad H at the plant's final q)");
 
     // The tip's largest distance from where it started (the origin, up to the start's own offset).
     const auto drift = [](const Run& x) {
@@ -135,14 +150,14 @@ class Planar3rJointRangeAssessment final : public Assessment {
     start.width_m = 0.02 * L_;
     v.lines = {start};
     v.trace = "link3";
-    v.hud = {{"q1 [rad]", "q1"}, {"H", "H"}, {"|p| [m]", "p_norm"}};
+    v.hud = {{"q1 [rad]", "q1"}, {"H", "H_q"}, {"|p| [m]", "p_norm"}};
     v.frame_points = {Vector3d(-1.1 * L_, -1.1 * L_, 0), Vector3d(1.1 * L_, 1.1 * L_, 0)};
     v.view = View::kTopDown;
     v.plots = {
         {"joints.png", "Joint angles (q1 -> 0, q2 and q3 stay)", "q [rad]",
          {{"q1", "q1", kMeasured, 0}, {"q2", "q2", kMeasured, 1}, {"q3", "q3", kMeasured, 2},
           {"q1 closed form", "q1_cf", kClosedForm, 0}}},
-        {"joint_range_function.png", "Joint-range function H(q)", "H", {{"H", "H", kMeasured, 0}}},
+        {"joint_range_function.png", "Joint-range function H(q)", "H", {{"H", "H_q", kMeasured, 0}}},
         {"ee_drift.png", "End-effector distance from the origin |p(t)|", "|p| [m] (log scale)", {{"|p|", "p_norm", kMeasured, 0}}, "t [s]", true},
     };
     return v;
@@ -150,6 +165,12 @@ class Planar3rJointRangeAssessment final : public Assessment {
 
  private:
   double q1(double t) const { return q0_[0] * std::exp(-rate_ * t); }
+  double H(const Vector3d& q) const { return q.squaredNorm() / (24 * Delta_ * Delta_); }
+  double projectedGradient(const Vector3d& q) const {
+    const Eigen::MatrixXd J = chain::jacobian(VectorXd::Constant(3, L_), q);
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - chain::pseudoInverse(J) * J;
+    return (P * (q / (12 * Delta_ * Delta_))).norm();
+  }
 
   double L_ = 1, Delta_ = 1, alpha_ = 1, rate_ = 0;
   VectorXd q0_;
@@ -162,7 +183,7 @@ class Planar3rJointRange final : public Scenario {
             "Planar 3R with its end effector held at the origin (the links form an equilateral triangle) minimizes\n"
             "the joint-range function H by the null-space gradient q' = -alpha P grad H: q1 -> 0 exponentially,\n"
             "q2 = q3 = +-2pi/3 stay, and the motion stops where grad H != 0 lies outside the null space.",
-            10.0, 1e-3, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}, {0, 0, 0}, true, 0.5};
+            10.0, 1e-3, {1.0, 2 * M_PI / 3, 2 * M_PI / 3}, {0, 0, 0}, true, 0.5, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {

@@ -187,6 +187,31 @@ TEST(ControllerChoice, FeedforwardOnlyOnThePathKeepsTheMatchedStartAndFailsTheRe
   }
 }
 
+// A law that only holds the tip (q' = J# p_d' = 0) keeps it at the origin and the joints in range,
+// but does not minimize the joint-range function: every check of the null-space motion fails.
+TEST(ControllerChoice, HoldingTheTipWithoutNullSpaceMotionFailsTheOptimization) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("planar3r_joint_range", "--quiet --render none --check --controller min_norm_velocity --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto v = verdicts(readSummary(dir));
+  for (const char* name : {"max_ee_drift", "min_limit_margin"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "pass") << name;
+  }
+  for (const char* name : {"q_final", "q1_history", "H_final", "gradH_final", "proj_gradH_final"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "FAIL") << name;
+  }
+  // The exercise's own law: its signals H and |P grad H| equal what the checks compute from the plant's q.
+  const auto own = test::readCsvColumns(test::defaultRun("planar3r_joint_range") + "/log.csv",
+                                        {"H_q", "H", "proj_gradH_q", "proj_grad_norm"});
+  ASSERT_FALSE(own[0].empty());
+  for (size_t k = 0; k < own[0].size(); k += 997) {
+    EXPECT_NEAR(own[0][k], own[1][k], 1e-12);
+    EXPECT_NEAR(own[2][k], own[3][k], 1e-12);
+  }
+}
+
 TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
   const std::string dir = freshDir(test::testName());
   const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --check --controller computed_torque "
@@ -262,8 +287,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadChoice{"rp_task_frame_fl", "--controller no_such", "unknown controller 'no_such' (registered: task_frame_fl"},
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
         BadChoice{"energy_decay", "--controller computed_torque",
-                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar3r_task_frame, "
-                  "planar2r_circle"},
+                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar3r_joint_range, "
+                  "planar3r_task_frame, planar2r_circle"},
         BadChoice{"planar3r_task_frame", "--controller computed_torque",
                   "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},
         BadChoice{"planar2r_circle", "--controller computed_torque", "commands joint torques, but planar2r_circle's plant takes joint velocities"},
