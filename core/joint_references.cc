@@ -35,9 +35,11 @@ void SinusoidReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> x, Eigen:
 }
 
 BlendedVelocityReference::BlendedVelocityReference(Eigen::VectorXd v_first, Eigen::VectorXd v_second, double t_switch,
-                                                   double t_blend)
-    : v1_(std::move(v_first)), v2_(std::move(v_second)), ts_(t_switch), tb_(t_blend) {
+                                                   double t_blend, Eigen::VectorXd x_start)
+    : v1_(std::move(v_first)), v2_(std::move(v_second)), x0_(std::move(x_start)), ts_(t_switch), tb_(t_blend) {
   if (v1_.size() != v2_.size() || v1_.size() == 0) throw TrajectoryError("blended velocity: both velocities need the same size");
+  if (x0_.size() == 0) x0_ = Eigen::VectorXd::Zero(v1_.size());
+  if (x0_.size() != v1_.size() || !x0_.allFinite()) throw TrajectoryError("blended velocity: the start needs the velocities' size, finite");
   if (!v1_.allFinite() || !v2_.allFinite()) throw TrajectoryError("blended velocity: velocities must be finite");
   if (!(t_switch >= 0) || !std::isfinite(t_switch)) throw TrajectoryError("blended velocity: t_switch must be >= 0");
   if (!(t_blend > 0) || !std::isfinite(t_blend)) throw TrajectoryError("blended velocity: t_blend must be > 0");
@@ -56,7 +58,7 @@ void BlendedVelocityReference::evaluate(double t, Eigen::Ref<Eigen::VectorXd> x,
     sd = 30 * u2 * (1 - 2 * u + u2) / tb_;
     integral = tb_ * u2 * u2 * (2.5 - 3 * u + u2);
   }
-  x = v1_ * t + (v2_ - v1_) * integral;
+  x = x0_ + v1_ * t + (v2_ - v1_) * integral;
   xd = v1_ + (v2_ - v1_) * s;
   xdd = (v2_ - v1_) * sd;
 }

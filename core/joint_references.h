@@ -49,11 +49,13 @@ class SinusoidReference final : public Reference {
 
 // A velocity that switches smoothly from v_first to v_second: x_d' = v_first (1 - s) + v_second s,
 // s a quintic blend from 0 to 1 over [t_switch, t_switch + t_blend] (so x_d'' is continuous),
-// x_d(0) = 0. A motion in two phases (realize one velocity, then another) with no jump.
+// x_d(0) = x_start (zero if not given: a displacement). A motion in two phases (realize one
+// velocity, then another) with no jump.
 class BlendedVelocityReference final : public Reference {
  public:
   // Throws TrajectoryError for different sizes, t_switch < 0 or t_blend <= 0.
-  BlendedVelocityReference(Eigen::VectorXd v_first, Eigen::VectorXd v_second, double t_switch_s, double t_blend_s);
+  BlendedVelocityReference(Eigen::VectorXd v_first, Eigen::VectorXd v_second, double t_switch_s, double t_blend_s,
+                           Eigen::VectorXd x_start = Eigen::VectorXd());
   int dim() const override { return static_cast<int>(v1_.size()); }
   void evaluate(double t_s, Eigen::Ref<Eigen::VectorXd> x, Eigen::Ref<Eigen::VectorXd> xd,
                 Eigen::Ref<Eigen::VectorXd> xdd) const override;
@@ -61,7 +63,7 @@ class BlendedVelocityReference final : public Reference {
   double blendEnd() const { return ts_ + tb_; }
 
  private:
-  Eigen::VectorXd v1_, v2_;
+  Eigen::VectorXd v1_, v2_, x0_;
   double ts_, tb_;
 };
 

@@ -46,13 +46,27 @@ class Spatial4rKinematicsAssessment final : public Assessment {
     core::PointTask& task = plan.task.point.emplace();
     task.frame = "frame4";
     task.axes = {0, 1, 2};
-    task.reference = std::make_shared<core::BlendedVelocityReference>(v_b_, Vector3d::Zero(), t_vb_, blend_s_);
+    // O4 from where q0 puts it (the plant's forward kinematics), so a law that tracks positions
+    // reads the same line a velocity law realizes.
+    core::ModelTerms start(s.plant, {"frame4"});
+    const VectorXd qd_zero = VectorXd::Zero(4);
+    start.evaluate(q0_.data(), qd_zero.data());
+    reference_ = std::make_shared<core::BlendedVelocityReference>(v_b_, Vector3d::Zero(), t_vb_, blend_s_, start.frame(0).p);
+    task.reference = reference_;
     plan.task.null_velocity =
         std::make_shared<core::BlendedVelocityReference>(Vector4d::Zero(), Vector4d(0, 0, 0, rho_), t_vb_, blend_s_);
     plan.controller = {"min_norm_velocity"};
     plan.traced = {"frame4", "tcp"};
+    // The tip velocity the task prescribes (the reference's, not a law's signal), for the pictures.
+    const auto velocity = [ref = reference_](int axis) {
+      return [ref, axis](double t, int) {
+        Vector3d x, xd, xdd;
+        ref->evaluate(t, x, xd, xdd);
+        return xd[axis];
+      };
+    };
+    plan.derived = {closedFormColumn("ref_vx", "m/s", velocity(0)), closedFormColumn("ref_vz", "m/s", velocity(2))};
     plan.reads = {"u_q1", "u_q2", "u_q3", "u_q4"};  // the commands
-    plan.own_law_reads = {"v_x", "v_z"};  // the commanded tip velocity
     return plan;
   }
 
@@ -222,7 +236,7 @@ class Spatial4rKinematicsAssessment final : public Assessment {
     o4.rgba = {0.1f, 0.3f, 0.9f, 1};
     o4.width_m = 0.012;
     v.lines = {o4};
-    v.hud = {{"v_x cmd [m/s]", "v_x"}, {"v_z cmd [m/s]", "v_z"}, {"q4 [rad]", "q4"}};
+    v.hud = {{"v_x ref [m/s]", "ref_vx"}, {"v_z ref [m/s]", "ref_vz"}, {"q4 [rad]", "q4"}};
     v.frame_points = {Vector3d(0, 0, 0), Vector3d(0, 0, l_.d1)};
     v.trace_width_m = 0.008;
     v.view = View::kOblique;
@@ -242,6 +256,7 @@ class Spatial4rKinematicsAssessment final : public Assessment {
   Vector3d v_b_;
   VectorXd q0_;
   double t_vb_ = 0.2, rho_ = 1, blend_s_ = 0.1;
+  std::shared_ptr<const core::BlendedVelocityReference> reference_;
 };
 
 class Spatial4rKinematics final : public Scenario {
@@ -251,7 +266,7 @@ class Spatial4rKinematics final : public Scenario {
             "Spatial 4R: DH kinematics and geometric Jacobian against MuJoCo, singularities of J_L and J_A,\n"
             "the stretched pose and the TCP at q = 0, the minimum-norm joint velocity realizing v_b at q = 0;\n"
             "then q' = J_L# v_b for t_vb seconds (O4 moves on a line at v_b) and a pure null-space motion.",
-            1.5, 1e-3, {0, 0, 0, 0}, {0, 0, 0, 0}, true, 2};
+            1.5, 1e-3, {0, 0, 0, 0}, {0, 0, 0, 0}, true, 2, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {

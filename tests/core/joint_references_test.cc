@@ -37,5 +37,31 @@ TEST(ConstantReference, IsAtRest) {
   EXPECT_TRUE(r.breakpoints().empty());
 }
 
+// v_first, then v_second after a quintic blend; x_d its integral from x_start (zero by default).
+TEST(BlendedVelocityReference, IntegratesItsVelocityFromTheStart) {
+  const Eigen::Vector3d v1(0.3, -0.2, 0.1), v2(0, 0, 0), x_start(1, 2, 3);
+  const BlendedVelocityReference from_zero(v1, v2, 0.2, 0.1), from_start(v1, v2, 0.2, 0.1, x_start);
+  Eigen::VectorXd x(3), xd(3), xdd(3), a(3), b(3), unused(3);
+  const double h = 1e-5;
+  for (double t = 0.003; t < 0.6; t += 0.013) {
+    from_start.evaluate(t, x, xd, xdd);
+    from_start.evaluate(t + h, a, unused, unused);
+    from_start.evaluate(t - h, b, unused, unused);
+    EXPECT_LT((xd - (a - b) / (2 * h)).norm(), 1e-8) << t;  // central differences: h^2 x''' / 6
+    Eigen::VectorXd x0(3);
+    from_zero.evaluate(t, x0, unused, unused);
+    EXPECT_LT((x - x0 - x_start).norm(), 1e-15) << t;
+  }
+  from_start.evaluate(0, x, xd, xdd);
+  EXPECT_EQ(x, Eigen::VectorXd(x_start));
+  EXPECT_EQ(xd, Eigen::VectorXd(v1));
+  from_start.evaluate(0.2 + 0.1, x, xd, xdd);  // the blend's end: v_second, x = x_start + v1 (t_switch + t_blend / 2)
+  EXPECT_LT((xd - v2).norm(), 1e-15);
+  EXPECT_LT((x - (x_start + v1 * (0.2 + 0.05))).norm(), 1e-15);
+  EXPECT_THROW(BlendedVelocityReference(v1, v2, 0.2, 0.1, Eigen::Vector2d(1, 2)), TrajectoryError);
+  EXPECT_THROW(BlendedVelocityReference(v1, v2, 0.2, 0.1, Eigen::Vector3d(NAN, 0, 0)), TrajectoryError);
+  EXPECT_THROW(BlendedVelocityReference(v1, v2, 0.2, 0), TrajectoryError);
+}
+
 }  // namespace
 }  // namespace robosim::core

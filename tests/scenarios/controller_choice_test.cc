@@ -212,6 +212,22 @@ TEST(ControllerChoice, HoldingTheTipWithoutNullSpaceMotionFailsTheOptimization) 
   }
 }
 
+// A position-tracking law on the spatial 4R's line (the task's reference starts where q0 puts O4):
+// it realizes the line as the exercise's min-norm law does, but has no null-space motion, so only the
+// null-space checks fail.
+TEST(ControllerChoice, ATrackingLawRealizesTheLineButNotTheNullSpaceMotion) {
+  const std::string dir = freshDir(test::testName());
+  const auto r = test::runBinary("spatial4r_kinematics", "--quiet --render none --check --controller kinematic_task_frame --out " + dir);
+  EXPECT_EQ(r.code, 1) << r.output;
+  const auto v = verdicts(readSummary(dir));
+  for (const char* name : {"qd_b", "v_achieved", "vb_line_deviation", "nullspace_ee_drift"}) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), "pass") << name;
+  }
+  ASSERT_EQ(v.count("nullspace_q4_travel"), 1u);
+  EXPECT_EQ(v.at("nullspace_q4_travel"), "FAIL");
+}
+
 TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
   const std::string dir = freshDir(test::testName());
   const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --check --controller computed_torque "
@@ -288,7 +304,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
         BadChoice{"energy_decay", "--controller computed_torque",
                   "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar3r_joint_range, "
-                  "planar3r_task_frame, planar2r_circle"},
+                  "planar3r_task_frame, planar2r_circle, spatial4r_kinematics"},
         BadChoice{"planar3r_task_frame", "--controller computed_torque",
                   "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},
         BadChoice{"planar2r_circle", "--controller computed_torque", "commands joint torques, but planar2r_circle's plant takes joint velocities"},
