@@ -84,7 +84,19 @@ class RpMinTimeAssessment final : public Assessment {
            return d;
          }},
     };
-    plan.own_law_reads = {"q1_dot_d", "q2_dot_d", "q1_ddot_d", "q2_ddot_d"};  // the planned joint velocities and accelerations
+    // The planned joint velocities and accelerations, from the task's trajectory itself (not a law's
+    // signals), for the pictures.
+    const auto planned = [ref = traj_](int joint, int order) {
+      return [ref, joint, order](double t, int) {
+        Eigen::VectorXd x(2), xd(2), xdd(2);
+        ref->evaluate(t, x, xd, xdd);
+        return order == 1 ? xd[joint] : xdd[joint];
+      };
+    };
+    plan.derived.push_back(closedFormColumn("ref_q1_dot", "rad/s", planned(0, 1)));
+    plan.derived.push_back(closedFormColumn("ref_q2_dot", "m/s", planned(1, 1)));
+    plan.derived.push_back(closedFormColumn("ref_q1_ddot", "rad/s^2", planned(0, 2)));
+    plan.derived.push_back(closedFormColumn("ref_q2_ddot", "m/s^2", planned(1, 2)));
     return plan;
   }
 
@@ -250,10 +262,10 @@ class RpMinTimeAssessment final : public Assessment {
     v.plots = {
         {"joint_velocity.png", "Joint velocities (as seed 002 Fig. 6)", "q' [rad/s | m/s]",
          {{"q1'", "q1_dot", kMeasured, 0}, {"q2'", "q2_dot", kMeasured, 1},
-          {"q1' planned", "q1_dot_d", kDesired, 0}, {"q2' planned", "q2_dot_d", kDesired, 1}}},
+          {"q1' planned", "ref_q1_dot", kDesired, 0}, {"q2' planned", "ref_q2_dot", kDesired, 1}}},
         {"joint_acceleration.png", "Joint accelerations (as seed 002 Fig. 6)", "q'' [rad/s^2 | m/s^2]",
          {{"q1''", "q1_ddot", kMeasured, 0}, {"q2''", "q2_ddot", kMeasured, 1},
-          {"q1'' planned", "q1_ddot_d", kDesired, 0}, {"q2'' planned", "q2_ddot_d", kDesired, 1}}},
+          {"q1'' planned", "ref_q1_ddot", kDesired, 0}, {"q2'' planned", "ref_q2_ddot", kDesired, 1}}},
         {"manipulability.png", "Manipulability w = sqrt(det J J^T)", "w [m]", {{"w", "w", kMeasured, 0}}},
         {"path.png", "Cartesian path against the straight segment", "y [m]", {path, segment}, "x [m]"},
     };
@@ -294,7 +306,7 @@ class RpMinTime final : public Scenario {
             "Planar RP robot moving rest-to-rest from Pi to Pf in minimum time under joint velocity and\n"
             "acceleration bounds: each joint bang-bang or bang-coast-bang, all scaled to the slowest joint's\n"
             "time T. The end effector follows a curved path; q0 defaults to the inverse kinematics of Pi (q2 > 0).",
-            3.5, 1e-3, {std::atan2(3.0, 4.0), 5}, {0, 0}, true};
+            3.5, 1e-3, {std::atan2(3.0, 4.0), 5}, {0, 0}, true, 1, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {
