@@ -51,15 +51,25 @@ class NaoLeftArmAssessment final : public Assessment {
     plan.task.command = core::CommandKind::kJointVelocity;
     plan.task.joints = kJoints;
     const double len = (target_ - q0_).norm();
+    std::shared_ptr<const core::Reference> reference;
     if (len > 0) {
-      plan.task.joint_reference = std::make_shared<core::LinearPath>(q0_, target_, std::make_shared<core::Quintic>(len, T_));
+      reference = std::make_shared<core::LinearPath>(q0_, target_, std::make_shared<core::Quintic>(len, T_));
     } else {
-      plan.task.joint_reference = std::make_shared<core::LinearPath>(q0_, q0_ + Vector4d(1e-9, 0, 0, 0), std::make_shared<core::Quintic>(1e-9, T_));
+      reference = std::make_shared<core::LinearPath>(q0_, q0_ + Vector4d(1e-9, 0, 0, 0), std::make_shared<core::Quintic>(1e-9, T_));
+    }
+    plan.task.joint_reference = reference;
+    // The planned joint angles, from the task's quintic itself (not a law's signals): what the
+    // tracking check and the plots compare the plant's joints with.
+    for (int j = 0; j < 4; ++j) {
+      plan.derived.push_back(closedFormColumn(kColumns[j] + "_ref", "rad", [reference, j](double t, int) {
+        Eigen::VectorXd x(4), xd(4), xdd(4);
+        reference->evaluate(t, x, xd, xdd);
+        return x[j];
+      }));
     }
     plan.controller = {"joint_velocity_tracking"};
     plan.controller.set("k", p.number("k"));
     plan.traced = {"hand_base", "LElbow"};
-    plan.own_law_reads = {"LShoulderPitch_d", "LShoulderRoll_d", "LElbowYaw_d", "LElbowRoll_d"};  // the planned joint angles
     return plan;
   }
 
@@ -136,7 +146,7 @@ class NaoLeftArmAssessment final : public Assessment {
     r.compareIdealVelocity(run, "tracking", VectorXd::Zero(1), [](const Run& x) {
       double e = 0;
       for (const auto& j : kColumns) {
-        const auto q = x.series(j), qd = x.series(j + "_d");
+        const auto q = x.series(j), qd = x.series(j + "_ref");
         for (size_t k = 0; k < q.size(); ++k) e = std::max(e, std::abs(q[k] - qd[k]));
       }
       return VectorXd::Constant(1, e);
@@ -190,8 +200,8 @@ class NaoLeftArmAssessment final : public Assessment {
         {"joints.png", "Joint angles (NAO senses) from rest to the stretched pose", "q [rad]",
          {{"ShoulderPitch", "LShoulderPitch", kMeasured, 0}, {"ShoulderRoll", "LShoulderRoll", kMeasured, 1},
           {"ElbowYaw", "LElbowYaw", kMeasured, 2}, {"ElbowRoll", "LElbowRoll", kMeasured, 3},
-          {"planned", "LShoulderPitch_d", kDesired, 0}, {"", "LShoulderRoll_d", kDesired, 1},
-          {"", "LElbowYaw_d", kDesired, 2}, {"", "LElbowRoll_d", kDesired, 3}}},
+          {"planned", "LShoulderPitch_ref", kDesired, 0}, {"", "LShoulderRoll_ref", kDesired, 1},
+          {"", "LElbowYaw_ref", kDesired, 2}, {"", "LElbowRoll_ref", kDesired, 3}}},
         {"hand_position.png", "Hand base in the torso frame", "position [m]",
          {{"x (forward)", "hand_base_x", kMeasured, 0}, {"y (left)", "hand_base_y", kMeasured, 1},
           {"z (up)", "hand_base_z", kMeasured, 2}}},
@@ -211,7 +221,7 @@ class NaoLeftArm final : public Scenario {
             "NAO left arm: the DH frames and torso transform derived from the technical sheet against the MJCF,\n"
             "the arm stretched forward (DH q = (0, pi/2, 0, -pi/2), NAO angles 0) and its hand-base position, and a\n"
             "quintic joint motion from the rest pose q0 to the stretched pose within the datasheet's joint limits.",
-            2.5, 1e-3, {1.4, 0.3, -1.2, -0.5}, {0, 0, 0, 0}, true};
+            2.5, 1e-3, {1.4, 0.3, -1.2, -0.5}, {0, 0, 0, 0}, true, 1, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {
