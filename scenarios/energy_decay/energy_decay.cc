@@ -80,13 +80,17 @@ class EnergyDecayAssessment final : public Assessment {
               "the skew symmetry of Mdot - 2C (eq. 14-17)",
               1.0);
     // The controller's own view of T agrees with MuJoCo's (both models are the plant here).
+    if (!run.exerciseController()) {
+      r.notApplicable("T_model", "the energy-shaping law's own model of T; " + run.controllerName() + " publishes none");
+      return;
+    }
     const auto Tm = run.series("T_model"), T = run.series("T");
     double diff = 0;
     for (size_t k = 0; k < T.size(); ++k) diff = std::max(diff, std::abs(Tm[k] - T[k]));
     r.check("T_model", 0.0, diff, 1e-12 * (1 + T0), "1/2 q'^T M q' from the controller's M vs mj_energyVel, every row");
   }
 
-  Visuals visuals(const Run&) const override {
+  Visuals visuals(const Run& run) const override {
     Visuals v;
     // Gravity drawn as a short downward segment beside the base.
     v.lines = downArrow(Vector3d(-0.8 * L_, 0, 0.6 * L_), 1.2 * L_, 0.03 * L_);  // gravity
@@ -99,7 +103,7 @@ class EnergyDecayAssessment final : public Assessment {
          {{"T (mj_energyVel)", "T", kMeasured, 0}, {"T(0) exp(-alpha t)", "T_cf", kClosedForm, 1}}},
         {"kinetic_energy_log.png", "Kinetic energy, log scale", "T [J]",
          {{"T (mj_energyVel)", "T", kMeasured, 0}, {"T(0) exp(-alpha t)", "T_cf", kClosedForm, 1}}, "t [s]", true},
-        {"torque.png", "Joint torques tau = g - (alpha/2) M q'", "tau [N m]",
+        {"torque.png", run.exerciseController() ? "Joint torques tau = g - (alpha/2) M q'" : "Joint torques (" + run.controllerName() + ")", "tau [N m]",
          {{"tau1", "u_q1", kMeasured, 0}, {"tau2", "u_q2", kMeasured, 1}, {"tau3", "u_q3", kMeasured, 2}}},
         {"joints.png", "Joint angles", "q [rad]",
          {{"q1", "q1", kMeasured, 0}, {"q2", "q2", kMeasured, 1}, {"q3", "q3", kMeasured, 2}}},
@@ -118,7 +122,7 @@ class EnergyDecay final : public Scenario {
     return {"energy_decay", "003 ex. 2a", "3R planar, vertical plane (gravity -z)", "models/planar3r_vertical.xml", "plant",
             "Planar 3R in a vertical plane under tau = g(q) - (alpha/2) M(q) q': gravity is cancelled and the\n"
             "kinetic energy (MuJoCo's own, mj_energyVel) decays as T(0) exp(-alpha t).",
-            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}};
+            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}, false, 1, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {
