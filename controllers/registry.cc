@@ -97,7 +97,6 @@ ControllerFactory taskFrameFL() {
     c.min_singular_value = p.number("min_singular_value");
     return std::make_unique<TaskFrameFL>(c);
   };
-  f.scenario = "rp_task_frame_fl";
   f.example = [] {
     ControllerExample e;
     core::PointTask pt;
@@ -134,7 +133,6 @@ ControllerFactory pid() {
     c.reference = t.joint_reference;
     return std::make_unique<Pid>(c);
   };
-  f.scenario = "mass_pulley_pid";
   f.example = massPulleyExample;
   return f;
 }
@@ -160,7 +158,6 @@ ControllerFactory pdIterativeFeedforward() {
     c.reference = t.joint_reference;
     return std::make_unique<PdIterativeFeedforward>(c);
   };
-  f.scenario = "mass_pulley_ilc";
   f.example = massPulleyExample;
   return f;
 }
@@ -185,7 +182,6 @@ ControllerFactory slotineLi() {
     c.regressor = t.regressor;
     return std::make_unique<SlotineLi>(c);
   };
-  f.scenario = "polar2r_adaptive";
   f.example = [] {
     ControllerExample e;
     e.task.joint_reference = std::make_shared<core::SinusoidReference>(
@@ -219,7 +215,6 @@ ControllerFactory kinematicTaskFrame() {
     c.min_singular_value = p.number("min_singular_value");
     return std::make_unique<KinematicTaskFrame>(c);
   };
-  f.scenario = "planar2r_circle";
   f.example = [] {
     ControllerExample e;
     core::PointTask pt;
@@ -259,7 +254,6 @@ ControllerFactory nullSpaceGradient() {
     c.min_singular_value = p.number("min_singular_value");
     return std::make_unique<NullSpaceGradient>(c);
   };
-  f.scenario = "planar3r_joint_range";
   f.example = [] {
     ControllerExample e;
     core::PointTask pt;
@@ -292,7 +286,6 @@ ControllerFactory minNormVelocity() {
     c.min_singular_value = p.number("min_singular_value");
     return std::make_unique<MinNormVelocity>(c);
   };
-  f.scenario = "spatial4r_kinematics";
   f.example = [] {
     ControllerExample e;
     core::PointTask pt;
@@ -322,7 +315,6 @@ ControllerFactory jointVelocityTracking() {
     c.reference = t.joint_reference;
     return std::make_unique<JointVelocityTracking>(c);
   };
-  f.scenario = "rp_min_time";
   f.example = [] {
     ControllerExample e;
     e.task.command = core::CommandKind::kJointVelocity;
@@ -342,7 +334,6 @@ ControllerFactory energyShaping() {
   f.make = [](const Task&, const ParamSet& p) -> std::unique_ptr<core::Controller> {
     return std::make_unique<EnergyShaping>(EnergyShapingParams{p.number("alpha")});
   };
-  f.scenario = "energy_decay";
   f.example = [] {
     ControllerExample e;
     e.set = {"alpha=2"};
@@ -378,7 +369,6 @@ ControllerFactory taskPriorityEnergy() {
     c.min_singular_value = p.number("min_singular_value");
     return std::make_unique<TaskPriorityEnergy>(c);
   };
-  f.scenario = "task_priority_energy";
   f.example = [] {
     ControllerExample e;
     core::PointTask pt;
@@ -403,7 +393,6 @@ ControllerFactory elasticEnergyShaping() {
     return std::make_unique<ElasticEnergyShaping>(
         ElasticEnergyShapingParams{p.number("beta"), p.number("mu"), p.number("dls_speed")});
   };
-  f.scenario = "elastic_joint_energy";
   f.example = [] {
     ControllerExample e;
     e.set = {"beta=3"};

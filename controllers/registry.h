@@ -40,7 +40,6 @@ struct ControllerFactory {
   // Builds the controller for `task` with `params` (a ParamSet of `params` above). Throws
   // core::ConfigError (the task lacks what it needs, sizes that do not fit) or core::ParamError.
   std::function<std::unique_ptr<core::Controller>(const core::Task& task, const core::ParamSet& params)> make;
-  std::string scenario;  // the scenario whose exercise's law it is; empty: none
   std::function<ControllerExample()> example;
 };
 
