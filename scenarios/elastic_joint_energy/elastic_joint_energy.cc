@@ -48,13 +48,24 @@ class ElasticJointEnergyAssessment final : public Assessment {
                     {"motor1_dir_x", "", [](const Run& r) { return direction(r, {"theta1"}, 0); }},
                     {"motor1_dir_z", "", [](const Run& r) { return direction(r, {"theta1"}, 1); }},
                     {"motor2_dir_x", "", [](const Run& r) { return direction(r, {"q1", "theta2"}, 0); }},
-                    {"motor2_dir_z", "", [](const Run& r) { return direction(r, {"q1", "theta2"}, 1); }}};
+                    {"motor2_dir_z", "", [](const Run& r) { return direction(r, {"q1", "theta2"}, 1); }},
+                    // |theta'| of the plant's motors (not the law's signal), for the pictures.
+                    {"motor_speed_q", "rad/s", [](const Run& r) {
+                       const auto a = r.series("theta1_dot"), b = r.series("theta2_dot");
+                       std::vector<double> v(a.size());
+                       for (size_t k = 0; k < v.size(); ++k) v[k] = std::hypot(a[k], b[k]);
+                       return v;
+                     }}};
     plan.reads = {"u_theta1", "u_theta2"};  // the commands
-    plan.own_law_reads = {"T_tot_model", "motor_speed", "dls"};  // the controller model's energy, the motor speed, the damped factor's use
+    plan.own_law_reads = {"T_tot_model", "dls"};  // the controller model's energy, the damped factor's use
     return plan;
   }
 
   void evaluate(const Run& run, Report& r) const override {
+    // Another law is graded by what the plant's energy did over the whole run; eq. (33)'s torque,
+    // its damped factor and its model's energy are the exercise's law's own.
+    const bool own = run.exerciseController();
+    const std::string other = own ? "" : run.controllerName();
     const double T0 = run.first()["T_tot"];
     r.value("Ttot0", T0);
     // T_tot(0) by hand: 1/2 m |v_c|^2 + 1/2 I w^2 of the two rods, 1/2 Mm theta'^2 of the rotors.
@@ -93,7 +104,9 @@ class ElasticJointEnergyAssessment final : public Assessment {
       const Eigen::Vector2d tau = tau_J - 0.5 * beta_ * Mm_ * thd - thd / thd.squaredNorm() * qld.dot(tau_J - g + 0.5 * beta_ * M * qld);
       const Eigen::Vector2d u0(first["u_theta1"], first["u_theta2"]);
       r.value("tau0", u0);
-      if (thd.norm() >= dls_speed_) {
+      if (!own) {
+        r.notApplicable("tau0", "eq. (33)'s torque at t = 0; " + other + "'s is its own (max_rel_dev grades what it does)");
+      } else if (thd.norm() >= dls_speed_) {
         r.check("tau0", tau, u0, 1e-9 * (1 + tau.norm()),
                 "eq. (33) at t = 0 with tau_J = K (theta - q), M(q), g(q) of the links (mj_fullM, bias at rest) vs the "
                 "controller's torque (from the model's spring forces and actuated dofs)");
@@ -101,10 +114,14 @@ class ElasticJointEnergyAssessment final : public Assessment {
         r.notApplicable("tau0", "the motors start below dls_speed: the damped factor, not eq. (33)'s");
       }
     }
-    const auto dls = run.series("dls");
+    const auto dls = own ? run.series("dls") : std::vector<double>();
     double active = 0;
     for (double f : dls) active += f;
-    r.value("dls_active_fraction", dls.empty() ? 0.0 : active / dls.size());
+    if (own) {
+      r.value("dls_active_fraction", dls.empty() ? 0.0 : active / dls.size());
+    } else {
+      r.value("dls_active_fraction", nullptr);
+    }
     const auto t = run.series("t");
     double first_dls = NAN;
     for (size_t k = 0; k < dls.size(); ++k) {
@@ -113,13 +130,14 @@ class ElasticJointEnergyAssessment final : public Assessment {
         break;
       }
     }
-    r.value("dls_first_t", std::isnan(first_dls) ? nlohmann::json(nullptr) : nlohmann::json(first_dls));
+    r.value("dls_first_t", std::isnan(first_dls) ? nlohmann::json(nullptr) : nlohmann::json(first_dls));  // null: never (or another law)
 
     // T_tot(t) / (T_tot(t_s) exp(-beta (t - t_s))) - 1 over each stretch of steps with the exact
     // factor at both ends, t_s the stretch's start: Tdot = -beta T wherever theta' != 0.
     // Also counts the steps with the exact factor at both ends into *exact_steps (when given).
     const auto counted_deviation = [this](const Run& x, long* exact_steps) {
-      const auto t = x.series("t"), T = x.series("T_tot"), f = x.series("dls");
+      const auto t = x.series("t"), T = x.series("T_tot");
+      const auto f = x.exerciseController() ? x.series("dls") : std::vector<double>(t.size(), 0.0);  // another law: one stretch
       double d = 0;
       size_t start = 0;
       for (size_t k = 1; k < t.size(); ++k) {
@@ -144,19 +162,26 @@ class ElasticJointEnergyAssessment final : public Assessment {
     } else r.compare(run, "max_rel_dev", VectorXd::Zero(1), deviation, 1e-9,
               "max of |T_tot - T_tot(t_s) exp(-beta (t - t_s))| / (T_tot(t_s) exp(-beta (t - t_s))) over the stretches "
               "where the exact factor theta'/|theta'|^2 is used (t_s: each stretch's start; the whole run if the damped "
-              "factor is never used): Tdot_tot = -beta T_tot by eq. (31)-(33); T_tot from MuJoCo's mj_energyVel",
+              "factor is never used, or another law runs): Tdot_tot = -beta T_tot by eq. (31)-(33); T_tot from MuJoCo's "
+              "mj_energyVel",
               1.0);
     // The damped branch gives up the decay: say so when the energy rises above its start.
     const auto T = run.series("T_tot");
     const double T_max = *std::max_element(T.begin(), T.end());
     r.value("Ttot_max", T_max);
-    if (T_max > T0 * (1 + 1e-9)) {
+    if (T_max > T0 * (1 + 1e-9) && !own) {
+      r.note("T_tot rises to " + core::shortNumber(T_max) + " J, " + core::shortNumber(T_max / T0) + " times T_tot(0), under " + other);
+    } else if (T_max > T0 * (1 + 1e-9)) {
       char msg[256];
       std::snprintf(msg, sizeof(msg),
                     "T_tot rises to %.4g J, %.3g times T_tot(0), while the damped factor is in use (it cannot take the "
                     "links' power out through motors at rest)",
                     T_max, T_max / T0);
       r.note(msg);
+    }
+    if (!own) {
+      r.notApplicable("T_tot_model", "the elastic energy-shaping law's own model of T_tot; " + other + " publishes none");
+      return;
     }
     const auto Tm = run.series("T_tot_model");
     double diff = 0;
@@ -170,7 +195,8 @@ class ElasticJointEnergyAssessment final : public Assessment {
     }
   }
 
-  Visuals visuals(const Run&) const override {
+  Visuals visuals(const Run& run) const override {
+    const bool own = run.exerciseController();
     Visuals v;
     v.lines = downArrow(Vector3d(-1.0, 0, 0.5), 1.0, 0.025);  // gravity
     // The motor pointers in front of the links (the camera looks along +y).
@@ -186,8 +212,8 @@ class ElasticJointEnergyAssessment final : public Assessment {
     v.segments = {m1, m2};
     v.trace = "ee";
     v.hud = {{"T_tot [J]", "T_tot"},   {"T_tot(0) e^-bt [J]", "T_tot_cf"}, {"q1 [rad]", "q1"},
-             {"theta1 [rad]", "theta1"}, {"q2 [rad]", "q2"},                {"theta2 [rad]", "theta2"},
-             {"DLS active", "dls"}};
+             {"theta1 [rad]", "theta1"}, {"q2 [rad]", "q2"},                {"theta2 [rad]", "theta2"}};
+    if (own) v.hud.push_back({"DLS active", "dls"});
     v.frame_points = {Vector3d(-1.2, 0, -1.0), Vector3d(2.1, 0, 1.4)};
     v.view = View::kFront;
     v.plots = {
@@ -199,10 +225,10 @@ class ElasticJointEnergyAssessment final : public Assessment {
         {"angles.png", "Link angles q and motor angles theta", "[rad]",
          {{"q1", "q1", kMeasured, 0}, {"theta1", "theta1", kDesired, 0}, {"q2", "q2", kMeasured, 1},
           {"theta2", "theta2", kDesired, 1}}},
-        {"motor_torque.png", "Motor torques (eq. 33; the damped factor below dls_speed)", "tau [N m]",
+        {"motor_torque.png", own ? "Motor torques (eq. 33; the damped factor below dls_speed)" : "Motor torques (" + run.controllerName() + ")", "tau [N m]",
          {{"tau1", "u_theta1", kMeasured, 0}, {"tau2", "u_theta2", kMeasured, 1}}},
-        {"motor_speed.png", "Motor speed |theta'| (the damped factor below dls_speed)", "|theta'| [rad/s]",
-         {{"|theta'|", "motor_speed", kMeasured, 0}}, "t [s]", true},
+        {"motor_speed.png", own ? "Motor speed |theta'| (the damped factor below dls_speed)" : "Motor speed |theta'|", "|theta'| [rad/s]",
+         {{"|theta'|", "motor_speed_q", kMeasured, 0}}, "t [s]", true},
     };
     return v;
   }
@@ -240,7 +266,7 @@ class ElasticJointEnergy final : public Scenario {
             "mu_eff^2 = mu^2 (1 - |theta'|^2 / dls_speed^2). Eq. (33) keeps theta'' parallel to theta': the\n"
             "motors slow down along their first direction and, once the damped factor holds them near rest,\n"
             "the links swing on the springs and T_tot no longer decays. q0, qd0 = (q1, q2, theta1, theta2).",
-            3.0, 1e-3, {0.3, -0.5, 0.4, -0.4}, {1, -1, 2, -2}};
+            3.0, 1e-3, {0.3, -0.5, 0.4, -0.4}, {1, -1, 2, -2}, false, 1, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {

@@ -304,7 +304,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
         BadChoice{"mass_pulley_ilc", "--controller computed_torque",
                   "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar3r_joint_range, "
-                  "planar3r_task_frame, planar2r_circle, rp_min_time, spatial4r_kinematics, nao_left_arm, energy_decay"},
+                  "planar3r_task_frame, planar2r_circle, rp_min_time, spatial4r_kinematics, nao_left_arm, energy_decay, "
+                  "elastic_joint_energy"},
         BadChoice{"energy_decay", "--controller computed_torque", "computed_torque needs a joint reference; this exercise's task states none"},
         BadChoice{"planar3r_task_frame", "--controller computed_torque",
                   "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},
