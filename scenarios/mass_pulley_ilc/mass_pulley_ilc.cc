@@ -80,6 +80,7 @@ class MassPulleyIlcAssessment final : public Assessment {
   }
 
   void evaluate(const Run& run, Report& r) const override {
+    if (!run.exerciseController()) return evaluateAnotherLaw(run, r);
     const mp::IlcSequence& cf = cf_;
     const mp::IlcSequence ideal = mp::ilcSteadyStates(plant_, KP_, KP_, theta_d_, trials_);
     VectorXd theta(trials_), v(trials_);
@@ -118,6 +119,23 @@ class MassPulleyIlcAssessment final : public Assessment {
     // form says the trials settle to within converge_tol.
     const double unsettled = (theta_cf - Eigen::Map<const VectorXd>(ideal.theta.data(), trials_)).cwiseAbs().maxCoeff();
     r.value("seed_claim_two_iterations", n_sim == 2);
+    cableNotes(run, r);
+    if (unsettled <= tol_) {
+      r.check("steady_state_iterations", n_ideal, n_sim, 0,
+              "the seed's steady-state argument: theta_i = theta_d + (v_{i-1} + M g0) / KP gives theta_2 = theta_d (two "
+              "iterations) for any gains; the simulated trials decide it");
+    } else {
+      char why[200];
+      std::snprintf(why, sizeof(why),
+                    "trials of %g s end up to %.3g m away from their steady states (more than converge_tol): the "
+                    "seed's steady-state argument does not apply",
+                    duration_, unsettled);
+      r.notApplicable("steady_state_iterations", why);
+    }
+  }
+
+  // The cable's tension from the logged state, for any law: a note where it pushes.
+  void cableNotes(const Run& run, Report& r) const {
     if (!elastic_) {
       const double tension = minCableTension(run, plant_.M, plant_.g0);
       r.value("min_cable_tension", tension);
@@ -142,21 +160,37 @@ class MassPulleyIlcAssessment final : public Assessment {
                " rows): the model's spring pushes as well as pulls; a real cable would go slack");
       }
     }
-    if (unsettled <= tol_) {
-      r.check("steady_state_iterations", n_ideal, n_sim, 0,
-              "the seed's steady-state argument: theta_i = theta_d + (v_{i-1} + M g0) / KP gives theta_2 = theta_d (two "
-              "iterations) for any gains; the simulated trials decide it");
-    } else {
-      char why[200];
-      std::snprintf(why, sizeof(why),
-                    "trials of %g s end up to %.3g m away from their steady states (more than converge_tol): the "
-                    "seed's steady-state argument does not apply",
-                    duration_, unsettled);
-      r.notApplicable("steady_state_iterations", why);
-    }
+  }
+
+  // Another law learns no feedforward and has no closed-form trial sequence: it is graded on what the
+  // exercise asks of any law — the last trial ends at theta_d, within converge_tol —, and the
+  // learning's own checks do not apply.
+  void evaluateAnotherLaw(const Run& run, Report& r) const {
+    VectorXd theta(trials_);
+    for (int i = 0; i < trials_; ++i) theta[i] = run.lastOf(i)["theta"];
+    r.value("theta_iter", theta);
+    r.value("v_iter", nullptr);
+    const int n_sim = firstConverged(theta);
+    r.value("iterations_to_converge", n_sim > 0 ? nlohmann::json(n_sim) : nlohmann::json(nullptr));
+    const std::string why = "the ILC's own sequence (feedforward learned between trials); " + run.controllerName() + " learns none";
+    for (const char* name : {"theta_iter", "v_iter", "iterations_to_converge", "steady_state_iterations"}) r.notApplicable(name, why);
+    r.check("reaches_theta_d", 0.0, std::max(0.0, std::abs(theta[trials_ - 1] - theta_d_) - tol_), 0,
+            "|theta - theta_d| at the end of the last trial within converge_tol (check value: the excess, 0 when met)");
+    cableNotes(run, r);
   }
 
   Visuals visuals(const Run& run) const override {
+    if (!run.exerciseController()) {
+      Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"F [N]", "u_theta"}});
+      v.keep_in_view = {"B", "M"};
+      v.plots = {
+          {"theta_trials.png", "theta(t) in each trial (" + run.controllerName() + ")", "theta [m]",
+           {{"trial", "theta", kMeasured, -1, true}, {"theta_d", "", kDesired, 5, false, {0.0, duration_}, {theta_d_, theta_d_}}}},
+          {"force.png", "Force on B (" + run.controllerName() + ")", "F [N]", {{"F", "u_theta", kMeasured, 0}},
+           "t (trials one after another) [s]"},
+      };
+      return v;
+    }
     Visuals v = massPulleyScene(theta_d_, {{"theta [m]", "theta"}, {"v [N]", "v_theta"}, {"F [N]", "u_theta"}});
     v.keep_in_view = {"B", "M"};
     // The end of each trial: the simulated theta_i against the closed form of the finite trials.
@@ -212,7 +246,7 @@ class MassPulleyIlc final : public Scenario {
             "plant",
             "Mass B pulled over a pulley by a hanging mass M under F = KP e - KD theta' + v_{i-1}, v_i = v_{i-1} + KP e_i\n"
             "at the end of trial i (each restarts from q0; --duration is one trial); cable=elastic: the load side passive.",
-            5.0, 1e-3, {0, 0}, {0, 0}};
+            5.0, 1e-3, {0, 0}, {0, 0}, false, 1, /*grades_any_controller=*/true};
   }
 
   // The exercise's data: the cable model, the masses, the set point, the PD gains and the trials.

@@ -228,6 +228,26 @@ TEST(ControllerChoice, ATrackingLawRealizesTheLineButNotTheNullSpaceMotion) {
   EXPECT_EQ(v.at("nullspace_q4_travel"), "FAIL");
 }
 
+// On the learning exercise another law learns nothing: the ILC's sequence checks do not apply, and it
+// is graded on where the last trial ends. A PID with its default gains has not settled by the end of a
+// 5 s trial; computed torque (gravity compensated in its model) has.
+TEST(ControllerChoice, AnotherLawOnTheLearningExerciseIsGradedWhereItsLastTrialEnds) {
+  for (const auto& [law, verdict] : {std::pair<std::string, std::string>{"pid", "FAIL"}, {"computed_torque", "pass"}}) {
+    const std::string dir = freshDir(test::testName() + law);
+    const auto r = test::runBinary("mass_pulley_ilc", "--quiet --render none --check --controller " + law + " --out " + dir);
+    EXPECT_EQ(r.code, verdict == "pass" ? 0 : 1) << law << "\n" << r.output;
+    const auto s = readSummary(dir);
+    const auto v = verdicts(s);
+    ASSERT_EQ(v.count("reaches_theta_d"), 1u) << law;
+    EXPECT_EQ(v.at("reaches_theta_d"), verdict) << law;
+    for (const char* name : {"theta_iter", "v_iter", "iterations_to_converge", "steady_state_iterations"}) {
+      ASSERT_EQ(v.count(name), 1u) << law << " " << name;
+      EXPECT_EQ(v.at(name), "n/a") << law << " " << name;
+    }
+    EXPECT_TRUE(s["values"]["v_iter"].is_null()) << law;
+  }
+}
+
 TEST(ControllerChoice, GainsTooWeakToSettleFailTheSetPointCheck) {
   const std::string dir = freshDir(test::testName());
   const auto r = test::runBinary("mass_pulley_pid", "--quiet --render none --check --controller computed_torque "
@@ -302,10 +322,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadChoice{"rp_task_frame_fl", "--controller no_such", "unknown controller 'no_such' (registered: task_frame_fl"},
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
-        BadChoice{"mass_pulley_ilc", "--controller computed_torque",
-                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, polar2r_adaptive, planar3r_joint_range, "
-                  "planar3r_task_frame, planar2r_circle, rp_min_time, spatial4r_kinematics, nao_left_arm, energy_decay, "
-                  "elastic_joint_energy"},
+        BadChoice{"task_priority_energy", "--controller computed_torque",
+                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, mass_pulley_ilc, polar2r_adaptive, "
+                  "planar3r_joint_range, planar3r_task_frame, planar2r_circle, rp_min_time, spatial4r_kinematics, "
+                  "nao_left_arm, energy_decay, elastic_joint_energy"},
         BadChoice{"energy_decay", "--controller computed_torque", "computed_torque needs a joint reference; this exercise's task states none"},
         BadChoice{"planar3r_task_frame", "--controller computed_torque",
                   "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},
