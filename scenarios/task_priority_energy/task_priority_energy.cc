@@ -141,7 +141,9 @@ class TaskPriorityEnergyAssessment final : public Assessment {
                        }
                        return v;
                      }}};
-    plan.own_law_reads = {"yd_x", "yd_z"};  // the desired point
+    // The circle's point, from the exercise's closed form (not a law's signal), for the pictures.
+    plan.derived.push_back(closedFormColumn("ref_x", "m", [self](double t, int) { return circlePoint(self->C_, self->R_, self->v_, t).p[0]; }));
+    plan.derived.push_back(closedFormColumn("ref_z", "m", [self](double t, int) { return circlePoint(self->C_, self->R_, self->v_, t).p[1]; }));
     return plan;
   }
 
@@ -178,6 +180,14 @@ class TaskPriorityEnergyAssessment final : public Assessment {
     for (size_t i = 0; i < variants_.size(); ++i) {
       const Variant& x = variants_[i];
       const std::string Hk = "H" + std::to_string(x.cost);
+      if (!run.exerciseController()) {
+        // Each trial's norm is a variant's of the exercise's law: another law is not that variant.
+        const std::string why = "eq. (" + std::string(x.name) + ")'s torque is the cheapest in " + Hk + "; " +
+                                run.controllerName() + " is not that variant (task_acc_err_max and task_err_max_dev grade it)";
+        r.notApplicable("min_" + Hk + "_t0", why);
+        r.notApplicable(std::string("excess_") + Hk + "_" + x.name, why);
+        continue;
+      }
       // The cheapest torque in H_k, searched along the null space from another variant's torque
       // (the same line: every torque that realizes the task lies on it).
       const Row own = run.first(static_cast<int>(i)), other = run.first(static_cast<int>((i + 1) % variants_.size()));
@@ -249,19 +259,22 @@ class TaskPriorityEnergyAssessment final : public Assessment {
     }
     v.trace = "ee";
     v.trace_window_s = 3.5;
-    v.marker_columns = {"yd_x", "", "yd_z"};
+    v.marker_columns = {"ref_x", "", "ref_z"};
     v.marker_radius_m = 0.04;
+    const bool own_law = run.exerciseController();
     v.hud = {{"variant (eq.)", "variant"}, {"|e| [m]", "e_norm"}, {"own-norm cost H", "H_own"}, {"T [J]", "T"}};
+    if (!own_law) v.hud = {{"|e| [m]", "e_norm"}, {"T [J]", "T"}};
     v.frame_points = {Vector3d(-1.0 * L_, 0, -1.5 * L_), Vector3d(3.2 * L_, 0, 1.5 * L_)};
     v.view = View::kFront;
     const int n = run.trials();
     std::vector<PlotSeries> err, own, energy, acc;
     for (int i = 0; i < n; ++i) {
       const Variant& x = variants_[i];
-      err.push_back(trialSeries(run, x.label, "e_norm", kMeasured, i, i));
-      own.push_back(trialSeries(run, std::string(x.label) + ": H" + std::to_string(x.cost), "H_own", kMeasured, i, i));
-      energy.push_back(trialSeries(run, x.label, "T", kMeasured, i, i));
-      acc.push_back(trialSeries(run, x.label, "acc_err", kMeasured, i, i));
+      const std::string label = own_law ? std::string(x.label) : run.controllerName() + ", trial " + std::to_string(i + 1);
+      err.push_back(trialSeries(run, label, "e_norm", kMeasured, i, i));
+      own.push_back(trialSeries(run, label + ": H" + std::to_string(x.cost), "H_own", kMeasured, i, i));
+      energy.push_back(trialSeries(run, label, "T", kMeasured, i, i));
+      acc.push_back(trialSeries(run, label, "acc_err", kMeasured, i, i));
     }
     err.push_back(trialSeries(run, "closed form", "e_cf_norm", kClosedForm, 5, 0));
     energy.push_back(trialSeries(run, "T(0) exp(-alpha t)", "T_N_target", kClosedForm, 5, 0));
@@ -374,7 +387,7 @@ class TaskPriorityEnergy final : public Scenario {
             "y''_d + KD e' + KP e, realized exactly) with the torque closest to energy shaping,\n"
             "tau_N = g - (alpha/2) M q', in the norm of eq. (23) (M^-2), (26) (identity) or (28) (M^-1);\n"
             "variant=all runs the three side by side, one trial each (video at double speed).",
-            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}, false, 0.5};
+            3.0, 1e-3, {0.3, -0.5, 0.8}, {1, -1, 0.5}, false, 0.5, /*grades_any_controller=*/true};
   }
 
   std::vector<ParamSpec> params() const override {

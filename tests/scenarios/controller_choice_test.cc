@@ -323,9 +323,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadChoice{"rp_task_frame_fl", "--controller no_such", "unknown controller 'no_such' (registered: task_frame_fl"},
         BadChoice{"rp_task_frame_fl", "--controller pid", "pid needs a joint reference"},
         BadChoice{"task_priority_energy", "--controller computed_torque",
-                  "--controller works on: rp_task_frame_fl, mass_pulley_pid, mass_pulley_ilc, polar2r_adaptive, "
-                  "planar3r_joint_range, planar3r_task_frame, planar2r_circle, rp_min_time, spatial4r_kinematics, "
-                  "nao_left_arm, energy_decay, elastic_joint_energy"},
+                  "computed_torque: the reference has 2 coordinate(s) and the plant actuates 3 dof(s)"},
         BadChoice{"energy_decay", "--controller computed_torque", "computed_torque needs a joint reference; this exercise's task states none"},
         BadChoice{"planar3r_task_frame", "--controller computed_torque",
                   "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},

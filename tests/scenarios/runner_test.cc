@@ -116,6 +116,24 @@ TEST(Runner, AMisspeltColumnIsRefusedBeforeTheRun) {
   EXPECT_EQ(runner.steps(), 0) << "nothing was simulated";
 }
 
+// An exercise whose checks read its own law's signals (grades_any_controller false, as Tiny's
+// defaults) refuses another controller before anything runs, naming the exercises that grade any.
+TEST(Runner, AnExerciseGradingOnlyItsOwnLawRefusesAnotherController) {
+  Tiny probe;
+  ControllerSelection other;
+  other.name = "computed_torque";
+  Runner runner(makeTiny, makeParamSet(probe), 0.5, 1e-3, 0, other);
+  try {
+    runner.prepare();
+    FAIL() << "prepare() accepted another controller on an exercise that grades only its own";
+  } catch (const ParamError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("still read its own law's signals (pid)"), std::string::npos) << m;
+    EXPECT_NE(m.find("--controller works on: rp_task_frame_fl, mass_pulley_pid"), std::string::npos) << m;
+  }
+  EXPECT_EQ(runner.steps(), 0) << "nothing was simulated";
+}
+
 TEST(Runner, TrialsLogQueriesAndBindings) {
   Tiny probe;
   ParamSet p = makeParamSet(probe);
