@@ -9,6 +9,14 @@ Eigen::Vector2d taskError(const Row& row, const PlanarTask& task) {
   return task.R(row.t()).transpose() * (task.pd(row.t()) - p);
 }
 
+std::vector<double> taskErrorSeries(const Run& run, const PlanarTask& task, int axis) {
+  const auto t = run.series("t"), x = run.series(task.point + "_" + task.axes[0]),
+             y = run.series(task.point + "_" + task.axes[1]);
+  std::vector<double> e(t.size());
+  for (size_t k = 0; k < t.size(); ++k) e[k] = (task.R(t[k]).transpose() * (task.pd(t[k]) - Eigen::Vector2d(x[k], y[k])))[axis];
+  return e;
+}
+
 double maxTaskErrorDeviation(const Run& run, int trial, const PlanarTask& task,
                              const std::function<Eigen::Vector2d(double)>& expected) {
   const auto [b, e] = run.rowsOf(trial);

@@ -22,6 +22,8 @@ struct PlanarTask {
 };
 
 Eigen::Vector2d taskError(const Row& row, const PlanarTask& task);
+// Component `axis` of e_R at every logged row (a derived column's values).
+std::vector<double> taskErrorSeries(const Run& run, const PlanarTask& task, int axis);
 // max over the trial's rows of max_i |e_R,i(t) - expected_i(t)| [m]
 double maxTaskErrorDeviation(const Run& run, int trial, const PlanarTask& task,
                              const std::function<Eigen::Vector2d(double t_s)>& expected);

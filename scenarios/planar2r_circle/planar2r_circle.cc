@@ -67,14 +67,7 @@ class Planar2rCircleAssessment final : public Assessment {
     // What the checks and pictures read comes from the plant's end effector and the task's path
     // alone (never from what a controller publishes): p_d(t), and the error R^T (p_d - p) in the
     // frame rotating with the path.
-    const auto error = [self](int axis) {
-      return [self, axis](const Run& r) {
-        const auto t = r.series("t"), x = r.series("ee_x"), y = r.series("ee_y");
-        std::vector<double> e(t.size());
-        for (size_t k = 0; k < t.size(); ++k) e[k] = (self->frame(t[k]).transpose() * (self->pd(t[k]) - Vector2d(x[k], y[k])))[axis];
-        return e;
-      };
-    };
+    const auto error = [self](int axis) { return [self, axis](const Run& r) { return taskErrorSeries(r, self->task_, axis); }; };
     plan.derived = {closedFormColumn("ref_x", "m", [self](double t, int) { return self->pd(t)[0]; }),
                     closedFormColumn("ref_y", "m", [self](double t, int) { return self->pd(t)[1]; }),
                     {"err_rx", "m", error(0)},
@@ -83,7 +76,7 @@ class Planar2rCircleAssessment final : public Assessment {
                     closedFormColumn("e_ry_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[1]; }),
                     closedFormColumn("xr_x", "", axis(0, 0)), closedFormColumn("xr_y", "", axis(0, 1)),
                     closedFormColumn("yr_x", "", axis(1, 0)), closedFormColumn("yr_y", "", axis(1, 1))};
-    // The assessment's own helper (not a column): `this` is the assessment, which owns it.
+    // The assessment's own helper: `this` is the assessment, which owns it (columns reach it through self).
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double t) { return frame(t); }};
     plan.reads = {"u_q1", "u_q2", "ee_x", "ee_y", "ref_x", "ref_y", "err_rx", "err_ry", "e_rx_cf", "e_ry_cf"};
     return plan;

@@ -75,21 +75,14 @@ class Planar3rTaskFrameAssessment final : public Assessment {
     // What the checks and pictures read comes from the plant's end effector and the exercise's path
     // alone (never from what a controller publishes): p_d(t), and the error R^T (p_d - p) in the
     // path's frame, so any controller can run on the exercise and be graded.
-    const auto error = [self](int axis) {
-      return [self, axis](const Run& r) {
-        const auto t = r.series("t"), x = r.series("ee_x"), y = r.series("ee_y");
-        std::vector<double> e(t.size());
-        for (size_t k = 0; k < t.size(); ++k) e[k] = (self->R_.transpose() * (self->pd(t[k]) - Vector2d(x[k], y[k])))[axis];
-        return e;
-      };
-    };
+    const auto error = [self](int axis) { return [self, axis](const Run& r) { return taskErrorSeries(r, self->task_, axis); }; };
     plan.derived = {closedFormColumn("ref_x", "m", [self](double t, int) { return self->pd(t)[0]; }),
                     closedFormColumn("ref_y", "m", [self](double t, int) { return self->pd(t)[1]; }),
                     {"err_t", "m", error(0)},
                     {"err_n", "m", error(1)},
                     closedFormColumn("e_t_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[0]; }),
                     closedFormColumn("e_n_cf", "m", [self](double t, int trial) { return self->expected(t, trial)[1]; })};
-    // The assessment's own helper (not a column): `this` is the assessment, which owns it.
+    // The assessment's own helper: `this` is the assessment, which owns it (columns reach it through self).
     task_ = {"ee", [this](double t) { return pd(t); }, [this](double) { return R_; }};
     plan.reads = {"u_q1", "u_q2", "u_q3", "ee_x", "ee_y"};  // the commands, the plant's end effector
     return plan;
