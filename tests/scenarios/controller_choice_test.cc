@@ -28,6 +28,15 @@ std::map<std::string, std::string> verdicts(const nlohmann::json& s) {
   return v;
 }
 
+// Every named check is in the summary with the verdict ("pass", "FAIL" or "n/a").
+void expectVerdicts(const std::map<std::string, std::string>& v, std::initializer_list<const char*> names,
+                    const std::string& verdict) {
+  for (const char* name : names) {
+    ASSERT_EQ(v.count(name), 1u) << name;
+    EXPECT_EQ(v.at(name), verdict) << name;
+  }
+}
+
 TEST(ControllerChoice, ComputedTorqueOnTheRpPathFailsWhatItsWorldGainsCannotRealize) {
   const std::string dir = freshDir(test::testName());
   const auto r = test::runBinary("rp_task_frame_fl", "--quiet --render none --check --controller computed_torque --out " + dir);
@@ -70,10 +79,8 @@ TEST(ControllerChoice, ComputedTorqueOnTheMassPulleyIsGradedByThePlant) {
   const auto v = verdicts(s);
   EXPECT_EQ(v.at("theta_reaches_theta_d"), "pass");
   EXPECT_EQ(v.at("force_balances_gravity"), "pass");
-  for (const char* name : {"stable", "poles", "theta_max_dev", "F_final", "theta_to_theta_d", "integral_force_to_gravity"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "n/a") << name;
-  }
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(
+      v, {"stable", "poles", "theta_max_dev", "F_final", "theta_to_theta_d", "integral_force_to_gravity"}, "n/a"));
   for (const auto& c : s["checks"]) {
     if (c.value("skipped", false)) {
       EXPECT_NE(c["reason"].get<std::string>().find("computed_torque"), std::string::npos) << c.dump();
@@ -104,8 +111,7 @@ TEST(ControllerChoice, ComputedTorqueWithoutThePayloadDoesNotTrackThePolar2r) {
     EXPECT_EQ(r.code, 1) << r.output;
     const auto s = readSummary(dir);
     const auto v = verdicts(s);
-    ASSERT_EQ(v.count("tracking_converges"), 1u);
-    EXPECT_EQ(v.at("tracking_converges"), "FAIL");
+    ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"tracking_converges"}, "FAIL"));
     for (const char* name : {"lyapunov_max_increase", "lyapunov_identity", "rho_converges"}) {
       ASSERT_EQ(v.count(name), 1u) << name;
       EXPECT_EQ(v.at(name), "n/a") << name;
@@ -142,14 +148,8 @@ TEST(ControllerChoice, FeedforwardOnlyOnTheCircleKeepsTheMatchedStartsAndFailsTh
   const auto s = readSummary(dir);
   EXPECT_EQ(s["controller"], "min_norm_velocity");
   const auto v = verdicts(s);
-  for (const char* name : {"q0_match", "qd0_up", "qd0_down", "max_err_matched"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "pass") << name;
-  }
-  for (const char* name : {"qd0", "task_err_ratio", "task_error_history"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "FAIL") << name;
-  }
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"q0_match", "qd0_up", "qd0_down", "max_err_matched"}, "pass"));
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"qd0", "task_err_ratio", "task_error_history"}, "FAIL"));
   EXPECT_TRUE(fs::exists(dir + "/plots/task_error.png"));
   // The exercise's own law: its signal e_R equals the plant's error the checks read.
   const auto own = test::readCsvColumns(test::defaultRun("planar2r_circle") + "/log.csv", {"err_rx", "e_rx", "err_ry", "e_ry"});
@@ -171,12 +171,8 @@ TEST(ControllerChoice, FeedforwardOnlyOnThePathKeepsTheMatchedStartAndFailsTheRe
   const auto s = readSummary(dir);
   EXPECT_EQ(s["controller"], "min_norm_velocity");
   const auto v = verdicts(s);
-  ASSERT_EQ(v.count("max_err_matched"), 1u);
-  EXPECT_EQ(v.at("max_err_matched"), "pass");
-  for (const char* name : {"qd0", "err_ratio_half", "err_ratio_half_bound", "task_error_history"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "FAIL") << name;
-  }
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"max_err_matched"}, "pass"));
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"qd0", "err_ratio_half", "err_ratio_half_bound", "task_error_history"}, "FAIL"));
   EXPECT_TRUE(fs::exists(dir + "/plots/task_error.png"));
   // The exercise's own law: its signals e_t, e_n equal the plant's errors the checks and plots read.
   const auto own = test::readCsvColumns(test::defaultRun("planar3r_task_frame") + "/log.csv", {"err_t", "e_t", "err_n", "e_n"});
@@ -194,14 +190,8 @@ TEST(ControllerChoice, HoldingTheTipWithoutNullSpaceMotionFailsTheOptimization) 
   const auto r = test::runBinary("planar3r_joint_range", "--quiet --render none --check --controller min_norm_velocity --out " + dir);
   EXPECT_EQ(r.code, 1) << r.output;
   const auto v = verdicts(readSummary(dir));
-  for (const char* name : {"max_ee_drift", "min_limit_margin"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "pass") << name;
-  }
-  for (const char* name : {"q_final", "q1_history", "H_final", "gradH_final", "proj_gradH_final"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "FAIL") << name;
-  }
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"max_ee_drift", "min_limit_margin"}, "pass"));
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"q_final", "q1_history", "H_final", "gradH_final", "proj_gradH_final"}, "FAIL"));
   // The exercise's own law: its signals H and |P grad H| equal what the checks compute from the plant's q.
   const auto own = test::readCsvColumns(test::defaultRun("planar3r_joint_range") + "/log.csv",
                                         {"H_q", "H", "proj_gradH_q", "proj_grad_norm"});
@@ -220,12 +210,8 @@ TEST(ControllerChoice, ATrackingLawRealizesTheLineButNotTheNullSpaceMotion) {
   const auto r = test::runBinary("spatial4r_kinematics", "--quiet --render none --check --controller kinematic_task_frame --out " + dir);
   EXPECT_EQ(r.code, 1) << r.output;
   const auto v = verdicts(readSummary(dir));
-  for (const char* name : {"qd_b", "v_achieved", "vb_line_deviation", "nullspace_ee_drift"}) {
-    ASSERT_EQ(v.count(name), 1u) << name;
-    EXPECT_EQ(v.at(name), "pass") << name;
-  }
-  ASSERT_EQ(v.count("nullspace_q4_travel"), 1u);
-  EXPECT_EQ(v.at("nullspace_q4_travel"), "FAIL");
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"qd_b", "v_achieved", "vb_line_deviation", "nullspace_ee_drift"}, "pass"));
+  ASSERT_NO_FATAL_FAILURE(expectVerdicts(v, {"nullspace_q4_travel"}, "FAIL"));
 }
 
 // On the learning exercise another law learns nothing: the ILC's sequence checks do not apply, and it
