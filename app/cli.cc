@@ -41,6 +41,7 @@ struct Options {
   std::string config;
   std::string controller;                   // --controller NAME; empty: the exercise's own law
   std::vector<std::string> controller_sets;  // --controller-set KEY=VALUE
+  std::string controller_config;             // --controller-config FILE
   bool list_params = false;
   std::string duration_s;  // empty: the scenario's default
   std::string dt_s;
@@ -113,6 +114,10 @@ scenarios::ControllerSelection configure(const Options& o, scenarios::ParamSet& 
   }
   for (const auto& s : o.sets) params.setAssignment(s);
   if (!o.controller.empty()) c.name = o.controller;  // the command line wins over the file
+  if (!o.controller_config.empty()) {
+    c.controller_config = scenarios::readControllerConfigFile(o.controller_config);
+    c.controller_config_path = o.controller_config;
+  }
   c.sets = o.controller_sets;
   return c;
 }
@@ -148,9 +153,13 @@ int listParams(const scenarios::ScenarioEntry& entry, const Options& o, scenario
   } else {
     std::cout << "\nNo controller: the plant is read at rest.\n";
   }
+  if (const controllers::ControllerPluginRecord* p = runner->plugin()) {
+    std::cout << "\nPlug-in: " << p->file << " (" << p->name << (p->version.empty() ? "" : " " + p->version)
+              << ", sha256 " << p->sha256.substr(0, 16) << "...)\n";
+  }
   std::cout << "\nRegistered controllers (--controller NAME):";
   for (const auto& f : controllers::controllerRegistry()) std::cout << " " << f.name;
-  std::cout << "\n";
+  std::cout << "\nor a controller plug-in of one's own: --controller ./libmine.so (README, \"Your own controller\")\n";
   return kExitOk;
 }
 
@@ -175,11 +184,14 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
   app.add_option("--config", o.config, "read parameters from a YAML file (same keys); --set wins over it")
       ->each(notEmpty("--config"));
   app.add_option("--controller", o.controller,
-                 "run another registered controller on the exercise (default: the exercise's own law; "
-                 "--list-params lists its parameters)")
+                 "run another registered controller on the exercise, or a plug-in's shared library (a path: "
+                 "./libmine.so); default: the exercise's own law; --list-params lists its parameters")
       ->each(notEmpty("--controller"));
   app.add_option("--controller-set", o.controller_sets,
                  "set a parameter of the controller, KEY=VALUE (a per-axis gain: one value, or one per axis); repeatable");
+  app.add_option("--controller-config", o.controller_config,
+                 "read the controller's parameters from a YAML file of KEY: VALUE (--controller-set wins over it)")
+      ->each(notEmpty("--controller-config"));
   app.add_flag("--list-params", o.list_params,
                "print every parameter (key, default, unit, meaning), then the controller's; then exit");
   app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default " + fmt("%g", info.duration_s) + ")")
@@ -346,13 +358,6 @@ void printChecks(const scenarios::Report& report, const scenarios::Runner& runne
 }  // namespace
 
 int runScenarioCli(const std::string& name, int argc, char** argv) {
-  const auto started = std::chrono::steady_clock::now();
-  // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
-  // rather than killing the process half-way through a file.
-  std::signal(SIGXFSZ, SIG_IGN);
-  // Progress written to a pipe whose reader has gone (`| head`) is dropped (the stream's write
-  // fails), rather than the run killed half-way by SIGPIPE.
-  std::signal(SIGPIPE, SIG_IGN);
   const scenarios::ScenarioEntry* found = nullptr;
   try {
     found = &scenarios::findScenario(name);
@@ -360,7 +365,17 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
     std::cerr << "robosim: error: " << e.what() << "\n";
     return kExitBadInput;
   }
-  const scenarios::ScenarioEntry& entry = *found;
+  return runScenarioCli(*found, argc, argv);
+}
+
+int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();
+  // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
+  // rather than killing the process half-way through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
+  // Progress written to a pipe whose reader has gone (`| head`) is dropped (the stream's write
+  // fails), rather than the run killed half-way by SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
   const std::unique_ptr<scenarios::Scenario> probe = entry.make();
   const scenarios::ScenarioInfo info = probe->info();
 

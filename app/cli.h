@@ -6,11 +6,13 @@
 #include <string>
 
 #include "app/run_status.h"  // the exit codes
+#include "scenarios/catalog.h"
 
 namespace robosim::app {
 
-
 // Runs the scenario `name` of the catalog with the process's arguments.
 int runScenarioCli(const std::string& name, int argc, char** argv);
+// The same for any scenario, one of the catalog or an outside project's (app/scenario_main.h).
+int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv);
 
 }  // namespace robosim::app

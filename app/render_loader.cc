@@ -6,6 +6,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "core/install_dirs.h"
 #include "render/render_module.h"
 
 namespace robosim::app {
@@ -16,11 +17,13 @@ const render::RenderModule& module() {
   static std::string failure;
   static std::once_flag once;
   std::call_once(once, [] {
-    // The module's file in the build tree (CMake), or the one ROBOSIM_RENDER_MODULE names.
+    // The file ROBOSIM_RENDER_MODULE names, or the installed one (lib/robosim/), or the build tree's.
     const char* env = std::getenv("ROBOSIM_RENDER_MODULE");
-    const char* path = env && *env ? env : ROBOSIM_RENDER_MODULE;
-    // RTLD_LOCAL: the module's own copies of the layers it is built on stay its own.
-    void* handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    const std::string installed = core::installedModuleDir();
+    const std::string path = env && *env         ? std::string(env)
+                             : installed.empty() ? std::string(ROBOSIM_RENDER_MODULE)
+                                                 : installed + "/librobosim_render_module.so";
+    void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
       const char* why = dlerror();
       failure = std::string("cannot load the renderer module ") + path + ": " + (why ? why : "unknown reason");

@@ -11,6 +11,7 @@
 #include "controllers/null_space_gradient.h"
 #include "controllers/pd_iterative_feedforward.h"
 #include "controllers/pid.h"
+#include "controllers/plugin_loader.h"
 #include "controllers/polar2r_payload_regressor.h"
 #include "controllers/slotine_li.h"
 #include "controllers/task_frame_fl.h"
@@ -448,12 +449,14 @@ const std::vector<ControllerFactory>& controllerRegistry() {
 }
 
 const ControllerFactory& findController(const std::string& name) {
+  if (isPluginPath(name)) return loadControllerPlugin(name).factory;
   std::string names;
   for (const auto& e : controllerRegistry()) {
     if (e.name == name) return e;
     names += (names.empty() ? "" : ", ") + e.name;
   }
-  throw core::ConfigError("unknown controller '" + name + "' (registered: " + names + ")");
+  throw core::ConfigError("unknown controller '" + name + "' (registered: " + names +
+                          "; or a plug-in's file: --controller ./libmine.so)");
 }
 
 core::ParamSet controllerParams(const ControllerFactory& factory) { return core::ParamSet(factory.params); }

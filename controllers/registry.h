@@ -44,7 +44,9 @@ struct ControllerFactory {
 };
 
 const std::vector<ControllerFactory>& controllerRegistry();
-// Throws core::ConfigError listing the registered names if `name` is unknown.
+// The registered controller `name`, or the plug-in's factory when `name` is a file (a '/' in it, or
+// ending in ".so": controllers/plugin_loader.h). Throws core::ConfigError listing the registered
+// names if `name` is unknown, or saying what is wrong with the plug-in.
 const ControllerFactory& findController(const std::string& name);
 // The factory's parameters at their defaults.
 core::ParamSet controllerParams(const ControllerFactory& factory);

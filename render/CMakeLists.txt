@@ -1,5 +1,5 @@
 # Offscreen rendering (OSMesa), PNG, MP4 and plots; builds on core.
-add_library(robosim_render STATIC
+add_library(robosim_render SHARED
   osmesa_context.cc
   scene_renderer.cc
   png_writer.cc
@@ -11,21 +11,28 @@ target_link_libraries(robosim_render
   PUBLIC robosim_core
   PRIVATE robosim_warnings PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::PLPLOT PNG::PNG Threads::Threads)
 robosim_layer(robosim_render render)
+robosim_library(robosim_render render render)
 
 # Drawing a scenario's run: above the scenarios layer.
-add_library(robosim_run_render STATIC run_renderer.cc)
+add_library(robosim_run_render SHARED run_renderer.cc)
 target_link_libraries(robosim_run_render
   PUBLIC robosim_render robosim_scenarios
   PRIVATE robosim_warnings)
+set_target_properties(robosim_run_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+install(TARGETS robosim_run_render LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_SKIP)
 
-# The renderer module the binaries load when they draw (render_module.h says why): the run renderer
-# and the layers under it, linked in; its own references bind to its own copies (-Bsymbolic), and
-# only its entry point is exported (the archives' symbols are hidden).
+# The renderer module the binaries load when they draw (render_module.h says why): its entry point over
+# the run renderer, which brings OSMesa, LLVM and FFmpeg. Installed in lib/robosim/ (the loader finds it
+# there beside the libraries, app/render_loader.cc).
 add_library(robosim_render_module MODULE render_module.cc)
 target_link_libraries(robosim_render_module PRIVATE robosim_run_render robosim_warnings)
-target_link_options(robosim_render_module PRIVATE -Wl,-Bsymbolic -Wl,--exclude-libs,ALL)
+set_target_properties(robosim_render_module PROPERTIES INSTALL_RPATH "$ORIGIN/..")
+install(TARGETS robosim_render_module LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/robosim COMPONENT runtime)
 
 # The renderer's interface without its libraries, for the loader (app/render_loader.cc).
 add_library(robosim_render_api INTERFACE)
-target_include_directories(robosim_render_api INTERFACE ${CMAKE_BINARY_DIR}/include_roots/render)
+target_include_directories(robosim_render_api INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include_roots/render>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/robosim>)
 target_link_libraries(robosim_render_api INTERFACE robosim_scenarios)
+set_target_properties(robosim_render_api PROPERTIES EXPORT_NAME render_api)
+install(TARGETS robosim_render_api EXPORT robosimTargets)

@@ -1,7 +1,7 @@
 add_subdirectory(reference)
 
 # The declarative scenario API, the runner and every scenario (one file each); no rendering.
-add_library(robosim_scenarios STATIC
+add_library(robosim_scenarios SHARED
   params_json.cc
   config_file.cc
   check.cc
@@ -22,4 +22,5 @@ target_link_libraries(robosim_scenarios
   PUBLIC robosim_sim robosim_controllers robosim_reference nlohmann_json::nlohmann_json
   PRIVATE robosim_warnings yaml-cpp)
 robosim_layer(robosim_scenarios scenarios)
+robosim_library(robosim_scenarios scenarios scenario_library)
 robosim_pch(robosim_scenarios "<Eigen/Dense>" "<mujoco/mujoco.h>" "<nlohmann/json.hpp>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

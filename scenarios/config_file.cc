@@ -113,6 +113,15 @@ ConfigFile readConfigFile(const std::string& path) {
   return c;
 }
 
+std::vector<std::pair<std::string, std::string>> readControllerConfigFile(const std::string& path) {
+  ConfigFile file = readConfigFile(path);
+  if (!file.controller.empty() || !file.controller_params.empty()) {
+    throw ParamError("controller config '" + path + "' holds a 'controller' section: give the controller's KEY: VALUE "
+                     "pairs at the top level (the controller itself is picked with --controller)");
+  }
+  return file.params;
+}
+
 void ConfigFile::applyTo(ParamSet& p) const {
   for (const auto& [key, value] : params) p.set(key, value, path);
 }

@@ -26,5 +26,8 @@ struct ConfigFile {
 // Reads and checks the file's shape (one mapping, no duplicate keys, scalars or lists of scalars).
 // Throws ParamError naming the file and what is wrong.
 ConfigFile readConfigFile(const std::string& path);
+// A --controller-config file: one mapping of the controller's own KEY: VALUE pairs (no sections).
+// Throws ParamError naming the file and what is wrong.
+std::vector<std::pair<std::string, std::string>> readControllerConfigFile(const std::string& path);
 
 }  // namespace robosim::scenarios

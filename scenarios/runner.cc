@@ -8,6 +8,7 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include "controllers/guarded_controller.h"
 #include "controllers/registry.h"
 #include "core/model_terms.h"
 #include "scenarios/catalog.h"
@@ -181,17 +182,19 @@ void Runner::buildControllers() {
   for (const auto& c : plan_.trial_controllers) {
     if (c.name != own) throw std::logic_error("the trials' controllers must be one registered controller");
   }
-  const bool chosen = !selection_.name.empty() || !selection_.sets.empty() || !selection_.config.empty();
+  const bool chosen = !selection_.name.empty() || !selection_.sets.empty() || !selection_.config.empty() ||
+                      !selection_.controller_config_path.empty();
   if (own.empty()) {
     if (chosen) {
-      throw ParamError(info_.name + " has no controller (the plant is read at rest): --controller, --controller-set and a "
-                       "config file's controller section do not apply");
+      throw ParamError(info_.name + " has no controller (the plant is read at rest): --controller, --controller-set, "
+                       "--controller-config and a config file's controller section do not apply");
     }
     return;
   }
   const std::string name = selection_.name.empty() ? own : selection_.name;
   const controllers::ControllerFactory& factory = controllers::findController(name);  // ConfigError: unknown
   const bool exercise = name == own;
+  if (controllers::isPluginPath(name)) plugin_ = &controllers::loadControllerPlugin(name);
   if (!exercise && !info_.grades_any_controller) {
     std::string open;
     for (const auto& e : scenarioCatalog()) {
@@ -215,7 +218,9 @@ void Runner::buildControllers() {
     // exercise gave its own law are refused: its checks' closed forms are computed from them.
     ParamSet user = controllers::controllerParams(factory);
     const std::string section = selection_.config_path + ", controller section";
+    const std::string own_file = selection_.controller_config_path;
     for (const auto& [key, value] : selection_.config) user.set(key, value, section);
+    for (const auto& [key, value] : selection_.controller_config) user.set(key, value, own_file);
     for (const std::string& s : selection_.sets) user.setAssignment(s, "--controller-set");
     for (const std::string& key : user.setKeys()) {
       if (exercise && p->wasSet(key)) {
@@ -224,6 +229,7 @@ void Runner::buildControllers() {
       }
     }
     for (const auto& [key, value] : selection_.config) p->set(key, value, section);
+    for (const auto& [key, value] : selection_.controller_config) p->set(key, value, own_file);
     for (const std::string& s : selection_.sets) p->setAssignment(s, "--controller-set");
     std::unique_ptr<core::Controller> c = factory.make(plan_.task, *p);
     if (c->commandKind() != plan_.task.command) {
@@ -583,8 +589,23 @@ void Runner::appendDerived() {
   }
 }
 
+long Runner::pluginComputeAllocations() const {
+  const auto* g = plugin_ ? dynamic_cast<const controllers::GuardedController*>(controller()) : nullptr;
+  return g ? g->computeAllocations() : -1;
+}
+
+long Runner::pluginComputeCalls() const {
+  const auto* g = plugin_ ? dynamic_cast<const controllers::GuardedController*>(controller()) : nullptr;
+  return g ? g->computeCalls() : 0;
+}
+
 void Runner::evaluate(Report& report) {
   noteJointLimits(report);
+  // A plug-in's compute() that allocates is reported, not refused (core/plugin.h).
+  if (const long n = pluginComputeAllocations(); n > 0) {
+    report.note("the plug-in's compute() allocated on the heap " + std::to_string(n) + " times in " +
+                std::to_string(pluginComputeCalls()) + " calls (it should not: allocate in configure())");
+  }
   if (!run_->completed() && !plan_.assessment->evaluatesFailedRuns()) return;
   plan_.assessment->evaluate(*run_, report);
 }
@@ -640,6 +661,17 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   // Which law ran: the exercise's own, or one picked with --controller; and its parameters.
   s["controller_source"] = runner.controllerName() == "none" ? "none" : runner.exerciseController() ? "exercise" : "--controller";
   s["controller_params"] = runner.controllerParams() ? paramsJson(*runner.controllerParams()) : nlohmann::json::object();
+  // A plug-in (--controller FILE): which file, exactly, and what it did that a built-in law cannot.
+  if (const controllers::ControllerPluginRecord* p = runner.plugin()) {
+    const long allocations = runner.pluginComputeAllocations();
+    s["plugin"] = {{"file", p->file},
+                   {"name", p->name},
+                   {"version", p->version},
+                   {"sha256", p->sha256},
+                   {"params", s["controller_params"]},
+                   {"compute_calls", runner.pluginComputeCalls()},
+                   {"compute_allocations", allocations >= 0 ? nlohmann::json(allocations) : nlohmann::json(nullptr)}};
+  }
   s["params"] = paramsJson(run.params());
   s["params"]["model"] = run.modelPath();  // the file loaded: a variant may pick another than the default
   // The parameters given on the command line (or a config file): the others are the exercise's data.

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "controllers/plugin_loader.h"
 #include "core/controller.h"
 #include "scenarios/run.h"
 #include "scenarios/scenario.h"
@@ -32,11 +33,15 @@ ParamSet makeParamSet(const Scenario& scenario);
 
 // Which controller runs on the exercise, and its parameters beyond the exercise's values.
 struct ControllerSelection {
-  std::string name;  // a registered controller (--controller); empty: the exercise's own law
-  // The --config file's controller section (key, value) and the file's path, then --controller-set
-  // KEY=VALUE assignments, applied in this order over the defaults (and the exercise's values).
+  // A registered controller or a plug-in's file (--controller); empty: the exercise's own law.
+  std::string name;
+  // The --config file's controller section (key, value) and the file's path, then the
+  // --controller-config file's pairs and its path, then --controller-set KEY=VALUE assignments,
+  // applied in this order over the defaults (and the exercise's values).
   std::vector<std::pair<std::string, std::string>> config;
   std::string config_path;
+  std::vector<std::pair<std::string, std::string>> controller_config;
+  std::string controller_config_path;
   std::vector<std::string> sets;
 };
 
@@ -89,6 +94,11 @@ class Runner {
   const ParamSet* controllerParams() const { return controller_params_.get(); }
   // The exercise's own law (true), or another controller picked with --controller.
   bool exerciseController() const { return run_->exercise_controller_; }
+  // The plug-in that runs (--controller FILE), or null.
+  const controllers::ControllerPluginRecord* plugin() const { return plugin_; }
+  // The heap allocations counted in the plug-in's compute() (-1: not counted) and its calls.
+  long pluginComputeAllocations() const;
+  long pluginComputeCalls() const;
   double wallSeconds() const { return wall_s_; }
   // The scenario's plan (after prepare()): its declared reads, traced frames, derived columns.
   const Plan& plan() const { return plan_; }
@@ -117,6 +127,7 @@ class Runner {
   // The controller, or one per trial (Plan::trial_controllers); empty for a static scenario.
   std::vector<std::unique_ptr<core::Controller>> controllers_;
   std::unique_ptr<ParamSet> controller_params_;
+  const controllers::ControllerPluginRecord* plugin_ = nullptr;
   std::vector<std::unique_ptr<sim::Simulation>> sims_;  // one, or one per trial (Plan::trial_controllers)
   int trial_ = 0;  // the trial being run (the log's trial column)
   Eigen::VectorXd q0_, qd0_;

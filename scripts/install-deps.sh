@@ -9,7 +9,7 @@ packages=(
   build-essential clang cmake pkg-config
   libmujoco-dev libeigen3-dev liburdfdom-dev libosmesa6-dev
   libpng-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
-  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libgtest-dev
+  nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libgtest-dev libssl-dev
   libplplot-dev plplot-driver-cairo
   ffmpeg
   libkainjow-mustache-dev chromium

@@ -1,5 +1,5 @@
 # Engine layer: loading, model parameters, actuation, the closed-loop step and trials, recording.
-add_library(robosim_sim STATIC
+add_library(robosim_sim SHARED
   model_loader.cc
   model_params.cc
   actuation.cc
@@ -10,4 +10,5 @@ target_link_libraries(robosim_sim
   PUBLIC robosim_core
   PRIVATE robosim_warnings)
 robosim_layer(robosim_sim sim)
+robosim_library(robosim_sim sim sim)
 robosim_pch(robosim_sim "<Eigen/Dense>" "<mujoco/mujoco.h>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

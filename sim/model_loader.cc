@@ -8,6 +8,8 @@
 #include <memory>
 #include <mutex>
 
+#include "core/install_dirs.h"
+
 namespace robosim::sim {
 namespace fs = std::filesystem;
 
@@ -38,14 +40,18 @@ void installMujocoHandlers() {
   });
 }
 
+// A relative path is looked up in the working directory, then in robosim's own files: the installed
+// share/robosim of an installed robosim (core/install_dirs.h), the source tree of a build tree.
 std::string resolveModelPath(const std::string& path) {
   if (path.empty()) throw ModelError("model path is empty");
   if (fs::is_regular_file(path)) return path;
-  const fs::path in_source = fs::path(ROBOSIM_SOURCE_DIR) / path;
-  if (fs::path(path).is_relative() && fs::is_regular_file(in_source)) return in_source.string();
+  const std::string installed = core::installedDataDir();
+  const fs::path own_files = installed.empty() ? fs::path(ROBOSIM_SOURCE_DIR) : fs::path(installed);
+  const fs::path in_own = own_files / path;
+  if (fs::path(path).is_relative() && fs::is_regular_file(in_own)) return in_own.string();
   if (fs::exists(path)) throw ModelError("model path is not a regular file: " + path);
   throw ModelError("model file not found: '" + path + "' (looked in the working directory and in " +
-                   std::string(ROBOSIM_SOURCE_DIR) + ")");
+                   own_files.string() + ")");
 }
 
 namespace {

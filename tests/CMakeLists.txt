@@ -10,7 +10,7 @@ target_link_libraries(robosim_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohma
                       robosim_warnings)
 target_compile_options(robosim_test_pch PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
 # ROBOSIM_SCENARIOS_DIR: scenarios/, whose folder of each exercise holds its golden.json.
-set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${CMAKE_BINARY_DIR}" ROBOSIM_SCENARIOS_DIR="${CMAKE_SOURCE_DIR}/scenarios")
+set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" ROBOSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_compile_definitions(robosim_test_pch PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
 robosim_pch(robosim_test_pch "<gtest/gtest.h>" "<Eigen/Dense>" "<nlohmann/json.hpp>" "<mujoco/mujoco.h>"
             "<string>" "<vector>" "<memory>" "<functional>" "<cmath>" "<filesystem>" "<fstream>" "<sstream>")
@@ -18,7 +18,7 @@ robosim_pch(robosim_test_pch "<gtest/gtest.h>" "<Eigen/Dense>" "<nlohmann/json.h
 # What the scenario tests share (running a binary, reading its summary.json and log.csv), compiled once
 # rather than in every test file.
 add_library(robosim_test_support STATIC support/run_binary.cc)
-target_include_directories(robosim_test_support PRIVATE ${CMAKE_SOURCE_DIR})
+target_include_directories(robosim_test_support PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(robosim_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE robosim_warnings)
 target_compile_definitions(robosim_test_support PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
 target_compile_options(robosim_test_support PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
@@ -38,7 +38,7 @@ function(robosim_test name)
   target_link_libraries(${name} PRIVATE ${arg_LIBS} robosim_test_support GTest::gtest GTest::gtest_main
                         robosim_warnings Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco)
   # Tests sit above every layer; they reach tests/support/ through the source root.
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   # The same definitions as the precompiled header's: GCC uses it only then.
   target_compile_definitions(${name} PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
   target_compile_options(${name} PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
@@ -46,7 +46,7 @@ function(robosim_test name)
     target_precompile_headers(${name} REUSE_FROM robosim_test_pch)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
-  set(props WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  set(props WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   if(arg_DEFAULT_RUNS)
     add_dependencies(${name} robosim_scenario_links)
   endif()
@@ -82,27 +82,30 @@ endif()
 # running them again. With --check and without --quiet: a default check that fails fails this test,
 # with the checks listed.
 foreach(name ${ROBOSIM_SCENARIOS})
-  set(_dir ${CMAKE_BINARY_DIR}/scenario_defaults/${name})
+  set(_dir ${PROJECT_BINARY_DIR}/scenario_defaults/${name})
   add_test(NAME scenario_defaults/${name}
     COMMAND sh -c "rm -rf \"$1\" && exec \"$2\" --check --render none --out \"$1\"" sh ${_dir}
-            ${CMAKE_BINARY_DIR}/scenarios/${name}
-    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+            ${PROJECT_BINARY_DIR}/scenarios/${name}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario_defaults/${name} PROPERTIES FIXTURES_SETUP scenario_defaults)
   if(ROBOSIM_TEST_ENVIRONMENT)
     set_tests_properties(scenario_defaults/${name} PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 
-add_library(robosim_test_alloc STATIC support/alloc_counter.cc)
-target_include_directories(robosim_test_alloc PRIVATE ${CMAKE_SOURCE_DIR})
+# The allocation counter of the conformance tests: the binaries' own hook (app/allocation_hook.cc),
+# linked into the test executables as object files (so that its malloc interposes libc's).
+add_library(robosim_test_alloc OBJECT support/alloc_counter.cc)
+target_include_directories(robosim_test_alloc PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(robosim_test_alloc PRIVATE robosim_core)
 
 robosim_test_files(_core core)
-robosim_test(core_tests SOURCES ${_core} LIBS robosim_sim robosim_reference robosim_test_alloc)
+robosim_test(core_tests SOURCES ${_core} LIBS robosim_sim robosim_reference robosim_test_alloc robosim_allocation_hook)
 robosim_test_files(_sim sim)
 robosim_test(sim_tests SOURCES ${_sim} LIBS robosim_sim robosim_controllers robosim_reference Threads::Threads)
 robosim_test_files(_controllers controllers)
 robosim_test(controllers_tests SOURCES ${_controllers}
-             LIBS robosim_controllers robosim_sim robosim_reference robosim_test_alloc)
+             LIBS robosim_controllers robosim_sim robosim_reference robosim_test_alloc robosim_allocation_hook)
 robosim_test_files(_reference reference)
 robosim_test(reference_tests SOURCES ${_reference} LIBS robosim_reference)
 robosim_test_files(_models models)
@@ -111,8 +114,8 @@ robosim_test(models_tests SOURCES ${_models} LIBS robosim_sim robosim_reference 
 # the generic ones of tests/scenarios/ and each exercise's own, scenarios/<name>/<name>_test.cc.
 robosim_test_files(_scenarios scenarios)
 foreach(name ${ROBOSIM_SCENARIOS})
-  if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/${name}/${name}_test.cc)
-    list(APPEND _scenarios ${CMAKE_SOURCE_DIR}/scenarios/${name}/${name}_test.cc)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/scenarios/${name}/${name}_test.cc)
+    list(APPEND _scenarios ${PROJECT_SOURCE_DIR}/scenarios/${name}/${name}_test.cc)
   endif()
 endforeach()
 robosim_test(scenarios_tests SOURCES ${_scenarios} LIBS robosim_app DEFAULT_RUNS)
@@ -128,11 +131,11 @@ add_subdirectory(report)
 # The independent derivations of the figures the scenario tests hard-code (docs/derivations/, Python's
 # standard library only): each script must still agree with its test's values.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-file(GLOB _derivations RELATIVE ${CMAKE_SOURCE_DIR}/docs/derivations ${CMAKE_SOURCE_DIR}/docs/derivations/*.py)
+file(GLOB _derivations RELATIVE ${PROJECT_SOURCE_DIR}/docs/derivations ${PROJECT_SOURCE_DIR}/docs/derivations/*.py)
 list(REMOVE_ITEM _derivations common.py check_all.py)
 foreach(script ${_derivations})
   string(REPLACE ".py" "" _name ${script})
-  add_test(NAME derivations/${_name} COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_SOURCE_DIR}/docs/derivations/${script}
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME derivations/${_name} COMMAND ${Python3_EXECUTABLE} -B ${PROJECT_SOURCE_DIR}/docs/derivations/${script}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(derivations/${_name} PROPERTIES LABELS derivations TIMEOUT 120)
 endforeach()

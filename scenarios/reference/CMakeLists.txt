@@ -16,4 +16,5 @@ add_library(robosim_reference SHARED
 target_link_libraries(robosim_reference PUBLIC Eigen3::Eigen PRIVATE robosim_warnings)
 target_link_options(robosim_reference PRIVATE -Wl,--no-undefined)
 robosim_layer(robosim_reference scenarios/reference)
+robosim_library(robosim_reference scenarios/reference reference)
 robosim_pch(robosim_reference "<Eigen/Dense>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

@@ -7,10 +7,10 @@ robosim_test(report_tests SOURCES ${_report} LIBS robosim_report robosim_scenari
 # build/report_fixture/, their index.html and one report.html written by build/tools/report, then
 # opened in Debian's headless Chromium by puppeteer-core (tests/report/browser, `npm ci`).
 set(_browser ${CMAKE_CURRENT_SOURCE_DIR}/browser)
-set(_fixture ${CMAKE_BINARY_DIR}/report_fixture)
+set(_fixture ${PROJECT_BINARY_DIR}/report_fixture)
 add_test(NAME report_browser_fixture
-  COMMAND bash ${_browser}/make_fixture.sh ${CMAKE_BINARY_DIR} ${_fixture}
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  COMMAND bash ${_browser}/make_fixture.sh ${PROJECT_BINARY_DIR} ${_fixture}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser_fixture PROPERTIES
   FIXTURES_SETUP report_pages LABELS browser TIMEOUT 120)
 find_program(ROBOSIM_NODE node)
@@ -19,11 +19,11 @@ if(NOT ROBOSIM_NODE)
 endif()
 add_test(NAME report_browser
   COMMAND ${ROBOSIM_NODE} ${_browser}/report_test.mjs
-          --screenshot ${CMAKE_BINARY_DIR}/report_screenshot.png
-          --profile ${CMAKE_BINARY_DIR}/report_browser_profile
+          --screenshot ${PROJECT_BINARY_DIR}/report_screenshot.png
+          --profile ${PROJECT_BINARY_DIR}/report_browser_profile
           --expect-failed mass_pulley_pid
           ${_fixture}/index.html ${_fixture}/mass_pulley_pid/report.html
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser PROPERTIES
   FIXTURES_REQUIRED report_pages LABELS browser TIMEOUT 120)
 # The sanitizer build's options (LeakSanitizer's suppressions) reach the runs the fixture starts.

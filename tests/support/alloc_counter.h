@@ -1,5 +1,5 @@
-// Counts heap allocations of this process (malloc, calloc, realloc and everything
-// built on them: operator new, Eigen, MuJoCo) while a scope is active.
+// Counts the heap allocations of the calling thread (malloc, calloc, realloc and everything built
+// on them: operator new, Eigen, MuJoCo) since the counter was made.
 #pragma once
 
 namespace robosim::test {
@@ -7,8 +7,11 @@ namespace robosim::test {
 class AllocationCounter {
  public:
   AllocationCounter();   // starts counting
-  ~AllocationCounter();  // stops
+  ~AllocationCounter();
   long count() const;
+
+ private:
+  long start_;
 };
 
 }  // namespace robosim::test
