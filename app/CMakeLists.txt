@@ -20,7 +20,7 @@ install(TARGETS robosim_scenarios_package EXPORT robosimTargets)
 # One binary for every scenario (app/scenario_main.cc picks the scenario by the name it is called
 # by): build/robosim, and build/scenarios/<name> a link to it for each name of the catalog
 # (scenarios/catalog.def), with build/scenarios/scenarios.txt listing them for the run command.
-# Installed: bin/robosim, and libexec/robosim/<name> the same links.
+# Installed: bin/robosim, and libexec/robosim/scenarios/<name> the same links.
 # Linked into every executable of robosim's that runs controllers: counts each thread's heap
 # allocations (a plug-in's compute() that allocates is reported), and into the tests that count them.
 add_library(robosim_allocation_hook OBJECT allocation_hook.cc)
@@ -41,9 +41,9 @@ foreach(name ${ROBOSIM_SCENARIOS})
     DEPENDS robosim
     COMMENT "build/scenarios/${name} -> robosim" VERBATIM)
   list(APPEND _links ${_link})
-  file(RELATIVE_PATH _to_bin /${CMAKE_INSTALL_LIBEXECDIR}/robosim /${CMAKE_INSTALL_BINDIR}/robosim)
+  file(RELATIVE_PATH _to_bin /${CMAKE_INSTALL_LIBEXECDIR}/robosim/scenarios /${CMAKE_INSTALL_BINDIR}/robosim)
   install(CODE "
-    set(_dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBEXECDIR}/robosim\")
+    set(_dir \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBEXECDIR}/robosim/scenarios\")
     file(MAKE_DIRECTORY \"\${_dir}\")
     file(REMOVE \"\${_dir}/${name}\")
     file(CREATE_LINK \"${_to_bin}\" \"\${_dir}/${name}\" SYMBOLIC)

@@ -146,8 +146,10 @@ int listParams(const scenarios::ScenarioEntry& entry, const Options& o, scenario
   }
   if (const scenarios::ParamSet* cp = runner->controllerParams()) {
     std::cout << "\nController '" << runner->controllerName() << "' ("
-              << (runner->exerciseController() ? "the exercise's own law; the values are the exercise's"
-                                               : "picked with --controller")
+              << (runner->plugin() && runner->exerciseController()
+                      ? "a plug-in graded as the exercise's own law; the values are the exercise's"
+                  : runner->exerciseController() ? "the exercise's own law; the values are the exercise's"
+                                                 : "picked with --controller")
               << "), set with --controller-set KEY=VALUE:\n";
     cp->print(std::cout, true);
   } else {
@@ -307,7 +309,7 @@ std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Opt
   }
   try {
     // The caption says which law ran when it is not the exercise's own.
-    const std::string caption = runner.exerciseController() ? info.name : info.name + " / " + runner.controllerName();
+    const std::string caption = runner.exerciseController() && !runner.plugin() ? info.name : info.name + " / " + runner.controllerName();
     renderRunInModule(run, runner.visuals(), caption, ro, stage.string(), written);
   } catch (const sim::UnknownColumnError&) {
     throw;

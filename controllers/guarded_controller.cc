@@ -47,6 +47,11 @@ GuardedController::GuardedController(std::unique_ptr<core::Controller> inner, st
 
 void GuardedController::configure(const core::ModelTerms& model) {
   guarded(who_, "configure()", [&] { inner_->configure(model); });
+  // What a controller states and publishes may depend on the model (its dofs' names): read again.
+  core::Controller& c = *inner_;
+  state_ = guarded(who_, "state()", [&] { return c.state(); });
+  signals_ = guarded(who_, "signals()", [&] { return c.signals(); });
+  breakpoints_ = guarded(who_, "breakpoints()", [&] { return c.breakpoints(); });
 }
 
 void GuardedController::reset(const core::Observation& first, Eigen::Ref<Eigen::VectorXd> x0) {

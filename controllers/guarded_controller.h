@@ -1,6 +1,7 @@
 // A plug-in's controller as the simulation sees it: every call into the plug-in is guarded, so that
 // a plug-in's failure is bad input or a simulation failure, never a crash of ours (core/plugin.h):
-//   - name, command kind, request, state, signals and breakpoints are read once, at construction;
+//   - name, command kind and request are read once, at construction, state, signals and breakpoints
+//     then and again after configure() (they may name the model's dofs);
 //     a throw there or from configure() or reset() becomes core::ConfigError (exit 2) naming the
 //     plug-in's file and the call;
 //   - a throw from compute() becomes ControllerOutput::failure (a simulation failure, exit 3), and

@@ -73,11 +73,20 @@ std::unique_ptr<ControllerPluginRecord> load(const fs::path& file, const std::st
   }
   if (plugin.name.empty()) throw core::ConfigError(who + " gives no name (ControllerPlugin::name)");
   if (!plugin.make) throw core::ConfigError(who + " gives no factory (ControllerPlugin::make)");
+  if (!plugin.implements.empty()) {
+    bool known = false;
+    for (const auto& f : controllerRegistry()) known = known || f.name == plugin.implements;
+    if (!known) {
+      throw core::ConfigError(who + " says it implements '" + plugin.implements +
+                              "', which is no registered law (robosim NAME --list-params lists them)");
+    }
+  }
   auto r = std::make_unique<ControllerPluginRecord>();
   r->file = file.string();
   r->name = plugin.name;
   r->version = plugin.version;
   r->sha256 = sha256Of(file, who);
+  r->implements = plugin.implements;
   r->factory.name = plugin.name;
   r->factory.description = plugin.description.empty() ? "a controller plug-in (" + file.filename().string() + ")" : plugin.description;
   r->factory.params = plugin.params;

@@ -16,6 +16,7 @@ struct ControllerPluginRecord {
   std::string name;     // the plug-in's (its ControllerPlugin::name)
   std::string version;  // its version string
   std::string sha256;   // of the file's bytes, lower-case hex
+  std::string implements;  // the registered law it re-implements (ControllerPlugin::implements), or empty
   ControllerFactory factory;
 };
 

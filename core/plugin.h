@@ -21,7 +21,8 @@
 //                                                       const robosim::core::ParamSet& p) { ... }
 //   robosim::core::ControllerPlugin describe() {
 //     return {"my_pid", "1.0", "a PID with anti-windup",
-//             {robosim::core::ParamSpec::number("kp", 80, "N/m", "proportional gain").positive()}, makeMine};
+//             {robosim::core::ParamSpec::number("kp", 80, "N/m", "proportional gain").positive()}, makeMine,
+//             "pid"};
 //   }
 //   ROBOSIM_CONTROLLER_PLUGIN(describe)
 #pragma once
@@ -49,6 +50,13 @@ struct ControllerPlugin {
   // Builds the controller for the exercise's task with `params` (a ParamSet of `params` after the
   // user's --controller-config and --controller-set).
   std::function<std::unique_ptr<Controller>(const Task& task, const ParamSet& params)> make;
+  // The registered law it re-implements ("task_frame_fl", "pid", "slotine_li", ...; `robosim NAME
+  // --list-params` names each exercise's), or empty. On an exercise whose own law that is, the plug-in
+  // is graded as that law: it receives the exercise's values of that law's parameters (its prescribed
+  // gains: declare the same keys), every check of the exercise's law applies, and it must publish the
+  // signals those checks and pictures read (the same names and units as robosim's law). Elsewhere, and
+  // when empty, it is graded as another law: by what the plant did, the own law's checks not applicable.
+  std::string implements;
 };
 
 }  // namespace robosim::core

@@ -61,7 +61,8 @@ class Run {
   int trials() const { return trials_; }
   bool completed() const { return failure_.empty(); }
   const std::string& failure() const { return failure_; }
-  const std::string& modelPath() const { return model_path_; }  // the plant file
+  const std::string& modelPath() const { return model_path_; }  // the plant file, as given
+  const std::string& modelFile() const { return model_file_; }  // the plant file loaded, absolute
   // The exercise's own law ran (true), or another controller picked with --controller: a check
   // that only means something for the exercise's law is then not applicable, with its reason.
   bool exerciseController() const { return exercise_controller_; }
@@ -98,7 +99,7 @@ class Run {
   RunSettings settings_;
   int trials_ = 1;
   std::string failure_;
-  std::string model_path_;
+  std::string model_path_, model_file_;
   bool exercise_controller_ = true;
   std::string controller_name_ = "none";
   core::ModelPtr plant_, controller_model_;

@@ -8,6 +8,8 @@
 #include <cstdio>
 
 #include "core/errors.h"
+#include <filesystem>
+
 #include "controllers/guarded_controller.h"
 #include "controllers/registry.h"
 #include "core/model_terms.h"
@@ -193,8 +195,10 @@ void Runner::buildControllers() {
   }
   const std::string name = selection_.name.empty() ? own : selection_.name;
   const controllers::ControllerFactory& factory = controllers::findController(name);  // ConfigError: unknown
-  const bool exercise = name == own;
   if (controllers::isPluginPath(name)) plugin_ = &controllers::loadControllerPlugin(name);
+  // The exercise's own law, or a plug-in that re-implements it (core/plugin.h, "implements"): graded
+  // as the exercise's law, with the exercise's values of its parameters.
+  const bool exercise = name == own || (plugin_ && plugin_->implements == own);
   if (!exercise && !info_.grades_any_controller) {
     std::string open;
     for (const auto& e : scenarioCatalog()) {
@@ -204,15 +208,21 @@ void Runner::buildControllers() {
                      "), so it cannot grade another controller yet; --controller works on: " + open);
   }
   run_->exercise_controller_ = exercise;
-  run_->controller_name_ = name;
+  run_->controller_name_ = plugin_ ? plugin_->name : name;
   // One parameter set per trial: the exercise's values differ between its variants.
   const std::vector<ControllerChoice> choices =
       per_trial ? plan_.trial_controllers : std::vector<ControllerChoice>{plan_.controller};
   for (const ControllerChoice& choice : choices) {
     auto p = std::make_unique<ParamSet>(controllers::controllerParams(factory));
     if (exercise) {
-      for (const auto& [key, values] : choice.numbers) p->setNumbers(key, values, "the exercise");
-      for (const auto& [key, value] : choice.texts) p->setText(key, value, "the exercise");
+      try {
+        for (const auto& [key, values] : choice.numbers) p->setNumbers(key, values, "the exercise");
+        for (const auto& [key, value] : choice.texts) p->setText(key, value, "the exercise");
+      } catch (const ParamError& e) {
+        if (!plugin_) throw;
+        throw ParamError("controller plug-in '" + name + "' implements " + own + ", whose parameters the exercise sets: " +
+                         e.what() + " (declare the parameters of robosim's " + own + ", see --list-params)");
+      }
     }
     // The user's settings: the config file's controller section, then --controller-set. Keys the
     // exercise gave its own law are refused: its checks' closed forms are computed from them.
@@ -262,6 +272,7 @@ void Runner::prepare() {
   const std::string model = p.wasSet("model") ? p.text("model") : scenario_->defaultModel(p);
   run_->model_path_ = model;
   run_->plant_ = sim::loadModel(model);
+  run_->model_file_ = std::filesystem::absolute(sim::resolveModelPath(model)).lexically_normal().string();
   if (p.text("controller_model") != "plant") run_->controller_model_ = sim::loadModel(p.text("controller_model"));
   const mjModel* plant = run_->plant();
   q0_ = p.vector("q0");
@@ -657,9 +668,12 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
   s["seed"] = runner.info().seed;
   s["robot"] = runner.info().robot;
   s["model"] = run.modelPath();
+  s["model_file"] = run.modelFile();  // the file that was loaded (an installed robosim's own, or the source tree's)
   s["controller"] = runner.controllerName();
   // Which law ran: the exercise's own, or one picked with --controller; and its parameters.
-  s["controller_source"] = runner.controllerName() == "none" ? "none" : runner.exerciseController() ? "exercise" : "--controller";
+  s["controller_source"] = runner.controllerName() == "none"                       ? "none"
+                           : runner.exerciseController() && !runner.plugin() ? "exercise"
+                                                                             : "--controller";
   s["controller_params"] = runner.controllerParams() ? paramsJson(*runner.controllerParams()) : nlohmann::json::object();
   // A plug-in (--controller FILE): which file, exactly, and what it did that a built-in law cannot.
   if (const controllers::ControllerPluginRecord* p = runner.plugin()) {
@@ -669,6 +683,8 @@ nlohmann::json summaryJson(const Runner& runner, const Report& report) {
                    {"version", p->version},
                    {"sha256", p->sha256},
                    {"params", s["controller_params"]},
+                   {"implements", p->implements},
+                   {"graded_as", runner.exerciseController() ? "the exercise's own law (" + p->implements + ")" : "another law"},
                    {"compute_calls", runner.pluginComputeCalls()},
                    {"compute_allocations", allocations >= 0 ? nlohmann::json(allocations) : nlohmann::json(nullptr)}};
   }

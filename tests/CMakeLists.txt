@@ -10,7 +10,9 @@ target_link_libraries(robosim_test_pch PRIVATE GTest::gtest Eigen3::Eigen nlohma
                       robosim_warnings)
 target_compile_options(robosim_test_pch PRIVATE ${ROBOSIM_TEST_OPTIMIZATION})
 # ROBOSIM_SCENARIOS_DIR: scenarios/, whose folder of each exercise holds its golden.json.
-set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" ROBOSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+# ROBOSIM_OUTSIDE_DIR: the outside projects' folder (below).
+set(ROBOSIM_TEST_DEFINITIONS ROBOSIM_BINARY_DIR="${PROJECT_BINARY_DIR}" ROBOSIM_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    ROBOSIM_OUTSIDE_DIR="${PROJECT_BINARY_DIR}/outside")
 target_compile_definitions(robosim_test_pch PRIVATE ${ROBOSIM_TEST_DEFINITIONS})
 robosim_pch(robosim_test_pch "<gtest/gtest.h>" "<Eigen/Dense>" "<nlohmann/json.hpp>" "<mujoco/mujoco.h>"
             "<string>" "<vector>" "<memory>" "<functional>" "<cmath>" "<filesystem>" "<fstream>" "<sstream>")
@@ -31,9 +33,10 @@ endif()
 # tests/ (the files of a folder test one layer), each test a CTest entry. Its files are compiled in
 # batches of 8 as one translation unit each (a unity build: gtest, Eigen and json templates instantiated
 # once per batch), so file-local names must differ between the files of a folder. DEFAULT_RUNS: its
-# tests read the scenarios' default runs (the fixture below), made first.
+# tests read the scenarios' default runs (the fixture below), made first. OUTSIDE: its tests run the
+# outside projects (the fixture at the end), built first.
 function(robosim_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "DEFAULT_RUNS" "" "SOURCES;LIBS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "DEFAULT_RUNS;OUTSIDE" "" "SOURCES;LIBS")
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE ${arg_LIBS} robosim_test_support GTest::gtest GTest::gtest_main
                         robosim_warnings Eigen3::Eigen nlohmann_json::nlohmann_json mujoco::mujoco)
@@ -50,7 +53,9 @@ function(robosim_test name)
   if(arg_DEFAULT_RUNS)
     add_dependencies(${name} robosim_scenario_links)
   endif()
-  if(ROBOSIM_TEST_ENVIRONMENT AND arg_DEFAULT_RUNS)
+  if(arg_OUTSIDE)
+    gtest_discover_tests(${name} ${props} PROPERTIES FIXTURES_REQUIRED outside_projects)
+  elseif(ROBOSIM_TEST_ENVIRONMENT AND arg_DEFAULT_RUNS)
     gtest_discover_tests(${name} ${props}
                          PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}" FIXTURES_REQUIRED scenario_defaults)
   elseif(ROBOSIM_TEST_ENVIRONMENT)
@@ -139,3 +144,18 @@ foreach(script ${_derivations})
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(derivations/${_name} PROPERTIES LABELS derivations TIMEOUT 120)
 endforeach()
+
+# Outside projects (README, "Your own controller"): the build installed into build/outside/prefix,
+# then, against that prefix only, the plug-ins of tests/plugins/ and both robosim-new templates built
+# by a fresh CMake (tests/outside/outside_build.sh); the tests of tests/outside/ run them with the
+# installed robosim.
+set(_outside ${PROJECT_BINARY_DIR}/outside)
+set(_outside_script ${CMAKE_CURRENT_SOURCE_DIR}/outside/outside_build.sh)
+add_test(NAME outside/install COMMAND bash ${_outside_script} install ${PROJECT_BINARY_DIR} ${_outside})
+add_test(NAME outside/plugins COMMAND bash ${_outside_script} plugins ${PROJECT_SOURCE_DIR} ${_outside} ${CMAKE_CXX_COMPILER})
+add_test(NAME outside/templates COMMAND bash ${_outside_script} templates ${_outside} ${CMAKE_CXX_COMPILER})
+set_tests_properties(outside/install PROPERTIES FIXTURES_SETUP outside_prefix TIMEOUT 120)
+set_tests_properties(outside/plugins PROPERTIES FIXTURES_REQUIRED outside_prefix FIXTURES_SETUP outside_projects TIMEOUT 600)
+set_tests_properties(outside/templates PROPERTIES FIXTURES_REQUIRED outside_prefix FIXTURES_SETUP outside_projects TIMEOUT 600)
+robosim_test_files(_outside_tests outside)
+robosim_test(outside_tests SOURCES ${_outside_tests} OUTSIDE)

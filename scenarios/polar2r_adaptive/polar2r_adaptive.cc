@@ -82,7 +82,15 @@ class Polar2rAdaptiveAssessment final : public Assessment {
     return plan;
   }
 
+  // A run that diverged is graded on what it logged up to there: a wrong adaptation law shows itself
+  // in V rising before the state blows up.
+  bool evaluatesFailedRuns() const override { return true; }
+
   void evaluate(const Run& run, Report& r) const override {
+    if (!run.completed()) {
+      evaluateDiverged(run, r);
+      return;
+    }
     const Row end = run.last();
     const Vector2d e_final = end.get({"err_q1", "err_q2"});
     r.value("e_final", VectorXd(e_final));
@@ -174,9 +182,28 @@ class Polar2rAdaptiveAssessment final : public Assessment {
   }
 
  private:
+  // The checks a diverged run can still answer, on its rows up to the divergence: the tracking error
+  // and, for the adaptive law, whether V stayed non-increasing (no reruns: they diverge too).
+  void evaluateDiverged(const Run& run, Report& r) const {
+    if (run.empty()) return;
+    const std::string upto = " (the run diverged at t = " + core::shortNumber(run.last().t()) + " s: its rows up to there)";
+    trackingCheck(run, r, upto);
+    if (!run.exerciseController()) return;
+    const auto V = run.series("V");
+    double max_increase = 0;
+    for (size_t k = 0; k + 1 < V.size(); ++k) {
+      if (std::isfinite(V[k + 1] - V[k])) max_increase = std::max(max_increase, V[k + 1] - V[k]);
+    }
+    r.value("lyapunov_max_increase", max_increase);
+    r.check("lyapunov_max_increase", 0.0, max_increase, 1e-9 * (1 + V.front()),
+            "V = 1/2 s^T M s + e^T KP e + 1/2 rho~^T Gamma^-1 rho~ (true M with payload, hand-derived) never increases "
+            "under the Slotine-Li law: V' = -W <= 0 (seed 003 eqs. (51)-(52)); a rising V means the adaptation law "
+            "rho_hat' = Gamma Y^T s is not the one the proof needs" + upto);
+  }
+
   // Tracking converges, from the plant alone: the error over the last tenth of the run against the
   // first tenth's.
-  void trackingCheck(const Run& run, Report& r) const {
+  void trackingCheck(const Run& run, Report& r, const std::string& note = "") const {
     const auto t = run.series("t"), e1 = run.series("err_q1"), e2 = run.series("err_q2");
     double early = 0, late = 0;
     for (size_t k = 0; k < t.size(); ++k) {
@@ -187,7 +214,7 @@ class Polar2rAdaptiveAssessment final : public Assessment {
     r.value("tracking_error_reduction", late / early);
     r.check("tracking_converges", 0.0, late, 1e-2 * early,
             "e = q_d - q -> 0 (Barbalat, seed 003 ex. 3; q from the plant, q_d from the task's reference): max |e| over "
-            "the last tenth of the run within 1% of the first tenth's");
+            "the last tenth of the run within 1% of the first tenth's" + note);
   }
   // q_d(t) - q of dof i at every logged row.
   std::vector<double> trackingError(const Run& run, int i) const {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cctype>
+#include <sstream>
 #include <string>
 
 namespace robosim::test {
@@ -34,6 +35,16 @@ struct NamedByArgs {
   template <class Info>
   std::string operator()(const Info& info) const {
     return argsName(info.param);
+  }
+};
+
+// The name generator of a suite whose parameter prints itself (operator<<) as that text.
+struct NamedByPrinted {
+  template <class Info>
+  std::string operator()(const Info& info) const {
+    std::ostringstream os;
+    os << info.param;
+    return argsName(os.str());
   }
 };
 

@@ -1,0 +1,122 @@
+// Bad plug-ins are bad input, never a crash of ours (core/plugin.h): what cannot be loaded or does
+// not fit the exercise is exit 2 with a message that names the file and the problem, and nothing is
+// written; what fails during the run is exit 3 with the usual simulation_failed outputs; a compute()
+// that allocates is reported, not refused.
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/outside/outside.h"
+#include "tests/support/param_name.h"
+#include "tests/support/run_binary.h"
+
+namespace robosim::outside_test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Refusal {
+  std::string label;       // the test's name
+  std::string controller;  // the --controller argument (and any --controller-set)
+  std::string message;     // what the error must say
+};
+
+std::ostream& operator<<(std::ostream& os, const Refusal& r) { return os << r.label; }
+
+class BadPlugIn : public ::testing::TestWithParam<Refusal> {};
+
+TEST_P(BadPlugIn, IsRefusedAsBadInputAndWritesNothing) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = runInstalled("mass_pulley_pid --controller " + GetParam().controller + " --quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("terminate"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "a refused run writes nothing";
+}
+
+// Files made by the test: a text file named like a library, and a folder.
+std::string notALibrary() {
+  const std::string f = outsideDir() + "/work/not_a_library.so";
+  fs::create_directories(outsideDir() + "/work");
+  std::ofstream(f) << "this is text, not ELF\n";
+  return f;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Loading, BadPlugIn,
+    ::testing::Values(Refusal{"missing_file", outsideDir() + "/plugins/libno_such_plugin.so", "libno_such_plugin.so' not found"},
+                      Refusal{"text_file", notALibrary(), "is not a shared library that can be loaded"},
+                      Refusal{"folder", outsideDir() + "/plugins", "is a folder, not a shared library"},
+                      Refusal{"missing_symbol", plugin("no_factory"), "exports no robosim_controller_plugin"},
+                      Refusal{"wrong_abi", plugin("wrong_abi"), "was built for plug-in interface version 42; this robosim has version 1"},
+                      Refusal{"describe_throws", plugin("describe_throws"), "robosim_controller_plugin() threw: an exception that is not a std::exception"},
+                      Refusal{"implements_no_law", plugin("not_a_law"), "says it implements 'no_such_law', which is no registered law"}),
+    test::NamedByPrinted());
+
+INSTANTIATE_TEST_SUITE_P(
+    Configuring, BadPlugIn,
+    ::testing::Values(Refusal{"factory_throws", plugin("faulty") + " --controller-set fault=make", "its factory threw: the factory fails on purpose"},
+                      Refusal{"factory_throws_int", plugin("faulty") + " --controller-set fault=make_int", "its factory threw: an exception that is not a std::exception"},
+                      Refusal{"configure_throws", plugin("faulty") + " --controller-set fault=configure", "configure() threw: configure() refuses this model on purpose"},
+                      Refusal{"reset_throws", plugin("faulty") + " --controller-set fault=reset", "reset() threw: reset() fails on purpose"},
+                      Refusal{"wrong_command_kind", plugin("faulty") + " --controller-set kind=velocity", "commands joint velocities, but mass_pulley_pid's plant takes joint torques"},
+                      Refusal{"wrong_command_size", plugin("faulty") + " --controller-set fault=resize_command", "compute() resized the command to 3 entries; the exercise has 2"},
+                      Refusal{"unknown_parameter", plugin("faulty") + " --controller-set no_such_key=1", "no_such_key"}),
+    test::NamedByPrinted());
+
+struct Failure {
+  std::string fault;
+  std::string error;  // what summary.json's error says
+};
+
+std::ostream& operator<<(std::ostream& os, const Failure& f) { return os << f.fault; }
+
+class FailingPlugIn : public ::testing::TestWithParam<Failure> {};
+
+TEST_P(FailingPlugIn, IsASimulationFailureWithWhatWasComputedWritten) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = runInstalled("mass_pulley_pid --controller " + plugin("faulty") + " --controller-set fault=" + GetParam().fault +
+                              " --duration 0.5 --quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.output;
+  const auto s = test::readSummary(dir);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["status"], "simulation_failed");
+  EXPECT_NE(s["error"].get<std::string>().find(GetParam().error), std::string::npos) << s["error"];
+  EXPECT_EQ(s["plugin"]["name"], "faulty");
+  EXPECT_TRUE(fs::exists(dir + "/log.csv")) << "what was computed is written";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Running, FailingPlugIn,
+    ::testing::Values(Failure{"compute", "compute() threw: compute() fails on purpose at t >= 0.1 s"},
+                      Failure{"compute_int", "compute() threw: an exception that is not a std::exception"},
+                      Failure{"end_trial", "endTrial() threw: endTrial() fails on purpose"},
+                      Failure{"nan_command", "produced a non-finite command at t = 0.1 s"},
+                      Failure{"nan_state", "produced a non-finite state derivative at t = 0.1 s"}),
+    test::NamedByPrinted());
+
+TEST(AllocatingPlugIn, IsReportedWithACountNotRefused) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = runInstalled("mass_pulley_pid --controller " + plugin("faulty") +
+                              " --controller-set fault=allocate --duration 0.5 --quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  const auto s = test::readSummary(dir);
+  const long calls = s["plugin"]["compute_calls"].get<long>();
+  EXPECT_GT(calls, 1000);
+  // One std::vector per call, as the conformance test counts ours (malloc and its kin, this thread).
+  EXPECT_EQ(s["plugin"]["compute_allocations"].get<long>(), calls);
+  bool noted = false;
+  for (const auto& n : s["notes"]) noted = noted || n.get<std::string>().find("compute() allocated on the heap") != std::string::npos;
+  EXPECT_TRUE(noted) << s["notes"];
+}
+
+TEST(AllocatingPlugIn, ANonAllocatingOneCountsZero) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = runInstalled("mass_pulley_pid --controller " + plugin("faulty") + " --duration 0.5 --quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(test::readSummary(dir)["plugin"]["compute_allocations"], 0);
+}
+
+}  // namespace
+}  // namespace robosim::outside_test
