@@ -267,6 +267,17 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   auto addMeta = [&](const char* label, const char* key, const char* unit) {
     if (s.contains(key)) meta.push_back({{"label", label}, {"value", formatInline(s[key]) + unit}});
   };
+  // A plug-in (--controller FILE): which library, exactly, and how the exercise graded it.
+  if (s.contains("plugin") && s["plugin"].is_object()) {
+    const json& p = s["plugin"];
+    const std::string file = str(p, "file"), version = str(p, "version"), sha = str(p, "sha256");
+    meta.push_back({{"label", "plug-in"},
+                    {"value", fs::path(file).filename().string() + " (" + str(p, "name") + (version.empty() ? "" : " " + version) +
+                                  "; sha256 " + sha.substr(0, 12) + "…; " + str(p, "graded_as") + ")"}});
+    if (p.contains("compute_allocations") && p["compute_allocations"].is_number() && p["compute_allocations"].get<long>() > 0) {
+      meta.push_back({{"label", "heap allocations in compute()"}, {"value", formatInline(p["compute_allocations"])}});
+    }
+  }
   addMeta("dt", "dt", " s");
   addMeta("duration of a trial", "duration", " s");
   addMeta("trials", "trials", "");

@@ -152,7 +152,13 @@ RunFolder readRunFolder(const fs::path& dir) {
   r.has_video = isFile(r.dir / "rollout.mp4");
   r.has_log = isFile(r.dir / "log.csv");
   r.plots = plotsOf(r.summary, r.dir);
-  r.model_file = resolveModelFile(r.summary.value("model", std::string()), r.dir);
+  // The file the run loaded (summary.json's model_file, absolute), else the model path looked up.
+  const std::string loaded = r.summary.contains("model_file") && r.summary["model_file"].is_string()
+                                 ? r.summary["model_file"].get<std::string>() : std::string();
+  std::error_code model_ec;
+  r.model_file = !loaded.empty() && fs::is_regular_file(loaded, model_ec)
+                     ? std::optional<fs::path>(fs::path(loaded))
+                     : resolveModelFile(r.summary.value("model", std::string()), r.dir);
   return r;
 }
 

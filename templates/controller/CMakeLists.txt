@@ -10,9 +10,14 @@ endif()
 # An installed robosim: cmake -DCMAKE_PREFIX_PATH=<its prefix> (not needed for /usr or /usr/local).
 find_package(robosim 0.3 REQUIRED)
 
+# The law, compiled once for the plug-in and its test.
+add_library(@NAME@_law OBJECT @NAME@.cc)
+set_target_properties(@NAME@_law PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(@NAME@_law PUBLIC robosim::core)
+
 # The plug-in: build/lib@NAME@.so, which any exercise runs with
 #   robosim NAME --controller build/lib@NAME@.so
-add_library(@NAME@ MODULE @NAME@.cc)
+add_library(@NAME@ MODULE $<TARGET_OBJECTS:@NAME@_law>)
 set_target_properties(@NAME@ PROPERTIES PREFIX "lib")
 target_link_libraries(@NAME@ PRIVATE robosim::core)
 
@@ -21,7 +26,7 @@ option(BUILD_TESTING "build the unit test" ON)
 if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
-  add_executable(@NAME@_test @NAME@_test.cc @NAME@.cc)
+  add_executable(@NAME@_test @NAME@_test.cc $<TARGET_OBJECTS:@NAME@_law>)
   target_link_libraries(@NAME@_test PRIVATE robosim::core GTest::gtest_main)
   # The installed models, which the test loads.
   target_compile_definitions(@NAME@_test PRIVATE ROBOSIM_MODELS_DIR="${robosim_DATA_DIR}/models")

@@ -93,6 +93,9 @@ TEST(PluginReport, TheReportNamesThePlugInAndItsFailedChecks) {
   const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(page.empty());
   for (const char* name : {"p_half", "e_task_max_dev", "u0", "my_fl"}) EXPECT_NE(page.find(name), std::string::npos) << name;
+  const std::string sha = sha256(plugin("my_fl_sign_flipped"));
+  EXPECT_NE(page.find("libmy_fl_sign_flipped.so (my_fl 1.0; sha256 " + sha.substr(0, 12)), std::string::npos) << page;
+  EXPECT_NE(page.find("the exercise&apos;s own law (task_frame_fl)"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir + "/final.png"));
 }
 

@@ -13,31 +13,38 @@ endif()
 
 find_package(robosim 0.3 REQUIRED)
 
-# plugin(NAME SOURCE [DEFINITIONS...]): libNAME.so, one law or one variant of it.
+# plugin(NAME SOURCE): libNAME.so. Every plug-in parses the same robosim headers (Eigen, MuJoCo): one
+# precompiled header for all of them (the wrong variants are files of their own that define a macro
+# and include the right law's file, so that every target has the same flags).
+set(_flags -Wall -Wextra -Werror -Wno-missing-field-initializers)
+add_library(plugin_pch OBJECT precompiled.cc)
+set_target_properties(plugin_pch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(plugin_pch PRIVATE robosim::core)
+target_compile_options(plugin_pch PRIVATE ${_flags})
+target_precompile_headers(plugin_pch PRIVATE <core/plugin.h> <core/errors.h>)
 function(plugin name source)
   add_library(${name} MODULE ${source})
   set_target_properties(${name} PROPERTIES PREFIX "lib")
   target_link_libraries(${name} PRIVATE robosim::core)
-  target_compile_options(${name} PRIVATE -Wall -Wextra -Werror -Wno-missing-field-initializers)
-  if(ARGN)
-    target_compile_definitions(${name} PRIVATE ${ARGN})
-  endif()
+  target_compile_options(${name} PRIVATE ${_flags})
+  target_precompile_headers(${name} REUSE_FROM plugin_pch)
 endfunction()
 
 # The exercises' laws, each right and each wrong in the way the comment at its top says.
 plugin(my_fl task_frame_fl.cc)
-plugin(my_fl_sign_flipped task_frame_fl.cc WRONG_DECOUPLING_SIGN)
+plugin(my_fl_sign_flipped task_frame_fl_sign_flipped.cc)
 plugin(my_pid pid.cc)
-plugin(my_pid_half_kd pid.cc WRONG_HALF_KD)
+plugin(my_pid_half_kd pid_half_kd.cc)
 plugin(my_slotine_li slotine_li.cc)
-plugin(my_slotine_li_transposed slotine_li.cc WRONG_REGRESSOR_TRANSPOSED)
+plugin(my_slotine_li_transposed slotine_li_transposed.cc)
 plugin(my_circle kinematic_task_frame.cc)
-plugin(my_circle_printed_20 kinematic_task_frame.cc WRONG_PRINTED_LAW_20)
+plugin(my_circle_printed_20 kinematic_task_frame_printed_20.cc)
 
-# Plug-ins that fail on purpose: at load time (one library each), and at run time (one library whose
-# `fault` parameter picks the failure).
-plugin(no_factory no_factory.cc)
-plugin(wrong_abi wrong_abi.cc)
+# Plug-ins that fail on purpose: at load time (one library each; the first two include no robosim
+# header), and at run time (one library whose `fault` parameter picks the failure).
 plugin(describe_throws describe_throws.cc)
 plugin(not_a_law not_a_law.cc)
 plugin(faulty faulty.cc)
+add_library(no_factory MODULE no_factory.cc)
+add_library(wrong_abi MODULE wrong_abi.cc)
+set_target_properties(no_factory wrong_abi PROPERTIES PREFIX "lib")

@@ -1,5 +1,3 @@
-// Says it is a plug-in of the right interface version, but exports no factory.
-#include "core/plugin.h"
-
-extern "C" __attribute__((visibility("default"))) const int robosim_controller_plugin_abi =
-    robosim::core::kControllerPluginAbi;
+// Says it is a plug-in (the interface version robosim has), but exports no factory. (No robosim
+// header: the loader must refuse it before it could read any robosim type.)
+extern "C" __attribute__((visibility("default"))) const int robosim_controller_plugin_abi = 1;

@@ -1,0 +1,1 @@
+// The precompiled header's owner (CMakeLists.txt): it compiles nothing of its own.
