@@ -16,4 +16,6 @@ target_compile_definitions(robosim_core PRIVATE ROBOSIM_INSTALL_LIBDIR="${CMAKE_
                            ROBOSIM_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
 robosim_layer(robosim_core core)
 robosim_library(robosim_core core core)
+# Its headers are C++17: so is every project that links it (an outside plug-in too).
+target_compile_features(robosim_core PUBLIC cxx_std_17)
 robosim_pch(robosim_core "<Eigen/Dense>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

@@ -154,6 +154,8 @@ set(_outside_script ${CMAKE_CURRENT_SOURCE_DIR}/outside/outside_build.sh)
 add_test(NAME outside/install COMMAND bash ${_outside_script} install ${PROJECT_BINARY_DIR} ${_outside})
 add_test(NAME outside/plugins COMMAND bash ${_outside_script} plugins ${PROJECT_SOURCE_DIR} ${_outside} ${CMAKE_CXX_COMPILER})
 add_test(NAME outside/templates COMMAND bash ${_outside_script} templates ${_outside} ${CMAKE_CXX_COMPILER})
+add_test(NAME outside/subproject COMMAND bash ${_outside_script} subproject ${PROJECT_SOURCE_DIR} ${_outside} ${CMAKE_CXX_COMPILER})
+set_tests_properties(outside/subproject PROPERTIES FIXTURES_REQUIRED outside_prefix TIMEOUT 120)
 # A high COST starts them first, so that the outside builds overlap the rest of the suite.
 set_tests_properties(outside/install PROPERTIES FIXTURES_SETUP outside_prefix TIMEOUT 120 COST 10000)
 set_tests_properties(outside/plugins PROPERTIES FIXTURES_REQUIRED outside_prefix FIXTURES_SETUP outside_projects

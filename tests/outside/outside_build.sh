@@ -6,6 +6,8 @@
 #   outside_build.sh plugins   SOURCE_DIR OUT_DIR CXX     the plug-ins of tests/plugins/ -> OUT/plugins
 #   outside_build.sh templates OUT_DIR CXX                robosim-new controller + scenario, built, the
 #                                                         controller's unit test run
+#   outside_build.sh subproject SOURCE_DIR OUT_DIR CXX    a parent project adds robosim with
+#                                                         add_subdirectory: it configures, tests off
 set -euo pipefail
 step="$1"
 shift
@@ -47,6 +49,35 @@ case "$step" in
     done
     # The controller template's own unit test, as its README says.
     env -i PATH="$PATH" ctest --test-dir "$out/my_controller" --output-on-failure
+    ;;
+  subproject)
+    source_dir="$1" out="$2" cxx="$3"
+    # robosim's CMake names its own folders only (PROJECT_SOURCE_DIR), never the top project's.
+    if grep -rn --include=CMakeLists.txt --include='*.cmake' -E 'CMAKE_(SOURCE|BINARY)_DIR' "$source_dir" \
+         --exclude-dir=build --exclude-dir=node_modules --exclude-dir=plugins --exclude-dir=templates; then
+      echo "robosim's CMake files above use CMAKE_SOURCE_DIR/CMAKE_BINARY_DIR: wrong as a subproject" >&2
+      exit 1
+    fi
+    rm -rf "$out/src/parent" "$out/parent"
+    mkdir -p "$out/src/parent" "$out/home"
+    cat >"$out/src/parent/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.22)
+project(parent C CXX)
+add_subdirectory("$source_dir" robosim)
+add_library(mine MODULE mine.cc)
+target_link_libraries(mine PRIVATE robosim::core)
+if(ROBOSIM_BUILD_TESTS OR TARGET scenarios_tests)
+  message(FATAL_ERROR "robosim's tests are on in a project that did not ask for them")
+endif()
+foreach(t robosim::core robosim::controllers robosim::sim robosim::scenarios robosim)
+  if(NOT TARGET \${t})
+    message(FATAL_ERROR "no target \${t}")
+  endif()
+endforeach()
+CMAKE
+    cp "$source_dir/tests/plugins/pid.cc" "$out/src/parent/mine.cc"
+    fresh_cmake -S "$out/src/parent" -B "$out/parent" -DCMAKE_CXX_COMPILER="$cxx" >"$out/parent.configure.log"
+    echo "configured $out/src/parent with robosim as a subproject"
     ;;
   *)
     echo "outside_build.sh: unknown step '$step'" >&2
