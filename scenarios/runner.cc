@@ -6,12 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-
-#include "core/errors.h"
 #include <filesystem>
 
 #include "controllers/guarded_controller.h"
 #include "controllers/registry.h"
+#include "core/errors.h"
 #include "core/model_terms.h"
 #include "scenarios/catalog.h"
 #include "sim/model_loader.h"

@@ -34,6 +34,24 @@ TEST(ConfigFile, YamlConfig) {
   EXPECT_THROW(readConfigFile(path + ".missing"), ParamError);
 }
 
+// --controller-config: one mapping of the controller's own pairs; a `controller:` section is refused.
+TEST(ConfigFile, ControllerConfigIsTheControllersPairsOnly) {
+  const std::string path = ::testing::TempDir() + "/robosim_controller.yaml";
+  std::ofstream(path) << "kp: [4, 16]\nkd: 8\n";
+  const auto pairs = readControllerConfigFile(path);
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[0], std::make_pair(std::string("kp"), std::string("4,16")));
+  EXPECT_EQ(pairs[1], std::make_pair(std::string("kd"), std::string("8")));
+  std::ofstream(path) << "controller: pid\n";
+  try {
+    readControllerConfigFile(path);
+    FAIL();
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds a 'controller' section"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(readControllerConfigFile(path + ".missing"), ParamError);
+}
+
 std::string yamlError(const std::string& text) {
   const std::string path = ::testing::TempDir() + "/robosim_params.yaml";
   std::ofstream(path) << text;
