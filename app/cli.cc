@@ -18,6 +18,7 @@
 
 #include "app/output_transaction.h"
 #include "app/run_status.h"
+#include "app/time_options.h"
 #include "core/errors.h"
 #include "core/trajectory.h"
 #include "app/render_loader.h"
@@ -62,28 +63,11 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-// A time option: a finite number > 0 in decimal notation, or the default when not given.
-double timeOption(const std::string& name, const std::string& text, double def) {
-  if (text.empty()) return def;
-  double v = 0;
-  if (const char* problem = scenarios::numberProblem(text, v)) {
-    throw ParamError(name + " must be a number of seconds: '" + text + "' " + problem);
-  }
-  if (!std::isfinite(v) || !(v > 0)) throw ParamError(name + " must be a finite number > 0 s, got " + text);
-  return v;
-}
-
 void validateOptions(const Options& o, const scenarios::ScenarioInfo& info, double& duration, double& dt) {
   duration = timeOption("--duration", o.duration_s, info.duration_s);
   dt = timeOption("--dt", o.dt_s, info.dt_s);
+  checkDurationAndStep(duration, dt);
   auto bad = [](const std::string& what) { throw ParamError(what); };
-  if (dt > duration) bad("--dt (" + fmt("%g", dt) + " s) exceeds --duration (" + fmt("%g", duration) + " s)");
-  const double steps = duration / dt;
-  if (std::abs(steps - std::round(steps)) > 1e-9 * steps) {
-    // Enough digits that the message shows the fraction (0.0100000001 s: 10.0000001 steps).
-    bad("--duration (" + fmt("%.12g", duration) + " s) must be a whole multiple of --dt (" + fmt("%.12g", dt) + " s): " +
-        fmt("%.12g", steps) + " steps");
-  }
   if (o.width < 16 || o.height < 16 || o.width > 7680 || o.height > 4320) bad("--width and --height must be within 16..7680 x 16..4320");
   if (o.width % 2 || o.height % 2) bad("--width and --height must be even (H.264 yuv420p video)");
   if (o.fps < 1 || o.fps > 240) bad("--fps must be within 1..240");

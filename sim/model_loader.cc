@@ -30,6 +30,17 @@ ModelPtr withoutImpossibleContacts(ModelPtr m) {
   if ((contype & conaffinity) == 0 && m->npair == 0) m->opt.disableflags |= mjDSBL_CONTACT;
   return m;
 }
+// MuJoCo 2.2 gives every mjData a stack for large scenes, 1.26 million numbers (10 MB), which
+// mj_makeData allocates and mj_resetData zeroes: a dozen mjData a run (the plant's, each controller
+// model's, the reruns') cost more in page faults than the run itself, and fragmented a sweep's heap
+// by megabytes a run. robosim's models use at most 90 numbers of it (d->maxuse_stack after
+// mj_forward, measured for each file of models/): 64 K numbers (512 KB), unless the file sizes the
+// stack itself (<size nstack=...>). The stack is scratch memory: results are the same, bit for bit.
+constexpr int kStackNumbers = 1 << 16;
+ModelPtr withSmallStack(ModelPtr m, const std::string& text) {
+  if (text.find("nstack") == std::string::npos && m->nstack > kStackNumbers) m->nstack = kStackNumbers;
+  return m;
+}
 }  // namespace
 
 void installMujocoHandlers() {
@@ -97,6 +108,14 @@ ModelCache& modelCache() {
   static ModelCache cache;
   return cache;
 }
+
+// MuJoCo 2.2 does not promise that its XML parser and compiler may run on two threads at once (a
+// sweep's workers load their models together): one compilation at a time. Each file is compiled
+// once per process, so the lock costs nothing after the first load.
+std::mutex& compileMutex() {
+  static std::mutex m;
+  return m;
+}
 }  // namespace
 
 ModelPtr loadModel(const std::string& path) {
@@ -114,6 +133,11 @@ ModelPtr loadModel(const std::string& path) {
   if (stamped) {
     if (ModelPtr cached = modelCache().copyOf(stamp)) return cached;
   }
+  std::lock_guard<std::mutex> compiling(compileMutex());
+  // Another thread may have compiled it while this one waited.
+  if (stamped) {
+    if (ModelPtr cached = modelCache().copyOf(stamp)) return cached;
+  }
   char error[1024] = "";
   mjModel* m = nullptr;
   try {
@@ -122,7 +146,7 @@ ModelPtr loadModel(const std::string& path) {
     throw ModelError("cannot load model '" + path + "': " + e.what());
   }
   if (!m) throw ModelError("cannot load model '" + path + "': " + error);
-  ModelPtr model = withoutImpossibleContacts(ModelPtr(m));
+  ModelPtr model = withSmallStack(withoutImpossibleContacts(ModelPtr(m)), stamped ? stamp.text : std::string("nstack"));
   if (stamped) modelCache().keep(stamp, model.get());
   return model;
 }
@@ -139,6 +163,7 @@ ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
   }
   const int index = mj_findFileVFS(vfs.get(), name.c_str());
   std::copy(xml.begin(), xml.end(), static_cast<char*>(vfs->filedata[index]));
+  std::lock_guard<std::mutex> compiling(compileMutex());
   char error[1024] = "";
   mjModel* m = nullptr;
   try {
@@ -149,7 +174,7 @@ ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
   }
   mj_deleteVFS(vfs.get());
   if (!m) throw ModelError("cannot load model '" + name + "': " + error);
-  return withoutImpossibleContacts(ModelPtr(m));
+  return withSmallStack(withoutImpossibleContacts(ModelPtr(m)), xml);
 }
 
 }  // namespace robosim::sim

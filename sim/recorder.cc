@@ -11,11 +11,12 @@
 
 namespace robosim::sim {
 
-Recorder::Recorder(std::vector<std::string> columns) : columns_(std::move(columns)) {
+Recorder::Recorder(std::vector<std::string> columns) : columns_(std::move(columns)), width_(columns_.size()) {
   for (size_t i = 0; i < columns_.size(); ++i) index_.emplace(columns_[i], i);
 }
 
 void Recorder::addRow(const std::vector<double>& values) {
+  if (!appended_.empty()) throw std::logic_error("Recorder::addRow() after appendColumn()");
   if (values.size() != columns_.size()) {
     throw std::invalid_argument("recorder row has " + std::to_string(values.size()) + " values, expected " +
                                 std::to_string(columns_.size()));
@@ -29,16 +30,9 @@ void Recorder::appendColumn(const std::string& name, const std::vector<double>& 
                                 std::to_string(rows()) + " rows");
   }
   if (hasColumn(name)) throw std::invalid_argument("log already has a column '" + name + "'");
-  const size_t n = columns_.size(), r = rows();
-  std::vector<double> data;
-  data.reserve(r * (n + 1));
-  for (size_t i = 0; i < r; ++i) {
-    data.insert(data.end(), data_.begin() + i * n, data_.begin() + (i + 1) * n);
-    data.push_back(values[i]);
-  }
+  index_.emplace(name, columns_.size());
   columns_.push_back(name);
-  index_.emplace(name, n);
-  data_ = std::move(data);
+  appended_.push_back(values);
 }
 
 bool Recorder::hasColumn(const std::string& name) const { return index_.count(name) > 0; }

@@ -21,14 +21,14 @@ class Recorder {
  public:
   explicit Recorder(std::vector<std::string> columns);
 
-  void reserve(size_t rows) { data_.reserve(rows * columns_.size()); }
+  void reserve(size_t rows) { data_.reserve(rows * width_); }
   // values: one per column, in column order.
   void addRow(const std::vector<double>& values);
   // Adds a column after the fact (e.g. a closed form evaluated at every logged time);
   // values: one per row.
   void appendColumn(const std::string& name, const std::vector<double>& values);
 
-  size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
+  size_t rows() const { return width_ == 0 ? 0 : data_.size() / width_; }
   const std::vector<std::string>& columns() const { return columns_; }
   // Index of a column (a hash lookup); throws UnknownColumnError naming it and listing the columns.
   size_t column(const std::string& name) const;
@@ -38,7 +38,7 @@ class Recorder {
   // While `names` is set (not null), every name column() is asked for is added to it: how the test
   // of declared reads (tests/scenarios/declared_reads_test.cc) learns what a scenario reads.
   void traceLookups(std::unordered_set<std::string>* names) const { traced_ = names; }
-  double at(size_t row, size_t col) const { return data_[row * columns_.size() + col]; }
+  double at(size_t row, size_t col) const { return col < width_ ? data_[row * width_ + col] : appended_[col - width_][row]; }
   std::vector<double> series(const std::string& name) const;
 
   // CSV with a header row; full double round-trip precision. `keep` (one per row, empty: all)
@@ -48,7 +48,12 @@ class Recorder {
  private:
   std::vector<std::string> columns_;
   std::unordered_map<std::string, size_t> index_;  // column name -> position
-  std::vector<double> data_;  // row-major (rows x columns)
+  // The columns of addRow(), row-major (rows x width_), and those appended after, one vector each:
+  // appending a column allocates that column only (rebuilding the rows for each one fragmented the
+  // heap of a long sweep by megabytes a run).
+  size_t width_ = 0;
+  std::vector<double> data_;
+  std::vector<std::vector<double>> appended_;
   mutable std::unordered_set<std::string>* traced_ = nullptr;
 };
 

@@ -1,0 +1,104 @@
+#include "sweep/sweep_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include <filesystem>
+
+#include "app/run_status.h"
+#include "report/atomic_file.h"
+
+namespace robosim::sweep {
+
+std::string cell(double v) {
+  if (std::isnan(v)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+void flatten(const std::string& name, const nlohmann::json& v, std::vector<std::pair<std::string, std::string>>& out) {
+  if (v.is_array()) {
+    for (size_t i = 0; i < v.size(); ++i) flatten(name + "[" + std::to_string(i) + "]", v[i], out);
+  } else if (v.is_object()) {
+    for (const auto& [k, x] : v.items()) flatten(name + "." + k, x, out);
+  } else if (v.is_boolean()) {
+    out.emplace_back(name, v.get<bool>() ? "1" : "0");
+  } else if (v.is_number()) {
+    out.emplace_back(name, cell(v.get<double>()));
+  } else if (v.is_string()) {
+    out.emplace_back(name, v.get<std::string>());
+  } else {
+    out.emplace_back(name, "");
+  }
+}
+
+RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<bool()>& stop, const std::string& keep_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunRow row;
+  row.index = point.index;
+  for (const auto& [key, value] : point.values) row.swept.push_back(cell(value));
+  const auto finish = [&] {
+    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return row;
+  };
+  scenarios::Report report;
+  std::unique_ptr<scenarios::Runner> runner;
+  try {
+    scenarios::ParamSet params = *base.params;
+    applyPoint(point, params);
+    runner = std::make_unique<scenarios::Runner>(base.entry->make, params, base.duration_s, base.dt_s, 0, base.controller);
+    runner->prepare();
+  } catch (const std::exception& e) {
+    row.status = "bad_input";
+    row.error = e.what();
+    return finish();
+  }
+  app::RunOutcome outcome;
+  try {
+    runner->setStopRequest(stop, [] { return std::string("the sweep was stopped"); });
+    runner->simulate();
+    runner->evaluate(report);
+  } catch (const scenarios::StopRequested&) {
+    outcome.interrupted = true;
+  } catch (const core::ConfigError& e) {
+    row.status = "bad_input";
+    row.error = e.what();
+    return finish();
+  } catch (const std::exception& e) {
+    outcome.evaluation_error = std::string("evaluation failed: ") + e.what();
+  }
+  const scenarios::Run& run = runner->run();
+  outcome.interrupted = outcome.interrupted || runner->interrupted();
+  if (!run.completed()) outcome.run_failure = run.failure();
+  outcome.failed_checks = report.failed();
+  outcome.required_skipped = report.requiredSkipped();
+  const app::RunStatus status = app::runStatus(outcome);
+  row.status = status.status;
+  row.error = status.error;
+  for (const auto& [key, value] : report.values().items()) flatten(key, value, row.values);
+  row.passed = report.passed();
+  row.failed = report.failed();
+  row.skipped = report.skipped();
+  for (const auto& c : report.checks()) {
+    if (!c.passed() && !c.skippedCheck()) row.failed_checks.push_back(c.name);
+  }
+  if (!keep_dir.empty() && row.status != "interrupted") {
+    try {
+      std::filesystem::create_directories(keep_dir);
+      run.log().writeCsv(keep_dir + "/log.csv", runner->csvRows());
+      nlohmann::json summary = scenarios::summaryJson(*runner, report);
+      summary["status"] = row.status;
+      if (!row.error.empty()) summary["error"] = row.error;
+      summary["outputs"] = {"summary.json", "log.csv"};
+      report::writeFileAtomically(keep_dir + "/summary.json",
+                                  summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+    } catch (const std::exception& e) {
+      row.error += (row.error.empty() ? "" : "; ") + std::string("--keep-runs: ") + e.what();
+    }
+  }
+  return finish();
+}
+
+}  // namespace robosim::sweep

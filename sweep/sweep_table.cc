@@ -1,0 +1,143 @@
+#include "sweep/sweep_table.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "report/atomic_file.h"
+
+namespace robosim::sweep {
+
+namespace {
+const std::vector<std::string> kTail = {"passed", "failed", "skipped", "failed_checks", "status", "error", "wall_s"};
+}  // namespace
+
+std::string csvCell(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string q = "\"";
+  for (char c : text) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::vector<std::string> parseCsvLine(const std::string& line) {
+  std::vector<std::string> cells(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cells.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cells.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  return cells;
+}
+
+void SweepTable::add(const RunRow& r) {
+  auto& cells = rows_[r.index];
+  cells.clear();
+  cells["index"] = std::to_string(r.index);
+  for (size_t i = 0; i < swept_.size() && i < r.swept.size(); ++i) cells[swept_[i]] = r.swept[i];
+  std::vector<std::string>& order = value_order_[r.index];
+  order.clear();
+  for (const auto& [column, value] : r.values) {
+    cells[column] = value;
+    order.push_back(column);
+  }
+  std::string names;
+  for (const auto& n : r.failed_checks) names += (names.empty() ? "" : ";") + n;
+  cells["passed"] = std::to_string(r.passed);
+  cells["failed"] = std::to_string(r.failed);
+  cells["skipped"] = std::to_string(r.skipped);
+  cells["failed_checks"] = names;
+  cells["status"] = r.status;
+  cells["error"] = r.error;
+  cells["wall_s"] = cell(r.wall_s);
+}
+
+std::map<std::string, long> SweepTable::statusCounts() const {
+  std::map<std::string, long> n;
+  for (const auto& [index, cells] : rows_) ++n[cells.at("status")];
+  return n;
+}
+
+void SweepTable::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return;  // nothing to resume
+  std::string line;
+  if (!std::getline(in, line)) return;
+  const std::vector<std::string> header = parseCsvLine(line);
+  // index, the swept columns, values..., the tail.
+  const bool shaped = header.size() >= 1 + swept_.size() + kTail.size() && header.front() == "index" &&
+                      std::equal(swept_.begin(), swept_.end(), header.begin() + 1) &&
+                      std::equal(kTail.begin(), kTail.end(), header.end() - static_cast<long>(kTail.size()));
+  if (!shaped) {
+    std::string want = "index";
+    for (const auto& c : swept_) want += "," + c;
+    throw scenarios::ParamError("--resume: " + path + " is not a table of this sweep (its columns begin '" +
+                                line.substr(0, 80) + "', this sweep's '" + want + "'): another --out, or leave out --resume");
+  }
+  const size_t first_value = 1 + swept_.size(), end_value = header.size() - kTail.size();
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = parseCsvLine(line);
+    if (cells.size() != header.size()) continue;  // not a whole row
+    long index = -1;
+    try {
+      index = std::stol(cells[0]);
+    } catch (const std::exception&) {
+      continue;
+    }
+    auto& row = rows_[index];
+    std::vector<std::string>& order = value_order_[index];
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (i >= first_value && i < end_value) {
+        if (cells[i].empty()) continue;  // the row had no such value
+        order.push_back(header[i]);
+      }
+      row[header[i]] = cells[i];
+    }
+  }
+}
+
+std::string SweepTable::csv(bool timing) const {
+  // The value columns in the order they first appear, by index.
+  std::vector<std::string> values;
+  std::set<std::string> seen;
+  for (const auto& [index, order] : value_order_) {
+    for (const auto& c : order) {
+      if (seen.insert(c).second) values.push_back(c);
+    }
+  }
+  std::vector<std::string> columns = {"index"};
+  columns.insert(columns.end(), swept_.begin(), swept_.end());
+  columns.insert(columns.end(), values.begin(), values.end());
+  for (const auto& c : kTail) {
+    if (timing || c != "wall_s") columns.push_back(c);
+  }
+  std::ostringstream os;
+  for (size_t i = 0; i < columns.size(); ++i) os << (i ? "," : "") << csvCell(columns[i]);
+  os << "\n";
+  for (const auto& [index, cells] : rows_) {
+    for (size_t i = 0; i < columns.size(); ++i) {
+      const auto it = cells.find(columns[i]);
+      os << (i ? "," : "") << (it == cells.end() ? "" : csvCell(it->second));
+    }
+    os << "\n";
+  }
+  return os.str();
+}
+
+void SweepTable::write(const std::string& path) const { report::writeFileAtomically(path, csv()); }
+
+}  // namespace robosim::sweep

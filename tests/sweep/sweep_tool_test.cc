@@ -1,0 +1,225 @@
+// build/tools/sweep as a user runs it: the same table for any --jobs, runs that fail as rows, bad
+// grids refused before any run, an interrupted sweep keeping whole rows and --resume completing it
+// to the table an uninterrupted sweep writes.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sweep/sweep_table.h"
+#include "tests/support/run_binary.h"
+
+namespace robosim::sweep_tool_test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sweepTool() { return std::string(ROBOSIM_BINARY_DIR) + "/tools/sweep"; }
+
+test::Result sweepRun(const std::string& args) { return test::runCommand("'" + sweepTool() + "' " + args); }
+
+// The rows of a sweep.csv as cells, without the wall_s column (the one thing that may differ).
+std::vector<std::vector<std::string>> table(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  long wall = -1;
+  while (std::getline(in, line)) {
+    auto cells = sweep::parseCsvLine(line);
+    if (rows.empty()) {
+      for (size_t i = 0; i < cells.size(); ++i) {
+        if (cells[i] == "wall_s") wall = static_cast<long>(i);
+      }
+    }
+    if (wall >= 0 && wall < static_cast<long>(cells.size())) cells.erase(cells.begin() + wall);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::string column(const std::vector<std::vector<std::string>>& t, size_t row, const std::string& name) {
+  for (size_t i = 0; i < t.front().size(); ++i) {
+    if (t.front()[i] == name) return t.at(row).at(i);
+  }
+  return "(no column " + name + ")";
+}
+
+const char* kGrid = "mass_pulley_pid --grid KP=20:80:4 --grid KI=10,40 --duration 6 --quiet";
+
+TEST(Sweep, TheTableIsTheSameForAnyNumberOfThreads) {
+  const std::string one = test::freshDir(test::testName() + "_1"), two = test::freshDir(test::testName() + "_2");
+  const auto a = sweepRun(std::string(kGrid) + " --jobs 1 --out " + one);
+  const auto b = sweepRun(std::string(kGrid) + " --jobs 2 --out " + two);
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  const auto ta = table(one + "/sweep.csv"), tb = table(two + "/sweep.csv");
+  ASSERT_EQ(ta.size(), 9u) << "a header and 8 rows";
+  EXPECT_EQ(ta, tb);
+  EXPECT_EQ(ta.front()[0], "index");
+  EXPECT_EQ(ta.front()[1], "KP");
+  EXPECT_EQ(ta.front()[2], "KI");
+  EXPECT_EQ(column(ta, 1, "KP"), "20");
+  EXPECT_EQ(column(ta, 2, "KI"), "40");
+  EXPECT_EQ(column(ta, 8, "KP"), "80");
+  // Vector values by component, each row's values from its own run.
+  EXPECT_NE(column(ta, 1, "poles[0]"), "(no column poles[0])");
+  EXPECT_NE(column(ta, 1, "routh_margin"), column(ta, 3, "routh_margin"));
+  const auto s = nlohmann::json::parse(std::ifstream(two + "/sweep.json"));
+  EXPECT_EQ(s["scenario"], "mass_pulley_pid");
+  EXPECT_EQ(s["runs"], 8);
+  EXPECT_EQ(s["jobs"], 2);
+  EXPECT_EQ(s["complete"], true);
+  EXPECT_EQ(s["grid"][0]["values"], nlohmann::json::array({20.0, 40.0, 60.0, 80.0}));
+  EXPECT_TRUE(s["machine"].contains("cores"));
+}
+
+TEST(Sweep, MonteCarloDrawsAreTheSameForAnyNumberOfThreads) {
+  const std::string one = test::freshDir(test::testName() + "_1"), two = test::freshDir(test::testName() + "_2");
+  const auto a = sweepRun("mass_pulley_pid --random 'M=uniform(0.5,2)' --random 'q0[0]=normal(0,0.05)' --random 'q0[1]=normal(0,0.05)' "
+                          "--samples 6 --seed 3 --duration 2 --quiet --jobs 1 --out " + one);
+  const auto b = sweepRun("mass_pulley_pid --random 'M=uniform(0.5,2)' --random 'q0[0]=normal(0,0.05)' --random 'q0[1]=normal(0,0.05)' "
+                          "--samples 6 --seed 3 --duration 2 --quiet --jobs 2 --out " + two);
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  const auto ta = table(one + "/sweep.csv");
+  ASSERT_EQ(ta.size(), 7u);
+  EXPECT_EQ(ta, table(two + "/sweep.csv"));
+  EXPECT_NE(column(ta, 1, "M"), column(ta, 2, "M"));
+}
+
+TEST(Sweep, ARunThatFailsItsChecksIsARowAndTheSweepGoesOn) {
+  // Computed torque with gains 4, 4 on both world axes realizes eq. (6) only where the normal gains
+  // equal the tangent ones (4, 4): with kp_n = 16 its checks fail, and the next run still runs.
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("rp_task_frame_fl --controller computed_torque --controller-set kp=4 --controller-set kd=4 "
+                          "--set kd_n=4 --grid kp_n=16,4 --quiet --check --out " + dir);
+  EXPECT_EQ(r.code, 1) << "--check: a run's status was not ok\n" << r.output;
+  const auto t = table(dir + "/sweep.csv");
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(column(t, 1, "status"), "checks_failed");
+  EXPECT_NE(column(t, 1, "failed_checks").find("p_half"), std::string::npos) << column(t, 1, "failed_checks");
+  EXPECT_EQ(column(t, 2, "status"), "ok");
+  EXPECT_EQ(column(t, 2, "failed_checks"), "");
+}
+
+struct BadSweep {
+  const char* label;
+  const char* args;
+  const char* message;
+};
+std::ostream& operator<<(std::ostream& os, const BadSweep& b) { return os << b.label; }
+class SweepRefusal : public ::testing::TestWithParam<BadSweep> {};
+
+TEST_P(SweepRefusal, IsExitTwoBeforeAnyRunAndWritesNothing) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun(std::string(GetParam().args) + " --quiet --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().message), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir)) << "nothing is written";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Inputs, SweepRefusal,
+    ::testing::Values(BadSweep{"unknown_scenario", "no_such --grid KP=1,2", "unknown scenario"},
+                      BadSweep{"nothing_swept", "mass_pulley_pid", "nothing to sweep"},
+                      BadSweep{"unknown_key", "mass_pulley_pid --grid KX=1,2", "unknown parameter 'KX'"},
+                      BadSweep{"bad_range", "mass_pulley_pid --grid KP=1:2", "a range is a:b:n"},
+                      BadSweep{"out_of_range_value", "mass_pulley_pid --grid KD=-1,5", "KD"},
+                      BadSweep{"bad_distribution", "mass_pulley_pid --random 'M=gauss(1,2)' --samples 3", "is not uniform(a,b)"},
+                      BadSweep{"random_without_samples", "mass_pulley_pid --random 'M=uniform(1,2)'", "needs --samples"},
+                      BadSweep{"vector_without_component", "mass_pulley_pid --grid q0=0,1", "sweep one component"},
+                      BadSweep{"too_many_runs", "mass_pulley_pid --grid KP=1:2:1001 --grid KI=1:2:1000", "1.001e+06 runs, above the 1000000 of --max-runs"},
+                      BadSweep{"bad_duration", "mass_pulley_pid --grid KP=1,2 --duration 0.0105 --dt 0.01", "whole multiple of --dt"}),
+    [](const auto& info) { return std::string(info.param.label); });
+
+TEST(Sweep, AnEarlierTableIsNeverReplacedUnasked) {
+  const std::string dir = test::freshDir(test::testName());
+  ASSERT_EQ(sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --out " + dir).code, 0);
+  const std::string before = test::runCommand("cat '" + dir + "/sweep.csv'").output;
+  const auto again = sweepRun("mass_pulley_pid --grid KP=30,50 --duration 1 --quiet --out " + dir);
+  EXPECT_EQ(again.code, 2) << again.output;
+  EXPECT_NE(again.output.find("--resume continues it, --fresh replaces it"), std::string::npos) << again.output;
+  EXPECT_EQ(test::runCommand("cat '" + dir + "/sweep.csv'").output, before);
+  // Another sweep's table is not resumed either.
+  const auto other = sweepRun("mass_pulley_pid --grid KI=30,50 --duration 1 --quiet --resume --out " + dir);
+  EXPECT_EQ(other.code, 2) << other.output;
+  EXPECT_NE(other.output.find("is not a table of this sweep"), std::string::npos) << other.output;
+  EXPECT_EQ(sweepRun("mass_pulley_pid --grid KP=30,50 --duration 1 --quiet --fresh --out " + dir).code, 0);
+  EXPECT_EQ(column(table(dir + "/sweep.csv"), 1, "KP"), "30");
+}
+
+// Starts a sweep, waits until its sweep.csv holds `rows` rows, sends `sig`; returns the exit code.
+int interruptAfter(const std::string& args, const std::string& csv, size_t rows, int sig) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec '" + sweepTool() + "' " + args + " >/dev/null 2>&1").c_str(), nullptr);
+    _exit(127);
+  }
+  for (int i = 0; i < 600; ++i) {
+    if (fs::exists(csv) && table(csv).size() > rows) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, sig);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+TEST(Sweep, AnInterruptedSweepKeepsWholeRowsAndResumeCompletesIt) {
+  const std::string dir = test::freshDir(test::testName()), whole = test::freshDir(test::testName() + "_whole");
+  const std::string args = "mass_pulley_pid --grid KP=20:80:30 --duration 4 --quiet";
+  const int code = interruptAfter(args + " --jobs 1 --out " + dir, dir + "/sweep.csv", 2, SIGINT);
+  ASSERT_EQ(code, 130);
+  const auto part = table(dir + "/sweep.csv");
+  ASSERT_GE(part.size(), 3u);
+  ASSERT_LT(part.size(), 31u) << "the sweep was interrupted before its end";
+  for (const auto& row : part) EXPECT_EQ(row.size(), part.front().size()) << "whole rows only";
+  EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir + "/sweep.json"))["interrupted_by"], "SIGINT");
+  const auto resumed = sweepRun(args + " --jobs 2 --resume --out " + dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  const auto s = nlohmann::json::parse(std::ifstream(dir + "/sweep.json"));
+  EXPECT_EQ(s["runs_resumed"], static_cast<long>(part.size() - 1));
+  EXPECT_EQ(s["complete"], true);
+  ASSERT_EQ(sweepRun(args + " --jobs 2 --out " + whole).code, 0);
+  EXPECT_EQ(table(dir + "/sweep.csv"), table(whole + "/sweep.csv"));
+}
+
+TEST(Sweep, SigtermIsExit143WithTheFinishedRows) {
+  const std::string dir = test::freshDir(test::testName());
+  const int code = interruptAfter("mass_pulley_pid --grid KP=20:80:30 --duration 4 --quiet --jobs 1 --out " + dir,
+                                  dir + "/sweep.csv", 1, SIGTERM);
+  EXPECT_EQ(code, 143);
+  EXPECT_GE(table(dir + "/sweep.csv").size(), 2u);
+}
+
+TEST(Sweep, ProgressIsALinePerTenthWhenNotATerminal) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("mass_pulley_pid --grid KP=20:80:10 --duration 1 --jobs 2 --out " + dir + " 2>&1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* tenth : {"sweep: 10 %: 1/10 runs", "sweep: 50 %: 5/10 runs", "sweep: 100 %: 10/10 runs"}) {
+    EXPECT_NE(r.output.find(tenth), std::string::npos) << r.output;
+  }
+  EXPECT_NE(r.output.find("runs/s, ETA"), std::string::npos) << r.output;
+  const auto quiet = sweepRun("mass_pulley_pid --grid KP=20,30 --duration 1 --quiet --out " + test::freshDir(test::testName() + "_q") + " 2>&1");
+  EXPECT_EQ(quiet.output, "");
+}
+
+TEST(Sweep, KeepRunsWritesEachRunsSummaryAndLog) {
+  const std::string dir = test::freshDir(test::testName());
+  ASSERT_EQ(sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --keep-runs --out " + dir).code, 0);
+  const auto s = test::readSummary(dir + "/runs/1");
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["params"]["KP"], 40.0);
+  EXPECT_TRUE(fs::exists(dir + "/runs/1/log.csv"));
+}
+
+}  // namespace
+}  // namespace robosim::sweep_tool_test

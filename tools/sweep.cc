@@ -1,0 +1,262 @@
+// sweep: many runs of one scenario in one process (README, "Sweeps and Monte Carlo").
+//   build/tools/sweep NAME --grid KEY=a:b:n [--grid KEY=v1,v2] [--random KEY=uniform(a,b) --samples N --seed S]
+//                     [--set ... --duration ... --controller ...] [--jobs N] [--out DIR] [--resume]
+// writes DIR/sweep.csv (one row per run) and DIR/sweep.json (what was swept, the totals, the machine).
+#include <fcntl.h>
+#include <malloc.h>
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/output_lock.h"
+#include "app/run_status.h"
+#include "app/time_options.h"
+#include "report/atomic_file.h"
+#include "scenarios/catalog.h"
+#include "scenarios/config_file.h"
+#include "sweep/progress.h"
+#include "sweep/sweep_run.h"
+#include "sweep/sweep_spec.h"
+#include "sweep/sweep_table.h"
+#include "sweep/thread_pool.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace robosim;
+
+volatile std::sig_atomic_t g_stop_signal = 0;
+extern "C" void onStop(int sig) { g_stop_signal = sig; }
+
+struct Options {
+  std::string scenario, out, duration_s, dt_s, config, controller, controller_config;
+  std::vector<std::string> grid, random, sets, controller_sets;
+  long samples = 0, max_runs = 1000000;
+  uint64_t seed = 0;
+  int jobs = 0;
+  bool resume = false, fresh = false, keep_runs = false, quiet = false, check = false;
+};
+
+nlohmann::json machine() {
+  char host[256] = "";
+  gethostname(host, sizeof(host) - 1);
+  struct utsname u {};
+  uname(&u);
+  return {{"hostname", host}, {"cores", std::thread::hardware_concurrency()}, {"system", std::string(u.sysname) + " " + u.release},
+          {"arch", u.machine}};
+}
+
+int run(const Options& o) {
+  const scenarios::ScenarioEntry& entry = scenarios::findScenario(o.scenario);  // invalid_argument: unknown
+  const std::unique_ptr<scenarios::Scenario> probe = entry.make();
+  const scenarios::ScenarioInfo info = probe->info();
+
+  // What is swept, validated before any run.
+  sweep::SweepSpec spec;
+  for (const auto& g : o.grid) spec.grid.push_back(sweep::parseGrid(g));
+  for (const auto& r : o.random) spec.random.push_back(sweep::parseRandom(r));
+  if (spec.grid.empty() && spec.random.empty()) throw scenarios::ParamError("nothing to sweep: give --grid or --random");
+  if (!spec.random.empty() && o.samples < 1) throw scenarios::ParamError("--random needs --samples N (N >= 1)");
+  if (spec.random.empty() && o.samples > 0) throw scenarios::ParamError("--samples needs --random");
+  spec.samples = std::max(1L, o.samples);
+  spec.seed = o.seed;
+  const long n = sweep::runCount(spec, o.max_runs);
+
+  // The settings every run shares, as the scenario binary reads them.
+  auto params = std::make_shared<scenarios::ParamSet>(scenarios::makeParamSet(*probe));
+  sweep::SweepBase base;
+  base.entry = &entry;
+  if (!o.config.empty()) {
+    const scenarios::ConfigFile file = scenarios::readConfigFile(o.config);
+    file.applyTo(*params);
+    base.controller.name = file.controller;
+    base.controller.config = file.controller_params;
+    base.controller.config_path = file.path;
+  }
+  for (const auto& s : o.sets) params->setAssignment(s);
+  if (!o.controller.empty()) base.controller.name = o.controller;
+  if (!o.controller_config.empty()) {
+    base.controller.controller_config = scenarios::readControllerConfigFile(o.controller_config);
+    base.controller.controller_config_path = o.controller_config;
+  }
+  base.controller.sets = o.controller_sets;
+  base.duration_s = app::timeOption("--duration", o.duration_s, info.duration_s);
+  base.dt_s = app::timeOption("--dt", o.dt_s, info.dt_s);
+  app::checkDurationAndStep(base.duration_s, base.dt_s);
+  base.params = params;
+  // Every point's values in range before any run: a bad grid is refused whole.
+  for (long i = 0; i < n; ++i) {
+    scenarios::ParamSet p = *params;
+    sweep::applyPoint(sweep::runPoint(spec, i), p);
+  }
+
+  // The output folder: locked for the sweep; an earlier sweep.csv is continued (--resume) or
+  // replaced only when asked (--fresh), never silently.
+  const fs::path out = o.out.empty() ? fs::path("out") / ("sweep_" + info.name) : fs::path(o.out);
+  const fs::path csv = out / "sweep.csv", json_file = out / "sweep.json";
+  std::error_code ec;
+  if (fs::exists(csv, ec) && !o.resume && !o.fresh) {
+    throw scenarios::ParamError(csv.string() + " exists (an earlier sweep): --resume continues it, --fresh replaces it");
+  }
+  fs::create_directories(out, ec);
+  if (ec) throw scenarios::ParamError("cannot make the output folder " + out.string() + ": " + ec.message());
+  const int dirfd = open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out.string());
+  const app::OutputLock lock(dirfd, out.string(), false);
+  close(dirfd);
+
+  sweep::SweepTable table(sweep::sweptColumns(spec));
+  if (o.resume) table.load(csv.string());
+  // Rows of another sweep's points, or beyond this one's, do not belong here.
+  long resumed = 0;
+  for (long i = 0; i < n; ++i) resumed += table.has(i) ? 1 : 0;
+
+  std::signal(SIGPIPE, SIG_IGN);
+  struct sigaction sa {};
+  sa.sa_handler = onStop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  sweep::Progress progress(n, resumed, sweep::Progress::modeFor(o.quiet));
+  const auto t0 = std::chrono::steady_clock::now();
+  auto last_write = t0;
+  std::string write_error;
+  const auto save = [&] {
+    try {
+      table.write(csv.string());
+    } catch (const std::exception& e) {
+      write_error = e.what();
+    }
+  };
+  const auto stop = [] { return g_stop_signal != 0; };
+  sweep::PoolCallbacks cb;
+  cb.skip = [&](long i) { return table.has(i); };
+  cb.run = [&](long i) {
+    const std::string keep = o.keep_runs ? (out / "runs" / std::to_string(i)).string() : std::string();
+    sweep::RunRow row = sweep::runOne(base, sweep::runPoint(spec, i), stop, keep);
+    // glibc keeps what a run frees (its logs, the reruns', the models' copies) in a heap that the
+    // next runs fragment: a sweep of rp_task_frame_fl grew by 9 MB a run (measured). Handing the free
+    // pages back after every run costs a third more time (the next run faults them in again), so
+    // only once more than 512 MB lie free: the sweep's memory stays bounded whatever its length.
+    if (mallinfo2().fordblks > (512u << 20)) malloc_trim(0);
+    return row;
+  };
+  cb.done = [&](const sweep::RunRow& row) {
+    if (row.status == "interrupted") return;  // not a result: run again by --resume
+    table.add(row);
+    progress.advance(row.status != "ok" && row.status != "incomplete");
+    // The table on disk every second: an interrupted or killed sweep keeps what was done.
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_write >= std::chrono::seconds(1)) {
+      save();
+      last_write = now;
+    }
+  };
+  cb.stop = stop;
+  sweep::runOnThreads(0, n, jobs, cb);
+  save();
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json grid = nlohmann::json::array(), random = nlohmann::json::array();
+  for (const auto& g : spec.grid) grid.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
+  for (const auto& r : spec.random) random.push_back({{"key", r.target.column()}, {"spec", r.text}});
+  long counted = 0;
+  for (long i = 0; i < n; ++i) counted += table.has(i) ? 1 : 0;
+  nlohmann::json summary = {{"scenario", info.name},
+                            {"robosim_version", ROBOSIM_VERSION},
+                            {"grid", grid},
+                            {"random", random},
+                            {"samples", spec.random.empty() ? 0 : spec.samples},
+                            {"seed", spec.seed},
+                            {"runs", n},
+                            {"runs_done", counted},
+                            {"runs_resumed", resumed},
+                            {"statuses", table.statusCounts()},
+                            {"jobs", jobs},
+                            {"ranks", 1},
+                            {"wall_s", wall_s},
+                            {"machine", machine()},
+                            {"complete", counted == n}};
+  if (g_stop_signal) summary["interrupted_by"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+  try {
+    report::writeFileAtomically(json_file, summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    write_error += (write_error.empty() ? "" : "; ") + std::string(e.what());
+  }
+  if (!write_error.empty()) {
+    std::cerr << "sweep: error while writing outputs: " << write_error << "\n";
+    return app::kExitOutputFailed;
+  }
+  if (g_stop_signal) {
+    progress.finish("interrupted by " + std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") + "; " + csv.string() +
+                    " keeps the finished runs (--resume continues)");
+    return 128 + g_stop_signal;
+  }
+  progress.finish("wrote " + csv.string());
+  const auto counts = table.statusCounts();
+  const long ok = counts.count("ok") ? counts.at("ok") : 0;
+  return o.check && ok < n ? app::kExitCheckFailed : app::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{"Runs one scenario many times in this process — over a grid of parameter values, or Monte Carlo\n"
+               "samples of them — and writes OUT/sweep.csv (one row per run: the swept values, every value of the\n"
+               "run's summary, its checks and status) and OUT/sweep.json.",
+               "sweep"};
+  app.add_option("NAME", o.scenario, "the scenario (robosim --list)")->required();
+  app.add_option("--grid", o.grid, "KEY=a:b:n (n values from a to b) or KEY=v1,v2,...; KEY[i] for a vector's component; "
+                                   "several: the Cartesian product");
+  app.add_option("--random", o.random, "KEY=uniform(a,b) | normal(mu,sigma) | choice(v1,v2,...), drawn for each of --samples");
+  app.add_option("--samples", o.samples, "runs per grid point with --random");
+  app.add_option("--seed", o.seed, "the random generator's seed (each run's draws depend on it and the run's index only)")
+      ->capture_default_str();
+  app.add_option("--jobs", o.jobs, "threads (default: all cores)")->check(CLI::Range(1, 1024));
+  app.add_option("--out", o.out, "output folder (default: out/sweep_NAME)");
+  app.add_flag("--resume", o.resume, "continue the sweep in --out: the runs already in its sweep.csv are not run again");
+  app.add_flag("--fresh", o.fresh, "replace an earlier sweep.csv in --out");
+  app.add_flag("--keep-runs", o.keep_runs, "also write each run's summary.json and log.csv into OUT/runs/INDEX/");
+  app.add_flag("--check", o.check, "exit 1 unless every run's status is ok");
+  app.add_flag("--quiet", o.quiet, "no progress output");
+  app.add_option("--max-runs", o.max_runs, "the most runs a sweep may make")->capture_default_str();
+  app.add_option("--set", o.sets, "a parameter of every run, KEY=VALUE (as the scenario binary's --set)");
+  app.add_option("--config", o.config, "parameters of every run from a YAML file (as the scenario binary's)");
+  app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default: the scenario's)");
+  app.add_option("--dt", o.dt_s, "integration step [s] (default: the scenario's)");
+  app.add_option("--controller", o.controller, "another registered controller, or a plug-in's file, for every run");
+  app.add_option("--controller-set", o.controller_sets, "a parameter of the controller, KEY=VALUE");
+  app.add_option("--controller-config", o.controller_config, "the controller's parameters from a YAML file");
+  app.footer("Exit codes: 0 the sweep completed (runs that failed are rows with their status); 1 with --check, a run's\n"
+             "status was not ok; 2 bad input (scenario, grid, key, distribution, value out of range, output folder):\n"
+             "nothing is run; 4 an output could not be written; 130/143 interrupted by SIGINT/SIGTERM (sweep.csv\n"
+             "keeps the finished runs; --resume continues).");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sweep: " << e.what() << "\nRun with --help for usage.\n";
+    return app::kExitBadInput;
+  }
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::cerr << "sweep: error: " << e.what() << "\n";
+    return app::kExitBadInput;
+  }
+}
