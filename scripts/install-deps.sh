@@ -11,6 +11,8 @@ packages=(
   libpng-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libgtest-dev libssl-dev
   libplplot-dev plplot-driver-cairo
+  libopenmpi-dev openmpi-bin
+  parallel bc
   ffmpeg
   libkainjow-mustache-dev chromium
   python3

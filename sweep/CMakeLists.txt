@@ -4,5 +4,14 @@ add_library(robosim_sweep SHARED sweep_spec.cc sweep_run.cc sweep_table.cc threa
 target_link_libraries(robosim_sweep
   PUBLIC robosim_scenarios robosim_app Threads::Threads
   PRIVATE robosim_report robosim_warnings)
+# Across machines: Open MPI (Debian's libopenmpi-dev, installed by the setup script).
+option(ROBOSIM_MPI "spread a sweep's runs over MPI ranks (mpirun, srun)" ON)
+if(ROBOSIM_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(robosim_sweep PRIVATE mpi_pool.cc)
+  target_link_libraries(robosim_sweep PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(robosim_sweep PRIVATE mpi_pool_off.cc)
+endif()
 robosim_layer(robosim_sweep sweep)
 robosim_library(robosim_sweep sweep sweep)

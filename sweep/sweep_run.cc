@@ -34,6 +34,27 @@ void flatten(const std::string& name, const nlohmann::json& v, std::vector<std::
   }
 }
 
+nlohmann::json rowToJson(const RunRow& r) {
+  return {{"index", r.index},   {"swept", r.swept},   {"values", r.values},         {"passed", r.passed},
+          {"failed", r.failed}, {"skipped", r.skipped}, {"failed_checks", r.failed_checks}, {"status", r.status},
+          {"error", r.error},   {"wall_s", r.wall_s}};
+}
+
+RunRow rowFromJson(const nlohmann::json& j) {
+  RunRow r;
+  r.index = j.at("index").get<long>();
+  r.swept = j.at("swept").get<std::vector<std::string>>();
+  r.values = j.at("values").get<std::vector<std::pair<std::string, std::string>>>();
+  r.passed = j.at("passed").get<int>();
+  r.failed = j.at("failed").get<int>();
+  r.skipped = j.at("skipped").get<int>();
+  r.failed_checks = j.at("failed_checks").get<std::vector<std::string>>();
+  r.status = j.at("status").get<std::string>();
+  r.error = j.at("error").get<std::string>();
+  r.wall_s = j.at("wall_s").get<double>();
+  return r;
+}
+
 RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<bool()>& stop, const std::string& keep_dir) {
   const auto t0 = std::chrono::steady_clock::now();
   RunRow row;

@@ -46,6 +46,10 @@ struct RunRow {
 RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<bool()>& stop,
               const std::string& keep_dir = "");
 
+// A row as JSON and back (what an MPI rank sends rank 0).
+nlohmann::json rowToJson(const RunRow& row);
+RunRow rowFromJson(const nlohmann::json& j);
+
 // "%.17g" of a number (round-trips), "" for NaN or a null.
 std::string cell(double v);
 // A JSON value flattened into (column, cell) pairs: numbers as they are, arrays as name[i] (nested

@@ -25,6 +25,7 @@
 #include "report/atomic_file.h"
 #include "scenarios/catalog.h"
 #include "scenarios/config_file.h"
+#include "sweep/mpi_pool.h"
 #include "sweep/progress.h"
 #include "sweep/sweep_run.h"
 #include "sweep/sweep_spec.h"
@@ -57,7 +58,10 @@ nlohmann::json machine() {
           {"arch", u.machine}};
 }
 
-int run(const Options& o) {
+// Everything up to the runs, on every rank: what is swept and the shared settings, validated. Only
+// rank 0 (`writer`) opens the output folder. Bad input throws.
+int run(const Options& o, const sweep::MpiSession* mpi) {
+  const bool writer = !mpi || mpi->rank() == 0;
   const scenarios::ScenarioEntry& entry = scenarios::findScenario(o.scenario);  // invalid_argument: unknown
   const std::unique_ptr<scenarios::Scenario> probe = entry.make();
   const scenarios::ScenarioInfo info = probe->info();
@@ -102,23 +106,35 @@ int run(const Options& o) {
   }
 
   // The output folder: locked for the sweep; an earlier sweep.csv is continued (--resume) or
-  // replaced only when asked (--fresh), never silently.
+  // replaced only when asked (--fresh), never silently. Rank 0's alone.
   const fs::path out = o.out.empty() ? fs::path("out") / ("sweep_" + info.name) : fs::path(o.out);
   const fs::path csv = out / "sweep.csv", json_file = out / "sweep.json";
-  std::error_code ec;
-  if (fs::exists(csv, ec) && !o.resume && !o.fresh) {
-    throw scenarios::ParamError(csv.string() + " exists (an earlier sweep): --resume continues it, --fresh replaces it");
-  }
-  fs::create_directories(out, ec);
-  if (ec) throw scenarios::ParamError("cannot make the output folder " + out.string() + ": " + ec.message());
-  const int dirfd = open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out.string());
-  const app::OutputLock lock(dirfd, out.string(), false);
-  close(dirfd);
-
+  std::unique_ptr<app::OutputLock> lock;
   sweep::SweepTable table(sweep::sweptColumns(spec));
-  if (o.resume) table.load(csv.string());
-  // Rows of another sweep's points, or beyond this one's, do not belong here.
+  std::string refusal;
+  if (writer) {
+    try {
+      std::error_code ec;
+      if (fs::exists(csv, ec) && !o.resume && !o.fresh) {
+        throw scenarios::ParamError(csv.string() + " exists (an earlier sweep): --resume continues it, --fresh replaces it");
+      }
+      fs::create_directories(out, ec);
+      if (ec) throw scenarios::ParamError("cannot make the output folder " + out.string() + ": " + ec.message());
+      const int dirfd = open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+      if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out.string());
+      lock = std::make_unique<app::OutputLock>(dirfd, out.string(), false);
+      close(dirfd);
+      if (o.resume) table.load(csv.string());
+    } catch (const std::exception& e) {
+      refusal = e.what();
+    }
+  }
+  // Every rank starts the runs, or none does.
+  if (mpi && !mpi->allAgree(refusal.empty())) {
+    if (writer) std::cerr << "sweep: error: " << refusal << "\n";
+    return app::kExitBadInput;
+  }
+  if (!refusal.empty()) throw scenarios::ParamError(refusal);
   long resumed = 0;
   for (long i = 0; i < n; ++i) resumed += table.has(i) ? 1 : 0;
 
@@ -129,8 +145,11 @@ int run(const Options& o) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  sweep::Progress progress(n, resumed, sweep::Progress::modeFor(o.quiet));
+  // Default: every core, shared by the ranks on this machine.
+  const char* local_ranks = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  const int per_machine = mpi && local_ranks ? std::max(1, std::atoi(local_ranks)) : 1;
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / per_machine);
+  sweep::Progress progress(n, resumed, writer ? sweep::Progress::modeFor(o.quiet) : sweep::Progress::Mode::kQuiet);
   const auto t0 = std::chrono::steady_clock::now();
   auto last_write = t0;
   std::string write_error;
@@ -142,6 +161,37 @@ int run(const Options& o) {
     }
   };
   const auto stop = [] { return g_stop_signal != 0; };
+  // sweep.json: what is swept and how far the sweep got; written before the runs too ("complete":
+  // false), so that a sweep killed outright does not leave an earlier one's summary.
+  const auto writeSummary = [&](double wall_s) {
+    nlohmann::json grid = nlohmann::json::array(), random = nlohmann::json::array();
+    for (const auto& g : spec.grid) grid.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
+    for (const auto& r : spec.random) random.push_back({{"key", r.target.column()}, {"spec", r.text}});
+    long counted = 0;
+    for (long i = 0; i < n; ++i) counted += table.has(i) ? 1 : 0;
+    nlohmann::json summary = {{"scenario", info.name},
+                              {"robosim_version", ROBOSIM_VERSION},
+                              {"grid", grid},
+                              {"random", random},
+                              {"samples", spec.random.empty() ? 0 : spec.samples},
+                              {"seed", spec.seed},
+                              {"runs", n},
+                              {"runs_done", counted},
+                              {"runs_resumed", resumed},
+                              {"statuses", table.statusCounts()},
+                              {"jobs", jobs},
+                              {"ranks", mpi ? mpi->size() : 1},
+                              {"wall_s", wall_s},
+                              {"machine", machine()},
+                              {"complete", counted == n}};
+    if (g_stop_signal) summary["interrupted_by"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+    try {
+      report::writeFileAtomically(json_file, summary.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      write_error += (write_error.empty() ? "" : "; ") + std::string(e.what());
+    }
+  };
+  if (writer) writeSummary(0);
   sweep::PoolCallbacks cb;
   cb.skip = [&](long i) { return table.has(i); };
   cb.run = [&](long i) {
@@ -166,36 +216,15 @@ int run(const Options& o) {
     }
   };
   cb.stop = stop;
-  sweep::runOnThreads(0, n, jobs, cb);
-  save();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  nlohmann::json grid = nlohmann::json::array(), random = nlohmann::json::array();
-  for (const auto& g : spec.grid) grid.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
-  for (const auto& r : spec.random) random.push_back({{"key", r.target.column()}, {"spec", r.text}});
-  long counted = 0;
-  for (long i = 0; i < n; ++i) counted += table.has(i) ? 1 : 0;
-  nlohmann::json summary = {{"scenario", info.name},
-                            {"robosim_version", ROBOSIM_VERSION},
-                            {"grid", grid},
-                            {"random", random},
-                            {"samples", spec.random.empty() ? 0 : spec.samples},
-                            {"seed", spec.seed},
-                            {"runs", n},
-                            {"runs_done", counted},
-                            {"runs_resumed", resumed},
-                            {"statuses", table.statusCounts()},
-                            {"jobs", jobs},
-                            {"ranks", 1},
-                            {"wall_s", wall_s},
-                            {"machine", machine()},
-                            {"complete", counted == n}};
-  if (g_stop_signal) summary["interrupted_by"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
-  try {
-    report::writeFileAtomically(json_file, summary.dump(2) + "\n");
-  } catch (const std::exception& e) {
-    write_error += (write_error.empty() ? "" : "; ") + std::string(e.what());
+  if (mpi) {
+    sweep::runOnMpiRanks(*mpi, n, jobs, cb);
+    if (!writer) return g_stop_signal ? 128 + g_stop_signal : app::kExitOk;
+  } else {
+    sweep::runOnThreads(0, n, jobs, cb);
   }
+  save();
+  writeSummary(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
   if (!write_error.empty()) {
     std::cerr << "sweep: error while writing outputs: " << write_error << "\n";
     return app::kExitOutputFailed;
@@ -214,6 +243,10 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Started by mpirun or srun as one of several ranks: the runs are spread over them.
+  std::unique_ptr<sweep::MpiSession> mpi;
+  if (sweep::startedAsMpiRanks()) mpi = std::make_unique<sweep::MpiSession>(&argc, &argv);
+  const bool quiet_rank = mpi && mpi->rank() != 0;
   Options o;
   CLI::App app{"Runs one scenario many times in this process — over a grid of parameter values, or Monte Carlo\n"
                "samples of them — and writes OUT/sweep.csv (one row per run: the swept values, every value of the\n"
@@ -248,15 +281,16 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return quiet_rank ? app::kExitOk : app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "sweep: " << e.what() << "\nRun with --help for usage.\n";
+    if (!quiet_rank) std::cerr << "sweep: " << e.what() << "\nRun with --help for usage.\n";
     return app::kExitBadInput;
   }
+  // Every rank validates the same arguments the same way: a refusal is every rank's.
   try {
-    return run(o);
+    return run(o, mpi.get());
   } catch (const std::exception& e) {
-    std::cerr << "sweep: error: " << e.what() << "\n";
+    if (!quiet_rank) std::cerr << "sweep: error: " << e.what() << "\n";
     return app::kExitBadInput;
   }
 }
