@@ -6,6 +6,7 @@ add_library(robosim_render SHARED
   mp4_writer.cc
   rgb_to_yuv.cc
   line_plot.cc
+  heatmap.cc
 )
 target_link_libraries(robosim_render
   PUBLIC robosim_core

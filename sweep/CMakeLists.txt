@@ -1,9 +1,9 @@
 # Sweeps and Monte Carlo (tools/sweep): many runs of one scenario in one process, on threads (and on
 # MPI ranks, mpi_pool.cc): above the app layer, whose run status it reports for each run.
-add_library(robosim_sweep SHARED sweep_spec.cc sweep_run.cc sweep_table.cc thread_pool.cc progress.cc)
+add_library(robosim_sweep SHARED sweep_spec.cc sweep_run.cc sweep_table.cc thread_pool.cc progress.cc sweep_plots.cc)
 target_link_libraries(robosim_sweep
   PUBLIC robosim_scenarios robosim_app Threads::Threads
-  PRIVATE robosim_report robosim_warnings)
+  PRIVATE robosim_report robosim_render robosim_warnings)
 # Across machines: Open MPI (Debian's libopenmpi-dev, installed by the setup script).
 option(ROBOSIM_MPI "spread a sweep's runs over MPI ranks (mpirun, srun)" ON)
 if(ROBOSIM_MPI)

@@ -1,5 +1,6 @@
 #include "sweep/sweep_table.h"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -136,6 +137,32 @@ std::string SweepTable::csv(bool timing) const {
     os << "\n";
   }
   return os.str();
+}
+
+std::vector<double> SweepTable::numbers(const std::string& column) const {
+  std::vector<double> out;
+  for (const auto& [index, cells] : rows_) {
+    const auto it = cells.find(column);
+    double v = NAN;
+    if (it != cells.end() && !scenarios::parseNumber(it->second, v)) v = NAN;
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::string> SweepTable::cells(const std::string& column) const {
+  std::vector<std::string> out;
+  for (const auto& [index, row] : rows_) {
+    const auto it = row.find(column);
+    out.push_back(it == row.end() ? std::string() : it->second);
+  }
+  return out;
+}
+
+std::vector<long> SweepTable::indices() const {
+  std::vector<long> out;
+  for (const auto& [index, cells] : rows_) out.push_back(index);
+  return out;
 }
 
 void SweepTable::write(const std::string& path) const { report::writeFileAtomically(path, csv()); }

@@ -27,6 +27,12 @@ class SweepTable {
   // The rows of an earlier sweep.csv (--resume). Throws scenarios::ParamError when the file is not a
   // sweep table of the same swept columns (another sweep's).
   void load(const std::string& path);
+  // A column over the rows in index order, as numbers (NaN where a cell is empty or not a number),
+  // and the rows' indices.
+  std::vector<double> numbers(const std::string& column) const;
+  std::vector<std::string> cells(const std::string& column) const;  // "" where a row has none
+  std::vector<long> indices() const;
+
   // The whole table as CSV text; wall_s left out with timing = false (the determinism tests compare).
   std::string csv(bool timing = true) const;
   // Writes csv() into `path` atomically. Throws std::runtime_error naming the file.

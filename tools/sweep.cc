@@ -27,6 +27,7 @@
 #include "scenarios/config_file.h"
 #include "sweep/mpi_pool.h"
 #include "sweep/progress.h"
+#include "sweep/sweep_plots.h"
 #include "sweep/sweep_run.h"
 #include "sweep/sweep_spec.h"
 #include "sweep/sweep_table.h"
@@ -42,7 +43,7 @@ extern "C" void onStop(int sig) { g_stop_signal = sig; }
 
 struct Options {
   std::string scenario, out, duration_s, dt_s, config, controller, controller_config;
-  std::vector<std::string> grid, random, sets, controller_sets;
+  std::vector<std::string> grid, random, sets, controller_sets, plot;
   long samples = 0, max_runs = 1000000;
   uint64_t seed = 0;
   int jobs = 0;
@@ -234,6 +235,19 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
                     " keeps the finished runs (--resume continues)");
     return 128 + g_stop_signal;
   }
+  // The plots of a whole sweep: the values asked for, and the pass/fail map.
+  const size_t keys = spec.grid.size() + spec.random.size();
+  if (keys == 1 || (spec.grid.size() == 2 && spec.random.empty()) || !o.plot.empty()) {
+    try {
+      sweep::writeSweepPlots(spec, table, o.plot, info.name, out.string());
+    } catch (const scenarios::ParamError& e) {
+      std::cerr << "sweep: error: " << e.what() << " (" << csv.string() << " is written)\n";
+      return app::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "sweep: error while writing the plots: " << e.what() << "\n";
+      return app::kExitOutputFailed;
+    }
+  }
   progress.finish("wrote " + csv.string());
   const auto counts = table.statusCounts();
   const long ok = counts.count("ok") ? counts.at("ok") : 0;
@@ -263,6 +277,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", o.out, "output folder (default: out/sweep_NAME)");
   app.add_flag("--resume", o.resume, "continue the sweep in --out: the runs already in its sweep.csv are not run again");
   app.add_flag("--fresh", o.fresh, "replace an earlier sweep.csv in --out");
+  app.add_option("--plot", o.plot, "a value of the runs' summaries to draw into OUT/plots/: against the one swept key, or "
+                                   "as a heatmap over two grid keys (repeatable; plots/checks.png, the pass/fail map, always)");
   app.add_flag("--keep-runs", o.keep_runs, "also write each run's summary.json and log.csv into OUT/runs/INDEX/");
   app.add_flag("--check", o.check, "exit 1 unless every run's status is ok");
   app.add_flag("--quiet", o.quiet, "no progress output");

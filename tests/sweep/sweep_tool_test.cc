@@ -212,6 +212,21 @@ TEST(Sweep, ProgressIsALinePerTenthWhenNotATerminal) {
   EXPECT_EQ(quiet.output, "");
 }
 
+TEST(Sweep, PlotsAValueOverTwoKeysAndThePassFailMap) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("mass_pulley_pid --grid KP=40,20 --grid KI=10,40 --duration 2 --quiet --plot routh_margin --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* png : {"routh_margin.png", "checks.png"}) {
+    const auto probe = test::runCommand("ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" + dir + "/plots/" + png + "'");
+    EXPECT_EQ(probe.output, "960,720\n") << png;
+  }
+  // A value the runs do not have: the table is kept, the plot refused.
+  const auto bad = sweepRun("mass_pulley_pid --grid KP=40,20 --duration 1 --quiet --plot no_such_value --out " + dir + "_bad");
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("no number in a column 'no_such_value'"), std::string::npos) << bad.output;
+  EXPECT_EQ(table(dir + "_bad/sweep.csv").size(), 3u);
+}
+
 TEST(Sweep, KeepRunsWritesEachRunsSummaryAndLog) {
   const std::string dir = test::freshDir(test::testName());
   ASSERT_EQ(sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --keep-runs --out " + dir).code, 0);
