@@ -267,9 +267,13 @@ int main(int argc, char** argv) {
                "run's summary, its checks and status) and OUT/sweep.json.",
                "sweep"};
   app.add_option("NAME", o.scenario, "the scenario (robosim --list)")->required();
+  // Each repeatable option takes one value per occurrence (--grid A=1,2 --grid B=3,4), so that the
+  // scenario's name may come anywhere.
   app.add_option("--grid", o.grid, "KEY=a:b:n (n values from a to b) or KEY=v1,v2,...; KEY[i] for a vector's component; "
-                                   "several: the Cartesian product");
-  app.add_option("--random", o.random, "KEY=uniform(a,b) | normal(mu,sigma) | choice(v1,v2,...), drawn for each of --samples");
+                                   "several: the Cartesian product")
+      ->allow_extra_args(false);
+  app.add_option("--random", o.random, "KEY=uniform(a,b) | normal(mu,sigma) | choice(v1,v2,...), drawn for each of --samples")
+      ->allow_extra_args(false);
   app.add_option("--samples", o.samples, "runs per grid point with --random");
   app.add_option("--seed", o.seed, "the random generator's seed (each run's draws depend on it and the run's index only)")
       ->capture_default_str();
@@ -278,17 +282,20 @@ int main(int argc, char** argv) {
   app.add_flag("--resume", o.resume, "continue the sweep in --out: the runs already in its sweep.csv are not run again");
   app.add_flag("--fresh", o.fresh, "replace an earlier sweep.csv in --out");
   app.add_option("--plot", o.plot, "a value of the runs' summaries to draw into OUT/plots/: against the one swept key, or "
-                                   "as a heatmap over two grid keys (repeatable; plots/checks.png, the pass/fail map, always)");
+                                   "as a heatmap over two grid keys (repeatable; plots/checks.png, the pass/fail map, always)")
+      ->allow_extra_args(false);
   app.add_flag("--keep-runs", o.keep_runs, "also write each run's summary.json and log.csv into OUT/runs/INDEX/");
   app.add_flag("--check", o.check, "exit 1 unless every run's status is ok");
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--max-runs", o.max_runs, "the most runs a sweep may make")->capture_default_str();
-  app.add_option("--set", o.sets, "a parameter of every run, KEY=VALUE (as the scenario binary's --set)");
+  app.add_option("--set", o.sets, "a parameter of every run, KEY=VALUE (as the scenario binary's --set)")
+      ->allow_extra_args(false);
   app.add_option("--config", o.config, "parameters of every run from a YAML file (as the scenario binary's)");
   app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default: the scenario's)");
   app.add_option("--dt", o.dt_s, "integration step [s] (default: the scenario's)");
   app.add_option("--controller", o.controller, "another registered controller, or a plug-in's file, for every run");
-  app.add_option("--controller-set", o.controller_sets, "a parameter of the controller, KEY=VALUE");
+  app.add_option("--controller-set", o.controller_sets, "a parameter of the controller, KEY=VALUE")
+      ->allow_extra_args(false);
   app.add_option("--controller-config", o.controller_config, "the controller's parameters from a YAML file");
   app.footer("Exit codes: 0 the sweep completed (runs that failed are rows with their status); 1 with --check, a run's\n"
              "status was not ok; 2 bad input (scenario, grid, key, distribution, value out of range, output folder):\n"

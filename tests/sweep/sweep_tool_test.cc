@@ -227,6 +227,13 @@ TEST(Sweep, PlotsAValueOverTwoKeysAndThePassFailMap) {
   EXPECT_EQ(table(dir + "_bad/sweep.csv").size(), 3u);
 }
 
+TEST(Sweep, TheScenarioMayComeAfterTheRepeatedOptions) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("--grid KP=20,40 --grid KI=10,20 --set KD=25 mass_pulley_pid --duration 1 --quiet --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(table(dir + "/sweep.csv").size(), 5u);
+}
+
 TEST(Sweep, KeepRunsWritesEachRunsSummaryAndLog) {
   const std::string dir = test::freshDir(test::testName());
   ASSERT_EQ(sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --keep-runs --out " + dir).code, 0);
