@@ -221,10 +221,11 @@ TEST(Sweep, PlotsAValueOverTwoKeysAndThePassFailMap) {
     EXPECT_EQ(probe.output, "960,720\n") << png;
   }
   // A value the runs do not have: the table is kept, the plot refused.
-  const auto bad = sweepRun("mass_pulley_pid --grid KP=40,20 --duration 1 --quiet --plot no_such_value --out " + dir + "_bad");
+  const std::string bad_dir = test::freshDir(test::testName() + "_bad");
+  const auto bad = sweepRun("mass_pulley_pid --grid KP=40,20 --duration 1 --quiet --plot no_such_value --out " + bad_dir);
   EXPECT_EQ(bad.code, 2) << bad.output;
   EXPECT_NE(bad.output.find("no number in a column 'no_such_value'"), std::string::npos) << bad.output;
-  EXPECT_EQ(table(dir + "_bad/sweep.csv").size(), 3u);
+  EXPECT_EQ(table(bad_dir + "/sweep.csv").size(), 3u);
 }
 
 TEST(Sweep, TheScenarioMayComeAfterTheRepeatedOptions) {
