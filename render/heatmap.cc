@@ -78,8 +78,29 @@ void writeHeatmap(const std::string& path, const HeatmapSpec& spec) {
     }
   }
   plcol0(1);
+  if (!spec.boundary.empty()) {
+    if (spec.boundary.size() != nx * ny) throw std::invalid_argument("heatmap " + path + ": the boundary must have nx x ny values");
+    if (nx >= 2 && ny >= 2) {
+      // The zero level of the boundary field, through the cells' centres (PLplot's contouring).
+      std::vector<PLFLT> xs(spec.x), ys(spec.y);
+      std::vector<std::vector<PLFLT>> rows(nx, std::vector<PLFLT>(ny));
+      std::vector<PLFLT*> f(nx);
+      for (size_t i = 0; i < nx; ++i) {
+        for (size_t j = 0; j < ny; ++j) rows[i][j] = spec.boundary[i * ny + j];
+        f[i] = rows[i].data();
+      }
+      PLcGrid grid{xs.data(), ys.data(), nullptr, static_cast<PLINT>(nx), static_cast<PLINT>(ny), 0};
+      PLFLT level[1] = {0};
+      plwidth(3.0);
+      plcont(f.data(), static_cast<PLINT>(nx), static_cast<PLINT>(ny), 1, static_cast<PLINT>(nx), 1, static_cast<PLINT>(ny),
+             level, 1, pltr1, &grid);
+      plwidth(1.0);
+      if (!spec.boundary_label.empty()) plmtex("t", 0.6, 0.5, 0.5, plText("black: " + spec.boundary_label).c_str());
+    }
+  }
   plbox("bcnst", 0, 0, "bcnstv", 0, 0);
-  pllab(plText(spec.xlabel).c_str(), plText(spec.ylabel).c_str(), plText(spec.title).c_str());
+  pllab(plText(spec.xlabel).c_str(), plText(spec.ylabel).c_str(), "");
+  plmtex("t", 2.2, 0.5, 0.5, plText(spec.title).c_str());
   // The colour bar: the value's scale (or pass / fail).
   PLFLT bar_w = 0, bar_h = 0;
   const char* labels[1] = {nullptr};

@@ -14,6 +14,10 @@ struct HeatmapSpec {
   std::string value_label;     // the colour bar's
   std::vector<double> x, y;    // the grid's values along each axis, ascending (nx, ny)
   std::vector<double> z;       // (nx x ny), z[i * ny + j] at (x[i], y[j]); NaN: no value
+  // A second field over the same grid (nx x ny, like z) whose zero level is drawn over the cells as a
+  // black line, labelled `boundary_label`: a closed-form boundary against what the runs found.
+  std::vector<double> boundary;
+  std::string boundary_label;
   // Two colours only, for a yes/no map: z = 1 green ("pass"), 0 red ("fail").
   bool pass_fail = false;
   int width = 960, height = 720;

@@ -63,7 +63,7 @@ std::vector<double> passed(const SweepTable& table) {
 }  // namespace
 
 std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable& table, const std::vector<std::string>& values,
-                                         const std::string& scenario, const std::string& dir) {
+                                         const std::string& scenario, const std::string& dir, const std::string& boundary) {
   std::vector<std::string> written;
   const size_t keys = spec.grid.size() + spec.random.size();
   const bool one_key = keys == 1, grid2 = spec.grid.size() == 2 && spec.random.empty();
@@ -72,7 +72,12 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
                                 std::to_string(spec.grid.size()) + " grid and " + std::to_string(spec.random.size()) +
                                 " random keys)");
   }
-  for (const std::string& v : values) {
+  if (!boundary.empty() && !grid2) {
+    throw scenarios::ParamError("--boundary " + boundary + ": a boundary is drawn over a heatmap of two grid keys");
+  }
+  std::vector<std::string> needed = values;
+  if (!boundary.empty()) needed.push_back(boundary);
+  for (const std::string& v : needed) {
     const std::vector<double> column = table.numbers(v);
     bool any = false;
     for (double x : column) any = any || std::isfinite(x);
@@ -117,6 +122,10 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
   base.y = ay.values;
   base.xlabel = spec.grid[0].target.column();
   base.ylabel = spec.grid[1].target.column();
+  if (!boundary.empty()) {
+    base.boundary = overGrid(ax, ay, indices, table.numbers(boundary));
+    base.boundary_label = boundary + " = 0";
+  }
   for (const std::string& v : values) {
     render::HeatmapSpec h = base;
     h.title = v + " over (" + base.xlabel + ", " + base.ylabel + ") (" + scenario + ")";

@@ -14,7 +14,8 @@ namespace robosim::sweep {
 // Throws scenarios::ParamError for a value the table has no column of, or a sweep whose shape has no
 // plot (more than two keys, a heatmap over random keys); std::runtime_error for a file that cannot be
 // written. Returns the files written, relative to `dir`.
+// `boundary` (--boundary VALUE, optional): a column whose zero level is drawn over the heatmaps.
 std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable& table, const std::vector<std::string>& values,
-                                         const std::string& scenario, const std::string& dir);
+                                         const std::string& scenario, const std::string& dir, const std::string& boundary = "");
 
 }  // namespace robosim::sweep

@@ -42,7 +42,7 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void onStop(int sig) { g_stop_signal = sig; }
 
 struct Options {
-  std::string scenario, out, duration_s, dt_s, config, controller, controller_config;
+  std::string scenario, out, duration_s, dt_s, config, controller, controller_config, boundary;
   std::vector<std::string> grid, random, sets, controller_sets, plot;
   long samples = 0, max_runs = 1000000;
   uint64_t seed = 0;
@@ -237,9 +237,9 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
   }
   // The plots of a whole sweep: the values asked for, and the pass/fail map.
   const size_t keys = spec.grid.size() + spec.random.size();
-  if (keys == 1 || (spec.grid.size() == 2 && spec.random.empty()) || !o.plot.empty()) {
+  if (keys == 1 || (spec.grid.size() == 2 && spec.random.empty()) || !o.plot.empty() || !o.boundary.empty()) {
     try {
-      sweep::writeSweepPlots(spec, table, o.plot, info.name, out.string());
+      sweep::writeSweepPlots(spec, table, o.plot, info.name, out.string(), o.boundary);
     } catch (const scenarios::ParamError& e) {
       std::cerr << "sweep: error: " << e.what() << " (" << csv.string() << " is written)\n";
       return app::kExitBadInput;
@@ -284,6 +284,8 @@ int main(int argc, char** argv) {
   app.add_option("--plot", o.plot, "a value of the runs' summaries to draw into OUT/plots/: against the one swept key, or "
                                    "as a heatmap over two grid keys (repeatable; plots/checks.png, the pass/fail map, always)")
       ->allow_extra_args(false);
+  app.add_option("--boundary", o.boundary, "a value of the runs whose zero level is drawn over the heatmaps (a closed-form "
+                                           "boundary, e.g. routh_margin, against what the runs found)");
   app.add_flag("--keep-runs", o.keep_runs, "also write each run's summary.json and log.csv into OUT/runs/INDEX/");
   app.add_flag("--check", o.check, "exit 1 unless every run's status is ok");
   app.add_flag("--quiet", o.quiet, "no progress output");

@@ -214,7 +214,8 @@ TEST(Sweep, ProgressIsALinePerTenthWhenNotATerminal) {
 
 TEST(Sweep, PlotsAValueOverTwoKeysAndThePassFailMap) {
   const std::string dir = test::freshDir(test::testName());
-  const auto r = sweepRun("mass_pulley_pid --grid KP=40,20 --grid KI=10,40 --duration 2 --quiet --plot routh_margin --out " + dir);
+  const auto r = sweepRun("mass_pulley_pid --grid KP=40,20 --grid KI=10,40 --duration 2 --quiet --plot routh_margin "
+                          "--boundary routh_margin --out " + dir);
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* png : {"routh_margin.png", "checks.png"}) {
     const auto probe = test::runCommand("ffprobe -v error -show_entries stream=width,height -of csv=p=0 '" + dir + "/plots/" + png + "'");
