@@ -7,6 +7,7 @@ add_library(robosim_render SHARED
   rgb_to_yuv.cc
   line_plot.cc
   heatmap.cc
+  plplot_page.cc
 )
 target_link_libraries(robosim_render
   PUBLIC robosim_core

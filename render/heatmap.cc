@@ -6,19 +6,11 @@
 
 #include <plplot/plplot.h>
 
-#include "render/png_writer.h"
+#include "render/plplot_page.h"
 
 namespace robosim::render {
 
 namespace {
-
-std::string plText(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '#') out += "##"; else out += c;
-  }
-  return out;
-}
 
 // The cell edges of an axis: halfway between its values, half a step beyond the ends.
 std::vector<double> edges(const std::vector<double>& v) {
@@ -95,16 +87,16 @@ void writeHeatmap(const std::string& path, const HeatmapSpec& spec) {
       plcont(f.data(), static_cast<PLINT>(nx), static_cast<PLINT>(ny), 1, static_cast<PLINT>(nx), 1, static_cast<PLINT>(ny),
              level, 1, pltr1, &grid);
       plwidth(1.0);
-      if (!spec.boundary_label.empty()) plmtex("t", 0.6, 0.5, 0.5, plText("black: " + spec.boundary_label).c_str());
+      if (!spec.boundary_label.empty()) plmtex("t", 0.6, 0.5, 0.5, plplotText("black: " + spec.boundary_label).c_str());
     }
   }
   plbox("bcnst", 0, 0, "bcnstv", 0, 0);
-  pllab(plText(spec.xlabel).c_str(), plText(spec.ylabel).c_str(), "");
-  plmtex("t", 2.2, 0.5, 0.5, plText(spec.title).c_str());
+  pllab(plplotText(spec.xlabel).c_str(), plplotText(spec.ylabel).c_str(), "");
+  plmtex("t", 2.2, 0.5, 0.5, plplotText(spec.title).c_str());
   // The colour bar: the value's scale (or pass / fail).
   PLFLT bar_w = 0, bar_h = 0;
   const char* labels[1] = {nullptr};
-  std::string value_label = plText(spec.value_label);
+  std::string value_label = plplotText(spec.value_label);
   labels[0] = value_label.c_str();
   PLINT label_opts[1] = {PL_COLORBAR_LABEL_RIGHT};
   const char* axis_opts[1] = {spec.pass_fail ? "" : "bcvtm"};
@@ -121,11 +113,7 @@ void writeHeatmap(const std::string& path, const HeatmapSpec& spec) {
     plmtex("rv", 3.2, 0.05, 0, "fail");
   }
   plend1();
-  std::vector<unsigned char> rgb(static_cast<size_t>(spec.width) * spec.height * 3);
-  for (size_t i = 0, n = static_cast<size_t>(spec.width) * spec.height; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
-  }
-  writePng(path, rgb, spec.width, spec.height);
+  writePlplotPage(path, rgba, spec.width, spec.height);
 }
 
 }  // namespace robosim::render

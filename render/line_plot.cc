@@ -9,7 +9,7 @@
 
 #include <plplot/plplot.h>
 
-#include "render/png_writer.h"
+#include "render/plplot_page.h"
 
 namespace robosim::render {
 
@@ -20,14 +20,6 @@ const int kPalette[][3] = {{255, 255, 255}, {0, 0, 0},     {31, 119, 180}, {214,
 constexpr int kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
 constexpr int kFirstSeriesColour = 2;
 
-// PLplot interprets '#' as an escape character.
-std::string escapeText(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '#') out += "##"; else out += c;
-  }
-  return out;
-}
 // The legend's height as a fraction of the plot's: one line per labelled series.
 double legendHeight(const PlotSpec& spec) {
   int labelled = 0;
@@ -140,8 +132,8 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
   plbox("bcnst", 0, 0, spec.log_y ? "bcnstvl" : "bcnstvo", 0, 0);
   plslabelfunc(nullptr, nullptr);
   // The y label further out than pllab puts it: tick labels written in full ("1.5e-13") are wide.
-  pllab(escapeText(spec.xlabel).c_str(), "", escapeText(spec.title).c_str());
-  plmtex("l", 6.5, 0.5, 0.5, escapeText(spec.ylabel).c_str());
+  pllab(plplotText(spec.xlabel).c_str(), "", plplotText(spec.title).c_str());
+  plmtex("l", 6.5, 0.5, 0.5, plplotText(spec.ylabel).c_str());
   if (no_data) plptex(0.5 * (xmin + xmax), 0.5 * (ymin + ymax), 1, 0, 0.5, "no finite data");
 
   const int n = static_cast<int>(spec.series.size());
@@ -156,7 +148,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
     colours[i] = kFirstSeriesColour + slot % (kPaletteSize - kFirstSeriesColour);
     styles[i] = s.style == PlotSeries::Style::kDashed ? 3 : s.style == PlotSeries::Style::kDotted ? 2 : 1;
     plcol0(colours[i]);
-    labels[i] = escapeText(s.label);
+    labels[i] = plplotText(s.label);
     label_ptrs[i] = labels[i].c_str();
     if (s.style == PlotSeries::Style::kDotted) {
       // A dotted curve: a dot every 1/150 of the x range, the same dots in the legend.
@@ -207,11 +199,7 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
              l_colours.data(), l_dot_scales.data(), l_dot_numbers.data(), l_symbols.data());
   }
   plend1();
-  std::vector<unsigned char> rgb(static_cast<size_t>(spec.width) * spec.height * 3);
-  for (size_t i = 0, n = static_cast<size_t>(spec.width) * spec.height; i < n; ++i) {
-    for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
-  }
-  writePng(path, rgb, spec.width, spec.height);
+  writePlplotPage(path, rgba, spec.width, spec.height);
 }
 
 }  // namespace robosim::render

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sweep/sweep_table.h"
+#include "tests/sweep/sweep_csv.h"
 #include "tests/support/run_binary.h"
 
 namespace robosim::sweep_mpi_test {
@@ -17,24 +17,6 @@ test::Result onTwoRanks(const std::string& args) {
                           std::string(ROBOSIM_BINARY_DIR) + "/tools/sweep' " + args);
 }
 
-std::string withoutTiming(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, out;
-  long wall = -1;
-  while (std::getline(in, line)) {
-    auto cells = sweep::parseCsvLine(line);
-    if (wall < 0) {
-      for (size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i] == "wall_s") wall = static_cast<long>(i);
-      }
-    }
-    if (wall >= 0 && wall < static_cast<long>(cells.size())) cells.erase(cells.begin() + wall);
-    for (const auto& c : cells) out += sweep::csvCell(c) + ",";
-    out += "\n";
-  }
-  return out;
-}
-
 TEST(SweepMpi, TwoRanksWriteTheThreadsTable) {
   const std::string ranks = test::freshDir(test::testName() + "_ranks"), threads = test::freshDir(test::testName() + "_threads");
   const std::string args = "mass_pulley_pid --grid KP=20:80:5 --random 'M=uniform(0.5,2)' --samples 2 --seed 11 --duration 2 --quiet";
@@ -42,9 +24,9 @@ TEST(SweepMpi, TwoRanksWriteTheThreadsTable) {
   ASSERT_EQ(a.code, 0) << a.output;
   const auto b = test::runCommand("'" + std::string(ROBOSIM_BINARY_DIR) + "/tools/sweep' " + args + " --jobs 2 --out " + threads);
   ASSERT_EQ(b.code, 0) << b.output;
-  const std::string table = withoutTiming(ranks + "/sweep.csv");
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 11) << "a header and 10 rows";
-  EXPECT_EQ(table, withoutTiming(threads + "/sweep.csv"));
+  const auto table = test::sweepTableWithoutTiming(ranks + "/sweep.csv");
+  EXPECT_EQ(table.size(), 11u) << "a header and 10 rows";
+  EXPECT_EQ(table, test::sweepTableWithoutTiming(threads + "/sweep.csv"));
   const auto s = nlohmann::json::parse(std::ifstream(ranks + "/sweep.json"));
   EXPECT_EQ(s["ranks"], 2);
   EXPECT_EQ(s["complete"], true);

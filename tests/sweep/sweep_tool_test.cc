@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sweep/sweep_table.h"
+#include "tests/sweep/sweep_csv.h"
 #include "tests/support/run_binary.h"
 
 namespace robosim::sweep_tool_test {
@@ -26,24 +27,7 @@ std::string sweepTool() { return std::string(ROBOSIM_BINARY_DIR) + "/tools/sweep
 
 test::Result sweepRun(const std::string& args) { return test::runCommand("'" + sweepTool() + "' " + args); }
 
-// The rows of a sweep.csv as cells, without the wall_s column (the one thing that may differ).
-std::vector<std::vector<std::string>> table(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  long wall = -1;
-  while (std::getline(in, line)) {
-    auto cells = sweep::parseCsvLine(line);
-    if (rows.empty()) {
-      for (size_t i = 0; i < cells.size(); ++i) {
-        if (cells[i] == "wall_s") wall = static_cast<long>(i);
-      }
-    }
-    if (wall >= 0 && wall < static_cast<long>(cells.size())) cells.erase(cells.begin() + wall);
-    rows.push_back(cells);
-  }
-  return rows;
-}
+std::vector<std::vector<std::string>> table(const std::string& path) { return test::sweepTableWithoutTiming(path); }
 
 std::string column(const std::vector<std::vector<std::string>>& t, size_t row, const std::string& name) {
   for (size_t i = 0; i < t.front().size(); ++i) {
