@@ -150,13 +150,14 @@ void writeLinePlot(const std::string& path, const PlotSpec& in) {
     plcol0(colours[i]);
     labels[i] = plplotText(s.label);
     label_ptrs[i] = labels[i].c_str();
-    if (s.style == PlotSeries::Style::kDotted) {
-      // A dotted curve: a dot every 1/150 of the x range, the same dots in the legend.
+    if (s.style == PlotSeries::Style::kDotted || s.style == PlotSeries::Style::kPoints) {
+      // A dotted curve: a dot every 1/150 of the x range, the same dots in the legend; points: every one.
+      const double spacing = s.style == PlotSeries::Style::kDotted ? (xmax - xmin) / 150 : 0;
       opts[i] = PL_LEGEND_SYMBOL;
       std::vector<PLFLT> dx, dy;
       double last = -INFINITY;
       for (size_t k = 0; k < s.x.size(); ++k) {
-        if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) || s.x[k] - last < (xmax - xmin) / 150) continue;
+        if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k]) || s.x[k] - last < spacing) continue;
         dx.push_back(s.x[k]);
         dy.push_back(s.y[k]);
         last = s.x[k];

@@ -7,7 +7,8 @@
 namespace robosim::render {
 
 struct PlotSeries {
-  enum class Style { kSolid, kDashed, kDotted };
+  // kDotted: a curve drawn as dots spaced along x; kPoints: every point a dot (samples, a scatter).
+  enum class Style { kSolid, kDashed, kDotted, kPoints };
   std::string label;
   std::vector<double> x, y;
   Style style = Style::kSolid;

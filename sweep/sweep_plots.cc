@@ -62,6 +62,21 @@ std::vector<double> passed(const SweepTable& table) {
 
 }  // namespace
 
+Boundary parseBoundary(const std::string& text) {
+  Boundary b;
+  b.column = text;
+  if (const size_t eq = text.find('='); eq != std::string::npos) {
+    b.column = text.substr(0, eq);
+    b.level_text = text.substr(eq + 1);
+    if (const char* problem = core::numberProblem(b.level_text, b.level); problem || !std::isfinite(b.level)) {
+      throw scenarios::ParamError("--boundary " + text + ": the level '" + b.level_text + "' " +
+                                  (problem ? problem : "must be finite"));
+    }
+  }
+  if (b.column.empty()) throw scenarios::ParamError("--boundary " + text + ": expected VALUE or VALUE=LEVEL");
+  return b;
+}
+
 std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable& table, const std::vector<std::string>& values,
                                          const std::string& scenario, const std::string& dir, const std::string& boundary) {
   std::vector<std::string> written;
@@ -75,8 +90,10 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
   if (!boundary.empty() && !grid2) {
     throw scenarios::ParamError("--boundary " + boundary + ": a boundary is drawn over a heatmap of two grid keys");
   }
+  const Boundary b = boundary.empty() ? Boundary{} : parseBoundary(boundary);
+  const std::string& boundary_column = b.column;
   std::vector<std::string> needed = values;
-  if (!boundary.empty()) needed.push_back(boundary);
+  if (!boundary.empty()) needed.push_back(boundary_column);
   for (const std::string& v : needed) {
     const std::vector<double> column = table.numbers(v);
     bool any = false;
@@ -94,11 +111,11 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
       p.title = title;
       p.xlabel = key;
       p.ylabel = ylabel;
-      // Random samples as dots, in the order of the key (the dotted style steps along x).
+      // Random samples as dots, every one; a grid as a line in the order of the key.
       std::vector<size_t> order(x.size());
       for (size_t i = 0; i < order.size(); ++i) order[i] = i;
       std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return x[a] < x[b]; });
-      render::PlotSeries series{ylabel, {}, {}, samples ? render::PlotSeries::Style::kDotted : render::PlotSeries::Style::kSolid, 0};
+      render::PlotSeries series{ylabel, {}, {}, samples ? render::PlotSeries::Style::kPoints : render::PlotSeries::Style::kSolid, 0};
       for (size_t i : order) {
         series.x.push_back(x[i]);
         series.y.push_back(y[i]);
@@ -123,8 +140,10 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
   base.xlabel = spec.grid[0].target.column();
   base.ylabel = spec.grid[1].target.column();
   if (!boundary.empty()) {
-    base.boundary = overGrid(ax, ay, indices, table.numbers(boundary));
-    base.boundary_label = boundary + " = 0";
+    std::vector<double> field = table.numbers(boundary_column);
+    for (double& x : field) x -= b.level;
+    base.boundary = overGrid(ax, ay, indices, field);
+    base.boundary_label = boundary_column + " = " + b.level_text;
   }
   for (const std::string& v : values) {
     render::HeatmapSpec h = base;

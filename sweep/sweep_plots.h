@@ -15,6 +15,13 @@ namespace robosim::sweep {
 // plot (more than two keys, a heatmap over random keys); std::runtime_error for a file that cannot be
 // written. Returns the files written, relative to `dir`.
 // `boundary` (--boundary VALUE, optional): a column whose zero level is drawn over the heatmaps.
+// --boundary VALUE or VALUE=LEVEL -> (the column, the level: 0 by default). Throws ParamError.
+struct Boundary {
+  std::string column, level_text = "0";
+  double level = 0;
+};
+Boundary parseBoundary(const std::string& text);
+
 std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable& table, const std::vector<std::string>& values,
                                          const std::string& scenario, const std::string& dir, const std::string& boundary = "");
 

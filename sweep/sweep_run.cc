@@ -99,6 +99,16 @@ RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<
   row.status = status.status;
   row.error = status.error;
   for (const auto& [key, value] : report.values().items()) flatten(key, value, row.values);
+  // The log's figures of a run that ran to its end (a diverged run's rows up to the divergence
+  // would give a settling time of something else): an empty cell otherwise.
+  for (const auto& metric : base.metrics) {
+    if (report.values().contains(metric.name)) {
+      row.error += (row.error.empty() ? "" : "; ") + std::string("--metric ") + metric.name +
+                   ": the summary has a value of that name (left out)";
+      continue;
+    }
+    row.values.emplace_back(metric.name, run.completed() && !outcome.interrupted ? cell(evaluateMetric(run, metric)) : "");
+  }
   row.passed = report.passed();
   row.failed = report.failed();
   row.skipped = report.skipped();

@@ -12,6 +12,7 @@
 
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
+#include "sweep/log_metrics.h"
 #include "sweep/sweep_spec.h"
 
 namespace robosim::sweep {
@@ -23,13 +24,15 @@ struct SweepBase {
   std::shared_ptr<const scenarios::ParamSet> params;
   double duration_s = 0, dt_s = 0;
   scenarios::ControllerSelection controller;
+  std::vector<LogMetric> metrics;  // --metric: figures of each run's log, after the summary's values
 };
 
 // A row of sweep.csv as cells (the numbers already formatted, %.17g).
 struct RunRow {
   long index = 0;
   std::vector<std::string> swept;                             // the swept values, in sweptColumns() order
-  std::vector<std::pair<std::string, std::string>> values;    // summary.json "values", flattened: "p_half[0]"
+  std::vector<std::pair<std::string, std::string>> values;    // summary.json "values", flattened: "p_half[0]",
+                                                              // then the --metric columns
   int passed = 0, failed = 0, skipped = 0;
   std::vector<std::string> failed_checks;
   // ok | checks_failed | incomplete | simulation_failed | interrupted (as the scenario binary says),

@@ -34,6 +34,7 @@ class RpTaskFrameFLAssessment final : public Assessment {
     else law_ = std::make_shared<core::Quintic>(L_, T_);
     R_ = rp::pathFrame(Pi_, Pf_);
     const Vector2d kp(p.number("kp_t"), p.number("kp_n")), kd(p.number("kd_t"), p.number("kd_n"));
+    zeta_ = kd.array() / (2 * kp.array().sqrt());
     // Closed-form task errors from the initial state; the path starts at rest at Pi.
     const Vector2d e0 = R_.transpose() * (Pi_ - rp::position(q0_)), ed0 = R_.transpose() * (-rp::jacobian(q0_) * qd0_);
     et_.emplace(kp[0], kd[0], e0[0], ed0[0]);
@@ -122,6 +123,8 @@ class RpTaskFrameFLAssessment final : public Assessment {
       return VectorXd::Constant(1, dev);
     };
     r.value("e_task_max_dev", deviation(run)[0]);
+    // The damping ratio of each task-frame error, e'' + kd e' + kp e = 0 (what a gain sweep is read against).
+    r.value("zeta", zeta_);
     r.compare(run, "e_task_max_dev", VectorXd::Zero(1), deviation, 1e-8,
               "max over the run of |R^T (p_d - p) - closed form of eq. (6)| (" + regimes + ")",
               std::hypot(run.first()["err_t"], run.first()["err_n"]));  // the error it starts from
@@ -184,6 +187,7 @@ class RpTaskFrameFLAssessment final : public Assessment {
   }
 
   Vector2d Pi_, Pf_, q0_, qd0_;
+  Vector2d zeta_;  // kd / (2 sqrt(kp)) along t and n
   double T_ = 0, V_ = 0, L_ = 0;
   bool bcb_ = true;
   rp::Params phys_{};

@@ -32,3 +32,6 @@ values:
   e_task_max_dev:
     unit: "m"
     note: "simulation check: max deviation of the task errors from the closed form of eq. (6); the seed prints no such figure"
+  zeta:
+    unit: ""
+    note: "damping ratio kd / (2 sqrt(kp)) of the tangential and normal error dynamics of eq. (6), from the gains; the seed prints none"
