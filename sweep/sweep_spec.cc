@@ -129,6 +129,8 @@ RunPoint runPoint(const SweepSpec& spec, long index) {
         v = r.choices[std::uniform_int_distribution<size_t>(0, r.choices.size() - 1)(rng)];
         break;
     }
+    // Rounded as a variant sheet prints it, so that what it prints is what ran.
+    if (spec.decimals >= 0) v = std::round(v * std::pow(10.0, spec.decimals)) / std::pow(10.0, spec.decimals);
     p.values.emplace_back(r.target, v);
   }
   return p;

@@ -43,6 +43,7 @@ struct SweepSpec {
   std::vector<RandomAxis> random;
   long samples = 1;    // runs per grid point (--samples; only with --random)
   uint64_t seed = 0;   // --seed
+  int decimals = -1;   // --decimals: each random draw rounded to this many decimal places (-1: not rounded)
 };
 
 // Throw scenarios::ParamError naming the argument and what is wrong with it.

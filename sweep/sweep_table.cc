@@ -111,7 +111,7 @@ void SweepTable::load(const std::string& path) {
   }
 }
 
-std::string SweepTable::csv(bool timing) const {
+std::vector<std::string> SweepTable::columns() const {
   // The value columns in the order they first appear, by index.
   std::vector<std::string> values;
   std::set<std::string> seen;
@@ -123,9 +123,13 @@ std::string SweepTable::csv(bool timing) const {
   std::vector<std::string> columns = {"index"};
   columns.insert(columns.end(), swept_.begin(), swept_.end());
   columns.insert(columns.end(), values.begin(), values.end());
-  for (const auto& c : kTail) {
-    if (timing || c != "wall_s") columns.push_back(c);
-  }
+  columns.insert(columns.end(), kTail.begin(), kTail.end());
+  return columns;
+}
+
+std::string SweepTable::csv(bool timing) const {
+  std::vector<std::string> columns = this->columns();
+  if (!timing) columns.pop_back();  // wall_s, the tail's last
   std::ostringstream os;
   for (size_t i = 0; i < columns.size(); ++i) os << (i ? "," : "") << csvCell(columns[i]);
   os << "\n";

@@ -32,6 +32,8 @@ class SweepTable {
   std::vector<double> numbers(const std::string& column) const;
   std::vector<std::string> cells(const std::string& column) const;  // "" where a row has none
   std::vector<long> indices() const;
+  // Every column of the table, in the order of sweep.csv's header.
+  std::vector<std::string> columns() const;
 
   // The whole table as CSV text; wall_s left out with timing = false (the determinism tests compare).
   std::string csv(bool timing = true) const;

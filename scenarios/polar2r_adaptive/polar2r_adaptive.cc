@@ -101,6 +101,7 @@ class Polar2rAdaptiveAssessment final : public Assessment {
       // Another law has no estimates and no Lyapunov function of them.
       r.value("rho_hat_final", nullptr);
       r.value("pi_hat_final", nullptr);
+      r.value("estimate_error_final", nullptr);
       const std::string why = "the Slotine-Li law's Lyapunov function and estimates rho_hat do not exist for " + run.controllerName();
       for (const char* name : {"lyapunov_max_increase", "lyapunov_identity", "rho_converges"}) r.notApplicable(name, why);
       return;
@@ -108,6 +109,9 @@ class Polar2rAdaptiveAssessment final : public Assessment {
     const Vector4d rho_hat = end.get({"rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"});
     r.value("rho_hat_final", VectorXd(rho_hat));
     r.value("pi_hat_final", VectorXd(pr::payloadParameters(rho_hat, a2_)));
+    // The final estimation error in one number: the worst coefficient's relative error (what
+    // rho_converges bounds by 1 % under persistent excitation).
+    r.value("estimate_error_final", (rho_hat.cwiseQuotient(rho_) - Vector4d::Ones()).cwiseAbs().maxCoeff());
 
     // V along the run: never increasing, and V(t) - V(0) = -int_0^t W (the seed's eq. (52) worked out).
     const auto V = run.series("V"), Vi = run.series("V_identity");

@@ -26,3 +26,6 @@ values:
   tracking_error_reduction:
     unit: ""
     note: "late over early peak tracking error; no seed counterpart"
+  estimate_error_final:
+    unit: ""
+    note: "max over the four coefficients of |rho_hat_i / rho_i - 1| after the run; the seed prints none"
