@@ -7,6 +7,8 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
+#include <map>
+#include <optional>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -78,7 +80,14 @@ void coordinate(const MpiSession& mpi, long n, int jobs, const PoolCallbacks& cb
     });
   }
   int done_ranks = 0;
+  // Runs handed to another rank, until its row comes back.
+  std::map<long, int> outstanding;
+  // Stopped (SIGINT, SIGTERM: mpirun sends it to every rank when one dies): the other ranks are
+  // waited for a moment only — a dead one never answers — and what they still owe is reported.
+  std::optional<std::chrono::steady_clock::time_point> stopped_at;
   while (working > 0 || done_ranks < mpi.size() - 1) {
+    if (!stopped_at && cb.stop && cb.stop()) stopped_at = std::chrono::steady_clock::now();
+    if (stopped_at && working == 0 && std::chrono::steady_clock::now() - *stopped_at > std::chrono::milliseconds(300)) break;
     bool busy = false;
     for (RunRow& row : finished.takeAll()) {
       cb.done(row);
@@ -90,10 +99,13 @@ void coordinate(const MpiSession& mpi, long n, int jobs, const PoolCallbacks& cb
     if (flag) {
       busy = true;
       if (status.MPI_TAG == kResult) {
-        cb.done(receiveRow(status));
+        const RunRow row = receiveRow(status);
+        outstanding.erase(row.index);
+        cb.done(row);
       } else if (status.MPI_TAG == kRequest) {
         MPI_Recv(nullptr, 0, MPI_CHAR, status.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
         const long i = take();
+        if (i >= 0) outstanding[i] = status.MPI_SOURCE;
         MPI_Send(&i, 1, MPI_LONG, status.MPI_SOURCE, kAssign, MPI_COMM_WORLD);
       } else if (status.MPI_TAG == kDone) {
         MPI_Recv(nullptr, 0, MPI_CHAR, status.MPI_SOURCE, kDone, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
@@ -104,6 +116,11 @@ void coordinate(const MpiSession& mpi, long n, int jobs, const PoolCallbacks& cb
   }
   for (auto& w : workers) w.join();
   for (RunRow& row : finished.takeAll()) cb.done(row);
+  if (!outstanding.empty() && cb.unreturned) {
+    std::vector<long> indices;
+    for (const auto& [index, rank] : outstanding) indices.push_back(index);
+    cb.unreturned(indices);
+  }
 }
 
 void work(int jobs, const PoolCallbacks& cb) {

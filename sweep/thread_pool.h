@@ -14,6 +14,9 @@ struct PoolCallbacks {
   std::function<RunRow(long index)> run;       // makes the run; never throws
   std::function<void(const RunRow& row)> done; // called one at a time, in the order runs finish
   std::function<bool()> stop;                  // polled before each run: true takes no more
+  // MPI only, on rank 0: the runs handed to another rank whose rows never came back (the sweep was
+  // stopped, or that rank died), so that the sweep can say which runs --resume will make again.
+  std::function<void(const std::vector<long>& indices)> unreturned;
 };
 
 // Runs indices [first, end) on `jobs` threads (1: the calling thread only).
