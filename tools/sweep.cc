@@ -23,8 +23,10 @@
 #include "app/run_status.h"
 #include "app/time_options.h"
 #include "report/atomic_file.h"
+#include "report/seed_answers.h"
 #include "scenarios/catalog.h"
 #include "scenarios/config_file.h"
+#include "sweep/answer_sheet.h"
 #include "sweep/mpi_pool.h"
 #include "sweep/progress.h"
 #include "sweep/sweep_plots.h"
@@ -42,8 +44,10 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void onStop(int sig) { g_stop_signal = sig; }
 
 struct Options {
-  std::string scenario, out, duration_s, dt_s, config, controller, controller_config, boundary;
-  std::vector<std::string> grid, random, sets, controller_sets, plot;
+  std::string scenario, out, duration_s, dt_s, config, controller, controller_config, boundary, answers_file;
+  std::vector<std::string> grid, random, sets, controller_sets, plot, metrics, answers;
+  int decimals = -1;
+  std::string command;  // the command line, for the variant sheet
   long samples = 0, max_runs = 1000000;
   uint64_t seed = 0;
   int jobs = 0;
@@ -76,6 +80,31 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
   if (spec.random.empty() && o.samples > 0) throw scenarios::ParamError("--samples needs --random");
   spec.samples = std::max(1L, o.samples);
   spec.seed = o.seed;
+  spec.decimals = o.decimals;
+  if (!o.boundary.empty()) sweep::parseBoundary(o.boundary);
+  // The variant sheet: a file in the output folder, and what it answers.
+  std::vector<std::pair<std::string, std::string>> asked;
+  if (!o.answers_file.empty()) {
+    if (o.answers_file.find('/') != std::string::npos || o.answers_file == "." || o.answers_file == ".." ||
+        o.answers_file == "sweep.csv" || o.answers_file == "sweep.json") {
+      throw scenarios::ParamError("--answers " + o.answers_file + ": a file name, written into the output folder (--out)");
+    }
+    if (o.answers.empty()) {
+      asked = sweep::askedValues(info.name);
+      if (asked.empty()) {
+        throw scenarios::ParamError("--answers: " + info.name + " records no printed answers (scenarios/" + info.name +
+                                    "/seed_answers.yaml): name the values with --answer VALUE");
+      }
+    } else {
+      const auto known = sweep::askedValues(info.name);
+      for (const auto& a : o.answers) {
+        const auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == a; });
+        asked.emplace_back(a, it == known.end() ? "" : it->second);
+      }
+    }
+  } else if (!o.answers.empty()) {
+    throw scenarios::ParamError("--answer needs --answers FILE");
+  }
   const long n = sweep::runCount(spec, o.max_runs);
 
   // The settings every run shares, as the scenario binary reads them.
@@ -104,6 +133,29 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
   for (long i = 0; i < n; ++i) {
     scenarios::ParamSet p = *params;
     sweep::applyPoint(sweep::runPoint(spec, i), p);
+  }
+  // The log's figures, on columns the scenario logs (those of the first run's plan).
+  for (const auto& m : o.metrics) {
+    base.metrics.push_back(sweep::parseMetric(m));
+    for (size_t k = 0; k + 1 < base.metrics.size(); ++k) {
+      if (base.metrics[k].name == base.metrics.back().name) throw scenarios::ParamError("--metric " + m + ": a second metric named " + base.metrics.back().name);
+    }
+    for (const auto& c : sweep::sweptColumns(spec)) {
+      if (c == base.metrics.back().name) throw scenarios::ParamError("--metric " + m + ": " + c + " is a swept column");
+    }
+  }
+  if (!base.metrics.empty()) {
+    scenarios::ParamSet p = *params;
+    sweep::applyPoint(sweep::runPoint(spec, 0), p);
+    scenarios::Runner runner(entry.make, p, base.duration_s, base.dt_s, 0, base.controller);
+    runner.prepare();
+    std::vector<std::string> columns = runner.run().log().columns();
+    for (const auto& d : runner.plan().derived) {
+      if (!d.own_law_only || runner.exerciseController()) columns.push_back(d.name);
+    }
+    if (const std::string missing = sweep::missingMetricColumns(base.metrics, columns); !missing.empty()) {
+      throw scenarios::ParamError(missing);
+    }
   }
 
   // The output folder: locked for the sweep; an earlier sweep.csv is continued (--resume) or
@@ -162,6 +214,7 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
     }
   };
   const auto stop = [] { return g_stop_signal != 0; };
+  std::vector<long> unreturned;  // MPI: runs another rank took and never sent back
   // sweep.json: what is swept and how far the sweep got; written before the runs too ("complete":
   // false), so that a sweep killed outright does not leave an earlier one's summary.
   const auto writeSummary = [&](double wall_s) {
@@ -186,6 +239,7 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
                               {"machine", machine()},
                               {"complete", counted == n}};
     if (g_stop_signal) summary["interrupted_by"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+    if (!unreturned.empty()) summary["unreturned_runs"] = unreturned;
     try {
       report::writeFileAtomically(json_file, summary.dump(2) + "\n");
     } catch (const std::exception& e) {
@@ -217,6 +271,7 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
     }
   };
   cb.stop = stop;
+  cb.unreturned = [&](const std::vector<long>& indices) { unreturned = indices; };
   if (mpi) {
     sweep::runOnMpiRanks(*mpi, n, jobs, cb);
     if (!writer) return g_stop_signal ? 128 + g_stop_signal : app::kExitOk;
@@ -231,8 +286,11 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
     return app::kExitOutputFailed;
   }
   if (g_stop_signal) {
+    std::string owed;
+    for (long i : unreturned) owed += (owed.empty() ? "" : ", ") + std::to_string(i);
     progress.finish("interrupted by " + std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") + "; " + csv.string() +
-                    " keeps the finished runs (--resume continues)");
+                    " keeps the finished runs (--resume continues)" +
+                    (owed.empty() ? "" : "; runs handed to other ranks that never came back: " + owed));
     return 128 + g_stop_signal;
   }
   // The plots of a whole sweep: the values asked for, and the pass/fail map.
@@ -245,6 +303,26 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
       return app::kExitBadInput;
     } catch (const std::exception& e) {
       std::cerr << "sweep: error while writing the plots: " << e.what() << "\n";
+      return app::kExitOutputFailed;
+    }
+  }
+  if (!o.answers_file.empty()) {
+    sweep::AnswerSheetInput sheet;
+    sheet.scenario = info.name;
+    sheet.seed_exercise = info.seed;
+    if (const auto* a = report::embeddedSeedAnswers().findScenario(info.name)) sheet.exercise = a->exercise;
+    for (const auto& [name, unit] : asked) {
+      sheet.answers.push_back(name);
+      sheet.answer_units.push_back(unit);
+    }
+    sheet.command = o.command;
+    try {
+      report::writeFileAtomically(out / o.answers_file, sweep::answerSheetMarkdown(sheet, spec, table, *params));
+    } catch (const scenarios::ParamError& e) {
+      std::cerr << "sweep: error: " << e.what() << " (" << csv.string() << " is written)\n";
+      return app::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "sweep: error while writing the variant sheet: " << e.what() << "\n";
       return app::kExitOutputFailed;
     }
   }
@@ -284,8 +362,22 @@ int main(int argc, char** argv) {
   app.add_option("--plot", o.plot, "a value of the runs' summaries to draw into OUT/plots/: against the one swept key, or "
                                    "as a heatmap over two grid keys (repeatable; plots/checks.png, the pass/fail map, always)")
       ->allow_extra_args(false);
-  app.add_option("--boundary", o.boundary, "a value of the runs whose zero level is drawn over the heatmaps (a closed-form "
-                                           "boundary, e.g. routh_margin, against what the runs found)");
+  app.add_option("--metric", o.metrics, "NAME=FUNC(COLUMN): a figure of each run's log as a column NAME of sweep.csv, FUNC one "
+                                       "of final, max, min, max_abs, rms, overshoot, settling_time (COLUMN,FRACTION: "
+                                       "default 0.02), over the last trial (repeatable)")
+      ->allow_extra_args(false);
+  app.add_option("--boundary", o.boundary, "VALUE or VALUE=LEVEL: where a value of the runs crosses zero (or LEVEL), drawn "
+                                           "over the heatmaps (a closed-form boundary, e.g. routh_margin, against what the "
+                                           "runs found)");
+  app.add_option("--answers", o.answers_file, "NAME: also write OUT/NAME, a Markdown sheet of exam variants — each run's "
+                                             "data and answers, kept only when every check of its run passed")
+      ->check([](const std::string& s) { return s.empty() ? std::string("a file name") : std::string(); });
+  app.add_option("--answer", o.answers, "a value of the runs to print as an answer in the --answers sheet (repeatable; "
+                                        "default: the values the exercise's seed prints)")
+      ->allow_extra_args(false);
+  app.add_option("--decimals", o.decimals, "round each random draw to this many decimal places (a variant sheet then "
+                                           "prints exactly the data that ran)")
+      ->check(CLI::Range(0, 12));
   app.add_flag("--keep-runs", o.keep_runs, "also write each run's summary.json and log.csv into OUT/runs/INDEX/");
   app.add_flag("--check", o.check, "exit 1 unless every run's status is ok");
   app.add_flag("--quiet", o.quiet, "no progress output");
@@ -303,6 +395,7 @@ int main(int argc, char** argv) {
              "status was not ok; 2 bad input (scenario, grid, key, distribution, value out of range, output folder):\n"
              "nothing is run; 4 an output could not be written; 130/143 interrupted by SIGINT/SIGTERM (sweep.csv\n"
              "keeps the finished runs; --resume continues).");
+  for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(i == 0 ? "sweep" : argv[i]);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -121,7 +123,15 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSweep{"random_without_samples", "mass_pulley_pid --random 'M=uniform(1,2)'", "needs --samples"},
                       BadSweep{"vector_without_component", "mass_pulley_pid --grid q0=0,1", "sweep one component"},
                       BadSweep{"too_many_runs", "mass_pulley_pid --grid KP=1:2:1001 --grid KI=1:2:1000", "1.001e+06 runs, above the 1000000 of --max-runs"},
-                      BadSweep{"bad_duration", "mass_pulley_pid --grid KP=1,2 --duration 0.0105 --dt 0.01", "whole multiple of --dt"}),
+                      BadSweep{"bad_duration", "mass_pulley_pid --grid KP=1,2 --duration 0.0105 --dt 0.01", "whole multiple of --dt"},
+                      BadSweep{"metric_form", "mass_pulley_pid --grid KP=1,2 --metric 'os=overshoot'", "expected NAME=FUNC(COLUMN)"},
+                      BadSweep{"metric_function", "mass_pulley_pid --grid KP=1,2 --metric 'os=peak(theta)'", "unknown function 'peak'"},
+                      BadSweep{"metric_column", "mass_pulley_pid --grid KP=1,2 --metric 'os=overshoot(thetta)'", "has no column 'thetta'"},
+                      BadSweep{"metric_band", "mass_pulley_pid --grid KP=1,2 --metric 'ts=settling_time(theta,2)'", "a fraction in (0, 1)"},
+                      BadSweep{"metric_named_as_swept", "mass_pulley_pid --grid KP=1,2 --metric 'KP=max(theta)'", "KP is a swept column"},
+                      BadSweep{"answers_outside_out", "planar2r_circle --grid R=0.1,0.15 --answers ../variants.md", "a file name, written into the output folder"},
+                      BadSweep{"answer_without_sheet", "planar2r_circle --grid R=0.1,0.15 --answer q0_up", "--answer needs --answers"},
+                      BadSweep{"boundary_level", "mass_pulley_pid --grid KP=1,2 --grid KI=1,2 --boundary routh_margin=x", ""}),
     [](const auto& info) { return std::string(info.param.label); });
 
 TEST(Sweep, AnEarlierTableIsNeverReplacedUnasked) {
@@ -227,6 +237,83 @@ TEST(Sweep, KeepRunsWritesEachRunsSummaryAndLog) {
   ASSERT_FALSE(s.is_null());
   EXPECT_EQ(s["params"]["KP"], 40.0);
   EXPECT_TRUE(fs::exists(dir + "/runs/1/log.csv"));
+}
+
+// The log's figures (--metric) of rp_task_frame_fl's tangential error, e'' + kd e' + kp e = 0 from
+// e(0) = e0, e'(0) = 0 (the path starts at rest, so does the robot): its overshoot past zero is the
+// textbook exp(-pi zeta / sqrt(1 - zeta^2)) below critical damping and none above, and its 2 %
+// settling time that of the closed-form column the scenario logs beside it.
+TEST(Sweep, LogMetricsMeetTheSecondOrderClosedForm) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("rp_task_frame_fl --grid kp_t=4,16 --grid kd_t=1,2,8 --duration 25 --metric 'os=overshoot(err_t)' "
+                          "--metric 'ts=settling_time(err_t,0.02)' --metric 'ts_cf=settling_time(e_t_cf)' "
+                          "--metric 'peak=max_abs(err_t)' --metric 'last=final(err_t)' --quiet --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = table(dir + "/sweep.csv");
+  ASSERT_EQ(t.size(), 7u);
+  for (size_t row = 1; row < t.size(); ++row) {
+    const double kp = std::stod(column(t, row, "kp_t")), kd = std::stod(column(t, row, "kd_t"));
+    const double zeta = kd / (2 * std::sqrt(kp));
+    EXPECT_NEAR(std::stod(column(t, row, "zeta[0]")), zeta, 1e-15);
+    const double os_cf = zeta < 1 ? std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)) : 0.0;
+    // The peak falls between two 1 ms rows (flat there: ~1e-7), and overshoot is measured from the
+    // final value, within 4e-6 of zero after 25 s at the slowest of these gains.
+    EXPECT_NEAR(std::stod(column(t, row, "os")), os_cf, 2e-5) << "kp " << kp << " kd " << kd;
+    EXPECT_NEAR(std::stod(column(t, row, "ts")), std::stod(column(t, row, "ts_cf")), 1.5e-3) << "kp " << kp << " kd " << kd;
+    // e0 = R^T (Pi - p(q0)) along the path's tangent: (-0.8, -0.6) . ((2, 3) - (2, 0)) = -1.8 m.
+    EXPECT_NEAR(std::stod(column(t, row, "peak")), 1.8, 1e-9);
+    EXPECT_LT(std::abs(std::stod(column(t, row, "last"))), 1e-3);
+  }
+}
+
+// --answers: a sheet of the runs that passed, each answer its run's value, the failed one left out
+// with its reason. The second circle (centre (0.56, 0.7), radius 0.09) reaches 0.98 m of the 1 m
+// reach: from the offset start the task error departs from its closed form, and its checks fail.
+TEST(Sweep, TheVariantSheetKeepsVerifiedRunsAndSaysWhichItLeftOut) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("planar2r_circle --grid 'C0[0]=0.2,0.56' --grid 'C0[1]=0.3,0.7' --set R=0.09 --set v=2.75 "
+                          "--set q0=0,0.37 --answers variants.md --quiet --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = table(dir + "/sweep.csv");
+  ASSERT_EQ(t.size(), 5u);
+  EXPECT_EQ(column(t, 4, "status"), "checks_failed") << "the circle near the reach";
+  std::ifstream in(dir + "/variants.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string sheet = text.str();
+  EXPECT_NE(sheet.find("# planar2r_circle: 3 variants with verified answers"), std::string::npos) << sheet;
+  EXPECT_NE(sheet.find("| Variant | run | C0[0] [m] | C0[1] [m] |"), std::string::npos) << sheet;
+  EXPECT_NE(sheet.find("q0_up [rad] | q0_down [rad] | qd0_up [rad/s] | qd0_down [rad/s] | e0 [m] | qd0 [rad/s] |"),
+            std::string::npos) << sheet;
+  EXPECT_NE(sheet.find("- run 3: checks_failed (failed: "), std::string::npos) << sheet;
+  // Each kept row's answers are its run's values, to 4 decimals.
+  for (size_t row = 1; row <= 3; ++row) {
+    char cell[64];
+    std::snprintf(cell, sizeof(cell), "(%.4f, %.4f)", std::stod(column(t, row, "q0_up[0]")), std::stod(column(t, row, "q0_up[1]")));
+    EXPECT_NE(sheet.find(cell), std::string::npos) << cell << "\n" << sheet;
+  }
+  EXPECT_NE(sheet.find("Common to every variant: q0 = (0, 0.37); qd0 = (0, 0); L1 = 0.5 m;"), std::string::npos) << sheet;
+  // A value the runs do not have: exit 2, the table kept.
+  const std::string again = test::freshDir(test::testName() + "_unknown");
+  const auto bad = sweepRun("planar2r_circle --grid R=0.1,0.15 --answers v.md --answer q0_sideways --quiet --out " + again);
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("the runs have no value 'q0_sideways' (they have: "), std::string::npos) << bad.output;
+  EXPECT_TRUE(fs::exists(again + "/sweep.csv"));
+  EXPECT_FALSE(fs::exists(again + "/v.md"));
+}
+
+// --decimals rounds each draw, so that a sheet prints exactly what ran.
+TEST(Sweep, DecimalsRoundTheDraws) {
+  const std::string dir = test::freshDir(test::testName());
+  const auto r = sweepRun("mass_pulley_pid --random 'M=uniform(0.5,2)' --samples 5 --seed 9 --decimals 2 --duration 1 --quiet --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto t = table(dir + "/sweep.csv");
+  ASSERT_EQ(t.size(), 6u);
+  for (size_t row = 1; row < t.size(); ++row) {
+    const double m = std::stod(column(t, row, "M"));
+    EXPECT_NEAR(m * 100, std::round(m * 100), 1e-9) << column(t, row, "M");
+  }
 }
 
 }  // namespace
