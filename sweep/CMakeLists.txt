@@ -1,6 +1,6 @@
 # Sweeps and Monte Carlo (tools/sweep): many runs of one scenario in one process, on threads (and on
 # MPI ranks, mpi_pool.cc): above the app layer, whose run status it reports for each run.
-add_library(robosim_sweep SHARED sweep_spec.cc sweep_run.cc log_metrics.cc answer_sheet.cc sweep_table.cc thread_pool.cc progress.cc sweep_plots.cc)
+add_library(robosim_sweep SHARED sweep_spec.cc sweep_run.cc log_metrics.cc answer_sheet.cc heap_settings.cc sweep_table.cc thread_pool.cc progress.cc sweep_plots.cc)
 target_link_libraries(robosim_sweep
   PUBLIC robosim_scenarios robosim_app Threads::Threads
   PRIVATE robosim_report robosim_render robosim_warnings)

@@ -27,6 +27,7 @@
 #include "scenarios/catalog.h"
 #include "scenarios/config_file.h"
 #include "sweep/answer_sheet.h"
+#include "sweep/heap_settings.h"
 #include "sweep/mpi_pool.h"
 #include "sweep/progress.h"
 #include "sweep/sweep_plots.h"
@@ -252,10 +253,9 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
   cb.run = [&](long i) {
     const std::string keep = o.keep_runs ? (out / "runs" / std::to_string(i)).string() : std::string();
     sweep::RunRow row = sweep::runOne(base, sweep::runPoint(spec, i), stop, keep);
-    // glibc keeps what a run frees (its logs, the reruns', the models' copies) in a heap that the
-    // next runs fragment: a sweep of rp_task_frame_fl grew by 9 MB a run (measured). Handing the free
-    // pages back after every run costs a third more time (the next run faults them in again), so
-    // only once more than 512 MB lie free: the sweep's memory stays bounded whatever its length.
+    // A heap that still fragments (glibc's caches on: the user's GLIBC_TUNABLES, or no re-execution;
+    // sweep/heap_settings.h) hands its free pages back once more than 512 MB lie free, so that the
+    // sweep's memory stays bounded whatever its length.
     if (mallinfo2().fordblks > (512u << 20)) malloc_trim(0);
     return row;
   };
@@ -335,6 +335,7 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  sweep::useSweepHeap(argv);  // may re-execute this program, with glibc's small-block caches off
   // Started by mpirun or srun as one of several ranks: the runs are spread over them.
   std::unique_ptr<sweep::MpiSession> mpi;
   if (sweep::startedAsMpiRanks()) mpi = std::make_unique<sweep::MpiSession>(&argc, &argv);
