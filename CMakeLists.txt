@@ -119,6 +119,7 @@ add_subdirectory(app)
 # The report reads run folders only; it comes after app for the catalog's order of scenarios.
 add_subdirectory(report)
 add_subdirectory(sweep)
+add_subdirectory(python)
 add_subdirectory(tools)
 add_subdirectory(bench)
 

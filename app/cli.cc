@@ -1,4 +1,5 @@
 #include "app/cli.h"
+#include "app/embedded_run.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -13,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -220,10 +222,15 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
 // Configure: the options checked, the models loaded and bound, the plan and the controller built, the
 // cost limits applied. Throws for bad input (exit 2); nothing is written yet.
 std::unique_ptr<scenarios::Runner> configureRun(const scenarios::ScenarioEntry& entry, const scenarios::ScenarioInfo& info,
-                                                const Options& o, scenarios::ParamSet& params) {
+                                                const Options& o, scenarios::ParamSet& params, const EmbeddedRun* embedded) {
   double duration = 0, dt = 0;
   validateOptions(o, info, duration, dt);
-  auto runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt, 0, configure(o, params));
+  scenarios::ControllerSelection selection = configure(o, params);
+  if (embedded && embedded->controller) {
+    selection.factory = embedded->controller;
+    selection.implements = embedded->implements;
+  }
+  auto runner = std::make_unique<scenarios::Runner>(entry.make, params, duration, dt, 0, std::move(selection));
   runner->setCostOptions({o.force, o.log_every});
   runner->prepare();
   const double frames = runner->run().trials() * std::floor(duration * o.fps * info.video_time_scale + 1e-9);
@@ -355,6 +362,20 @@ int runScenarioCli(const std::string& name, int argc, char** argv) {
 }
 
 int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv) {
+  return runScenarioCli(entry, argc, argv, nullptr);
+}
+
+int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv, EmbeddedRun* embedded) {
+  // An embedding collects what the binary prints on stderr.
+  std::ostringstream collected;
+  std::ostream& err = embedded ? static_cast<std::ostream&>(collected) : std::cerr;
+  struct Collect {
+    EmbeddedRun* e;
+    std::ostringstream& text;
+    ~Collect() {
+      if (e) e->messages = text.str();
+    }
+  } collect{embedded, collected};
   const auto started = std::chrono::steady_clock::now();
   // Beyond a file-size limit (ulimit -f) a write fails with EFBIG, reported with the file's name,
   // rather than killing the process half-way through a file.
@@ -372,11 +393,11 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
   scenarios::ParamSet params = scenarios::makeParamSet(*probe);
   if (o.list_params) return listParams(entry, o, params);
   if (out_given && o.out.empty()) {
-    std::cerr << info.name << ": error: --out must name a folder, got an empty string\n";
+    err << info.name << ": error: --out must name a folder, got an empty string\n";
     return kExitBadInput;
   }
   if (!o.empty_option.empty()) {
-    std::cerr << info.name << ": error: " << o.empty_option << " was given an empty string (leave the option out for its default)\n";
+    err << info.name << ": error: " << o.empty_option << " was given an empty string (leave the option out for its default)\n";
     return kExitBadInput;
   }
 
@@ -384,10 +405,16 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
   std::unique_ptr<scenarios::Runner> runner;
   std::unique_ptr<OutputTransaction> out;
   try {
-    runner = configureRun(entry, info, o, params);
-    out = std::make_unique<OutputTransaction>(o.out.empty() ? fs::path("out") / info.name : fs::path(o.out), o.wait);
+    runner = configureRun(entry, info, o, params, embedded);
+    if (!embedded || embedded->write_outputs) {
+      out = std::make_unique<OutputTransaction>(o.out.empty() ? fs::path("out") / info.name : fs::path(o.out), o.wait);
+    }
   } catch (const std::exception& e) {
-    std::cerr << info.name << ": error: " << e.what() << "\n";
+    err << info.name << ": error: " << e.what() << "\n";
+    if (embedded) {
+      embedded->error_kind = dynamic_cast<const core::ModelError*>(&e) ? "model" : "param";
+      embedded->error = e.what();
+    }
     return kExitBadInput;
   }
   const scenarios::Run& run = runner->run();
@@ -398,9 +425,19 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
   }
 
   // Simulate and evaluate (with the reruns at dt/2, dt/4 that size the tolerances).
-  installStopHandlers();
-  runner->setStopRequest([] { return g_stop_signal != 0; },
-                         [] { return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); });
+  // The embedding's stop request, or SIGINT/SIGTERM's (an embedding keeps its own signal handlers).
+  std::function<bool()> stop = [] { return g_stop_signal != 0; };
+  std::function<std::string()> reason = [] { return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); };
+  auto stopped = std::make_shared<bool>(false);  // the embedding asked to stop (sticky)
+  if (embedded) {
+    stop = [embedded, stopped] { return *stopped = *stopped || (embedded->stop && embedded->stop()); };
+    reason = [embedded] { return embedded->stop_reason; };
+  } else {
+    installStopHandlers();
+  }
+  // The signal that stopped the run: SIGINT's for an embedding's stop.
+  const auto stopSignal = [&]() -> int { return embedded ? (*stopped ? SIGINT : 0) : static_cast<int>(g_stop_signal); };
+  runner->setStopRequest(stop, reason);
   scenarios::Report report;
   RunOutcome outcome;
   Timing timing;
@@ -409,7 +446,7 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
     runner->simulate();
     timing.simulate_s = secondsSince(phase);
     phase = std::chrono::steady_clock::now();
-    if (!o.quiet && g_stop_signal == 0) {
+    if (!o.quiet && stopSignal() == 0) {
       std::cout << info.name << ": evaluating the checks (reruns at dt/2 and dt/4 size their tolerances)" << std::endl;
     }
     runner->evaluate(report);
@@ -417,21 +454,49 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
     outcome.stop_phase = "evaluating the checks";  // the checks evaluated so far are kept
   } catch (const std::exception& e) {
     if (isBadInput(e)) {
-      std::cerr << info.name << ": error: " << e.what() << "\n";
+      err << info.name << ": error: " << e.what() << "\n";
+      if (embedded) {
+        embedded->error_kind = "param";
+        embedded->error = e.what();
+      }
       return kExitBadInput;  // `out` aborts: nothing written, the folders this run made removed
     }
     outcome.evaluation_error = std::string("evaluation failed: ") + e.what();
   }
   // A signal after the simulation and before the outputs came while the checks were evaluated.
-  if (g_stop_signal != 0 && !runner->interrupted()) outcome.stop_phase = "evaluating the checks";
+  if (!embedded && g_stop_signal != 0 && !runner->interrupted()) outcome.stop_phase = "evaluating the checks";
   timing.evaluate_s = secondsSince(phase);
+  // What the run came to, for its status.
+  const auto settle = [&] {
+    outcome.stop_signal = stopSignal();
+    outcome.interrupted = runner->interrupted();
+    if (!run.completed()) outcome.run_failure = run.failure();
+    outcome.failed_checks = report.failed();
+    outcome.required_skipped = report.requiredSkipped();
+    outcome.check = o.check;
+  };
+  // The run handed back to the embedding, with the summary it has (or would have) written.
+  const auto handBack = [&](nlohmann::json summary) {
+    for (const auto& [key, value] : embedded->summary_extra.items()) summary[key] = value;
+    embedded->summary = std::move(summary);
+    embedded->report = std::make_unique<scenarios::Report>(std::move(report));
+    embedded->runner = std::move(runner);
+  };
+  if (embedded && !embedded->write_outputs) {
+    settle();
+    const RunStatus status = runStatus(outcome);
+    if (status.status == "interrupted") err << info.name << ": " << status.error << "\n";
+    if (status.status == "simulation_failed") err << info.name << ": error: " << status.error << "\n";
+    handBack(assembleSummary(*runner, report, status, "", {}, timing, secondsSince(started)));
+    return status.exit_code;
+  }
 
   // Write everything into the staging folder, summary.json and the page last, then into place.
   std::vector<std::string> files;
   try {
     files = writeOutputs(*runner, o, *out, timing, outcome.output_error);
   } catch (const sim::UnknownColumnError& e) {
-    std::cerr << info.name << ": error: " << e.what() << "\n";
+    err << info.name << ": error: " << e.what() << "\n";
     return kExitBadInput;
   }
   const bool page = o.render != "none";
@@ -441,8 +506,8 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
     outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + e;
   }
   const auto failed = [&](const std::string& error) {
-    std::cerr << info.name << ": error while writing outputs: " << error << "\n";
-    if (out->holdsEarlierRun()) std::cerr << info.name << ": the earlier run in " << out->dir().string() << " is kept\n";
+    err << info.name << ": error while writing outputs: " << error << "\n";
+    if (out->holdsEarlierRun()) err << info.name << ": the earlier run in " << out->dir().string() << " is kept\n";
     out->abort();
     return kExitOutputFailed;
   };
@@ -452,24 +517,22 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
 
   // Status and summary.json, then the run's page (drawn from summary.json and the files beside it, so
   // it is written last; listed in the outputs beforehand, and taken out again if it cannot be).
-  outcome.stop_signal = g_stop_signal;
-  outcome.interrupted = runner->interrupted();
-  if (!run.completed()) outcome.run_failure = run.failure();
-  outcome.failed_checks = report.failed();
-  outcome.required_skipped = report.requiredSkipped();
-  outcome.check = o.check;
+  settle();
   RunStatus status = runStatus(outcome);
+  nlohmann::json summary;
   auto writeSummary = [&] {
-    const nlohmann::json summary =
-        assembleSummary(*runner, report, status, outcome.output_error, files, timing, secondsSince(started));
+    summary = assembleSummary(*runner, report, status, outcome.output_error, files, timing, secondsSince(started));
+    if (embedded) {
+      for (const auto& [key, value] : embedded->summary_extra.items()) summary[key] = value;
+    }
     // Strings from outside (a model path, a --set text) may hold bytes that are not UTF-8: written
     // with U+FFFD in their place, so that summary.json is always valid JSON.
     out->writeStaged("summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   };
-  if (status.status == "interrupted") std::cerr << info.name << ": " << status.error << "\n";
-  if (status.status == "simulation_failed") std::cerr << info.name << ": error: " << status.error << "\n";
+  if (status.status == "interrupted") err << info.name << ": " << status.error << "\n";
+  if (status.status == "simulation_failed") err << info.name << ": error: " << status.error << "\n";
   if (!outcome.output_error.empty()) {
-    std::cerr << info.name << ": error while writing outputs: " << outcome.output_error << "\n";
+    err << info.name << ": error while writing outputs: " << outcome.output_error << "\n";
   }
   try {
     writeSummary();
@@ -481,7 +544,7 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
       report::writeScenarioReport(out->stage());
     } catch (const std::exception& e) {
       if (out->holdsEarlierRun()) return failed(e.what());
-      std::cerr << info.name << ": error while writing outputs: " << e.what() << "\n";
+      err << info.name << ": error while writing outputs: " << e.what() << "\n";
       files.pop_back();
       outcome.output_error += (outcome.output_error.empty() ? "" : "; ") + std::string(e.what());
       status = runStatus(outcome);
@@ -493,16 +556,17 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv)
     }
   }
   if (const std::string error = out->commit(files); !error.empty()) {
-    std::cerr << info.name << ": error while writing outputs: " << error << "\n";
+    err << info.name << ": error while writing outputs: " << error << "\n";
     return kExitOutputFailed;
   }
   out->release();
 
   if (!o.quiet) printChecks(report, *runner, out->dir());
   if (status.exit_code == kExitCheckFailed && report.requiredSkipped() > 0) {
-    std::cerr << info.name << ": " << report.requiredSkipped()
+    err << info.name << ": " << report.requiredSkipped()
               << " check(s) that the default settings evaluate were skipped (see summary.json)\n";
   }
+  if (embedded) handBack(summary);
   return status.exit_code;
 }
 

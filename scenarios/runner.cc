@@ -184,7 +184,7 @@ void Runner::buildControllers() {
     if (c.name != own) throw std::logic_error("the trials' controllers must be one registered controller");
   }
   const bool chosen = !selection_.name.empty() || !selection_.sets.empty() || !selection_.config.empty() ||
-                      !selection_.controller_config_path.empty();
+                      !selection_.controller_config_path.empty() || selection_.factory;
   if (own.empty()) {
     if (chosen) {
       throw ParamError(info_.name + " has no controller (the plant is read at rest): --controller, --controller-set, "
@@ -192,12 +192,14 @@ void Runner::buildControllers() {
     }
     return;
   }
-  const std::string name = selection_.name.empty() ? own : selection_.name;
-  const controllers::ControllerFactory& factory = controllers::findController(name);  // ConfigError: unknown
-  if (controllers::isPluginPath(name)) plugin_ = &controllers::loadControllerPlugin(name);
-  // The exercise's own law, or a plug-in that re-implements it (core/plugin.h, "implements"): graded
-  // as the exercise's law, with the exercise's values of its parameters.
-  const bool exercise = name == own || (plugin_ && plugin_->implements == own);
+  const controllers::ControllerFactory* embedded = selection_.factory.get();
+  const std::string name = embedded ? embedded->name : selection_.name.empty() ? own : selection_.name;
+  const controllers::ControllerFactory& factory = embedded ? *embedded : controllers::findController(name);  // ConfigError: unknown
+  if (!embedded && controllers::isPluginPath(name)) plugin_ = &controllers::loadControllerPlugin(name);
+  // The exercise's own law, or a plug-in (or an embedding program's controller) that re-implements
+  // it (core/plugin.h, "implements"): graded as the exercise's law, with the exercise's values of its
+  // parameters.
+  const bool exercise = embedded ? selection_.implements == own : name == own || (plugin_ && plugin_->implements == own);
   if (!exercise && !info_.grades_any_controller) {
     std::string open;
     for (const auto& e : scenarioCatalog()) {
@@ -218,7 +220,7 @@ void Runner::buildControllers() {
         for (const auto& [key, values] : choice.numbers) p->setNumbers(key, values, "the exercise");
         for (const auto& [key, value] : choice.texts) p->setText(key, value, "the exercise");
       } catch (const ParamError& e) {
-        if (!plugin_) throw;
+        if (!plugin_ && !embedded) throw;
         throw ParamError("controller plug-in '" + name + "' implements " + own + ", whose parameters the exercise sets: " +
                          e.what() + " (declare the parameters of robosim's " + own + ", see --list-params)");
       }

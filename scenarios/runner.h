@@ -17,6 +17,10 @@
 #include "scenarios/run.h"
 #include "scenarios/scenario.h"
 
+namespace robosim::controllers {
+struct ControllerFactory;
+}  // namespace robosim::controllers
+
 namespace robosim::scenarios {
 
 using ScenarioFactory = std::function<std::unique_ptr<Scenario>()>;
@@ -43,6 +47,11 @@ struct ControllerSelection {
   std::vector<std::pair<std::string, std::string>> controller_config;
   std::string controller_config_path;
   std::vector<std::string> sets;
+  // A controller factory of an embedding program (the Python module's controllers), used in place
+  // of `name`'s; `implements`: the registered law it re-implements ("" none), graded as a plug-in's
+  // (core/plugin.h): as the exercise's own law, with its values, when that is the exercise's.
+  std::shared_ptr<const controllers::ControllerFactory> factory;
+  std::string implements;
 };
 
 // What a run may cost, set from the command line before prepare().

@@ -5,6 +5,7 @@
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace robosim::sim {
@@ -40,6 +41,12 @@ class Recorder {
   void traceLookups(std::unordered_set<std::string>* names) const { traced_ = names; }
   double at(size_t row, size_t col) const { return col < width_ ? data_[row * width_ + col] : appended_[col - width_][row]; }
   std::vector<double> series(const std::string& name) const;
+  // Column `col` in place: its first value and the distance from one row's value to the next, in
+  // doubles (views that copy nothing: the Python module's log). Valid while the recorder lives.
+  std::pair<const double*, size_t> columnData(size_t col) const {
+    if (col < width_) return {data_.data() + col, width_};
+    return {appended_[col - width_].data(), 1};
+  }
 
   // CSV with a header row; full double round-trip precision. `keep` (one per row, empty: all)
   // selects the rows written. Throws std::runtime_error naming the file and the system's reason.
