@@ -406,13 +406,22 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv,
   std::unique_ptr<OutputTransaction> out;
   try {
     runner = configureRun(entry, info, o, params, embedded);
+  } catch (const std::exception& e) {
+    err << info.name << ": error: " << e.what() << "\n";
+    if (embedded) {
+      embedded->error_kind = dynamic_cast<const core::ModelError*>(&e) ? "model" : "param";
+      embedded->error = e.what();
+    }
+    return kExitBadInput;
+  }
+  try {
     if (!embedded || embedded->write_outputs) {
       out = std::make_unique<OutputTransaction>(o.out.empty() ? fs::path("out") / info.name : fs::path(o.out), o.wait);
     }
   } catch (const std::exception& e) {
     err << info.name << ": error: " << e.what() << "\n";
     if (embedded) {
-      embedded->error_kind = dynamic_cast<const core::ModelError*>(&e) ? "model" : "param";
+      embedded->error_kind = "output";
       embedded->error = e.what();
     }
     return kExitBadInput;

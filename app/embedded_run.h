@@ -32,7 +32,8 @@ struct EmbeddedRun {
   std::unique_ptr<scenarios::Report> report;
   nlohmann::json summary;  // what summary.json holds (or would hold)
   // Out, always: what the binary would have printed on stderr, and for bad input (exit 2) the
-  // kind of error: "model" (core::ModelError: a model that does not fit), "param" otherwise.
+  // kind of error: "model" (core::ModelError: a model that does not fit), "output" (the output folder
+  // cannot be made or locked), "param" otherwise.
   std::string messages;
   std::string error_kind;
   std::string error;  // bad input: the exception's text, as the binary prints it after "error: "

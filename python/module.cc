@@ -2,6 +2,7 @@
 // parameters, and robosim.run — the scenario binary's own code path (app/embedded_run.h), with the GIL
 // released while C++ runs — returning a Result of NumPy arrays; the views a Python controller is
 // handed (python/py_controller.h).
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -234,7 +235,7 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
   if (code == app::kExitBadInput) {
     std::string message = e.error.empty() ? e.messages : e.error;
     while (!message.empty() && message.back() == '\n') message.pop_back();
-    raise(e.error_kind == "model" ? g_model_error : g_param_error, message);
+    raise(e.error_kind == "model" ? g_model_error : e.error_kind == "output" ? PyExc_OSError : g_param_error, message);
   }
   if (code == app::kExitOutputFailed) {
     std::string message = e.messages;
@@ -447,8 +448,13 @@ PYBIND11_MODULE(_robosim, m) {
       .def("regressor", [](const ModelView& v, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& vv,
                            const Eigen::VectorXd& a) {
         if (!v.task->regressor) throw py::value_error("the exercise states no unknown part of the plant");
-        Eigen::MatrixXd Y;
-        v.task->regressor->evaluate(q, qd, vv, a, Y);
+        const core::Regressor& reg = *v.task->regressor;
+        const long n = reg.dofs();
+        for (const Eigen::VectorXd* x : {&q, &qd, &vv, &a}) {
+          if (x->size() != n) throw py::value_error("regressor(q, qd, v, a): each needs " + std::to_string(n) + " entries");
+        }
+        Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(n, static_cast<long>(reg.coefficients().size()));  // sized: evaluate() allocates nothing
+        reg.evaluate(q, qd, vv, a, Y);
         return Y;
       }, py::arg("q"), py::arg("qd"), py::arg("v"), py::arg("a"), "Y(q, qd, v, a): the unknown part of the dynamics is Y rho")
       .def_property_readonly("regressor_coefficients", [](const ModelView& v) {

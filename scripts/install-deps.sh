@@ -15,7 +15,7 @@ packages=(
   parallel bc
   ffmpeg
   libkainjow-mustache-dev chromium
-  python3
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-scipy
   strace
 )
 

@@ -167,3 +167,18 @@ set_tests_properties(outside/templates PROPERTIES FIXTURES_REQUIRED outside_pref
                      TIMEOUT 600 COST 9000)
 robosim_test_files(_outside_tests outside)
 robosim_test(outside_tests SOURCES ${_outside_tests} OUTSIDE)
+
+# The Python module's tests (tests/python/, pytest from Debian): one ctest test per file, with the
+# module of this build on PYTHONPATH; they compare with the scenario binaries' default runs.
+if(ROBOSIM_PYTHON_BUILT)
+  file(GLOB _python_tests RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(file ${_python_tests})
+    string(REPLACE ".py" "" _name ${file})
+    add_test(NAME python/${_name}
+             COMMAND ${ROBOSIM_PYTHON_EXECUTABLE} -B -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python/${_name} PROPERTIES LABELS python TIMEOUT 600 FIXTURES_REQUIRED scenario_defaults
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROBOSIM_BINARY_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;${ROBOSIM_TEST_ENVIRONMENT}")
+  endforeach()
+  set_tests_properties(python/test_installed PROPERTIES FIXTURES_REQUIRED "scenario_defaults;outside_prefix")
+endif()

@@ -1,0 +1,33 @@
+"""No reference leaks: 10 000 runs of a tiny exercise from Python leave the Python heap and the
+number of live objects where they were."""
+import gc
+import tracemalloc
+
+import robosim
+import laws
+
+
+def test_no_references_leak_over_10000_runs():
+    # A tiny exercise (one millisecond of mass_pulley_pid), alternately with robosim's PID and a
+    # Python one: the Python heap and the number of live objects stay flat.
+    controller = laws.Pid()
+
+    def runs(n):
+        for i in range(n):
+            r = robosim.run("mass_pulley_pid", duration=0.001, controller=controller if i % 2 else None)
+            assert r.log["theta"].size == 2
+        gc.collect()
+
+    runs(200)  # caches, interned strings, the first imports
+    objects_before = len(gc.get_objects())
+    tracemalloc.start()
+    before = tracemalloc.take_snapshot()
+    runs(9800)
+    after = tracemalloc.take_snapshot()
+    tracemalloc.stop()
+    grown = sum(s.size_diff for s in after.compare_to(before, "filename"))
+    del before, after
+    gc.collect()
+    objects_after = len(gc.get_objects())
+    assert grown < 64 * 1024, f"the Python heap grew by {grown} bytes over 9800 runs"
+    assert objects_after - objects_before < 50, (objects_before, objects_after)
