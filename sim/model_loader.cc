@@ -1,5 +1,6 @@
 #include "sim/model_loader.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,11 +35,15 @@ ModelPtr withoutImpossibleContacts(ModelPtr m) {
 // mj_makeData allocates and mj_resetData zeroes: a dozen mjData a run (the plant's, each controller
 // model's, the reruns') cost more in page faults than the run itself, and fragmented a sweep's heap
 // by megabytes a run. robosim's models use at most 90 numbers of it (d->maxuse_stack after
-// mj_forward, measured for each file of models/): 64 K numbers (512 KB), unless the file sizes the
-// stack itself (<size nstack=...>). The stack is scratch memory: results are the same, bit for bit.
-constexpr int kStackNumbers = 1 << 16;
+// mj_forward, measured for each file of models/). The stack is sized by the model, 4096 + 64 (nv + 8)^2
+// numbers (84 KB for two dofs: below glibc's mmap threshold, so it comes from the heap and is zeroed
+// without page faults; a tiny run from Python took half the time), at most 64 K (512 KB), unless the
+// file sizes the stack itself (<size nstack=...>). The stack is scratch memory: the results are the
+// same, bit for bit.
 ModelPtr withSmallStack(ModelPtr m, const std::string& text) {
-  if (text.find("nstack") == std::string::npos && m->nstack > kStackNumbers) m->nstack = kStackNumbers;
+  const long sized = 4096 + 64L * (m->nv + 8) * (m->nv + 8);
+  const int numbers = static_cast<int>(std::min<long>(sized, 1 << 16));
+  if (text.find("nstack") == std::string::npos && m->nstack > numbers) m->nstack = numbers;
   return m;
 }
 }  // namespace

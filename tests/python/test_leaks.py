@@ -8,13 +8,18 @@ import laws
 
 
 def test_no_references_leak_over_10000_runs():
-    # A tiny exercise (one millisecond of mass_pulley_pid), alternately with robosim's PID and a
-    # Python one: the Python heap and the number of live objects stay flat.
-    controller = laws.Pid()
+    # A tiny exercise (one millisecond of mass_pulley_pid), alternately with a C++ law and a Python
+    # one (every 50th run the exercise's own PID, re-implemented in Python, with the reruns at dt/2
+    # and dt/4 its checks make): the Python heap and the number of live objects stay flat.
+    class Hold(robosim.Controller):
+        def compute(self, obs, x, out):
+            out.command[0] = 0.0
+    python_law, own_law = Hold(), laws.Pid()
 
     def runs(n):
         for i in range(n):
-            r = robosim.run("mass_pulley_pid", duration=0.001, controller=controller if i % 2 else None)
+            controller = own_law if i % 50 == 0 else python_law if i % 2 else "computed_torque"
+            r = robosim.run("mass_pulley_pid", duration=0.001, controller=controller)
             assert r.log["theta"].size == 2
         gc.collect()
 
