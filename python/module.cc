@@ -406,22 +406,22 @@ PYBIND11_MODULE(_robosim, m) {
                     "the published signals, one per signals()");
 
   py::class_<ModelView>(m, "Model", "The controller model and the exercise's task, at configure().")
-      .def_property_readonly("nq", [](const ModelView& v) { return v.terms->model()->nq; })
-      .def_property_readonly("nv", [](const ModelView& v) { return v.terms->model()->nv; })
+      .def_property_readonly("nq", [](const ModelView& v) { return v.terms->model()->nq; }, "joint positions of the controller model")
+      .def_property_readonly("nv", [](const ModelView& v) { return v.terms->model()->nv; }, "dofs (joint velocities) of the controller model")
       .def_property_readonly("dof_names", [](const ModelView& v) {
         std::vector<std::string> n;
         for (int i = 0; i < v.terms->model()->nv; ++i) n.push_back(v.terms->dofName(i));
         return n;
-      })
+      }, "the dofs' names (a one-dof joint's dof carries the joint's name)")
       .def_property_readonly("dof_units", [](const ModelView& v) {
         std::vector<std::string> n;
         for (int i = 0; i < v.terms->model()->nv; ++i) n.push_back(v.terms->dofUnit(i));
         return n;
-      })
+      }, "the dofs' units: 'rad' or 'm'")
       .def("dof_of_joint", [](const ModelView& v, const std::string& joint) { return v.terms->dofOfJoint(joint); }, py::arg("joint"),
            "the dof index of a one-dof joint (raises for a joint the model lacks)")
       .def_property_readonly("actuated", [](const ModelView& v) { return v.terms->actuated(); }, "per dof: commanded or passive")
-      .def_property_readonly("frames", [](const ModelView& v) { return v.frames; })
+      .def_property_readonly("frames", [](const ModelView& v) { return v.frames; }, "the frames request() asked for, in obs.frame(i) order")
       .def_property_readonly("joints", [](const ModelView& v) { return v.task->joints; }, "the joints of the joint reference")
       .def("joint_reference", [](const ModelView& v, double t) {
         if (!v.task->joint_reference) throw py::value_error("the exercise states no joint reference");
@@ -459,7 +459,9 @@ PYBIND11_MODULE(_robosim, m) {
       }, py::arg("q"), py::arg("qd"), py::arg("v"), py::arg("a"), "Y(q, qd, v, a): the unknown part of the dynamics is Y rho")
       .def_property_readonly("regressor_coefficients", [](const ModelView& v) {
         return v.task->regressor ? v.task->regressor->coefficients() : std::vector<std::string>{};
-      });
+      }, "the names of the unknown coefficients rho (the columns of regressor()); empty without one")
+      .def_property_readonly("command_kind", [](const ModelView& v) { return v.task->command; },
+                             "what the exercise's plant takes: robosim.CommandKind.TORQUE or JOINT_VELOCITY");
 
   m.def("run", &run, kRunDoc, py::arg("name"), py::kw_only(), py::arg("set") = py::none(), py::arg("duration") = py::none(),
         py::arg("dt") = py::none(), py::arg("integrator") = py::none(), py::arg("timing") = py::none(),

@@ -177,7 +177,8 @@ if(ROBOSIM_PYTHON_BUILT)
     add_test(NAME python/${_name}
              COMMAND ${ROBOSIM_PYTHON_EXECUTABLE} -B -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/${file}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(python/${_name} PROPERTIES LABELS python TIMEOUT 600 FIXTURES_REQUIRED scenario_defaults
+    # COST: the longest files (15-20 s each) start early, as the outside builds do.
+    set_tests_properties(python/${_name} PROPERTIES LABELS python TIMEOUT 600 COST 8000 FIXTURES_REQUIRED scenario_defaults
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROBOSIM_BINARY_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;${ROBOSIM_TEST_ENVIRONMENT}")
   endforeach()
   set_tests_properties(python/test_installed PROPERTIES FIXTURES_REQUIRED "scenario_defaults;outside_prefix")
