@@ -24,6 +24,18 @@ struct PlotSpec {
   int width = 960, height = 600;
 };
 
+// The frame writeLinePlot draws: the axes' ranges (the data's, 6 % beyond each end of y; a log axis in
+// decades, log10 |y|) and the legend's place: an inside corner the data does not cross
+// (`corner`: PLplot's PL_POSITION_* bits), else outside, right of the axes — never headroom added to
+// an axis, so the data fills the frame.
+struct LinePlotFrame {
+  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  bool no_data = false;
+  bool legend_outside = false;
+  int corner = 0;
+};
+LinePlotFrame linePlotFrame(const PlotSpec& spec);
+
 // Throws std::runtime_error if the plot cannot be written.
 void writeLinePlot(const std::string& path, const PlotSpec& spec);
 

@@ -57,6 +57,37 @@ TEST(LinePlot, WritesAPngOfTheRequestedSize) {
   EXPECT_THROW(writeLinePlot("/nonexistent/dir/p.png", spec), std::runtime_error);
 }
 
+// The legend never stretches an axis (issue 18): the y range is the data's, 6 % beyond each end,
+// whether the legend finds a corner free of data or has to go outside, right of the axes.
+TEST(LinePlot, TheLegendNeverStretchesAnAxis) {
+  PlotSpec crossing;  // like polar2r_adaptive's estimates: curves through every corner, -3 .. 10
+  for (int k = 0; k < 4; ++k) {
+    PlotSeries s{"rho" + std::to_string(k + 1) + "_hat", {}, {}};
+    for (int i = 0; i <= 300; ++i) {
+      s.x.push_back(i * 0.1);
+      s.y.push_back(3.5 + 6.5 * std::sin(0.7 * i * 0.1 + k));
+    }
+    crossing.series.push_back(s);
+  }
+  const LinePlotFrame outside = linePlotFrame(crossing);
+  EXPECT_TRUE(outside.legend_outside);
+  EXPECT_NEAR(outside.ymin, -3 - 0.06 * 13, 1e-3);
+  EXPECT_NEAR(outside.ymax, 10 + 0.06 * 13, 1e-3);
+  EXPECT_NO_THROW(writeLinePlot(tmp("outside.png"), crossing));
+
+  PlotSpec low;  // the upper half empty: the legend inside, the axis still the data's
+  PlotSeries s{"e", {}, {}};
+  for (int i = 0; i <= 100; ++i) {
+    s.x.push_back(i);
+    s.y.push_back(i < 50 ? -1.0 : 1.0);  // a step: the top-left corner is free
+  }
+  low.series = {s};
+  const LinePlotFrame inside = linePlotFrame(low);
+  EXPECT_FALSE(inside.legend_outside);
+  EXPECT_NEAR(inside.ymin, -1 - 0.12, 1e-12);
+  EXPECT_NEAR(inside.ymax, 1 + 0.12, 1e-12);
+}
+
 TEST(LinePlot, LogarithmicAxisLeavesZerosOut) {
   PlotSpec spec;
   spec.title = "decay";
