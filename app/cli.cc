@@ -49,6 +49,7 @@ struct Options {
   std::string duration_s;  // empty: the scenario's default
   std::string dt_s;
   std::string render = "png";
+  std::string quality = "final";  // --quality: final (the model's multisampling) | draft (none)
   int width = 1280, height = 720, fps = 30;
   bool check = false;
   bool quiet = false;
@@ -188,6 +189,11 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
   app.add_option("--render", o.render, "none | png (final.png + plots/*.png) | mp4 (rollout.mp4) | all")
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "png", "mp4", "all"}));
+  app.add_option("--quality", o.quality,
+                 "final: frames with the model's multisampling; draft: without, about 2.5x faster to draw in "
+                 "software, edges jagged")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"draft", "final"}));
   app.add_option("--width", o.width, "image width [px], even")->capture_default_str();
   app.add_option("--height", o.height, "image height [px], even")->capture_default_str();
   app.add_option("--fps", o.fps, "video frame rate [1/s]")->capture_default_str();
@@ -290,6 +296,7 @@ std::vector<std::string> writeOutputs(const scenarios::Runner& runner, const Opt
   ro.width = o.width;
   ro.height = o.height;
   ro.fps = o.fps;
+  ro.draft = o.quality == "draft";
   ro.time_scale = info.video_time_scale;
   ro.stop = [] { return g_stop_signal != 0; };
   ro.timing = &timing.render;
@@ -531,6 +538,7 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv,
   nlohmann::json summary;
   auto writeSummary = [&] {
     summary = assembleSummary(*runner, report, status, outcome.output_error, files, timing, secondsSince(started));
+    if (o.render != "none") summary["render_quality"] = o.quality;  // how the pictures were drawn
     if (embedded) {
       for (const auto& [key, value] : embedded->summary_extra.items()) summary[key] = value;
     }

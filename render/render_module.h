@@ -9,7 +9,7 @@
 namespace robosim::render {
 
 // Raised when the module's interface changes (the loader refuses a module of another version).
-constexpr int kRenderModuleAbi = 1;
+constexpr int kRenderModuleAbi = 2;  // 2: RunRenderOptions::draft
 
 struct RenderModule {
   int abi;  // kRenderModuleAbi of the module's build

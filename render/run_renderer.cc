@@ -39,8 +39,9 @@ View viewOf(scenarios::View v) {
 
 class Frames {
  public:
-  Frames(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption, int width, int height)
-      : run_(run), v_(v), caption_(caption), log_(run.log()), renderer_(run.plant(), width, height) {
+  Frames(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption, int width, int height,
+         bool draft)
+      : run_(run), v_(v), caption_(caption), log_(run.log()), renderer_(run.plant(), width, height, draft ? 0 : -1) {
     for (const auto& c : run.qColumns()) q_cols_.push_back(log_.column(c));
     if (!v.trace.empty()) {
       for (const char* a : {"_x", "_y", "_z"}) trace_cols_.push_back(log_.column(v.trace + a));
@@ -234,7 +235,7 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
   RenderTiming& timing = o.timing ? *o.timing : ignored;
   if (o.png || o.mp4) {
     auto t0 = Clock::now();
-    Frames frames(run, v, caption, o.width, o.height);
+    Frames frames(run, v, caption, o.width, o.height, o.draft);
     timing.setup_s = seconds(t0, Clock::now());
     if (o.mp4) {
       attempt([&] {

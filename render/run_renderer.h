@@ -26,6 +26,9 @@ struct RunRenderOptions {
   bool mp4 = false;  // rollout.mp4
   int width = 1280, height = 720, fps = 30;
   double time_scale = 1;  // video seconds per simulated second (slow motion > 1)
+  // --quality draft: frames without multisampling, 2.5x cheaper in software rendering, with jagged
+  // edges; false (final): the model's own multisampling.
+  bool draft = false;
   // Polled between video frames: true ends the video there (finalized, playable) and skips the
   // pictures still to draw.
   std::function<bool()> stop;

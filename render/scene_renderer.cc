@@ -12,11 +12,14 @@ constexpr int kMaxGeoms = 6000;  // the overlays: path and trace capsules, marke
 constexpr int kMaxLineSegments = 60;  // per polyline; longer ones are subsampled (each geom costs ~0.5 ms in llvmpipe)
 }  // namespace
 
-SceneRenderer::SceneRenderer(const mjModel* m, int width, int height)
+SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multisamples)
     : width_(width), height_(height), gl_(width, height), model_copy_(mj_copyModel(nullptr, m)) {
   // The offscreen framebuffer takes its size from the model's visual settings.
   model_copy_->vis.global.offwidth = width;
   model_copy_->vis.global.offheight = height;
+  // Multisampling is most of a frame's cost in llvmpipe (2 samples: 65 ms of a 1280 x 720 frame of
+  // rp_task_frame_fl, 26 ms without; measured), so a draft does without it.
+  if (multisamples >= 0) model_copy_->vis.quality.offsamples = multisamples;
   d_.reset(mj_makeData(model_copy_.get()));
   mjv_defaultScene(&scn_);
   mjv_defaultCamera(&cam_);

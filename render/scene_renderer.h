@@ -33,8 +33,10 @@ struct Polyline {
 
 class SceneRenderer {
  public:
-  // m: model to draw (not owned). width, height in pixels. Throws std::runtime_error.
-  SceneRenderer(const mjModel* m, int width, int height);
+  // m: model to draw (not owned). width, height in pixels. multisamples: the offscreen buffer's
+  // samples per pixel (-1: the model's <quality offsamples>; 0: none, --quality draft). Throws
+  // std::runtime_error.
+  SceneRenderer(const mjModel* m, int width, int height, int multisamples = -1);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;

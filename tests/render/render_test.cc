@@ -156,6 +156,32 @@ TEST(SceneRenderer, DrawsTheModelAndLines) {
 
 // A model of more geoms than the overlays' budget (7000 small spheres, then a red box): all of
 // it is drawn, the last geom too.
+// --quality draft draws the same scene without multisampling: the same picture but for the edges.
+TEST(SceneRenderer, ADraftDiffersFromTheFinalFrameOnlyAtEdges) {
+  auto m = sim::loadModel("models/rp_planar.xml");
+  ASSERT_GT(m->vis.quality.offsamples, 0) << "the model multisamples its final frames";
+  std::vector<unsigned char> final_rgb, draft_rgb;
+  const double q[2] = {0.5, 2.0};
+  Polyline line;
+  line.points_W = {Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)};
+  for (int samples : {-1, 0}) {
+    SceneRenderer r(m.get(), 320, 240, samples);
+    r.frame({Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)}, true);
+    r.render(q, {line}, "", "", "", samples < 0 ? final_rgb : draft_rgb);
+  }
+  ASSERT_EQ(final_rgb.size(), draft_rgb.size());
+  size_t differ = 0;
+  double sum = 0;
+  for (size_t i = 0; i < final_rgb.size(); ++i) {
+    const int d = std::abs(int(final_rgb[i]) - int(draft_rgb[i]));
+    differ += d > 8;
+    sum += d;
+  }
+  EXPECT_GT(differ, 0u) << "the draft is not multisampled";
+  EXPECT_LT(static_cast<double>(differ) / final_rgb.size(), 0.05) << "beyond the edges, the same picture";
+  EXPECT_LT(sum / final_rgb.size(), 2.0);
+}
+
 TEST(SceneRenderer, AModelOfManyGeomsIsDrawnWhole) {
   const std::string path = tmp("many_geoms.xml");
   {

@@ -105,6 +105,15 @@ TEST_P(Each, RendersPngPlotsAndMp4) {
   }
   EXPECT_GE(plots, 2);
   for (const char* f : {"final.png", "rollout.mp4", "log.csv"}) EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  EXPECT_EQ(s["render_quality"], "final");
+}
+
+TEST(Scenarios, ADraftIsDrawnWithoutMultisamplingAndSaysSo) {
+  const std::string dir = freshDir(test::testName());
+  const test::Result r = runBinary("rp_task_frame_fl", "--quiet --render png --quality draft --duration 0.3 --width 160 --height 120 --out " + dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(readSummary(dir)["render_quality"], "draft");
+  EXPECT_GT(fs::file_size(dir + "/final.png"), 1000u);
 }
 
 struct BadInput {
@@ -133,6 +142,7 @@ const std::vector<BadInput>& badInputs() {
       {"wrong_length", "--set q0={q0_long}", "parameter 'q0' needs {nq} numbers"},
       {"negative_dt", "--dt -0.001", "--dt must be a finite number > 0"},
       {"bad_render", "--render gif", "--render"},
+      {"bad_quality", "--quality best", "--quality: best not in {draft,final}"},
       {"odd_width", "--width 641", "even"},
       {"unknown_flag", "--frobnicate", "frobnicate"},
       {"period_not_multiple", "--dt 0.001 --set timing=sampled --set control_period=0.0025", "must be a whole multiple of dt"},
