@@ -87,6 +87,38 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view,
     cam_.distance = half / std::tan(half_fovy);
   }
   if (std::isfinite(azimuth_deg) && (view == View::kOblique || view == View::kObliqueLeft)) cam_.azimuth = azimuth_deg;
+  // The skybox costs a fifth of a frame in llvmpipe (65 -> 53 ms at 1280 x 720, measured); where the
+  // floor fills the whole view it cannot be seen, and the frame is the same without it.
+  scn_.flags[mjRND_SKYBOX] = floorFillsView(aspect, half_fovy) ? 0 : 1;
+}
+
+bool SceneRenderer::floorFillsView(double aspect, double half_fovy) const {
+  const mjModel* m = model_copy_.get();
+  const double az = cam_.azimuth * M_PI / 180, el = cam_.elevation * M_PI / 180;
+  // MuJoCo's free camera: looking along `forward` from lookat - distance forward, `up` in the image.
+  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
+  const Eigen::Vector3d right = forward.cross(up), eye = Eigen::Vector3d(cam_.lookat[0], cam_.lookat[1], cam_.lookat[2]) - cam_.distance * forward;
+  const double t = std::tan(half_fovy);
+  for (int sx : {-1, 1}) {
+    for (int sy : {-1, 1}) {
+      const Eigen::Vector3d ray = forward + t * (sx * aspect * right + sy * up);
+      bool covered = false;
+      // An axis-aligned plane of the world body, opaque, below the camera, whose rectangle the ray meets.
+      for (int g = 0; g < m->ngeom && !covered; ++g) {
+        if (m->geom_type[g] != mjGEOM_PLANE || m->geom_bodyid[g] != 0 || m->geom_rgba[4 * g + 3] < 1) continue;
+        const mjtNum* quat = m->geom_quat + 4 * g;
+        if (std::abs(quat[0]) < 1 - 1e-12) continue;
+        const mjtNum* p = m->geom_pos + 3 * g;
+        if (!(ray.z() < 0 && eye.z() > p[2])) continue;
+        const Eigen::Vector3d hit = eye + (p[2] - eye.z()) / ray.z() * ray;
+        const double hx = m->geom_size[3 * g], hy = m->geom_size[3 * g + 1];  // 0: infinite
+        covered = (hx <= 0 || std::abs(hit.x() - p[0]) <= hx) && (hy <= 0 || std::abs(hit.y() - p[1]) <= hy);
+      }
+      if (!covered) return false;
+    }
+  }
+  return true;
 }
 
 void SceneRenderer::addLine(const Polyline& line) {

@@ -47,6 +47,10 @@ class SceneRenderer {
   // plane, else from an oblique angle. azimuth_deg (finite) turns an oblique view's camera to that
   // heading (MuJoCo's azimuth: the horizontal direction the camera looks along).
   void frame(const std::vector<Eigen::Vector3d>& points_W, View view, double azimuth_deg = NAN);
+  // Whether the last frame() left the skybox to draw (it is skipped where the floor fills the view).
+  bool drawsSkybox() const { return scn_.flags[mjRND_SKYBOX] != 0; }
+  // The skybox on or off whatever the view (a test's comparison).
+  void setSkybox(bool on) { scn_.flags[mjRND_SKYBOX] = on ? 1 : 0; }
   void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down) {
     frame(points_W, top_down ? View::kTopDown : View::kOblique);
   }
@@ -66,6 +70,8 @@ class SceneRenderer {
 
  private:
   void addLine(const Polyline& line);
+  // Every corner ray of the camera meets an opaque, axis-aligned plane of the world below it.
+  bool floorFillsView(double aspect, double half_fovy) const;
 
   int width_, height_;
   OsmesaContext gl_;

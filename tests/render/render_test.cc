@@ -182,6 +182,24 @@ TEST(SceneRenderer, ADraftDiffersFromTheFinalFrameOnlyAtEdges) {
   EXPECT_LT(sum / final_rgb.size(), 2.0);
 }
 
+// The skybox is skipped where the floor fills the view, and the frame is the same without it.
+TEST(SceneRenderer, TheSkyboxIsLeftOutOnlyWhereTheFloorHidesIt) {
+  auto m = sim::loadModel("models/rp_planar.xml");  // an 8 m x 8 m floor, seen from above
+  SceneRenderer r(m.get(), 320, 240);
+  const double q[2] = {0.5, 2.0};
+  r.frame({Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)}, true);
+  EXPECT_FALSE(r.drawsSkybox());
+  std::vector<unsigned char> without, with;
+  r.render(q, {}, "", "", "", without);
+  r.setSkybox(true);
+  r.render(q, {}, "", "", "", with);
+  EXPECT_EQ(without, with) << "the floor hides the sky: the same picture";
+  r.frame({Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)}, View::kFront);  // the horizon in view
+  EXPECT_TRUE(r.drawsSkybox());
+  r.frame({Eigen::Vector3d(-20, 0, 0), Eigen::Vector3d(20, 30, 0)}, true);  // beyond the floor's edges
+  EXPECT_TRUE(r.drawsSkybox());
+}
+
 TEST(SceneRenderer, AModelOfManyGeomsIsDrawnWhole) {
   const std::string path = tmp("many_geoms.xml");
   {
