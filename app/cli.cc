@@ -484,6 +484,7 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv,
   timing.evaluate_s = secondsSince(phase);
   // What the run came to, for its status.
   const auto settle = [&] {
+    if (embedded) stop();  // a stop the embedding met after the last poll (inside its controller's call)
     outcome.stop_signal = stopSignal();
     outcome.interrupted = runner->interrupted();
     if (!run.completed()) outcome.run_failure = run.failure();

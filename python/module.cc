@@ -136,12 +136,14 @@ Result makeResult(app::EmbeddedRun& e, int code) {
 // The stop request of a run made from Python's main thread: Ctrl-C (KeyboardInterrupt) stops it.
 // Python's own SIGINT handler only sets a flag; it is checked (with the GIL) every 20 ms.
 std::function<bool()> keyboardInterruptPoll() {
+  clearKeyboardInterrupt();
   if (PyGILState_Check() == 0 || !py::module_::import("threading").attr("current_thread")().is(
                                      py::module_::import("threading").attr("main_thread")())) {
-    return {};
+    return [] { return keyboardInterruptNoted(); };  // only the main thread gets Ctrl-C
   }
   auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
   return [last] {
+    if (keyboardInterruptNoted()) return true;  // met inside a Python controller's call
     const auto now = std::chrono::steady_clock::now();
     if (now - *last < std::chrono::milliseconds(20)) return false;
     *last = now;
@@ -185,12 +187,23 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
   } catch (const std::exception& e) {
     raise(g_param_error, e.what());
   }
+  if (render != "none" && render != "png" && render != "mp4" && render != "all") {
+    raise(g_param_error, "render: '" + render + "' is not one of none, png, mp4, all");
+  }
+  // A number of the command line, from any Python number (a string that is not one is refused by name).
+  const auto seconds = [](const py::object& v, const char* what) {
+    try {
+      return number(py::float_(v).cast<double>());
+    } catch (const py::error_already_set&) {
+      raise(g_param_error, std::string(what) + ": " + py::repr(v).cast<std::string>() + " is not a number of seconds");
+    }
+  };
   std::vector<std::string> args = {name, "--quiet", "--render", render};
   if (!set.is_none()) {
     for (const auto& [k, v] : set.cast<py::dict>()) args.insert(args.end(), {"--set", py::str(k).cast<std::string>() + "=" + valueText(v)});
   }
-  if (!duration.is_none()) args.insert(args.end(), {"--duration", number(duration.cast<double>())});
-  if (!dt.is_none()) args.insert(args.end(), {"--dt", number(dt.cast<double>())});
+  if (!duration.is_none()) args.insert(args.end(), {"--duration", seconds(duration, "duration")});
+  if (!dt.is_none()) args.insert(args.end(), {"--dt", seconds(dt, "dt")});
   if (!integrator.is_none()) args.insert(args.end(), {"--set", "integrator=" + py::str(integrator).cast<std::string>()});
   if (!timing.is_none()) args.insert(args.end(), {"--set", "timing=" + py::str(timing).cast<std::string>()});
   if (!controller_set.is_none()) {

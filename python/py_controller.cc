@@ -106,9 +106,14 @@ class PyController final : public core::Controller {
     try {
       compute_(obs_, view(x, py::handle()), out_);
     } catch (py::error_already_set& e) {
-      e.restore();
-      failure_ = "Python controller '" + name_ + "' raised in compute():\n" + takePythonErrorText();
-      out.failure = failure_.c_str();
+      if (e.matches(PyExc_KeyboardInterrupt)) {  // Ctrl-C, met inside the controller: a stop, not its failure
+        noteKeyboardInterrupt();
+        out.failure = "interrupted (KeyboardInterrupt)";
+      } else {
+        e.restore();
+        failure_ = "Python controller '" + name_ + "' raised in compute():\n" + takePythonErrorText();
+        out.failure = failure_.c_str();
+      }
     }
     // A view kept past the call refuses to be read (the buffers belong to the next call).
     obs_view_->obs = nullptr;
@@ -158,6 +163,14 @@ class PyController final : public core::Controller {
 };
 
 }  // namespace
+
+namespace {
+thread_local bool t_keyboard_interrupt = false;
+}  // namespace
+
+void noteKeyboardInterrupt() { t_keyboard_interrupt = true; }
+bool keyboardInterruptNoted() { return t_keyboard_interrupt; }
+void clearKeyboardInterrupt() { t_keyboard_interrupt = false; }
 
 void PythonErrorSlot::keep() {
   if (type_) return;  // the first one is what went wrong

@@ -55,6 +55,12 @@ std::shared_ptr<const controllers::ControllerFactory> pythonControllerFactory(py
                                                                                std::shared_ptr<PythonErrorSlot> errors,
                                                                                std::string& implements);
 
+// A KeyboardInterrupt (Ctrl-C) that Python raised inside a controller's method on this thread: the
+// run stops there as interrupted, not failed (robosim.run's stop request reads it). Cleared by take.
+void noteKeyboardInterrupt();
+bool keyboardInterruptNoted();
+void clearKeyboardInterrupt();
+
 // The traceback of the Python error now set, as Python prints it (and the error cleared).
 std::string takePythonErrorText();
 

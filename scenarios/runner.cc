@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -470,14 +471,24 @@ void Runner::buildLog() {
     units[c] = torque ? (unit == "m" ? "N" : "N m") : unit + "/s";
   }
   if (controller) {
-    for (const auto& s : controller->signals()) {
+    // A controller's names become log.csv's header: a name that is not one (a comma, a space, empty)
+    // or that another column has would corrupt it, so it is refused (exit 2).
+    const auto add = [&](const core::SignalSpec& s, const char* what) {
+      const bool word = !s.name.empty() && !std::isdigit(static_cast<unsigned char>(s.name[0])) &&
+                        std::all_of(s.name.begin(), s.name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+      if (!word) {
+        throw core::ConfigError("controller '" + controller->name() + "': its " + what + " '" + s.name +
+                                "' is not a column name (letters, digits and _, not starting with a digit)");
+      }
+      if (std::find(cols.begin(), cols.end(), s.name) != cols.end()) {
+        throw core::ConfigError("controller '" + controller->name() + "': its " + what + " '" + s.name +
+                                "' is already a column of the log (give it another name)");
+      }
       cols.push_back(s.name);
       units[s.name] = s.unit;
-    }
-    for (const auto& s : controller->state()) {
-      cols.push_back(s.name);
-      units[s.name] = s.unit;
-    }
+    };
+    for (const auto& s : controller->signals()) add(s, "signal");
+    for (const auto& s : controller->state()) add(s, "state");
   }
   for (const std::string& f : plan_.traced) {
     const int site = mj_name2id(m, mjOBJ_SITE, f.c_str());

@@ -1,5 +1,6 @@
 #include "sweep/sweep_run.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -13,9 +14,10 @@ namespace robosim::sweep {
 
 std::string cell(double v) {
   if (std::isnan(v)) return "";
+  // The shortest text that reads back as the same double ("0.52", not %.17g's "0.52000000000000002").
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof(buf), v);
+  return ec == std::errc() ? std::string(buf, end) : std::string();
 }
 
 void flatten(const std::string& name, const nlohmann::json& v, std::vector<std::pair<std::string, std::string>>& out) {

@@ -27,7 +27,7 @@ struct SweepBase {
   std::vector<LogMetric> metrics;  // --metric: figures of each run's log, after the summary's values
 };
 
-// A row of sweep.csv as cells (the numbers already formatted, %.17g).
+// A row of sweep.csv as cells (the numbers already formatted: the shortest text that round-trips).
 struct RunRow {
   long index = 0;
   std::vector<std::string> swept;                             // the swept values, in sweptColumns() order
@@ -53,7 +53,7 @@ RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<
 nlohmann::json rowToJson(const RunRow& row);
 RunRow rowFromJson(const nlohmann::json& j);
 
-// "%.17g" of a number (round-trips), "" for NaN or a null.
+// The shortest text of a number that reads back as the same double, "" for NaN or a null.
 std::string cell(double v);
 // A JSON value flattened into (column, cell) pairs: numbers as they are, arrays as name[i] (nested
 // ones name[i][j]), booleans 1/0, null "", strings as they are.

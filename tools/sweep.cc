@@ -159,6 +159,20 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
     }
   }
 
+  // What makes the sweep's rows what they are: a --resume must be the same sweep (else its table would
+  // mix the runs of two), and sweep.json records it.
+  nlohmann::json grid_json = nlohmann::json::array(), random_json = nlohmann::json::array(), metrics_json = nlohmann::json::array();
+  for (const auto& g : spec.grid) grid_json.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
+  for (const auto& r : spec.random) random_json.push_back({{"key", r.target.column()}, {"spec", r.text}});
+  for (const auto& m : base.metrics) metrics_json.push_back(m.text);
+  const nlohmann::json settings = {{"duration_s", base.duration_s}, {"dt_s", base.dt_s}, {"set", o.sets}, {"config", o.config},
+                                   {"controller", o.controller}, {"controller_set", o.controller_sets},
+                                   {"controller_config", o.controller_config}, {"metrics", metrics_json},
+                                   {"decimals", o.decimals}};
+  const nlohmann::json identity = {{"scenario", info.name}, {"grid", grid_json}, {"random", random_json},
+                                   {"samples", spec.random.empty() ? 0 : spec.samples}, {"seed", spec.seed},
+                                   {"settings", settings}};
+
   // The output folder: locked for the sweep; an earlier sweep.csv is continued (--resume) or
   // replaced only when asked (--fresh), never silently. Rank 0's alone.
   const fs::path out = o.out.empty() ? fs::path("out") / ("sweep_" + info.name) : fs::path(o.out);
@@ -178,7 +192,21 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
       if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out.string());
       lock = std::make_unique<app::OutputLock>(dirfd, out.string(), false);
       close(dirfd);
-      if (o.resume) table.load(csv.string());
+      if (o.resume) {
+        // The earlier sweep's record, where it has one: another sweep's rows are not continued.
+        std::ifstream earlier(json_file);
+        nlohmann::json before = nlohmann::json::parse(earlier, nullptr, false);
+        if (earlier && !before.is_discarded() && before.is_object()) {
+          for (const auto& [key, value] : identity.items()) {
+            if (before.contains(key) && before[key] != value) {
+              throw scenarios::ParamError("--resume: " + json_file.string() + " was made by another sweep: its " + key + " " +
+                                          before[key].dump() + ", this one's " + value.dump() +
+                                          " (the same options continue it; --fresh replaces it)");
+            }
+          }
+        }
+        table.load(csv.string());
+      }
     } catch (const std::exception& e) {
       refusal = e.what();
     }
@@ -219,15 +247,13 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
   // sweep.json: what is swept and how far the sweep got; written before the runs too ("complete":
   // false), so that a sweep killed outright does not leave an earlier one's summary.
   const auto writeSummary = [&](double wall_s) {
-    nlohmann::json grid = nlohmann::json::array(), random = nlohmann::json::array();
-    for (const auto& g : spec.grid) grid.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
-    for (const auto& r : spec.random) random.push_back({{"key", r.target.column()}, {"spec", r.text}});
     long counted = 0;
     for (long i = 0; i < n; ++i) counted += table.has(i) ? 1 : 0;
     nlohmann::json summary = {{"scenario", info.name},
                               {"robosim_version", ROBOSIM_VERSION},
-                              {"grid", grid},
-                              {"random", random},
+                              {"grid", grid_json},
+                              {"random", random_json},
+                              {"settings", settings},
                               {"samples", spec.random.empty() ? 0 : spec.samples},
                               {"seed", spec.seed},
                               {"runs", n},
@@ -396,7 +422,17 @@ int main(int argc, char** argv) {
              "status was not ok; 2 bad input (scenario, grid, key, distribution, value out of range, output folder):\n"
              "nothing is run; 4 an output could not be written; 130/143 interrupted by SIGINT/SIGTERM (sweep.csv\n"
              "keeps the finished runs; --resume continues).");
-  for (int i = 0; i < argc; ++i) o.command += (i ? " " : "") + std::string(i == 0 ? "sweep" : argv[i]);
+  // The command line as a shell reads it back (the variant sheet records it): arguments with
+  // characters the shell treats specially are single-quoted.
+  for (int i = 0; i < argc; ++i) {
+    std::string a = i == 0 ? "sweep" : argv[i];
+    if (a.empty() || a.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-.,:/=+@%") != std::string::npos) {
+      std::string q = "'";
+      for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      a = q + "'";
+    }
+    o.command += (i ? " " : "") + a;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -123,6 +123,15 @@ def test_the_views_are_robosims_buffers_and_read_only_where_they_must_be():
         seen["obs"].t  # a kept observation refuses to be read after the call
 
 
+@pytest.mark.parametrize("name", ["a b,c", "", "1st", "theta"])
+def test_a_signal_that_is_no_column_name_is_refused(name):
+    class Named(Step):
+        def signals(self):
+            return [(name, "", "a signal")]
+    with pytest.raises(robosim.ParamError, match="is not a column name|is already a column of the log"):
+        robosim.run("mass_pulley_pid", duration=0.1, controller=Named())
+
+
 def test_the_state_is_integrated_with_the_plant():
     class Clock(Step):  # x' = 1: x(t) = t exactly under RK4
         def state(self):

@@ -119,6 +119,33 @@ def test_ctrl_c_stops_the_run_with_the_log_up_to_there():
     assert np.all(np.isfinite(r.log["theta"]))
 
 
+def test_ctrl_c_inside_a_python_controller_is_an_interruption_too():
+    class Pid(robosim.Controller):
+        def state(self):
+            return [("z", "m s", "integral of the error")]
+
+        def compute(self, obs, x, out):
+            e = 0.5 - obs.q[0]
+            out.command[0] = 80 * e - 10 * obs.qd[0] + 40 * x[0]
+            out.state_dot[0] = e
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    r = robosim.run("mass_pulley_pid", duration=600.0, controller=Pid())
+    timer.join()
+    assert r.status == "interrupted" and r.exit_code == 130, r.error
+    assert "KeyboardInterrupt" in r.error and "Traceback" not in r.error
+    assert 0 < len(r.log["t"]) < 600000
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(render="gif", out="x"), "render: 'gif' is not one of none, png, mp4, all"),
+    (dict(duration="abc"), "duration: 'abc' is not a number of seconds"),
+])
+def test_arguments_robosim_refuses_by_name(kwargs, message):
+    with pytest.raises(robosim.ParamError, match=re.escape(message)):
+        robosim.run("mass_pulley_pid", **kwargs)
+
+
 def test_threads_give_the_sequential_results():
     cases = [dict(name="mass_pulley_pid", set={"KP": kp}, duration=3.0) for kp in (40, 60, 80, 100)]
     cases.append(dict(name="mass_pulley_pid", duration=2.0, controller=laws.Pid()))

@@ -145,7 +145,16 @@ TEST(Sweep, AnEarlierTableIsNeverReplacedUnasked) {
   // Another sweep's table is not resumed either.
   const auto other = sweepRun("mass_pulley_pid --grid KI=30,50 --duration 1 --quiet --resume --out " + dir);
   EXPECT_EQ(other.code, 2) << other.output;
-  EXPECT_NE(other.output.find("is not a table of this sweep"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("was made by another sweep: its grid"), std::string::npos) << other.output;
+  // Nor one of other settings: its draws or its runs would not be this sweep's.
+  const auto seed = sweepRun("mass_pulley_pid --grid KP=20,40 --duration 2 --quiet --resume --out " + dir);
+  EXPECT_EQ(seed.code, 2) << seed.output;
+  EXPECT_NE(seed.output.find("its settings"), std::string::npos) << seed.output;
+  // A table without its sweep.json is checked by its columns.
+  fs::remove(dir + "/sweep.json");
+  const auto columns = sweepRun("mass_pulley_pid --grid KI=30,50 --duration 1 --quiet --resume --out " + dir);
+  EXPECT_EQ(columns.code, 2) << columns.output;
+  EXPECT_NE(columns.output.find("is not a table of this sweep"), std::string::npos) << columns.output;
   EXPECT_EQ(sweepRun("mass_pulley_pid --grid KP=30,50 --duration 1 --quiet --fresh --out " + dir).code, 0);
   EXPECT_EQ(column(table(dir + "/sweep.csv"), 1, "KP"), "30");
 }
