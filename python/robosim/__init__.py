@@ -4,7 +4,7 @@
     robosim.scenarios()                      # the exercises: name, seed, robot, controller
     robosim.params("mass_pulley_pid")        # their parameters: key, default, unit, meaning, range
     r = robosim.run("mass_pulley_pid", set={"M": 1.5}, duration=1.0)
-    r.status, r.values["poles"], r.log["theta"], [c["name"] for c in r.checks if not c["pass"]]
+    r.status, r.values["poles"], r.log["theta"], [c["name"] for c in r.checks if c["pass"] is False]
 
 A controller of one's own derives from robosim.Controller (help(robosim.Controller)) and runs inside
 the exercise with robosim.run(name, controller=MyController()); the exercise's checks grade it by what
