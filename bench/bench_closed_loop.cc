@@ -208,11 +208,9 @@ int main(int argc, char** argv) {
   if (steps_only || costs_only) return 0;
   auto m = sim::loadModel("models/rp_planar.xml");
   const int width = 1280, height = 720, frames = quick ? 20 : 90;
-  render::SceneRenderer r(m.get(), width, height);
-  r.frame({Eigen::Vector3d(2, 3, 0), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Zero()}, true);
   std::vector<unsigned char> rgb;
   double q[2] = {0, 2};
-  auto renderAll = [&](render::Mp4Writer* video) {
+  auto renderAll = [&](render::SceneRenderer& r, render::Mp4Writer* video) {
     const auto t0 = Clock::now();
     for (int k = 0; k < frames; ++k) {
       q[0] = 0.02 * k;
@@ -222,14 +220,33 @@ int main(int argc, char** argv) {
     if (video) video->finalize();
     return frames / seconds(t0, Clock::now());
   };
-  renderAll(nullptr);  // warm-up
-  double render_only = 0, with_video = 0;
+  // The frame as it was drawn before (multisampled, with the skybox the floor hides), as it is drawn
+  // now (--quality final: the skybox left out where the floor fills the view), and as a draft.
+  struct Way {
+    const char* name;
+    int samples;
+    bool skybox;
+  };
+  double final_fps = 0;
+  for (const Way& w : {Way{"multisampled, skybox drawn (before)", -1, true}, Way{"--quality final", -1, false},
+                       Way{"--quality draft", 0, false}}) {
+    render::SceneRenderer r(m.get(), width, height, w.samples);
+    r.frame({Eigen::Vector3d(2, 3, 0), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Zero()}, true);
+    if (w.skybox) r.setSkybox(true);
+    renderAll(r, nullptr);  // warm-up
+    double fps = 0;
+    for (int k = 0; k < (quick ? 1 : 3); ++k) fps = std::max(fps, renderAll(r, nullptr));
+    std::printf("\n%dx%d, %s: %.1f ms a frame (%.1f frames/s)", width, height, w.name, 1000 / fps, fps);
+    if (!w.skybox && w.samples < 0) final_fps = fps;
+  }
+  render::SceneRenderer r(m.get(), width, height);
+  r.frame({Eigen::Vector3d(2, 3, 0), Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d::Zero()}, true);
+  double with_video = 0;
   for (int k = 0; k < (quick ? 1 : 3); ++k) {
-    render_only = std::max(render_only, renderAll(nullptr));
     render::Mp4Writer video("/tmp/robosim_bench.mp4", width, height, 30);
-    with_video = std::max(with_video, renderAll(&video));
+    with_video = std::max(with_video, renderAll(r, &video));
   }
   std::printf("\n%dx%d: render only %.1f frames/s, render + MP4 %.1f frames/s, ratio %.2f\n", width, height,
-              render_only, with_video, with_video / render_only);
+              final_fps, with_video, with_video / final_fps);
   return 0;
 }
