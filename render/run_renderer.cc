@@ -68,7 +68,39 @@ class Frames {
       }
       framing.emplace_back(log_.at(rows - 1, cx), log_.at(rows - 1, cy), log_.at(rows - 1, cz));
     }
+    // Every geom over the whole run (its bounding sphere's box, at up to 200 rows and the last):
+    // the robot stays whole in view (a prismatic link's tail included), not only its traced points.
+    std::vector<std::pair<Eigen::Vector3d, double>> spheres;
+    for (size_t r = 0; r < rows; r += std::max<size_t>(1, rows / 200)) geomSpheresAt(r, spheres);
+    geomSpheresAt(rows - 1, spheres);
+    for (const auto& [c, radius] : spheres) {
+      for (int i = 0; i < 3; ++i) {
+        framing.push_back(c + radius * Eigen::Vector3d::Unit(i));
+        framing.push_back(c - radius * Eigen::Vector3d::Unit(i));
+      }
+    }
     renderer_.frame(framing, viewOf(v.view), v.azimuth_deg);
+  }
+
+  // What of the frame at `row` falls outside the image (geoms, paths, the trace so far, the marker),
+  // described, or "" when everything is in view.
+  std::string outsideView(size_t row) {
+    std::vector<std::pair<Eigen::Vector3d, double>> spheres;
+    geomSpheresAt(row, spheres);
+    for (size_t g = 0; g < spheres.size(); ++g) {
+      if (!renderer_.inView(spheres[g].first, spheres[g].second)) return "geom " + std::to_string(g) + " of the model";
+    }
+    for (const auto& l : lines_) {
+      for (const auto& p : l.points_W) {
+        if (!renderer_.inView(p, l.width_m)) return "a point of a drawn path";
+      }
+    }
+    if (!trace_cols_.empty()) {
+      for (size_t r = run_.rowsOf(scenarios::Row(log_, row).trial()).first; r <= row; ++r) {
+        if (!renderer_.inView(tracePoint(r), v_.trace_width_m)) return "a point of the trace";
+      }
+    }
+    return "";
   }
 
   // The frame at a logged row: robot, lines, the trace of its trial so far, the marker, the HUD.
@@ -120,6 +152,11 @@ class Frames {
   }
 
  private:
+  void geomSpheresAt(size_t row, std::vector<std::pair<Eigen::Vector3d, double>>& out) {
+    qpos_.resize(q_cols_.size());
+    for (size_t i = 0; i < q_cols_.size(); ++i) qpos_[i] = log_.at(row, q_cols_[i]);
+    renderer_.geomSpheres(qpos_.data(), out);
+  }
   Eigen::Vector3d tracePoint(size_t r) const {
     return {log_.at(r, trace_cols_[0]), log_.at(r, trace_cols_[1]), log_.at(r, trace_cols_[2])};
   }
@@ -216,6 +253,34 @@ void writePlots(const scenarios::Run& run, const scenarios::Visuals& v, const fs
 }
 
 }  // namespace
+
+FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& v, const RunRenderOptions& o) {
+  FramingReport report;
+  if (run.empty()) return report;
+  Frames frames(run, v, "", o.width, o.height, o.draft);
+  const auto t = run.series("t");
+  // The video's frames, as writeVideo picks them: frame k of a trial shows the last row at or before k / fps.
+  for (int trial = 0; trial < run.trials(); ++trial) {
+    const auto [b, e] = run.rowsOf(trial);
+    if (b == e) break;
+    const double fps_sim = o.fps * o.time_scale;
+    const long n = std::max(1L, std::lround(std::floor(t[e - 1] * fps_sim + 1e-9)));
+    size_t row = b;
+    for (long k = 0; k <= n; ++k) {  // and the trial's last row (final.png)
+      const double tk = k < n ? static_cast<double>(k) / fps_sim : t[e - 1];
+      while (row + 1 < e && t[row + 1] <= tk + 1e-9) ++row;
+      ++report.frames;
+      const std::string what = frames.outsideView(row);
+      if (what.empty()) continue;
+      if (report.outside++ == 0) {
+        char at[64];
+        std::snprintf(at, sizeof(at), " at t = %.3f s of trial %d", t[row], trial + 1);
+        report.first = what + at;
+      }
+    }
+  }
+  return report;
+}
 
 void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption,
                const RunRenderOptions& o, const std::string& dir, std::vector<std::string>& written) {

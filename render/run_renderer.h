@@ -35,6 +35,15 @@ struct RunRenderOptions {
   RenderTiming* timing = nullptr;  // filled when set
 };
 
+// The frames of a run's video (and final.png) checked against the camera the renderer fits: every
+// geom's bounding sphere, every point of the drawn paths and of the trace so far must lie inside the
+// image. `outside` counts the frames where something does not; `first` says what and when.
+struct FramingReport {
+  long frames = 0, outside = 0;
+  std::string first;
+};
+FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& visuals, const RunRenderOptions& options);
+
 // Writes into dir; appends each file written (relative to dir) to `written`. Throws
 // std::runtime_error naming the file and the reason; what was written before stays listed.
 void renderRun(const scenarios::Run& run, const scenarios::Visuals& visuals, const std::string& caption,

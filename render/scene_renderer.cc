@@ -92,13 +92,44 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view,
   scn_.flags[mjRND_SKYBOX] = floorFillsView(aspect, half_fovy) ? 0 : 1;
 }
 
-bool SceneRenderer::floorFillsView(double aspect, double half_fovy) const {
-  const mjModel* m = model_copy_.get();
+SceneRenderer::CameraAxes SceneRenderer::cameraAxes() const {
   const double az = cam_.azimuth * M_PI / 180, el = cam_.elevation * M_PI / 180;
   // MuJoCo's free camera: looking along `forward` from lookat - distance forward, `up` in the image.
-  const Eigen::Vector3d forward(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const Eigen::Vector3d up(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
-  const Eigen::Vector3d right = forward.cross(up), eye = Eigen::Vector3d(cam_.lookat[0], cam_.lookat[1], cam_.lookat[2]) - cam_.distance * forward;
+  CameraAxes c;
+  c.forward = Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  c.up = Eigen::Vector3d(-std::sin(el) * std::cos(az), -std::sin(el) * std::sin(az), std::cos(el));
+  c.right = c.forward.cross(c.up);
+  c.eye = Eigen::Vector3d(cam_.lookat[0], cam_.lookat[1], cam_.lookat[2]) - cam_.distance * c.forward;
+  return c;
+}
+
+bool SceneRenderer::inView(const Eigen::Vector3d& centre, double radius) const {
+  const CameraAxes c = cameraAxes();
+  const double t = std::tan(0.5 * model_copy_->vis.global.fovy * M_PI / 180.0), aspect = static_cast<double>(width_) / height_;
+  const Eigen::Vector3d v = centre - c.eye;
+  const double depth = v.dot(c.forward);
+  if (depth <= radius) return false;
+  // The sphere's image lies inside when its centre's, widened by the radius over the depth, does.
+  const double x = v.dot(c.right) / (depth * t * aspect), y = v.dot(c.up) / (depth * t);
+  const double rx = radius / (depth * t * aspect), ry = radius / (depth * t);
+  return std::abs(x) + rx <= 1 && std::abs(y) + ry <= 1;
+}
+
+void SceneRenderer::geomSpheres(const double* qpos, std::vector<std::pair<Eigen::Vector3d, double>>& out) {
+  mjModel* m = model_copy_.get();
+  mjData* d = d_.get();
+  if (m->nq > 0) std::memcpy(d->qpos, qpos, sizeof(mjtNum) * m->nq);
+  mj_kinematics(m, d);
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] == mjGEOM_PLANE || m->geom_rgba[4 * g + 3] <= 0 || m->geom_group[g] > 2) continue;
+    out.emplace_back(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]), m->geom_rbound[g]);
+  }
+}
+
+bool SceneRenderer::floorFillsView(double aspect, double half_fovy) const {
+  const mjModel* m = model_copy_.get();
+  const CameraAxes c = cameraAxes();
+  const Eigen::Vector3d &forward = c.forward, &up = c.up, &right = c.right, &eye = c.eye;
   const double t = std::tan(half_fovy);
   for (int sx : {-1, 1}) {
     for (int sy : {-1, 1}) {

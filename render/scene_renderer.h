@@ -47,6 +47,11 @@ class SceneRenderer {
   // plane, else from an oblique angle. azimuth_deg (finite) turns an oblique view's camera to that
   // heading (MuJoCo's azimuth: the horizontal direction the camera looks along).
   void frame(const std::vector<Eigen::Vector3d>& points_W, View view, double azimuth_deg = NAN);
+  // Every visible geom of the model at qpos but the planes (a floor is unbounded): its centre and
+  // bounding radius [m], appended to `out`.
+  void geomSpheres(const double* qpos, std::vector<std::pair<Eigen::Vector3d, double>>& out);
+  // Whether a sphere lies wholly inside the image of the camera the last frame() set.
+  bool inView(const Eigen::Vector3d& centre, double radius) const;
   // Whether the last frame() left the skybox to draw (it is skipped where the floor fills the view).
   bool drawsSkybox() const { return scn_.flags[mjRND_SKYBOX] != 0; }
   // The skybox on or off whatever the view (a test's comparison).
@@ -72,6 +77,11 @@ class SceneRenderer {
   void addLine(const Polyline& line);
   // Every corner ray of the camera meets an opaque, axis-aligned plane of the world below it.
   bool floorFillsView(double aspect, double half_fovy) const;
+  // The free camera's eye and axes (MuJoCo's: looking along `forward`, `up` in the image).
+  struct CameraAxes {
+    Eigen::Vector3d eye, forward, up, right;
+  };
+  CameraAxes cameraAxes() const;
 
   int width_, height_;
   OsmesaContext gl_;

@@ -127,7 +127,7 @@ robosim_test(scenarios_tests SOURCES ${_scenarios} LIBS robosim_app DEFAULT_RUNS
 robosim_test_files(_app app)
 robosim_test(app_tests SOURCES ${_app} LIBS robosim_app)
 robosim_test_files(_render render)
-robosim_test(render_tests SOURCES ${_render} LIBS robosim_render robosim_sim PkgConfig::FFMPEG)
+robosim_test(render_tests SOURCES ${_render} LIBS robosim_run_render robosim_render robosim_sim robosim_scenarios PkgConfig::FFMPEG)
 robosim_test_files(_sweep sweep)
 robosim_test(sweep_tests SOURCES ${_sweep} LIBS robosim_sweep)
 add_dependencies(sweep_tests sweep)
