@@ -88,15 +88,7 @@ class PyController final : public core::Controller {
 
   void reset(const core::Observation& first, Eigen::Ref<Eigen::VectorXd> x0) override {
     py::gil_scoped_acquire gil;
-    obs_view_->obs = &first;
-    try {
-      reset_(obs_, writableView(x0, py::handle()));
-    } catch (py::error_already_set& e) {
-      obs_view_->obs = nullptr;
-      e.restore();
-      throw std::runtime_error("Python controller '" + name_ + "' raised in reset():\n" + takePythonErrorText());
-    }
-    obs_view_->obs = nullptr;
+    observing(first, "reset()", [&] { reset_(obs_, writableView(x0, py::handle())); });
   }
 
   void compute(const core::Observation& obs, const Eigen::VectorXd& x, core::ControllerOutput& out) override {
@@ -122,18 +114,24 @@ class PyController final : public core::Controller {
 
   void endTrial(const core::Observation& last, const Eigen::VectorXd& x) override {
     py::gil_scoped_acquire gil;
-    obs_view_->obs = &last;
-    try {
-      end_trial_(obs_, view(x, py::handle()));
-    } catch (py::error_already_set& e) {
-      obs_view_->obs = nullptr;
-      e.restore();
-      throw std::runtime_error("Python controller '" + name_ + "' raised in end_trial():\n" + takePythonErrorText());
-    }
-    obs_view_->obs = nullptr;
+    observing(last, "end_trial()", [&] { end_trial_(obs_, view(x, py::handle())); });
   }
 
  private:
+  // Calls f with `obs` behind the observation view (and never after it); a Python exception ends the
+  // run as a simulation failure with its traceback (the runner turns a std::exception into one).
+  template <typename F>
+  void observing(const core::Observation& obs, const char* call, F&& f) {
+    obs_view_->obs = &obs;
+    try {
+      f();
+    } catch (py::error_already_set& e) {
+      obs_view_->obs = nullptr;
+      e.restore();
+      throw std::runtime_error("Python controller '" + name_ + "' raised in " + call + ":\n" + takePythonErrorText());
+    }
+    obs_view_->obs = nullptr;
+  }
   // A Python error while the run is configured: kept for robosim.run to raise, and the run refused.
   template <typename F>
   void configured(F&& f, const char* call) {

@@ -6,6 +6,7 @@
 #include "render/run_renderer.h"
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
+#include "tests/support/scenario_names.h"
 
 namespace robosim::framing_test {
 namespace {
@@ -28,13 +29,7 @@ TEST_P(Framing, EveryFrameShowsEveryGeomPathAndTrace) {
   EXPECT_EQ(r.outside, 0) << r.outside << " of " << r.frames << " frames leave something out of view: first " << r.first;
 }
 
-std::vector<std::string> names() {
-  std::vector<std::string> n;
-  for (const auto& e : scenarios::scenarioCatalog()) n.push_back(e.name);
-  return n;
-}
-
-INSTANTIATE_TEST_SUITE_P(Catalog, Framing, ::testing::ValuesIn(names()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Catalog, Framing, ::testing::ValuesIn(test::scenarioNames()), [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace robosim::framing_test
