@@ -6,17 +6,18 @@ add_library(robosim_render SHARED
   mp4_writer.cc
   rgb_to_yuv.cc
   line_plot.cc
+  plot_data.cc
   heatmap.cc
   plplot_page.cc
 )
 target_link_libraries(robosim_render
-  PUBLIC robosim_core
+  PUBLIC robosim_core nlohmann_json::nlohmann_json
   PRIVATE robosim_warnings PkgConfig::OSMESA PkgConfig::FFMPEG PkgConfig::PLPLOT PNG::PNG Threads::Threads)
 robosim_layer(robosim_render render)
 robosim_library(robosim_render render render)
 
 # Drawing a scenario's run: above the scenarios layer.
-add_library(robosim_run_render SHARED run_renderer.cc)
+add_library(robosim_run_render SHARED run_renderer.cc run_plots.cc)
 target_link_libraries(robosim_run_render
   PUBLIC robosim_render robosim_scenarios
   PRIVATE robosim_warnings)

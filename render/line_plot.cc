@@ -108,6 +108,13 @@ PlotSpec withLogApplied(const PlotSpec& in) {
 
 LinePlotFrame linePlotFrame(const PlotSpec& spec) { return frameOf(withLogApplied(spec)); }
 
+std::string seriesColour(int slot) {
+  const int* c = kPalette[kFirstSeriesColour + std::abs(slot) % (kPaletteSize - kFirstSeriesColour)];
+  char hex[8];
+  std::snprintf(hex, sizeof(hex), "#%02x%02x%02x", c[0], c[1], c[2]);
+  return hex;
+}
+
 void writeLinePlot(const std::string& path, const PlotSpec& in) {
   if (in.series.empty()) throw std::invalid_argument("plot " + path + " has no series");
   const PlotSpec spec = withLogApplied(in);

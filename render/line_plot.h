@@ -36,6 +36,10 @@ struct LinePlotFrame {
 };
 LinePlotFrame linePlotFrame(const PlotSpec& spec);
 
+// A series' colour as "#rrggbb": palette slot `slot` (blue, red, green, orange, purple, grey, then
+// round again), the colour writeLinePlot draws it in; the report's interactive plots use the same.
+std::string seriesColour(int slot);
+
 // Throws std::runtime_error if the plot cannot be written.
 void writeLinePlot(const std::string& path, const PlotSpec& spec);
 

@@ -8,9 +8,9 @@
 #include <functional>
 #include <stdexcept>
 
-#include "render/line_plot.h"
 #include "render/mp4_writer.h"
 #include "render/png_writer.h"
+#include "render/run_plots.h"
 #include "render/scene_renderer.h"
 
 namespace robosim::render {
@@ -186,7 +186,7 @@ long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
     const auto [b, e] = run.rowsOf(trial);
     if (b == e) break;
     const double fps_sim = o.fps * o.time_scale;  // frames per simulated second
-    const long n = std::max(1L, std::lround(std::floor(t[e - 1] * fps_sim + 1e-9)));
+    const long n = videoFramesOfTrial(t[e - 1], o);
     size_t row = b;
     for (long k = 0; k < n; ++k) {
       if (o.stop && o.stop()) break;
@@ -209,50 +209,11 @@ long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
   return written;
 }
 
-void writePlots(const scenarios::Run& run, const scenarios::Visuals& v, const fs::path& dir, std::vector<std::string>& written) {
-  if (run.log().rows() < 2 || v.plots.empty()) return;
-  fs::create_directories(dir / "plots");
-  // The time axis over the whole run: trials one after another.
-  std::vector<double> t_run = run.series("t");
-  if (run.trials() > 1) {
-    double offset = 0;
-    for (int trial = 0; trial < run.trials(); ++trial) {
-      const auto [b, e] = run.rowsOf(trial);
-      if (b == e) break;
-      const double len = t_run[e - 1];
-      for (size_t r = b; r < e; ++r) t_run[r] += offset;
-      offset += len;
-    }
-  }
-  for (const auto& p : v.plots) {
-    PlotSpec spec;
-    spec.title = p.title;
-    spec.xlabel = p.xlabel;
-    spec.ylabel = p.ylabel;
-    spec.log_y = p.log_y;
-    for (const auto& s : p.series) {
-      using In = scenarios::PlotSeries::Style;
-      using Out = PlotSeries::Style;
-      const Out style = s.style == In::kDesired ? Out::kDashed : s.style == In::kClosedForm ? Out::kDotted : Out::kSolid;
-      if (s.column.empty()) {
-        spec.series.push_back({s.label, s.x, s.y, style, s.colour});
-      } else if (s.per_trial) {
-        for (int trial = 0; trial < run.trials(); ++trial) {
-          if (run.rowsOf(trial).first == run.rowsOf(trial).second) break;
-          spec.series.push_back({s.label + " " + std::to_string(trial + 1), run.series("t", trial),
-                                 run.series(s.column, trial), style, s.colour >= 0 ? s.colour : trial});
-        }
-      } else {
-        spec.series.push_back({s.label, t_run, run.series(s.column), style, s.colour});
-      }
-    }
-    const std::string file = "plots/" + p.file;
-    writeLinePlot((dir / file).string(), spec);
-    written.push_back(file);
-  }
-}
-
 }  // namespace
+
+long videoFramesOfTrial(double duration_s, const RunRenderOptions& o) {
+  return std::max(1L, std::lround(std::floor(duration_s * o.fps * o.time_scale + 1e-9)));
+}
 
 FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& v, const RunRenderOptions& o) {
   FramingReport report;
@@ -264,7 +225,7 @@ FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& 
     const auto [b, e] = run.rowsOf(trial);
     if (b == e) break;
     const double fps_sim = o.fps * o.time_scale;
-    const long n = std::max(1L, std::lround(std::floor(t[e - 1] * fps_sim + 1e-9)));
+    const long n = videoFramesOfTrial(t[e - 1], o);
     size_t row = b;
     for (long k = 0; k <= n; ++k) {  // and the trial's last row (final.png)
       const double tk = k < n ? static_cast<double>(k) / fps_sim : t[e - 1];
@@ -325,7 +286,7 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
   }
   if (o.png && !(o.stop && o.stop())) {
     const auto t0 = Clock::now();
-    attempt([&] { writePlots(run, v, d, written); });
+    attempt([&] { writePlots(run, v, o, dir, written); });
     timing.plots_s = seconds(t0, Clock::now());
   }
   if (!errors.empty()) throw std::runtime_error(errors);

@@ -35,6 +35,10 @@ struct RunRenderOptions {
   RenderTiming* timing = nullptr;  // filled when set
 };
 
+// rollout.mp4's frames of a trial that lasts duration_s: frame k shows the trial's last row at or
+// before k / (fps * time_scale) s; at least one.
+long videoFramesOfTrial(double duration_s, const RunRenderOptions& o);
+
 // The frames of a run's video (and final.png) checked against the camera the renderer fits: every
 // geom's bounding sphere, every point of the drawn paths and of the trace so far must lie inside the
 // image. `outside` counts the frames where something does not; `first` says what and when.

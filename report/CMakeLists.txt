@@ -14,13 +14,30 @@ foreach(name ${ROBOSIM_SCENARIOS})
     list(APPEND _scenario_answers ${PROJECT_SOURCE_DIR}/scenarios/${name}/seed_answers.yaml)
   endif()
 endforeach()
+# The interactive plots: uPlot from npm (report/web, pinned by its package-lock.json; `npm ci` there,
+# which scripts/install-deps.sh runs), inlined into every page with report/templates/plots.js.
+# Without it the build still works and the pages show the PNGs only (said here and on the page).
+set(_plots_js ${CMAKE_CURRENT_SOURCE_DIR}/templates/plots.js)
+set(_uplot_dir ${CMAKE_CURRENT_SOURCE_DIR}/web/node_modules/uplot/dist)
+set(_uplot_js ${_uplot_dir}/uPlot.iife.min.js)
+set(_uplot_css ${_uplot_dir}/uPlot.min.css)
+set(_uplot_depends ${_uplot_js} ${_uplot_css})
+if(NOT EXISTS ${_uplot_js} OR NOT EXISTS ${_uplot_css})
+  message(WARNING "uPlot is not installed in report/web/node_modules (run `npm ci` there, or "
+                  "bash scripts/install-deps.sh, then cmake again): the report pages get no interactive plots")
+  set(_uplot_js "")
+  set(_uplot_css "")
+  set(_uplot_depends "")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/package-lock.json)
 add_custom_command(
   OUTPUT ${_embedded}
   COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_embedded} -DTEMPLATE=${_template} -DCSS=${_css}
+          -DPLOTS_JS=${_plots_js} -DUPLOT_JS=${_uplot_js} -DUPLOT_CSS=${_uplot_css}
           -DANSWERS=${_answers} -DANSWERS_NAME=docs/seed-answers.yaml -DSCENARIOS=${_order}
           -DSCENARIOS_DIR=${PROJECT_SOURCE_DIR}/scenarios
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  DEPENDS ${_template} ${_css} ${_answers} ${_scenario_answers} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS ${_template} ${_css} ${_plots_js} ${_uplot_depends} ${_answers} ${_scenario_answers} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding the report's template, CSS and the seed answers"
   VERBATIM)
 

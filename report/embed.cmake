@@ -3,7 +3,7 @@
 # literals, and the catalog's scenario order (SCENARIOS, comma separated), so that the report needs
 # no file of the source tree at run time.
 #   -DOUTPUT=... -DTEMPLATE=... -DCSS=... -DANSWERS=... -DANSWERS_NAME=... -DSCENARIOS=a,b,c
-#   -DSCENARIOS_DIR=...
+#   -DSCENARIOS_DIR=... -DPLOTS_JS=... -DUPLOT_JS=... -DUPLOT_CSS=... (UPLOT_* empty: not installed)
 set(delim "robosim_embed")
 function(literal var file)
   file(READ "${file}" content)
@@ -17,6 +17,14 @@ endfunction()
 literal(tmpl "${TEMPLATE}")
 literal(css "${CSS}")
 literal(answers "${ANSWERS}")
+literal(plots_js "${PLOTS_JS}")
+if(UPLOT_JS)
+  literal(uplot_js "${UPLOT_JS}")
+  literal(uplot_css "${UPLOT_CSS}")
+else()
+  set(uplot_js "\"\"")
+  set(uplot_css "\"\"")
+endif()
 string(REPLACE "," "\n" order "${SCENARIOS}")
 string(REPLACE "," ";" names "${SCENARIOS}")
 set(answer_names "")
@@ -46,6 +54,13 @@ const char* const kReportTemplate = ${tmpl};
 
 // report/templates/report.css
 const char* const kReportCss = ${css};
+
+// report/templates/plots.js
+const char* const kPlotsJs = ${plots_js};
+
+// report/web/node_modules/uplot/dist/uPlot.iife.min.js and uPlot.min.css (empty: not installed)
+const char* const kUplotJs = ${uplot_js};
+const char* const kUplotCss = ${uplot_css};
 
 // ${ANSWERS_NAME}
 const char* const kSeedAnswersYaml = ${answers};

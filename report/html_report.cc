@@ -17,6 +17,12 @@ std::string renderPage(const nlohmann::json& page_data) {
   if (!tmpl.is_valid()) throw std::runtime_error("report/templates/report.mustache: " + tmpl.error_message());
   nlohmann::json data = page_data;
   data["css"] = embedded::kReportCss;  // inlined: the page is one self-contained file
+  // The interactive plots: uPlot and our script, inlined too (nothing is fetched).
+  const bool interactive = *embedded::kUplotJs != '\0';
+  data["interactive"] = interactive;
+  data["uplot_js"] = embedded::kUplotJs;
+  data["uplot_css"] = embedded::kUplotCss;
+  data["plots_js"] = embedded::kPlotsJs;
   return tmpl.render(toMustache(data));
 }
 

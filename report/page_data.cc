@@ -294,9 +294,19 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   card["has_video"] = r.has_video;
   card["video"] = prefix + "rollout.mp4";
   json plots = json::array();
-  for (const auto& p : r.plots) plots.push_back({{"href", prefix + urlPath(p)}, {"title", fs::path(p).stem().string()}});
+  for (const auto& p : r.plots) {
+    plots.push_back({{"href", prefix + urlPath(p)}, {"title", fs::path(p).stem().string()}, {"file", fs::path(p).filename().string()}});
+  }
   card["plots"] = plots;
   card["has_plots"] = !plots.empty();
+  // The interactive charts' data, inside a <script type="application/json">: every '<' escaped, so
+  // that no text in it ("</script>", "<!--") can end the element.
+  card["has_plot_data"] = !r.plot_data.is_null() && !plots.empty();
+  std::string plot_data = r.plot_data.is_null() ? "" : r.plot_data.dump();
+  for (size_t at = plot_data.find('<'); at != std::string::npos; at = plot_data.find('<', at)) plot_data.replace(at, 1, "\\u003c");
+  card["plot_data"] = plot_data;
+  card["has_plot_data_problem"] = !r.plot_data_problem.empty();
+  card["plot_data_problem"] = r.plot_data_problem;
 
   json values = json::array();
   const json no_values = json::object();

@@ -85,6 +85,7 @@ std::vector<std::string> plotsOf(const json& summary, const fs::path& dir) {
       // Only plots/<name>: a hand-edited summary cannot link out of the run folder (plots/../..).
       const std::string base = p.rfind("plots/", 0) == 0 ? p.substr(6) : "";
       if (base.empty() || base.find('/') != std::string::npos || base == "." || base == "..") continue;
+      if (fs::path(base).extension() != ".png") continue;  // plots/plot_data.json is the charts' data
       if (isFile(dir / p)) plots.push_back(p);
     }
     return plots;
@@ -96,6 +97,29 @@ std::vector<std::string> plotsOf(const json& summary, const fs::path& dir) {
   }
   std::sort(plots.begin(), plots.end());
   return plots;
+}
+
+// plots/plot_data.json, as render/plot_data.h writes it: an object whose "plots" are objects named by
+// "file". Its data goes into the page as it is (the page's script reads it defensively); a file that
+// is not that is left out and said on the card, the run's page is still written.
+void readPlotData(RunFolder& r) {
+  const fs::path file = r.dir / "plots" / "plot_data.json";
+  if (!isFile(file)) return;
+  std::ifstream in(file, std::ios::binary);
+  const json::parser_callback_t depth_guard = [](int depth, json::parse_event_t, json&) {
+    if (depth > 8) throw std::runtime_error("nested deeper than a plot's data");
+    return true;
+  };
+  try {
+    json j = json::parse(in, depth_guard);
+    if (!j.is_object() || !j.contains("plots") || !j["plots"].is_array()) throw std::runtime_error("no \"plots\" list");
+    for (const auto& p : j["plots"]) {
+      if (!p.is_object() || !p.contains("file") || !p["file"].is_string()) throw std::runtime_error("a plot without its \"file\"");
+    }
+    r.plot_data = std::move(j);
+  } catch (const std::exception& e) {
+    r.plot_data_problem = "plots/plot_data.json is not a robosim plot data file (" + std::string(e.what()) + ")";
+  }
 }
 
 }  // namespace
@@ -152,6 +176,7 @@ RunFolder readRunFolder(const fs::path& dir) {
   r.has_video = isFile(r.dir / "rollout.mp4");
   r.has_log = isFile(r.dir / "log.csv");
   r.plots = plotsOf(r.summary, r.dir);
+  readPlotData(r);
   // The file the run loaded (summary.json's model_file, absolute), else the model path looked up.
   const std::string loaded = r.summary.contains("model_file") && r.summary["model_file"].is_string()
                                  ? r.summary["model_file"].get<std::string>() : std::string();

@@ -16,6 +16,10 @@ struct RunFolder {
   nlohmann::json summary;     // checked: the fields the page shows have their types
   bool has_final_png = false, has_video = false, has_log = false;
   std::vector<std::string> plots;  // relative to dir, existing: "plots/position.png"
+  // plots/plot_data.json (the interactive charts' data), when the run wrote it and it reads as one;
+  // else null, with the reason in plot_data_problem when there was a file that could not be used.
+  nlohmann::json plot_data;
+  std::string plot_data_problem;
   std::optional<std::filesystem::path> model_file;  // the plant file, found (absolute)
 };
 

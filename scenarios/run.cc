@@ -141,8 +141,7 @@ void replayStates(const Run& run, const mjModel* model, const std::function<void
 PlotSeries trialSeries(const Run& run, std::string label, const std::string& column, PlotSeries::Style style,
                        int colour, int trial) {
   if (trial < 0) trial = run.trials() - 1;
-  PlotSeries s{std::move(label), "", style, colour, false, run.series("t", trial), run.series(column, trial)};
-  return s;
+  return {std::move(label), column, style, colour, false, {}, {}, trial};
 }
 
 }  // namespace robosim::scenarios

@@ -26,7 +26,8 @@ struct HudItem {
 enum class View { kTopDown, kOblique, kFront, kObliqueLeft };  // kObliqueLeft: from front-left
 
 // One curve of a plot: a logged column against the log's time (per_trial: one curve per
-// trial, against the time within it), or explicit x/y data when column is empty.
+// trial, against the time within it; trial >= 0: that trial only, against the time within it), or
+// explicit x/y data when column is empty (trial >= 0 then says the x are that trial's times).
 struct PlotSeries {
   enum class Style { kMeasured, kDesired, kClosedForm };  // solid, dashed, dotted (DESIGN.md)
   std::string label;
@@ -35,6 +36,7 @@ struct PlotSeries {
   int colour = -1;  // palette slot (blue, red, green, orange, purple, grey); -1 = by order
   bool per_trial = false;
   std::vector<double> x, y;
+  int trial = -1;
 };
 
 // The styles by name, for short plot declarations.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Installs the Debian packages robosim builds against, and the browser test's npm packages
-# (tests/report/browser, exactly as its package-lock.json pins them). Idempotent; runs as root
-# without prompts (uses sudo when not root).
+# Installs the Debian packages robosim builds against, the report's npm package (report/web: uPlot)
+# and the browser test's (tests/report/browser), exactly as their package-lock.json files pin them.
+# Idempotent; runs as root without prompts (uses sudo when not root).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -36,6 +36,16 @@ else
   export DEBIAN_FRONTEND=noninteractive
   $SUDO apt-get update -qq
   $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# The report's interactive plots: uPlot, inlined into the pages at build time (report/CMakeLists.txt).
+report_web=report/web
+if [ ! -f "$report_web/node_modules/.package-lock.json" ] ||
+   [ "$report_web/package-lock.json" -nt "$report_web/node_modules/.package-lock.json" ]; then
+  echo "install-deps: npm ci in $report_web"
+  # Without it the build still works and the pages show the plots as PNGs only: said, not fatal.
+  (cd "$report_web" && npm ci --no-audit --no-fund --loglevel=error) ||
+    echo "install-deps: npm ci failed in $report_web; the report pages get no interactive plots until it succeeds (then run cmake again)" >&2
 fi
 
 # puppeteer-core drives the system's /usr/bin/chromium: it must never download a browser.

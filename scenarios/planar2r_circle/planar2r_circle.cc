@@ -197,7 +197,7 @@ class Planar2rCircleAssessment final : public Assessment {
     return (run.first(trial).get({"ee_x", "ee_y"}) - (C0_ + Vector2d(R_, 0))).norm();
   }
   PlotSeries matchedError(const Run& run, int trial, const char* label, int colour) const {
-    return {label, "", kMeasured, colour, false, run.series("t", trial), trackingErrors(run, trial, task_)};
+    return {label, "", kMeasured, colour, false, run.series("t", trial), trackingErrors(run, trial, task_), trial};
   }
 
   Vector2d l_, C0_, q_off_, q_up_, q_down_, k_, e0_;

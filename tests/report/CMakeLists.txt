@@ -3,7 +3,7 @@
 robosim_test_files(_report .)
 robosim_test(report_tests SOURCES ${_report} LIBS robosim_report robosim_scenarios)
 
-# The browser test: three real runs (one with a failed check) rendered small into
+# The browser test: four real runs (one with a failed check) rendered small into
 # build/report_fixture/, their index.html and one report.html written by build/tools/report, then
 # opened in Debian's headless Chromium by puppeteer-core (tests/report/browser, `npm ci`).
 set(_browser ${CMAKE_CURRENT_SOURCE_DIR}/browser)
@@ -20,6 +20,7 @@ endif()
 add_test(NAME report_browser
   COMMAND ${ROBOSIM_NODE} ${_browser}/report_test.mjs
           --screenshot ${PROJECT_BINARY_DIR}/report_screenshot.png
+          --plots-screenshot ${PROJECT_BINARY_DIR}/report_plots_screenshot.png
           --profile ${PROJECT_BINARY_DIR}/report_browser_profile
           --expect-failed mass_pulley_pid
           ${_fixture}/index.html ${_fixture}/mass_pulley_pid/report.html

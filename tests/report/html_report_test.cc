@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "report/embedded_files.h"
 #include "tests/report/run_fixture.h"
 #include "tests/support/run_binary.h"
 
@@ -75,6 +76,44 @@ TEST(HtmlReport, EscapesWhatTheRunsWrite) {
   EXPECT_NE(html.find("&lt;script&gt;alert(&apos;x&apos;)&lt;/script&gt; &amp; &quot;q&quot;"), std::string::npos);
   EXPECT_NE(html.find("&lt;b&gt;"), std::string::npos);
   EXPECT_NE(html.find("<code>a</code> &lt; b"), std::string::npos) << "an erratum's `code` as <code>";
+}
+
+TEST(HtmlReport, APlotsDataIsEmbeddedSafelyAndABrokenOneIsSaid) {
+  const fs::path root = robosim::test::freshDir(robosim::test::testName());
+  json s = summary("rp_task_frame_fl", 1, 0);
+  s["outputs"] = {"summary.json", "plots/a.png", "plots/plot_data.json"};
+  writeRun(root / "run", s, {"plots/a.png"});
+  // A title that would end the script element, were it pasted in as it is.
+  const json data = {{"format", "robosim plot data 1"},
+                     {"video", nullptr},
+                     {"plots", {{{"file", "a.png"}, {"title", "</script><!-- <b>"}, {"axis", "run_time"},
+                                 {"x", {0, 1}}, {"series", json::array()}}}}};
+  test::writeFile(root / "run" / "plots" / "plot_data.json", data.dump());
+  writeScenarioReport(root / "run", test::fixtureAnswers());
+  const std::string html = read(root / "run" / "report.html");
+  const size_t at = html.find("<script type=\"application/json\" class=\"plot-data\">");
+  ASSERT_NE(at, std::string::npos);
+  const size_t end = html.find("</script>", at);
+  const std::string embedded = html.substr(at, end - at);
+  EXPECT_EQ(embedded.find('<', 1), std::string::npos) << "every '<' of the data escaped";
+  EXPECT_NE(embedded.find("\\u003c/script>\\u003c!-- \\u003cb>"), std::string::npos);
+  EXPECT_EQ(json::parse(embedded.substr(embedded.find('>') + 1))["plots"][0]["title"], "</script><!-- <b>");
+  EXPECT_NE(html.find("<figure class=\"plot\" data-file=\"a.png\">"), std::string::npos);
+  EXPECT_EQ(html.find("plot_data.json\" alt"), std::string::npos) << "the data is not shown as a picture";
+  if (*embedded::kUplotJs != '\0') {
+    EXPECT_NE(html.find("window.robosimPlots"), std::string::npos) << "report/templates/plots.js is inlined";
+    EXPECT_NE(html.find("uPlot"), std::string::npos) << "uPlot is inlined";
+  } else {
+    ADD_FAILURE() << "this build has no uPlot (report/web/node_modules): the pages have no interactive plots";
+  }
+
+  test::writeFile(root / "run" / "plots" / "plot_data.json", "{\"plots\": 3}");
+  writeScenarioReport(root / "run", test::fixtureAnswers());
+  const std::string broken = read(root / "run" / "report.html");
+  EXPECT_EQ(broken.find("class=\"plot-data\""), std::string::npos);
+  EXPECT_NE(broken.find("No interactive plots: plots/plot_data.json is not a robosim plot data file (no &quot;plots&quot; list)"),
+            std::string::npos);
+  EXPECT_NE(broken.find("<img src=\"plots/a.png\""), std::string::npos) << "the PNG stays";
 }
 
 TEST(HtmlReport, FailuresNameTheFileAndTheReasonAndLeaveNoTemporaryFile) {

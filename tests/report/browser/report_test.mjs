@@ -8,7 +8,9 @@
 // Saves a full-page screenshot of the first page, its videos paused a second into playing (and a
 // phone-sized one beside it).
 //
-//   node report_test.mjs [--screenshot PNG] [--profile DIR] [--expect-failed RUN]... PAGE.html...
+// --plots-screenshot: one card's video and interactive plots, the video scrubbed, the cursor on a plot.
+//
+//   node report_test.mjs [--screenshot PNG] [--plots-screenshot PNG] [--profile DIR] [--expect-failed RUN]... PAGE.html...
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -18,15 +20,16 @@ const here = path.dirname(fileURLToPath(import.meta.url));
 const CHROMIUM = '/usr/bin/chromium';
 
 function parseArgs(argv) {
-  const a = { screenshot: null, profile: null, expectFailed: [], pages: [] };
+  const a = { screenshot: null, plotsScreenshot: null, profile: null, expectFailed: [], pages: [] };
   for (let i = 0; i < argv.length; ++i) {
     if (argv[i] === '--screenshot') a.screenshot = argv[++i];
+    else if (argv[i] === '--plots-screenshot') a.plotsScreenshot = argv[++i];
     else if (argv[i] === '--profile') a.profile = argv[++i];
     else if (argv[i] === '--expect-failed') a.expectFailed.push(argv[++i]);
     else if (argv[i].startsWith('--')) throw new Error(`unknown option ${argv[i]}`);
     else a.pages.push(path.resolve(argv[i]));
   }
-  if (a.pages.length === 0) throw new Error('usage: node report_test.mjs [--screenshot PNG] [--profile DIR] [--expect-failed RUN]... PAGE.html...');
+  if (a.pages.length === 0) throw new Error('usage: node report_test.mjs [--screenshot PNG] [--plots-screenshot PNG] [--profile DIR] [--expect-failed RUN]... PAGE.html...');
   return a;
 }
 
@@ -55,6 +58,278 @@ function ffprobe(file) {
 
 function readSummary(file) {
   return JSON.parse(fs.readFileSync(file, 'utf8'));
+}
+
+// log.csv as columns of numbers (the header's names), with each row's trial (1-based in the file).
+function readLog(file) {
+  const lines = fs.readFileSync(file, 'utf8').split('\n').filter((l) => l.length > 0);
+  const names = lines[0].split(',');
+  const cols = Object.fromEntries(names.map((n) => [n, []]));
+  for (let i = 1; i < lines.length; ++i) {
+    const f = lines[i].split(',');
+    names.forEach((n, k) => cols[n].push(Number(f[k])));
+  }
+  return cols;
+}
+
+// The rows of log.csv at time x of a chart: a run-time x lies in one trial (trials one after
+// another, each as long as its last t); a time within a trial is that trial's.
+function logRowsAt(log, x, trial) {
+  const rows = [];
+  const tol = 1e-8 * Math.max(1, Math.abs(x));
+  let trialOf = trial == null ? null : trial + 1, tIn = x;
+  if (trial == null) {
+    let start = 0;
+    const ends = new Map();
+    log.trial.forEach((k, r) => ends.set(k, log.t[r]));
+    for (const [k, len] of [...ends.entries()].sort((a, b) => a[0] - b[0])) {
+      if (x >= start - tol) { trialOf = k; tIn = x - start; }
+      start += len;
+    }
+  }
+  for (let r = 0; r < log.t.length; ++r) {
+    if (log.trial[r] === trialOf && Math.abs(log.t[r] - tIn) <= tol) rows.push(r);
+  }
+  return rows;
+}
+
+// The video time of a chart's x by plot_data.json's video trials (the contract the page implements).
+function videoTimeOfX(video, axis, x, trial) {
+  let tr = video.trials[0], t = x;
+  if (axis === 'run_time') {
+    for (const c of video.trials) if (x >= c.run_start_s) tr = c;
+    t = x - tr.run_start_s;
+  } else {
+    tr = video.trials.find((c) => c.trial === trial) ?? tr;
+  }
+  return tr.video_start_s + Math.min(t, tr.duration_s) * video.time_scale;
+}
+function timeOfVideo(video, vt) {
+  let k = 0;
+  while (k + 1 < video.trials.length && vt >= video.trials[k + 1].video_start_s) ++k;
+  const tr = video.trials[k];
+  const t = Math.max(0, Math.min(tr.duration_s, (vt - tr.video_start_s) / video.time_scale));
+  return { trial: tr.trial, t, run_t: tr.run_start_s + t };
+}
+
+// The interactive plots of one page: every chart drawn from its run's plots/plot_data.json (series
+// and points), the readout under the cursor against log.csv, the playhead in step with the video,
+// a click on a chart seeking the video, drag-to-zoom, double-click back and the legend's toggle.
+async function checkPlots(page, file, tag, args) {
+  const cards = await page.$$eval('article.card', (cs) => cs.map((c) => ({ run: c.dataset.run,
+    summary: c.querySelector('a[href$="summary.json"]')?.getAttribute('href'),
+    figures: [...c.querySelectorAll('figure.plot')].map((f) => f.dataset.file),
+    hasVideo: !!c.querySelector('video') })));
+  let charts = 0, hovers = 0, compared = 0, seeks = 0, playheads = 0;
+  for (const card of cards) {
+    if (!card.summary || card.figures.length === 0) continue;
+    const dir = path.dirname(fileURLToPath(new URL(card.summary, pathToFileURL(file))));
+    const data = JSON.parse(fs.readFileSync(path.join(dir, 'plots', 'plot_data.json'), 'utf8'));
+    const summary = readSummary(path.join(dir, 'summary.json'));
+    const log = readLog(path.join(dir, 'log.csv'));
+    const shown = await page.evaluate((run) => window.robosimPlots.filter((c) => c.run === run).map((c) => ({
+      file: c.file, axis: c.axis, series: c.uplot.series.length - 1,
+      points: c.axis === 'other' ? c.uplot.data.slice(1).map((d) => d[0].length) : c.uplot.data.map((d) => d.length),
+      // Pixels the chart drew that are not white (the canvas is not blank).
+      inked: (() => {
+        const ctx = c.uplot.ctx, w = ctx.canvas.width, h = ctx.canvas.height, px = ctx.getImageData(0, 0, w, h).data;
+        let n = 0;
+        for (let i = 0; i < px.length; i += 4) n += px[i + 3] > 0 && (px[i] < 200 || px[i + 1] < 200 || px[i + 2] < 200);
+        return n;
+      })() })), card.run);
+    check(shown.length === data.plots.length && shown.length === card.figures.length,
+          `${tag}: ${card.run}: ${shown.length} interactive plots for ${data.plots.length} in plot_data.json and ${card.figures.length} PNGs`);
+    for (const p of data.plots) {
+      const c = shown.find((x) => x.file === p.file);
+      if (!check(c, `${tag}: ${card.run}: no interactive plot of ${p.file}`)) continue;
+      ++charts;
+      check(c.series === p.series.length, `${tag}: ${card.run}/${p.file}: ${c.series} series drawn, ${p.series.length} in the data`);
+      if (p.axis === 'other') {
+        p.series.forEach((s, i) => check(c.points[i] === s.x.length && s.x.length > 1,
+          `${tag}: ${card.run}/${p.file}: series ${i} has ${c.points[i]} points drawn, ${s.x.length} in the data`));
+      } else {
+        check(p.x.length > 10 && c.points.every((n) => n === p.x.length),
+              `${tag}: ${card.run}/${p.file}: ${JSON.stringify(c.points)} points drawn, ${p.x.length} in the data`);
+      }
+      check(c.inked > 500, `${tag}: ${card.run}/${p.file}: the chart is blank (${c.inked} inked pixels)`);
+    }
+
+    // Hovering: the readout of every logged series is log.csv's value at the cursor's time, with its unit.
+    for (const p of data.plots.filter((q) => q.axis !== 'other')) {
+      for (const frac of [0.23, 0.51, 0.87]) {
+        const r = await page.evaluate((run, f, frac) => {
+          const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
+          c.figure.scrollIntoView({ block: 'center' });
+          const o = c.uplot.over.getBoundingClientRect();
+          return { x: o.left + frac * o.width, y: o.top + o.height / 2 };
+        }, card.run, p.file, frac);
+        await page.mouse.move(r.x, r.y);
+        const read = await page.evaluate((run, f) => {
+          const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
+          const u = c.uplot;
+          const cells = [...c.figure.querySelectorAll('.u-legend .u-series')].map((tr) => tr.querySelector('.u-value')?.textContent ?? '');
+          return { idxs: [...u.legend.idxs], xs: u.legend.idxs.map((i) => (i == null ? null : u.data[0][i])), cells };
+        }, card.run, p.file);
+        ++hovers;
+        p.series.forEach((s, i) => {
+          const text = read.cells[i + 1], x = read.xs[i + 1];
+          if (!check(x != null && text && text !== '—', `${tag}: ${card.run}/${p.file}: no readout of '${s.label}' at ${Math.round(frac * 100)} % of the plot ('${text}')`)) return;
+          const unit = s.column && summary.units ? summary.units[s.column] ?? '' : s.unit;
+          check(unit === '' ? !/ /.test(text.trim()) : text.endsWith(' ' + unit), `${tag}: ${card.run}/${p.file}: the readout '${text}' of '${s.label}' lacks its unit '${unit}'`);
+          if (!s.column) return;
+          const value = Number.parseFloat(text);
+          const rows = logRowsAt(log, x, s.trial);
+          if (!check(rows.length > 0, `${tag}: ${card.run}/${p.file}: log.csv has no row of ${s.column} at t = ${x}`)) return;
+          const ok = rows.some((row) => {
+            const v = p.log_y ? Math.abs(log[s.column][row]) : log[s.column][row];
+            return Math.abs(value - v) <= 2e-5 * Math.abs(v) + 1e-300;
+          });
+          ++compared;
+          check(ok, `${tag}: ${card.run}/${p.file}: at t = ${x} the readout of ${s.column} is ${text}, log.csv has ${rows.map((row) => log[s.column][row]).join(' or ')}`);
+        });
+      }
+    }
+    await page.mouse.move(0, 0);
+
+    if (!card.hasVideo || !data.video) continue;
+    const timeCharts = data.plots.filter((q) => q.axis !== 'other');
+    // The video's length is the timeline's.
+    const duration = await page.evaluate((run) => document.querySelector(`article.card[data-run="${run}"] video`).duration, card.run);
+    const last = data.video.trials[data.video.trials.length - 1];
+    check(Math.abs(duration - last.video_end_s) <= 1.5 / data.video.fps,
+          `${tag}: ${card.run}: the video lasts ${duration} s, plot_data.json's trials ${last.video_end_s} s`);
+    // Scrubbing, then playing: the playhead of every time plot follows the video.
+    const playheadState = () => page.evaluate((run) => ({
+      at: document.querySelector(`article.card[data-run="${run}"] video`).currentTime,
+      charts: window.robosimPlots.filter((c) => c.run === run && c.axis !== 'other').map((c) => ({
+        file: c.file, t: c.figure.dataset.playheadT === '' ? null : Number(c.figure.dataset.playheadT),
+        hidden: c.playhead.hidden, left: parseFloat(c.playhead.style.left) })) }), card.run);
+    const seekTo = (vt) => page.evaluate((run, vt) => new Promise((res) => {
+      const v = document.querySelector(`article.card[data-run="${run}"] video`);
+      v.pause();
+      v.addEventListener('seeked', () => requestAnimationFrame(() => res(v.currentTime)), { once: true });
+      setTimeout(() => res(v.currentTime), 5000);
+      v.currentTime = vt;
+    }), card.run, vt);
+    const expectPlayheads = async (what) => {
+      const st = await playheadState();
+      const at = timeOfVideo(data.video, st.at);
+      for (const q of timeCharts) {
+        const c = st.charts.find((x) => x.file === q.file);
+        const trials = [...new Set(q.series.map((s) => s.trial).filter((k) => k != null))];
+        const want = q.axis === 'run_time' ? at.run_t : trials.length && !trials.includes(at.trial) ? null : at.t;
+        ++playheads;
+        if (want == null) {
+          check(c.t == null && c.hidden, `${tag}: ${card.run}/${q.file}: ${what}: the playhead shows t = ${c.t} while the video is in trial ${at.trial + 1}, which the plot does not show`);
+          continue;
+        }
+        if (!check(c.t != null && Math.abs(c.t - want) <= 1e-6 * Math.max(1, want),
+                   `${tag}: ${card.run}/${q.file}: ${what}: the playhead is at t = ${c.t}, the video (${st.at} s) at t = ${want}`)) continue;
+        const px = await page.evaluate((run, f, t) => window.robosimPlots.find((x) => x.run === run && x.file === f).uplot.valToPos(t, 'x'), card.run, q.file, want);
+        check(!c.hidden && Math.abs(c.left - px) <= 1, `${tag}: ${card.run}/${q.file}: ${what}: the playhead line is at ${c.left} px, t = ${want} is at ${px} px`);
+      }
+      return st.at;
+    };
+    await seekTo(0.4 * duration);
+    await expectPlayheads('scrubbed to 40 %');
+    const before = await page.evaluate((run) => document.querySelector(`article.card[data-run="${run}"] video`).currentTime, card.run);
+    await page.evaluate((run) => {
+      const v = document.querySelector(`article.card[data-run="${run}"] video`);
+      v.muted = true;
+      return v.play().then(() => new Promise((r) => setTimeout(r, 700))).then(() => v.pause());
+    }, card.run);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    const after = await expectPlayheads('played 0.7 s');
+    check(after > before + 0.2, `${tag}: ${card.run}: the video did not play (${before} s -> ${after} s)`);
+
+    // A click on each time plot seeks the video to the time under it; a drag zooms, double-click restores.
+    for (const q of timeCharts) {
+      const trials = [...new Set(q.series.map((s) => s.trial).filter((k) => k != null))];
+      const pos = await page.evaluate((run, f) => {
+        const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
+        c.figure.scrollIntoView({ block: 'center' });
+        const o = c.uplot.over.getBoundingClientRect(), u = c.uplot;
+        const px = Math.round(0.62 * o.width);
+        return { x: o.left + px, y: o.top + o.height / 2, t: u.posToVal(px, 'x'), left: o.left, width: o.width,
+                 min: u.scales.x.min, max: u.scales.x.max };
+      }, card.run, q.file);
+      const now = timeOfVideo(data.video, await page.evaluate((run) => document.querySelector(`article.card[data-run="${run}"] video`).currentTime, card.run));
+      // The trial a click means: the plot's own, else the one playing if the plot shows it, else the plot's first.
+      const trial = trials.length === 1 ? trials[0] : trials.length === 0 || trials.includes(now.trial) ? now.trial : trials[0];
+      const seeked = page.evaluate((run) => new Promise((res) => {
+        const v = document.querySelector(`article.card[data-run="${run}"] video`);
+        v.addEventListener('seeked', () => res(v.currentTime), { once: true });
+        setTimeout(() => res(null), 5000);
+      }), card.run);
+      await page.mouse.click(pos.x, pos.y);
+      const at = await seeked;
+      const want = videoTimeOfX(data.video, q.axis, pos.t, trial);
+      ++seeks;
+      check(at != null && Math.abs(at - want) <= 1 / data.video.fps + 1e-3,
+            `${tag}: ${card.run}/${q.file}: a click at t = ${pos.t} moved the video to ${at} s, not ${want} s`);
+      const scale = await page.evaluate((run, f) => { const u = window.robosimPlots.find((x) => x.run === run && x.file === f).uplot; return [u.scales.x.min, u.scales.x.max]; }, card.run, q.file);
+      check(scale[0] === pos.min && scale[1] === pos.max, `${tag}: ${card.run}/${q.file}: a click changed the x range`);
+    }
+    const q = timeCharts[0];
+    const pos = await page.evaluate((run, f) => {
+      const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
+      c.figure.scrollIntoView({ block: 'center' });
+      const o = c.uplot.over.getBoundingClientRect(), u = c.uplot;
+      return { x0: o.left + 0.2 * o.width, x1: o.left + 0.4 * o.width, y: o.top + o.height / 2,
+               t0: u.posToVal(0.2 * o.width, 'x'), t1: u.posToVal(0.4 * o.width, 'x'), min: u.scales.x.min, max: u.scales.x.max };
+    }, card.run, q.file);
+    await page.mouse.move(pos.x0, pos.y);
+    await page.mouse.down();
+    await page.mouse.move((pos.x0 + pos.x1) / 2, pos.y, { steps: 4 });
+    await page.mouse.move(pos.x1, pos.y, { steps: 4 });
+    await page.mouse.up();
+    const zoomed = await page.evaluate((run, f) => { const u = window.robosimPlots.find((x) => x.run === run && x.file === f).uplot; return [u.scales.x.min, u.scales.x.max]; }, card.run, q.file);
+    const span = pos.max - pos.min;
+    check(Math.abs(zoomed[0] - pos.t0) <= 0.01 * span && Math.abs(zoomed[1] - pos.t1) <= 0.01 * span,
+          `${tag}: ${card.run}/${q.file}: a drag over t = ${pos.t0}..${pos.t1} zoomed to ${zoomed[0]}..${zoomed[1]}`);
+    await page.mouse.click(pos.x0, pos.y, { clickCount: 2 });
+    await page.evaluate((run, f) => { const c = window.robosimPlots.find((x) => x.run === run && x.file === f); c.uplot.over.dispatchEvent(new MouseEvent('dblclick', { bubbles: true })); }, card.run, q.file);
+    const restored = await page.evaluate((run, f) => { const u = window.robosimPlots.find((x) => x.run === run && x.file === f).uplot; return [u.scales.x.min, u.scales.x.max]; }, card.run, q.file);
+    check(Math.abs(restored[0] - pos.min) <= 1e-9 * span && Math.abs(restored[1] - pos.max) <= 1e-9 * span,
+          `${tag}: ${card.run}/${q.file}: a double-click did not restore the whole run (${restored})`);
+    // The legend: a click hides a series, another shows it again.
+    const toggled = await page.evaluate(async (run, f) => {
+      const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
+      const entry = c.figure.querySelectorAll('.u-legend .u-series')[1].querySelector('th');
+      entry.click();
+      const hidden = c.uplot.series[1].show;
+      entry.click();
+      return [hidden, c.uplot.series[1].show];
+    }, card.run, q.file);
+    check(toggled[0] === false && toggled[1] === true, `${tag}: ${card.run}/${q.file}: the legend does not toggle its series (${toggled})`);
+  }
+  return { charts, hovers, compared, seeks, playheads };
+}
+
+// The first card with a video and plots: its video at 45 %, the cursor at 30 % of its first plot.
+async function plotsScreenshot(page, out) {
+  const run = await page.evaluate(() => window.robosimPlots.find((c) => c.axis !== 'other' && c.figure.closest('article').querySelector('video'))?.run);
+  if (!run) return;
+  await page.evaluate((run) => new Promise((res) => {
+    const v = document.querySelector(`article.card[data-run="${run}"] video`);
+    v.addEventListener('seeked', () => v.requestVideoFrameCallback(() => res()), { once: true });
+    setTimeout(res, 3000);
+    v.currentTime = 0.45 * v.duration;
+  }), run);
+  const box = await page.evaluate((run) => {
+    const card = document.querySelector(`article.card[data-run="${run}"]`);
+    const chart = window.robosimPlots.find((x) => x.run === run && x.axis !== 'other');
+    chart.figure.scrollIntoView({ block: 'center' });
+    const a = card.querySelector('.media').getBoundingClientRect(), b = card.querySelector('.plots').getBoundingClientRect();
+    const c = chart.uplot.over.getBoundingClientRect();
+    // The clip in the document's coordinates, the cursor in the viewport's.
+    return { x: a.left + window.scrollX, y: a.top + window.scrollY, width: a.width, height: b.bottom - a.top,
+             hx: c.left + 0.3 * c.width, hy: c.top + 0.5 * c.height };
+  }, run);
+  await page.mouse.move(box.hx, box.hy);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.screenshot({ path: out, captureBeyondViewport: true, clip: { x: box.x, y: box.y, width: box.width, height: box.height } });
+  console.log(`plots screenshot: ${out} (${run})`);
 }
 
 async function checkPage(browser, file, args, index) {
@@ -213,6 +488,11 @@ async function checkPage(browser, file, args, index) {
     await page.keyboard.press('Escape');
   }
 
+  // The interactive plots (after the screenshot: they seek and play the videos).
+  const plots = await checkPlots(page, file, tag, args);
+  check(plots.charts > 0, `${tag}: no interactive plot on the page`);
+  if (index === 0 && args.plotsScreenshot) await plotsScreenshot(page, args.plotsScreenshot);
+
   // A phone: no sideways scrolling of the page (wide tables scroll inside their own box).
   await page.setViewport({ width: 390, height: 844, deviceScaleFactor: 1, isMobile: true, hasTouch: true });
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
@@ -222,7 +502,7 @@ async function checkPage(browser, file, args, index) {
   }
   for (const p of problems) check(false, `${tag}: ${p}`);
   await page.close();
-  return { images: images.length, videos: sources.length, runs: runs.length, errata: erratumLinks.length };
+  return { images: images.length, videos: sources.length, runs: runs.length, errata: erratumLinks.length, plots };
 }
 
 async function main() {
@@ -246,7 +526,9 @@ async function main() {
     for (let i = 0; i < args.pages.length; ++i) {
       const r = await checkPage(browser, args.pages[i], args, i);
       console.log(`${path.relative(process.cwd(), args.pages[i])}: ${r.runs} runs, ${r.images} images, ` +
-                  `${r.videos} videos, ${r.errata} erratum links checked`);
+                  `${r.videos} videos, ${r.errata} erratum links checked; ${r.plots.charts} interactive plots, ` +
+                  `${r.plots.hovers} hovers (${r.plots.compared} readouts against log.csv), ${r.plots.playheads} playheads, ` +
+                  `${r.plots.seeks} clicks seeking the video`);
     }
   } finally {
     await browser.close();
