@@ -1,2 +1,2 @@
 add_executable(bench_closed_loop bench_closed_loop.cc)
-target_link_libraries(bench_closed_loop PRIVATE robosim_controllers robosim_sim robosim_render robosim_warnings)
+target_link_libraries(bench_closed_loop PRIVATE robosim_controllers robosim_sim robosim_render robosim_run_render robosim_scenarios robosim_warnings)

@@ -6,8 +6,13 @@
 //      observation (the controller model's terms at a state); compute() against the model's
 //      Euler mj_step (target: <= 15 %).
 //   2. frames/s of offscreen rendering alone vs rendering + in-process H.264 encoding.
-// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only] [--controller NAME]
+//   3. a scenario's frames as its run draws them (robot, floor, path, trace, HUD): ms a frame of
+//      rollout.mp4 at 1280 x 720, --quality final and draft (render::renderRun's own timing).
+// Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only | --frames-only]
+//        [--controller NAME]
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -18,7 +23,10 @@
 #include "controllers/registry.h"
 #include "core/model_terms.h"
 #include "render/mp4_writer.h"
+#include "render/run_renderer.h"
 #include "render/scene_renderer.h"
+#include "scenarios/catalog.h"
+#include "scenarios/runner.h"
 #include "sim/model_loader.h"
 #include "sim/simulation.h"
 
@@ -160,18 +168,48 @@ EvalCost evaluationCost(const controllers::ControllerFactory& f, int reps) {
   return cost;
 }
 
+// ms a frame of a scenario's rollout.mp4 (its default run, the first duration_s seconds of it), as
+// renderRun draws it; the best of `reps`.
+double scenarioFrameMs(const std::string& name, double duration_s, bool draft, int reps) {
+  const scenarios::ScenarioEntry& entry = scenarios::findScenario(name);
+  const auto probe = entry.make();
+  const scenarios::ScenarioInfo info = probe->info();
+  scenarios::Runner runner(entry.make, scenarios::makeParamSet(*probe), std::min(duration_s, info.duration_s), info.dt_s);
+  runner.prepare();
+  runner.simulate();
+  const std::string dir = "/tmp/robosim_bench_frames";
+  std::filesystem::create_directories(dir);
+  double best = INFINITY;
+  for (int k = 0; k < reps; ++k) {
+    render::RenderTiming timing;
+    render::RunRenderOptions o;
+    o.png = false;
+    o.mp4 = true;
+    o.draft = draft;
+    o.time_scale = info.video_time_scale;
+    o.timing = &timing;
+    std::vector<std::string> written;
+    render::renderRun(runner.run(), runner.visuals(), name, o, dir, written);
+    best = std::min(best, 1000 * timing.video_draw_s / std::max(1L, timing.video_frames));
+  }
+  std::filesystem::remove_all(dir);
+  return best;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, steps_only = false, video_only = false, costs_only = false;
+  bool quick = false, steps_only = false, video_only = false, costs_only = false, frames_only = false;
   std::string only;  // --controller NAME: that controller alone
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
       std::printf(
-          "usage: bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only] [--controller NAME]\n"
+          "usage: bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only | --frames-only]\n"
+          "                         [--controller NAME]\n"
           "Closed loop against bare mj_step for every registered controller (Euler, RK4), the cost of one\n"
-          "compute() and one observation, and render / render + MP4 frame rates. Takes about 2 minutes;\n"
-          "run it on an otherwise idle machine.\n");
+          "compute() and one observation, render / render + MP4 frame rates, and the cost of a frame of four\n"
+          "scenarios' videos (final and draft quality). Takes about 3 minutes; run it on an otherwise idle\n"
+          "machine from the repository root (the models are read from models/).\n");
       return 0;
     }
     if (std::strcmp(argv[i], "--controller") == 0 && i + 1 < argc) only = argv[++i];
@@ -179,11 +217,23 @@ int main(int argc, char** argv) {
     steps_only = steps_only || std::strcmp(argv[i], "--steps-only") == 0;
     video_only = video_only || std::strcmp(argv[i], "--video-only") == 0;
     costs_only = costs_only || std::strcmp(argv[i], "--costs-only") == 0;
+    frames_only = frames_only || std::strcmp(argv[i], "--frames-only") == 0;
   }
   const long steps = quick ? 20000 : 200000;
   const int reps = quick ? 2 : 5;
   std::printf("machine: %s, %u hardware threads\n\n", cpuName().c_str(), std::thread::hardware_concurrency());
 
+  if (frames_only || (!steps_only && !costs_only)) {
+    // A scenario's frames: what a run's video costs, overlays and HUD included.
+    std::printf("%-22s %22s %22s\n", "scenario (1280 x 720)", "final ms a frame", "draft ms a frame");
+    for (const char* name : {"rp_task_frame_fl", "planar2r_circle", "polar2r_adaptive", "mass_pulley_pid"}) {
+      const double d = quick ? 1.0 : 3.0;
+      std::printf("%-22s %22.1f %22.1f\n", name, scenarioFrameMs(name, d, false, quick ? 1 : 3),
+                  scenarioFrameMs(name, d, true, quick ? 1 : 3));
+    }
+    std::printf("\n");
+    if (frames_only) return 0;
+  }
   if (!video_only) {
     if (!costs_only) std::printf("%-26s %-28s %-6s %12s %12s %7s\n", "controller", "model", "integr", "bare st/s", "closed st/s", "ratio");
     for (const auto& e : controllers::controllerRegistry()) {

@@ -80,6 +80,10 @@ class Frames {
       }
     }
     renderer_.frame(framing, viewOf(v.view), v.azimuth_deg);
+    double thinnest = v.trace.empty() ? INFINITY : v.trace_width_m;
+    for (const auto& l : v.lines) thinnest = std::min(thinnest, l.width_m);
+    for (const auto& s : v.segments) thinnest = std::min(thinnest, s.width_m);
+    renderer_.fitLines(std::isfinite(thinnest) ? thinnest : 0);
   }
 
   // What of the frame at `row` falls outside the image (geoms, paths, the trace so far, the marker),
@@ -92,12 +96,12 @@ class Frames {
     }
     for (const auto& l : lines_) {
       for (const auto& p : l.points_W) {
-        if (!renderer_.inView(p, l.width_m)) return "a point of a drawn path";
+        if (!renderer_.inView(p, renderer_.lineRadius(l.width_m))) return "a point of a drawn path";
       }
     }
     if (!trace_cols_.empty()) {
       for (size_t r = run_.rowsOf(scenarios::Row(log_, row).trial()).first; r <= row; ++r) {
-        if (!renderer_.inView(tracePoint(r), v_.trace_width_m)) return "a point of the trace";
+        if (!renderer_.inView(tracePoint(r), renderer_.lineRadius(v_.trace_width_m))) return "a point of the trace";
       }
     }
     return "";

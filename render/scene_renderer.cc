@@ -10,6 +10,10 @@ namespace robosim::render {
 namespace {
 constexpr int kMaxGeoms = 6000;  // the overlays: path and trace capsules, markers
 constexpr int kMaxLineSegments = 60;  // per polyline; longer ones are subsampled (each geom costs ~0.5 ms in llvmpipe)
+constexpr double kMinRadiusPx = 2.5;   // the thinnest link or line, in pixels of a 720-row image
+constexpr double kFloorReach = 6;      // how far the floor reaches beyond the horizon's side [camera distances]
+constexpr double kOutlinePx = 0.3;     // how far a round geom's polygon may lie inside its circle [px]
+constexpr int kMinSlices = 12, kMinStacks = 6;
 }  // namespace
 
 SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multisamples)
@@ -20,6 +24,8 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multis
   // Multisampling is most of a frame's cost in llvmpipe (2 samples: 65 ms of a 1280 x 720 frame of
   // rp_task_frame_fl, 26 ms without; measured), so a draft does without it.
   if (multisamples >= 0) model_copy_->vis.quality.offsamples = multisamples;
+  model_slices_ = model_copy_->vis.quality.numslices;
+  model_stacks_ = model_copy_->vis.quality.numstacks;
   d_.reset(mj_makeData(model_copy_.get()));
   mjv_defaultScene(&scn_);
   mjv_defaultCamera(&cam_);
@@ -29,22 +35,20 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multis
   // the overlays' budget: a model of thousands of geoms is drawn whole, with its path and trace.
   const mjModel* mc = model_copy_.get();
   mjv_makeScene(mc, &scn_, kMaxGeoms + 2 * (mc->ngeom + mc->nsite + mc->ntendon + mc->nbody));
-  // HUD text sized to the image: 150 % at 720 p, smaller below, so that it never hides the robot.
-  const int font = height >= 640 ? mjFONTSCALE_150 : height >= 400 ? mjFONTSCALE_100 : mjFONTSCALE_50;
-  mjr_makeContext(model_copy_.get(), &con_, font);
-  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-  if (con_.currentBuffer != mjFB_OFFSCREEN) {
-    mjr_freeContext(&con_);
-    mjv_freeScene(&scn_);
-    throw std::runtime_error("MuJoCo: offscreen framebuffer unavailable in this OpenGL context");
-  }
   opt_.frame = mjFRAME_NONE;
   flipped_.resize(static_cast<size_t>(width) * height * 3);
+  // The GL context (meshes, the floor, textures, fonts) is made at the first render(), once the
+  // camera is known: the floor is sized to the view and round geoms tessellated for their size in it.
 }
 
 SceneRenderer::~SceneRenderer() {
-  mjr_freeContext(&con_);
+  freeContext();
   mjv_freeScene(&scn_);
+}
+
+void SceneRenderer::freeContext() {
+  if (context_made_) mjr_freeContext(&con_);
+  context_made_ = false;
 }
 
 void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view, double azimuth_deg) {
@@ -87,10 +91,135 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view,
     cam_.distance = half / std::tan(half_fovy);
   }
   if (std::isfinite(azimuth_deg) && (view == View::kOblique || view == View::kObliqueLeft)) cam_.azimuth = azimuth_deg;
+  fitToView();
   // The skybox costs a fifth of a frame in llvmpipe (65 -> 53 ms at 1280 x 720, measured); where the
   // floor fills the whole view it cannot be seen, and the frame is the same without it.
   scn_.flags[mjRND_SKYBOX] = floorFillsView(aspect, half_fovy) ? 0 : 1;
 }
+
+double SceneRenderer::metresPerPixel(double depth_m) const {
+  return 2 * depth_m * std::tan(0.5 * model_copy_->vis.global.fovy * M_PI / 180.0) / height_;
+}
+
+void SceneRenderer::fitToView() {
+  mjModel* m = model_copy_.get();
+  const CameraAxes c = cameraAxes();
+  const double aspect = static_cast<double>(width_) / height_;
+  const double t = std::tan(0.5 * m->vis.global.fovy * M_PI / 180.0);
+  // Thin geoms and lines read at this distance: a radius of at least kMinRadiusPx pixels of a 720-row
+  // image (as many of a smaller one's rows) at the depth of the camera's point of interest.
+  const double min_radius_m = kMinRadiusPx * (height_ / 720.0) * metresPerPixel(cam_.distance);
+  min_line_radius_m_ = min_radius_m;
+  lines_fitted_ = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int type = m->geom_type[g];
+    if (type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER && type != mjGEOM_SPHERE) continue;
+    mjtNum* size = m->geom_size + 3 * g;
+    if (size[0] >= min_radius_m) continue;
+    size[0] = min_radius_m;
+    // The bounding radius follows (the framing and its test use it).
+    m->geom_rbound[g] = type == mjGEOM_SPHERE ? size[0] : type == mjGEOM_CAPSULE ? size[0] + size[1] : std::hypot(size[0], size[1]);
+  }
+  // Every floor (an axis-aligned plane of the world body below the camera) grows to where the image's
+  // corner rays meet it, so that it spans the whole view (rays that do not meet it, above the horizon,
+  // stop at kFloorReach camera distances). Its grid, which MuJoCo draws as that many quads, is 8 x 8:
+  // the lights are directional, so a finer grid shades the same and costs a quarter of a multisampled
+  // frame in llvmpipe (measured).
+  bool resized = false;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_PLANE || m->geom_bodyid[g] != 0) continue;
+    mjtNum* size = m->geom_size + 3 * g;
+    const mjtNum* quat = m->geom_quat + 4 * g;
+    if (size[0] <= 0 || size[1] <= 0 || std::abs(quat[0]) < 1 - 1e-12) continue;  // infinite, or tilted
+    const mjtNum* p = m->geom_pos + 3 * g;
+    if (c.eye.z() <= p[2]) continue;
+    double hx = size[0], hy = size[1];
+    const double reach = kFloorReach * cam_.distance;
+    for (int sx : {-1, 1}) {
+      for (int sy : {-1, 1}) {
+        const Eigen::Vector3d ray = c.forward + t * (sx * aspect * c.right + sy * c.up);
+        Eigen::Vector3d hit;
+        const double along = ray.z() < 0 ? (p[2] - c.eye.z()) / ray.z() : INFINITY;
+        if (along * ray.norm() <= reach) {
+          hit = c.eye + along * ray;
+        } else {
+          Eigen::Vector3d flat(ray.x(), ray.y(), 0);
+          if (flat.norm() < 1e-12) continue;
+          hit = c.eye + reach * flat.normalized();
+        }
+        hx = std::max(hx, 1.02 * std::abs(hit.x() - p[0]));
+        hy = std::max(hy, 1.02 * std::abs(hit.y() - p[1]));
+      }
+    }
+    const double grid = std::max(size[2], std::max(hx, hy) / 4);
+    resized |= hx != size[0] || hy != size[1] || grid != size[2];
+    size[0] = hx, size[1] = hy, size[2] = grid;
+  }
+  // The context holds the floor's mesh: made again at the next render().
+  if (resized) freeContext();
+}
+
+void SceneRenderer::fitLines(double thinnest_m) {
+  thinnest_line_m_ = thinnest_m;
+  lines_fitted_ = true;
+}
+
+double SceneRenderer::lineRadius(double width_m) const {
+  if (!(width_m > 0)) return width_m;
+  if (!(thinnest_line_m_ > 0)) return std::max(width_m, min_line_radius_m_);  // no fitLines(): each on its own
+  // At least the thinnest that reads, and in the order of the lines' own widths (a path stays a
+  // little thicker than the trace drawn along it: two lines of one radius on one another flicker
+  // between each other's colours), without a thick line growing.
+  return std::max(width_m, min_line_radius_m_ * std::pow(width_m / thinnest_line_m_, 0.25));
+}
+
+void SceneRenderer::makeContext(const std::vector<Polyline>& lines, const std::vector<Marker>& markers) {
+  mjModel* m = model_copy_.get();
+  const mjData* d = d_.get();
+  // Round geoms (and the lines' capsules and markers' spheres) get as many slices as their largest
+  // image needs for its outline to lie within kOutlinePx of a circle's (the model's own count at most):
+  // most scenes' links are a few pixels across, and each triangle costs in a multisampled frame.
+  const CameraAxes c = cameraAxes();
+  double largest_px = 0;
+  const auto consider = [&](const Eigen::Vector3d& centre, double radius, double bound) {
+    const double depth = std::max((centre - c.eye).dot(c.forward) - bound, 1e-3);
+    largest_px = std::max(largest_px, radius / metresPerPixel(depth));
+  };
+  for (int g = 0; g < m->ngeom; ++g) {
+    const int type = m->geom_type[g];
+    if (type != mjGEOM_CAPSULE && type != mjGEOM_CYLINDER && type != mjGEOM_SPHERE && type != mjGEOM_ELLIPSOID) continue;
+    const mjtNum* size = m->geom_size + 3 * g;
+    const double radius = type == mjGEOM_ELLIPSOID ? std::max({size[0], size[1], size[2]}) : size[0];
+    consider(Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]), radius, m->geom_rbound[g]);
+  }
+  if (!lines_fitted_ && !lines.empty()) {
+    double thinnest = INFINITY;
+    for (const auto& l : lines) thinnest = std::min(thinnest, l.width_m);
+    fitLines(thinnest);
+  }
+  for (const auto& l : lines) {
+    for (const auto& p : l.points_W) consider(p, lineRadius(l.width_m), 0);
+  }
+  for (const auto& mk : markers) consider(mk.p_W, mk.radius_m, 0);
+  // A polygon of n sides lies within r (1 - cos(pi / n)) of its circle.
+  int slices = model_slices_;
+  if (largest_px > kOutlinePx) slices = static_cast<int>(std::ceil(M_PI / std::acos(1 - kOutlinePx / largest_px)));
+  slices = std::clamp(slices, std::min(kMinSlices, model_slices_), model_slices_);
+  m->vis.quality.numslices = slices;
+  m->vis.quality.numstacks = std::clamp(static_cast<int>(std::lround(double(slices) * model_stacks_ / model_slices_)),
+                                        std::min(kMinStacks, model_stacks_), model_stacks_);
+  // HUD text sized to the image: 150 % at 720 p, smaller below, so that it never hides the robot.
+  const int font = height_ >= 640 ? mjFONTSCALE_150 : height_ >= 400 ? mjFONTSCALE_100 : mjFONTSCALE_50;
+  mjr_makeContext(m, &con_, font);
+  context_made_ = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  if (con_.currentBuffer != mjFB_OFFSCREEN) {
+    freeContext();
+    throw std::runtime_error("MuJoCo: offscreen framebuffer unavailable in this OpenGL context");
+  }
+}
+
+
 
 SceneRenderer::CameraAxes SceneRenderer::cameraAxes() const {
   const double az = cam_.azimuth * M_PI / 180, el = cam_.elevation * M_PI / 180;
@@ -164,7 +293,7 @@ void SceneRenderer::addLine(const Polyline& line) {
     mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, line.rgba.data());
     const auto& a = line.points_W[prev];
     const auto& b = line.points_W[cur];
-    mjv_makeConnector(g, mjGEOM_CAPSULE, line.width_m, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+    mjv_makeConnector(g, mjGEOM_CAPSULE, lineRadius(line.width_m), a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
     g->category = mjCAT_DECOR;
     g->emission = 0.4f;
     scn_.ngeom++;
@@ -179,6 +308,7 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
   mjData* d = d_.get();
   if (m->nq > 0) std::memcpy(d->qpos, qpos, sizeof(mjtNum) * m->nq);  // a welded robot (nq = 0) has no qpos at all
   mj_forward(m, d);
+  if (!context_made_) makeContext(lines, markers);
   mjv_updateScene(m, d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
   for (const auto& line : lines) addLine(line);
   for (const auto& mk : markers) {

@@ -41,12 +41,20 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Sets a free camera that keeps every point in view: from above (kTopDown) for planar robots
+  // Sets a free camera that keeps every point in view, and fits the drawing to it: each floor grows to
+  // span the whole view, links and lines thinner than a few pixels are drawn that thick (their
+  // bounding spheres, geomSpheres(), grow with them). From above (kTopDown) for planar robots
   // moving on a horizontal plane, from the front (kFront: x right, z up) for systems in the x-z
   // plane, from the front-left (kObliqueLeft) for a left arm reaching forward (+x) beside a body at -y,
   // plane, else from an oblique angle. azimuth_deg (finite) turns an oblique view's camera to that
   // heading (MuJoCo's azimuth: the horizontal direction the camera looks along).
   void frame(const std::vector<Eigen::Vector3d>& points_W, View view, double azimuth_deg = NAN);
+  // Lines (paths, the trace, segments) are drawn at least a few pixels thick in the view the last
+  // frame() set, the thinner ones no thicker than the thicker: thinnest_m is the thinnest radius
+  // the renderer will be given (call after frame(); without it, the first render()'s lines').
+  // lineRadius: a line's radius as drawn [m].
+  void fitLines(double thinnest_m);
+  double lineRadius(double width_m) const;
   // Every visible geom of the model at qpos but the planes (a floor is unbounded): its centre and
   // bounding radius [m], appended to `out`.
   void geomSpheres(const double* qpos, std::vector<std::pair<Eigen::Vector3d, double>>& out);
@@ -75,6 +83,13 @@ class SceneRenderer {
 
  private:
   void addLine(const Polyline& line);
+  // frame()'s second half: the floors and thin geoms of model_copy_ fitted to the camera.
+  void fitToView();
+  // The GL context for model_copy_ as fitted, round geoms tessellated for their size in the view.
+  void makeContext(const std::vector<Polyline>& lines, const std::vector<Marker>& markers);
+  void freeContext();
+  // The width of a pixel at depth_m in front of the camera [m].
+  double metresPerPixel(double depth_m) const;
   // Every corner ray of the camera meets an opaque, axis-aligned plane of the world below it.
   bool floorFillsView(double aspect, double half_fovy) const;
   // The free camera's eye and axes (MuJoCo's: looking along `forward`, `up` in the image).
@@ -91,6 +106,11 @@ class SceneRenderer {
   mjvCamera cam_;
   mjvOption opt_;
   mjrContext con_;
+  bool context_made_ = false;
+  int model_slices_ = 28, model_stacks_ = 16;  // the model's <quality numslices numstacks>
+  double min_line_radius_m_ = 0;                // frame()'s thinnest line
+  double thinnest_line_m_ = 0;                  // fitLines()'s
+  bool lines_fitted_ = false;
   std::vector<unsigned char> flipped_;
 };
 

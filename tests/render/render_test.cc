@@ -196,8 +196,36 @@ TEST(SceneRenderer, TheSkyboxIsLeftOutOnlyWhereTheFloorHidesIt) {
   EXPECT_EQ(without, with) << "the floor hides the sky: the same picture";
   r.frame({Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 3, 0)}, View::kFront);  // the horizon in view
   EXPECT_TRUE(r.drawsSkybox());
-  r.frame({Eigen::Vector3d(-20, 0, 0), Eigen::Vector3d(20, 30, 0)}, true);  // beyond the floor's edges
-  EXPECT_TRUE(r.drawsSkybox());
+}
+
+TEST(SceneRenderer, TheFloorSpansTheViewAndThinLinksReadAtAnyDistance) {
+  auto m = sim::loadModel("models/rp_planar.xml");  // an 8 m x 8 m floor
+  SceneRenderer r(m.get(), 1280, 720);
+  // Far beyond the floor's own edges, from above: it grows to the view, so that the sky, drawn or
+  // not, changes no pixel.
+  r.frame({Eigen::Vector3d(-20, 0, 0), Eigen::Vector3d(20, 30, 0)}, true);
+  EXPECT_FALSE(r.drawsSkybox());
+  std::vector<unsigned char> floor_only, with_sky;
+  const double q[2] = {0.5, 2.0};
+  r.render(q, {}, "", "", "", floor_only);
+  r.setSkybox(true);
+  r.render(q, {}, "", "", "", with_sky);
+  EXPECT_EQ(floor_only, with_sky) << "the floor hides the whole sky";
+  // A line 1 mm thick seen from ~40 m: drawn 2.5 px in radius at 720 rows, so it reads.
+  const Polyline hair{{Eigen::Vector3d(-15, 15, 0), Eigen::Vector3d(15, 15, 0)}, {1, 0, 0, 1}, 0.001};
+  std::vector<unsigned char> rgb;
+  r.render(q, {hair}, "", "", "", rgb);
+  int widest = 0;
+  for (int x = 400; x < 880; x += 20) {
+    int rows = 0;
+    for (int y = 0; y < 720; ++y) {
+      const unsigned char* p = &rgb[3 * (y * 1280 + x)];
+      rows += p[0] > 150 && p[1] < 110 && p[2] < 110;
+    }
+    widest = std::max(widest, rows);
+  }
+  EXPECT_GE(widest, 4) << "the line reads: about 5 px wide";
+  EXPECT_LE(widest, 7) << "and is not thicker than it must be";
 }
 
 TEST(SceneRenderer, AModelOfManyGeomsIsDrawnWhole) {
