@@ -11,7 +11,7 @@ namespace {
 constexpr int kMaxGeoms = 6000;  // the overlays: path and trace capsules, markers
 constexpr int kMaxLineSegments = 60;  // per polyline; longer ones are subsampled (each geom costs ~0.5 ms in llvmpipe)
 constexpr double kMinRadiusPx = 2.5;   // the thinnest link or line, in pixels of a 720-row image
-constexpr double kFloorReach = 6;      // how far the floor reaches beyond the horizon's side [camera distances]
+constexpr double kFloorReach = 6;      // the farthest a floor grows to fill the view [camera distances]
 constexpr double kOutlinePx = 0.3;     // how far a round geom's polygon may lie inside its circle [px]
 constexpr int kMinSlices = 12, kMinStacks = 6;
 }  // namespace
@@ -91,7 +91,7 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view,
     cam_.distance = half / std::tan(half_fovy);
   }
   if (std::isfinite(azimuth_deg) && (view == View::kOblique || view == View::kObliqueLeft)) cam_.azimuth = azimuth_deg;
-  fitToView();
+  fitToView(lo, hi);
   // The skybox costs a fifth of a frame in llvmpipe (65 -> 53 ms at 1280 x 720, measured); where the
   // floor fills the whole view it cannot be seen, and the frame is the same without it.
   scn_.flags[mjRND_SKYBOX] = floorFillsView(aspect, half_fovy) ? 0 : 1;
@@ -101,7 +101,7 @@ double SceneRenderer::metresPerPixel(double depth_m) const {
   return 2 * depth_m * std::tan(0.5 * model_copy_->vis.global.fovy * M_PI / 180.0) / height_;
 }
 
-void SceneRenderer::fitToView() {
+void SceneRenderer::fitToView(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
   mjModel* m = model_copy_.get();
   const CameraAxes c = cameraAxes();
   const double aspect = static_cast<double>(width_) / height_;
@@ -120,12 +120,15 @@ void SceneRenderer::fitToView() {
     // The bounding radius follows (the framing and its test use it).
     m->geom_rbound[g] = type == mjGEOM_SPHERE ? size[0] : type == mjGEOM_CAPSULE ? size[0] + size[1] : std::hypot(size[0], size[1]);
   }
-  // Every floor (an axis-aligned plane of the world body below the camera) grows to where the image's
-  // corner rays meet it, so that it spans the whole view (rays that do not meet it, above the horizon,
-  // stop at kFloorReach camera distances). Its grid, which MuJoCo draws as that many quads, is 8 x 8:
-  // the lights are directional, so a finer grid shades the same and costs a quarter of a multisampled
-  // frame in llvmpipe (measured).
+  // Every floor (an axis-aligned plane of the world body below the camera) spans the framed region
+  // (frame()'s points, with a quarter of their extent around them). Where the image's four corner rays
+  // all meet it within kFloorReach camera distances (a view from above), it spans the whole view, and
+  // the sky need not be drawn; where the horizon shows, it is not grown to the horizon (floor and sky
+  // would both be drawn there: dearer, measured). Its grid, which MuJoCo draws as that many quads, is
+  // 8 x 8: the lights are directional, so a finer grid shades the same and costs a quarter of a
+  // multisampled frame in llvmpipe (measured).
   bool resized = false;
+  const double margin = 0.25 * std::max(hi.x() - lo.x(), hi.y() - lo.y());
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_type[g] != mjGEOM_PLANE || m->geom_bodyid[g] != 0) continue;
     mjtNum* size = m->geom_size + 3 * g;
@@ -133,24 +136,25 @@ void SceneRenderer::fitToView() {
     if (size[0] <= 0 || size[1] <= 0 || std::abs(quat[0]) < 1 - 1e-12) continue;  // infinite, or tilted
     const mjtNum* p = m->geom_pos + 3 * g;
     if (c.eye.z() <= p[2]) continue;
-    double hx = size[0], hy = size[1];
+    double hx = std::max({size[0], std::abs(lo.x() - p[0]) + margin, std::abs(hi.x() - p[0]) + margin});
+    double hy = std::max({size[1], std::abs(lo.y() - p[1]) + margin, std::abs(hi.y() - p[1]) + margin});
     const double reach = kFloorReach * cam_.distance;
+    bool fills = true;
+    double vx = 0, vy = 0;
     for (int sx : {-1, 1}) {
       for (int sy : {-1, 1}) {
         const Eigen::Vector3d ray = c.forward + t * (sx * aspect * c.right + sy * c.up);
-        Eigen::Vector3d hit;
         const double along = ray.z() < 0 ? (p[2] - c.eye.z()) / ray.z() : INFINITY;
-        if (along * ray.norm() <= reach) {
-          hit = c.eye + along * ray;
-        } else {
-          Eigen::Vector3d flat(ray.x(), ray.y(), 0);
-          if (flat.norm() < 1e-12) continue;
-          hit = c.eye + reach * flat.normalized();
+        if (!(along * ray.norm() <= reach)) {
+          fills = false;
+          continue;
         }
-        hx = std::max(hx, 1.02 * std::abs(hit.x() - p[0]));
-        hy = std::max(hy, 1.02 * std::abs(hit.y() - p[1]));
+        const Eigen::Vector3d hit = c.eye + along * ray;
+        vx = std::max(vx, 1.02 * std::abs(hit.x() - p[0]));
+        vy = std::max(vy, 1.02 * std::abs(hit.y() - p[1]));
       }
     }
+    if (fills) hx = std::max(hx, vx), hy = std::max(hy, vy);
     const double grid = std::max(size[2], std::max(hx, hy) / 4);
     resized |= hx != size[0] || hy != size[1] || grid != size[2];
     size[0] = hx, size[1] = hy, size[2] = grid;

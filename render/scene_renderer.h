@@ -42,7 +42,7 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   // Sets a free camera that keeps every point in view, and fits the drawing to it: each floor grows to
-  // span the whole view, links and lines thinner than a few pixels are drawn that thick (their
+  // span the points (and the whole view where it can: from above), links and lines thinner than a few pixels are drawn that thick (their
   // bounding spheres, geomSpheres(), grow with them). From above (kTopDown) for planar robots
   // moving on a horizontal plane, from the front (kFront: x right, z up) for systems in the x-z
   // plane, from the front-left (kObliqueLeft) for a left arm reaching forward (+x) beside a body at -y,
@@ -83,8 +83,9 @@ class SceneRenderer {
 
  private:
   void addLine(const Polyline& line);
-  // frame()'s second half: the floors and thin geoms of model_copy_ fitted to the camera.
-  void fitToView();
+  // frame()'s second half: the floors and thin geoms of model_copy_ fitted to the camera and to the
+  // framed points' box lo..hi (world) [m].
+  void fitToView(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi);
   // The GL context for model_copy_ as fitted, round geoms tessellated for their size in the view.
   void makeContext(const std::vector<Polyline>& lines, const std::vector<Marker>& markers);
   void freeContext();
