@@ -559,7 +559,10 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv,
   }
   if (page && std::find(files.begin(), files.end(), "report.html") != files.end()) {
     try {
-      report::writeScenarioReport(out->stage());
+      // Named after the output folder it is committed to, not the staging folder it is written in.
+      const std::filesystem::path dir = std::filesystem::absolute(out->dir()).lexically_normal();
+      report::writeScenarioReport(out->stage(), report::embeddedSeedAnswers(),
+                                  (dir.has_filename() ? dir : dir.parent_path()).filename().string());
     } catch (const std::exception& e) {
       if (out->holdsEarlierRun()) return failed(e.what());
       err << info.name << ": error while writing outputs: " << e.what() << "\n";

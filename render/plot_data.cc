@@ -51,7 +51,7 @@ json seriesHead(const PlotSeries& s, const SeriesSource& src, int index) {
   json j;
   j["label"] = s.label;
   j["column"] = src.column.empty() ? json(nullptr) : json(src.column);
-  j["trial"] = src.trial >= 0 ? json(src.trial) : json(nullptr);
+  j["trial"] = src.trial >= 0 ? json(src.trial + 1) : json(nullptr);  // 1, 2, ...: log.csv's trial
   j["unit"] = src.unit;
   j["style"] = styleName(s.style);
   j["colour"] = seriesColour(s.colour >= 0 ? s.colour : index);
@@ -164,7 +164,7 @@ json plotData(const std::vector<InteractivePlot>& plots, const VideoTimeline& vi
   if (video.has_video) {
     json trials = json::array();
     for (const auto& t : video.trials) {
-      trials.push_back({{"trial", t.trial},
+      trials.push_back({{"trial", t.trial + 1},
                         {"video_start_s", t.video_start_s},
                         {"video_end_s", t.video_end_s},
                         {"run_start_s", t.run_start_s},

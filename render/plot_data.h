@@ -55,7 +55,8 @@ struct Decimation {
   int max_points = 6000;
 };
 
-// {"format", "video": {...}, "plots": [...]}; numbers rounded to 9 (x) and 7 (y) significant
+// {"format", "video": {...}, "plots": [...]}; trials numbered 1, 2, ... as log.csv's `trial` column
+// (SeriesSource and VideoTrial count from 0); numbers rounded to 9 (x) and 7 (y) significant
 // digits, non-finite ones as null; a log-y plot holds |y| (zeros as null), as its PNG draws it.
 nlohmann::json plotData(const std::vector<InteractivePlot>& plots, const VideoTimeline& video,
                         const Decimation& decimation = {});

@@ -33,6 +33,12 @@ void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers
   writeFileAtomically(run.dir / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
 }
 
+void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers, const std::string& name) {
+  RunFolder run = readRunFolder(run_dir);
+  run.name = displayName(name);
+  writeFileAtomically(run.dir / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
+}
+
 void writeIndex(const std::filesystem::path& out_root) { writeIndex(out_root, embeddedSeedAnswers()); }
 
 void writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers) {

@@ -142,13 +142,17 @@ std::optional<fs::path> resolveModelFile(const std::string& model, const fs::pat
   return std::nullopt;
 }
 
+std::string displayName(const std::string& folder_name) {
+  // A folder's name is bytes: shown as UTF-8, U+FFFD for what is not (the page stays valid text).
+  return json::parse(json(folder_name).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+}
+
 RunFolder readRunFolder(const fs::path& dir) {
   RunFolder r;
   std::error_code ec;
   r.dir = fs::weakly_canonical(fs::absolute(dir), ec);
   if (ec) r.dir = fs::absolute(dir);
-  // A folder's name is bytes: shown as UTF-8, U+FFFD for what is not (the page stays valid text).
-  r.name = json::parse(json(r.dir.filename().string()).dump(-1, ' ', false, json::error_handler_t::replace)).get<std::string>();
+  r.name = displayName(r.dir.filename().string());
   const fs::path file = r.dir / "summary.json";
   if (fs::exists(file, ec) && !fs::is_regular_file(file, ec)) {
     throw std::runtime_error(file.string() + ": not a file (" + (fs::is_directory(file, ec) ? "a folder" : "a special file") +

@@ -27,6 +27,9 @@ struct RunFolder {
 // the wrong type). Files the run did not write (no video with --render png) are simply absent.
 RunFolder readRunFolder(const std::filesystem::path& dir);
 
+// A folder's name as the page shows it: UTF-8, U+FFFD in place of what is not.
+std::string displayName(const std::string& folder_name);
+
 // Every OUT/*/summary.json (hidden folders such as a run's staging folder skipped), in the
 // catalog's order of scenarios, then by folder name. Throws if OUT has none.
 std::vector<RunFolder> readOutFolder(const std::filesystem::path& out_root);

@@ -11,10 +11,18 @@
   var charts = window.robosimPlots = [];
   if (typeof uPlot !== 'function') return;
 
-  // Six significant digits, without trailing zeros: what the readout shows of a logged value.
+  // Six significant digits, without trailing zeros, an exponent below 1e-3 and from 1e6 on: what the
+  // readout shows of a logged value.
   function fmt(v) {
     if (v == null || !isFinite(v)) return '—';
-    return String(Number(v.toPrecision(6)));
+    var r = Number(v.toPrecision(6)), a = Math.abs(r);
+    if (a !== 0 && (a < 1e-3 || a >= 1e6)) return r.toExponential(5).replace(/\.?0+e/, 'e');
+    return String(r);
+  }
+  // The unit in a label's brackets ("x [m]" -> "m"), '' for none.
+  function unitOf(label) {
+    var m = /\[([^\[\]]*)\]\s*$/.exec(label || '');
+    return m ? m[1] : '';
   }
   function withUnit(v, unit) {
     return v == null ? '—' : fmt(v) + (unit ? ' ' + unit : '');
@@ -27,13 +35,38 @@
     return a !== 0 && (a < 1e-3 || a >= 1e5) ? r.toExponential() : String(r);
   }
   var axisTicks = function (u, splits) { return splits.map(tick); };
+  // A log axis: a grid line at each decade, a label at every k-th so that at most seven are written.
+  function isDecade(v) {
+    return v > 0 && Math.abs(Math.log10(v) - Math.round(Math.log10(v))) < 1e-9;
+  }
+  function decades(u, splits) {
+    return splits.map(function (v) { return isDecade(v) ? v : null; });
+  }
+  function labelledDecades(u, splits) {
+    var n = splits.filter(isDecade).length, step = Math.max(1, Math.ceil(n / 7));
+    return splits.map(function (v) { return isDecade(v) && Math.round(Math.log10(v)) % step === 0 ? v : null; });
+  }
+  // An x-y plot's line through its points in their order (uPlot's own line assumes x only grows).
+  function xyPath(u, sidx) {
+    var xs = u.data[sidx][0], ys = u.data[sidx][1], path = new Path2D(), pen = false;
+    for (var i = 0; i < xs.length; ++i) {
+      if (xs[i] == null || ys[i] == null) { pen = false; continue; }
+      var x = u.valToPos(xs[i], 'x', true), y = u.valToPos(ys[i], 'y', true);
+      if (pen) path.lineTo(x, y); else path.moveTo(x, y);
+      pen = true;
+    }
+    return { stroke: path, fill: null, clip: null, flags: 0 };
+  }
   // A y axis as wide as its longest tick label.
   var axisSize = function (u, values) {
     var n = 0;
     (values || []).forEach(function (v) { n = Math.max(n, String(v).length); });
     return 30 + 7 * n;
   };
-  var DASH = { dashed: [8, 5], dotted: [2, 3] };
+  // The PNGs' line styles: desired dashed, closed form dotted (round dots, wider, so that they show
+  // on a measured curve they lie on), and the legend's marker drawn the same way.
+  var DASH = { dashed: [8, 5], dotted: [0.5, 5] };
+  var MARKER = { dashed: 'dashed', dotted: 'dotted' };
 
   // The run's time at a video time: its trial and the time within it.
   function runTimeAt(video, timeline) {
@@ -121,16 +154,18 @@
       var opts = {
         label: s.label || s.column || 'series ' + (i + 1),
         stroke: s.colour,
-        width: 1.5,
+        width: s.style === 'dotted' ? 3 : 1.5,
         dash: DASH[s.style],
+        cap: s.style === 'dotted' ? 'round' : 'butt',
         spanGaps: true,
         points: { show: s.style === 'points' }
       };
       if (xy) {
-        opts.paths = s.style === 'points' ? function () { return null; } : uPlot.paths.linear();
+        var xUnit = unitOf(p.xlabel);
+        opts.paths = s.style === 'points' ? function () { return null; } : xyPath;
         opts.values = function (u, sidx, idx) {
           if (idx == null || !u.data || !u.data[sidx]) return { x: '—', y: '—' };  // also at set-up, before the data
-          return { x: fmt(u.data[sidx][0][idx]), y: withUnit(u.data[sidx][1][idx], s.unit) };
+          return { x: withUnit(u.data[sidx][0][idx], xUnit), y: withUnit(u.data[sidx][1][idx], s.unit) };
         };
         data.push([s.x, s.y]);
       } else {
@@ -142,7 +177,9 @@
     });
     var size = chartSize(holder);
     var chart = { run: run, file: p.file, axis: p.axis, trials: trials, points: xy ? 0 : p.x.length,
-                  figure: fig, playhead: null, playheadT: null, uplot: null };
+                  figure: fig, playhead: null, playheadT: null, playheadTrial: null, uplot: null };
+    // A trial's number on an x that counts trials: whole-number ticks.
+    var wholeX = xy && p.series.every(function (s) { return s.x.every(function (v) { return v == null || v === Math.round(v); }); });
     var pan = null;
     var opts = {
       title: p.title,
@@ -151,9 +188,14 @@
       mode: xy ? 2 : 1,
       series: series,
       scales: { x: { time: false }, y: p.log_y ? { distr: 3, log: 10 } : {} },
-      axes: [{ label: p.xlabel, labelSize: 22, values: axisTicks },
-             { label: p.ylabel, labelSize: 22, values: axisTicks, size: axisSize }],
-      legend: { live: true },
+      axes: [{ label: p.xlabel, labelSize: 22, values: axisTicks, incrs: wholeX ? [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000] : undefined },
+             p.log_y ? { label: p.ylabel, labelSize: 22, values: axisTicks, size: axisSize, filter: labelledDecades,
+                         grid: { filter: decades }, ticks: { filter: decades } }
+                     : { label: p.ylabel, labelSize: 22, values: axisTicks, size: axisSize }],
+      legend: {
+        live: true,
+        markers: { dash: function (u, i) { return i > 0 ? MARKER[p.series[i - 1].style] || 'solid' : 'solid'; } }
+      },
       cursor: {
         dataIdx: xy ? nearestPoint : nearestValue,
         drag: { x: true, y: xy, setScale: true },
@@ -164,7 +206,6 @@
               if (e.button !== 0) return;
               if (e.shiftKey && !xy) {
                 pan = { x0: e.clientX, min: u.scales.x.min, max: u.scales.x.max };
-                e.preventDefault();
                 return;
               }
               chart.downX = e.clientX;
@@ -206,18 +247,28 @@
     var inside = isFinite(px) && px >= 0 && px <= u.over.clientWidth;
     line.hidden = !inside;
     if (inside) line.style.left = px + 'px';
+    // Which trial the video shows, where the plot has several.
+    line.textContent = chart.playheadTrial != null ? 'trial ' + chart.playheadTrial : '';
     chart.figure.dataset.playheadT = x == null ? '' : String(x);
   }
 
   // The video drives every chart's playhead; a click on a chart sends the video there.
   function link(video, timeline, runCharts) {
+    // No playhead before the video has been played or scrubbed (at 0 it would pass for an axis).
+    var engaged = false;
     function update() {
+      if (!engaged) return;
       var at = runTimeAt(video, timeline);
       runCharts.forEach(function (c) {
         c.playheadT = chartTimeAt(c, at);
+        var several = c.axis === 'run_time' ? timeline.trials.length > 1 : c.trials.length !== 1;
+        c.playheadTrial = c.playheadT != null && several && at ? at.trial : null;
         placePlayhead(c);
       });
     }
+    ['play', 'seeking'].forEach(function (ev) {
+      video.addEventListener(ev, function () { engaged = true; update(); });
+    });
     var ticking = false;
     function tick() {
       update();
@@ -237,9 +288,14 @@
         if (moved > 3) return;  // a drag: uPlot zoomed
         var rect = c.uplot.over.getBoundingClientRect();
         var x = c.uplot.posToVal(e.clientX - rect.left, 'x');
-        var vt = videoTimeOf(c, x, video, timeline);
-        if (vt != null) video.currentTime = vt;
+        // Not at once: the first click of a double-click (the whole run again) must not move the video.
+        clearTimeout(c.seekTimer);
+        c.seekTimer = setTimeout(function () {
+          var vt = videoTimeOf(c, x, video, timeline);
+          if (vt != null) video.currentTime = vt;
+        }, 300);
       });
+      c.uplot.over.addEventListener('dblclick', function () { clearTimeout(c.seekTimer); });
       c.uplot.over.title = 'click: the video goes to this time';
     });
     update();

@@ -264,6 +264,14 @@ TEST(Scenarios, ARerunRemovesTheEarlierRunsPlotsButNotAUsersFiles) {
   ASSERT_EQ(runBinary("rp_task_frame_fl", "--quiet --render png --width 160 --height 120 --out " + dir).code, 0);
   ASSERT_TRUE(fs::exists(dir + "/plots/task_error.png"));
   ASSERT_TRUE(fs::exists(dir + "/report.html")) << "a run with renders writes its page";
+  {
+    // Named after its output folder, not the staging folder the page was written in.
+    std::ifstream page(dir + "/report.html");
+    const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+    const std::string name = fs::path(dir).lexically_normal().filename().string();
+    EXPECT_NE(html.find("data-run=\"" + name + "\""), std::string::npos) << name;
+    EXPECT_EQ(html.find("robosim-stage"), std::string::npos);
+  }
   std::ofstream(dir + "/plots/my_notes.png") << "a user's file";
   // The rerun writes no plots: the earlier run's go, the user's stays.
   ASSERT_EQ(runBinary("rp_task_frame_fl", "--quiet --render none --out " + dir).code, 0);

@@ -73,11 +73,12 @@ function readLog(file) {
 }
 
 // The rows of log.csv at time x of a chart: a run-time x lies in one trial (trials one after
-// another, each as long as its last t); a time within a trial is that trial's.
+// another, each as long as its last t); a time within a trial is that trial's (1, 2, ... as in
+// log.csv and plot_data.json).
 function logRowsAt(log, x, trial) {
   const rows = [];
   const tol = 1e-8 * Math.max(1, Math.abs(x));
-  let trialOf = trial == null ? null : trial + 1, tIn = x;
+  let trialOf = trial, tIn = x;
   if (trial == null) {
     let start = 0;
     const ends = new Map();
@@ -153,6 +154,32 @@ async function checkPlots(page, file, tag, args) {
       }
       check(c.inked > 500, `${tag}: ${card.run}/${p.file}: the chart is blank (${c.inked} inked pixels)`);
     }
+    // An x-y plot's line goes through its points, in their order: at 12 of each series' points the
+    // canvas holds the series' colour within 2 px.
+    for (const p of data.plots.filter((q) => q.axis === 'other')) {
+      const missed = await page.evaluate((run, f) => {
+        const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
+        const u = c.uplot, ctx = u.ctx, out = [];
+        for (let si = 1; si < u.series.length; ++si) {
+          const [xs, ys] = u.data[si];
+          const want = u.series[si].stroke(u, si);
+          const rgb = [1, 3, 5].map((k) => parseInt(want.slice(k, k + 2), 16));
+          for (let k = 0; k < 12; ++k) {
+            const i = Math.round((k + 0.5) * (xs.length - 1) / 12);
+            if (xs[i] == null || ys[i] == null) continue;
+            const cx = Math.round(u.valToPos(xs[i], 'x', true)), cy = Math.round(u.valToPos(ys[i], 'y', true));
+            const px = ctx.getImageData(cx - 2, cy - 2, 5, 5).data;
+            let near = false;
+            for (let j = 0; j < px.length; j += 4) {
+              near ||= Math.abs(px[j] - rgb[0]) + Math.abs(px[j + 1] - rgb[1]) + Math.abs(px[j + 2] - rgb[2]) < 90;
+            }
+            if (!near) out.push(`series ${si} point ${i} (${xs[i]}, ${ys[i]})`);
+          }
+        }
+        return out;
+      }, card.run, p.file);
+      check(missed.length === 0, `${tag}: ${card.run}/${p.file}: the line misses its points: ${missed.slice(0, 3).join('; ')}`);
+    }
 
     // Hovering: the readout of every logged series is log.csv's value at the cursor's time, with its unit.
     for (const p of data.plots.filter((q) => q.axis !== 'other')) {
@@ -203,7 +230,7 @@ async function checkPlots(page, file, tag, args) {
       at: document.querySelector(`article.card[data-run="${run}"] video`).currentTime,
       charts: window.robosimPlots.filter((c) => c.run === run && c.axis !== 'other').map((c) => ({
         file: c.file, t: c.figure.dataset.playheadT === '' ? null : Number(c.figure.dataset.playheadT),
-        hidden: c.playhead.hidden, left: parseFloat(c.playhead.style.left) })) }), card.run);
+        hidden: c.playhead.hidden, left: parseFloat(c.playhead.style.left), label: c.playhead.textContent })) }), card.run);
     const seekTo = (vt) => page.evaluate((run, vt) => new Promise((res) => {
       const v = document.querySelector(`article.card[data-run="${run}"] video`);
       v.pause();
@@ -220,13 +247,16 @@ async function checkPlots(page, file, tag, args) {
         const want = q.axis === 'run_time' ? at.run_t : trials.length && !trials.includes(at.trial) ? null : at.t;
         ++playheads;
         if (want == null) {
-          check(c.t == null && c.hidden, `${tag}: ${card.run}/${q.file}: ${what}: the playhead shows t = ${c.t} while the video is in trial ${at.trial + 1}, which the plot does not show`);
+          check(c.t == null && c.hidden, `${tag}: ${card.run}/${q.file}: ${what}: the playhead shows t = ${c.t} while the video is in trial ${at.trial}, which the plot does not show`);
           continue;
         }
         if (!check(c.t != null && Math.abs(c.t - want) <= 1e-6 * Math.max(1, want),
                    `${tag}: ${card.run}/${q.file}: ${what}: the playhead is at t = ${c.t}, the video (${st.at} s) at t = ${want}`)) continue;
         const px = await page.evaluate((run, f, t) => window.robosimPlots.find((x) => x.run === run && x.file === f).uplot.valToPos(t, 'x'), card.run, q.file, want);
         check(!c.hidden && Math.abs(c.left - px) <= 1, `${tag}: ${card.run}/${q.file}: ${what}: the playhead line is at ${c.left} px, t = ${want} is at ${px} px`);
+        // A plot of several trials says which one the video shows.
+        const several = q.axis === 'run_time' ? data.video.trials.length > 1 : trials.length !== 1;
+        check(c.label === (several ? `trial ${at.trial}` : ''), `${tag}: ${card.run}/${q.file}: ${what}: the playhead reads '${c.label}' in trial ${at.trial}`);
       }
       return st.at;
     };
@@ -287,8 +317,26 @@ async function checkPlots(page, file, tag, args) {
     const span = pos.max - pos.min;
     check(Math.abs(zoomed[0] - pos.t0) <= 0.01 * span && Math.abs(zoomed[1] - pos.t1) <= 0.01 * span,
           `${tag}: ${card.run}/${q.file}: a drag over t = ${pos.t0}..${pos.t1} zoomed to ${zoomed[0]}..${zoomed[1]}`);
-    await page.mouse.click(pos.x0, pos.y, { clickCount: 2 });
-    await page.evaluate((run, f) => { const c = window.robosimPlots.find((x) => x.run === run && x.file === f); c.uplot.over.dispatchEvent(new MouseEvent('dblclick', { bubbles: true })); }, card.run, q.file);
+    // Shift-drag pans: the range keeps its width and moves with the drag (a fifth of the plot's width
+    // leftwards: the time a fifth of the range later comes under the mouse).
+    await page.keyboard.down('Shift');
+    await page.mouse.move(pos.x1, pos.y);
+    await page.mouse.down();
+    await page.mouse.move((pos.x0 + pos.x1) / 2, pos.y, { steps: 4 });
+    await page.mouse.move(pos.x0, pos.y, { steps: 4 });
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+    const panned = await page.evaluate((run, f) => { const u = window.robosimPlots.find((x) => x.run === run && x.file === f).uplot; return [u.scales.x.min, u.scales.x.max]; }, card.run, q.file);
+    const width = zoomed[1] - zoomed[0], shift = panned[0] - zoomed[0];
+    check(Math.abs(panned[1] - panned[0] - width) <= 1e-6 * span && Math.abs(shift - 0.2 * width) <= 0.02 * width,
+          `${tag}: ${card.run}/${q.file}: a shift-drag leftwards over ${width} s moved the range ${zoomed} to ${panned}`);
+    const videoAt = () => page.evaluate((run) => document.querySelector(`article.card[data-run="${run}"] video`).currentTime, card.run);
+    const beforeDouble = await videoAt();
+    // Two clicks, the second a double-click (detail 2), as a mouse sends them.
+    await page.mouse.click(pos.x0 + 0.3 * (pos.x1 - pos.x0), pos.y, { count: 2 });
+    await new Promise((r) => setTimeout(r, 600));
+    const afterDouble = await videoAt();
+    check(Math.abs(afterDouble - beforeDouble) < 1e-6, `${tag}: ${card.run}/${q.file}: a double-click moved the video (${beforeDouble} s -> ${afterDouble} s)`);
     const restored = await page.evaluate((run, f) => { const u = window.robosimPlots.find((x) => x.run === run && x.file === f).uplot; return [u.scales.x.min, u.scales.x.max]; }, card.run, q.file);
     check(Math.abs(restored[0] - pos.min) <= 1e-9 * span && Math.abs(restored[1] - pos.max) <= 1e-9 * span,
           `${tag}: ${card.run}/${q.file}: a double-click did not restore the whole run (${restored})`);
