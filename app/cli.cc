@@ -190,7 +190,7 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "png", "mp4", "all"}));
   app.add_option("--quality", o.quality,
-                 "final: frames with the model's multisampling; draft: without, about 2.5x faster to draw in "
+                 "final: frames with the model's multisampling; draft: without, about 1.7x faster to draw in "
                  "software, edges jagged")
       ->capture_default_str()
       ->check(CLI::IsMember({"draft", "final"}));
@@ -559,10 +559,8 @@ int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv,
   }
   if (page && std::find(files.begin(), files.end(), "report.html") != files.end()) {
     try {
-      // Named after the output folder it is committed to, not the staging folder it is written in.
-      const std::filesystem::path dir = std::filesystem::absolute(out->dir()).lexically_normal();
-      report::writeScenarioReport(out->stage(), report::embeddedSeedAnswers(),
-                                  (dir.has_filename() ? dir : dir.parent_path()).filename().string());
+      // As it reads from the output folder it is committed to, not the staging folder it is written in.
+      report::writeScenarioReport(out->stage(), report::embeddedSeedAnswers(), out->dir());
     } catch (const std::exception& e) {
       if (out->holdsEarlierRun()) return failed(e.what());
       err << info.name << ": error while writing outputs: " << e.what() << "\n";

@@ -21,8 +21,8 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multis
   // The offscreen framebuffer takes its size from the model's visual settings.
   model_copy_->vis.global.offwidth = width;
   model_copy_->vis.global.offheight = height;
-  // Multisampling is most of a frame's cost in llvmpipe (2 samples: 65 ms of a 1280 x 720 frame of
-  // rp_task_frame_fl, 26 ms without; measured), so a draft does without it.
+  // Multisampling is half a frame's cost in llvmpipe (2 samples: 32 ms a 1280 x 720 frame of
+  // rp_task_frame_fl, 18 ms without; bench_closed_loop --frames-only), so a draft does without it.
   if (multisamples >= 0) model_copy_->vis.quality.offsamples = multisamples;
   model_slices_ = model_copy_->vis.quality.numslices;
   model_stacks_ = model_copy_->vis.quality.numstacks;

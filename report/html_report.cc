@@ -33,10 +33,14 @@ void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers
   writeFileAtomically(run.dir / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
 }
 
-void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers, const std::string& name) {
+void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers,
+                         const std::filesystem::path& committed_dir) {
   RunFolder run = readRunFolder(run_dir);
-  run.name = displayName(name);
-  writeFileAtomically(run.dir / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
+  const std::filesystem::path staged = run.dir;
+  run.dir = std::filesystem::absolute(committed_dir).lexically_normal();
+  if (!run.dir.has_filename()) run.dir = run.dir.parent_path();
+  run.name = displayName(run.dir.filename().string());
+  writeFileAtomically(staged / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
 }
 
 void writeIndex(const std::filesystem::path& out_root) { writeIndex(out_root, embeddedSeedAnswers()); }

@@ -20,10 +20,11 @@ std::string renderPage(const nlohmann::json& page_data);
 // Throws std::runtime_error naming the file and the reason.
 void writeScenarioReport(const std::filesystem::path& run_dir);
 void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers);
-// The same, the run named `name` on the page (its title, card, anchors) instead of by RUN_DIR's own
-// name: a run writes its page in a staging folder (app/output_transaction.h) that is renamed to
-// its output folder afterwards.
-void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers, const std::string& name);
+// The same, the page as it reads once RUN_DIR is renamed to committed_dir: named after it (title,
+// card, anchors) and linking from there (the model file). A run writes its page in a staging folder
+// (app/output_transaction.h) whose files then move to its output folder.
+void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers& answers,
+                         const std::filesystem::path& committed_dir);
 
 // OUT_ROOT/index.html from every OUT_ROOT/*/summary.json. Throws std::runtime_error naming the
 // file and the reason (OUT_ROOT without any run included).

@@ -4,7 +4,8 @@ robosim_test_files(_report .)
 robosim_test(report_tests SOURCES ${_report} LIBS robosim_report robosim_scenarios)
 
 # The browser test: four real runs (one with a failed check) rendered small into
-# build/report_fixture/, their index.html and one report.html written by build/tools/report, then
+# build/report_fixture/, their index.html and one report.html written by build/tools/report (and one
+# the scenario binary wrote, planar2r_circle's, through its staging folder), then
 # opened in Debian's headless Chromium by puppeteer-core (tests/report/browser, `npm ci`).
 set(_browser ${CMAKE_CURRENT_SOURCE_DIR}/browser)
 set(_fixture ${PROJECT_BINARY_DIR}/report_fixture)
@@ -23,7 +24,7 @@ add_test(NAME report_browser
           --plots-screenshot ${PROJECT_BINARY_DIR}/report_plots_screenshot.png
           --profile ${PROJECT_BINARY_DIR}/report_browser_profile
           --expect-failed mass_pulley_pid
-          ${_fixture}/index.html ${_fixture}/mass_pulley_pid/report.html
+          ${_fixture}/index.html ${_fixture}/mass_pulley_pid/report.html ${_fixture}/planar2r_circle/report.html
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser PROPERTIES
   FIXTURES_REQUIRED report_pages LABELS browser TIMEOUT 120)

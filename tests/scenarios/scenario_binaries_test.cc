@@ -271,6 +271,12 @@ TEST(Scenarios, ARerunRemovesTheEarlierRunsPlotsButNotAUsersFiles) {
     const std::string name = fs::path(dir).lexically_normal().filename().string();
     EXPECT_NE(html.find("data-run=\"" + name + "\""), std::string::npos) << name;
     EXPECT_EQ(html.find("robosim-stage"), std::string::npos);
+    // Its links resolve from there: the model file (written from the staging folder, one level deeper).
+    const std::string before = "<dd><a href=\"";
+    const size_t at = html.find(before);
+    ASSERT_NE(at, std::string::npos) << "the model is linked";
+    const std::string href = html.substr(at + before.size(), html.find('"', at + before.size()) - at - before.size());
+    EXPECT_TRUE(fs::exists(fs::path(dir) / href)) << href;
   }
   std::ofstream(dir + "/plots/my_notes.png") << "a user's file";
   // The rerun writes no plots: the earlier run's go, the user's stays.

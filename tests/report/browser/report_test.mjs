@@ -154,13 +154,14 @@ async function checkPlots(page, file, tag, args) {
       }
       check(c.inked > 500, `${tag}: ${card.run}/${p.file}: the chart is blank (${c.inked} inked pixels)`);
     }
-    // An x-y plot's line goes through its points, in their order: at 12 of each series' points the
-    // canvas holds the series' colour within 2 px.
+    // An x-y plot's line goes through its points, in their order: at 12 of each solid series' points
+    // the canvas holds the series' colour within 2 px (a dashed or dotted one may have a gap there).
     for (const p of data.plots.filter((q) => q.axis === 'other')) {
-      const missed = await page.evaluate((run, f) => {
+      const missed = await page.evaluate((run, f, solid) => {
         const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
         const u = c.uplot, ctx = u.ctx, out = [];
         for (let si = 1; si < u.series.length; ++si) {
+          if (!solid[si - 1]) continue;
           const [xs, ys] = u.data[si];
           const want = u.series[si].stroke(u, si);
           const rgb = [1, 3, 5].map((k) => parseInt(want.slice(k, k + 2), 16));
@@ -177,7 +178,7 @@ async function checkPlots(page, file, tag, args) {
           }
         }
         return out;
-      }, card.run, p.file);
+      }, card.run, p.file, p.series.map((q) => q.style === 'solid'));
       check(missed.length === 0, `${tag}: ${card.run}/${p.file}: the line misses its points: ${missed.slice(0, 3).join('; ')}`);
     }
 
