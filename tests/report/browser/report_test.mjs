@@ -365,19 +365,27 @@ async function plotsScreenshot(page, out) {
     setTimeout(res, 3000);
     v.currentTime = 0.45 * v.duration;
   }), run);
+  // The region (video to the last plot) inside a viewport tall enough for it, so that the capture
+  // needs no relayout and the cursor stays where it was put.
+  const height = await page.evaluate((run) => {
+    const card = document.querySelector(`article.card[data-run="${run}"]`);
+    return Math.ceil(card.querySelector('.plots').getBoundingClientRect().bottom - card.querySelector('.media').getBoundingClientRect().top);
+  }, run);
+  await page.setViewport({ width: 1280, height: height + 40 });
   const box = await page.evaluate((run) => {
     const card = document.querySelector(`article.card[data-run="${run}"]`);
     const chart = window.robosimPlots.find((x) => x.run === run && x.axis !== 'other');
-    chart.figure.scrollIntoView({ block: 'center' });
+    window.scrollTo(0, card.querySelector('.media').getBoundingClientRect().top + window.scrollY - 20);
     const a = card.querySelector('.media').getBoundingClientRect(), b = card.querySelector('.plots').getBoundingClientRect();
     const c = chart.uplot.over.getBoundingClientRect();
     // The clip in the document's coordinates, the cursor in the viewport's.
     return { x: a.left + window.scrollX, y: a.top + window.scrollY, width: a.width, height: b.bottom - a.top,
              hx: c.left + 0.3 * c.width, hy: c.top + 0.5 * c.height };
   }, run);
-  await page.mouse.move(box.hx, box.hy);
+  await page.mouse.move(box.hx, box.hy, { steps: 3 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  await page.screenshot({ path: out, captureBeyondViewport: true, clip: { x: box.x, y: box.y, width: box.width, height: box.height } });
+  await page.screenshot({ path: out, captureBeyondViewport: false, clip: { x: box.x, y: box.y, width: box.width, height: box.height } });
+  await page.setViewport({ width: 1280, height: 900 });
   console.log(`plots screenshot: ${out} (${run})`);
 }
 
