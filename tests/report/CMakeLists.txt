@@ -12,8 +12,10 @@ set(_fixture ${PROJECT_BINARY_DIR}/report_fixture)
 add_test(NAME report_browser_fixture
   COMMAND bash ${_browser}/make_fixture.sh ${PROJECT_BINARY_DIR} ${_fixture}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# COST: started early (the browser test takes ~30 s, mostly one core), so that it overlaps the suite
+# instead of ending it alone.
 set_tests_properties(report_browser_fixture PROPERTIES
-  FIXTURES_SETUP report_pages LABELS browser TIMEOUT 120)
+  FIXTURES_SETUP report_pages LABELS browser TIMEOUT 120 COST 9500)
 find_program(ROBOSIM_NODE node)
 if(NOT ROBOSIM_NODE)
   set(ROBOSIM_NODE node)  # the test then fails saying so; scripts/install-deps.sh installs nodejs
@@ -27,7 +29,7 @@ add_test(NAME report_browser
           ${_fixture}/index.html ${_fixture}/mass_pulley_pid/report.html ${_fixture}/planar2r_circle/report.html
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_browser PROPERTIES
-  FIXTURES_REQUIRED report_pages LABELS browser TIMEOUT 120)
+  FIXTURES_REQUIRED report_pages LABELS browser TIMEOUT 120 COST 9400)
 # The sanitizer build's options (LeakSanitizer's suppressions) reach the runs the fixture starts.
 if(ROBOSIM_TEST_ENVIRONMENT)
   set_tests_properties(report_browser_fixture report_browser PROPERTIES ENVIRONMENT "${ROBOSIM_TEST_ENVIRONMENT}")
