@@ -7,6 +7,7 @@
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
 #include "tests/support/scenario_names.h"
+#include "tests/support/simulated_default.h"
 
 namespace robosim::framing_test {
 namespace {
@@ -14,12 +15,9 @@ namespace {
 class Framing : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Framing, EveryFrameShowsEveryGeomPathAndTrace) {
-  const scenarios::ScenarioEntry& entry = scenarios::findScenario(GetParam());
-  const auto probe = entry.make();
-  const scenarios::ScenarioInfo info = probe->info();
-  scenarios::Runner runner(entry.make, scenarios::makeParamSet(*probe), info.duration_s, info.dt_s);
-  runner.prepare();
-  runner.simulate();
+  const test::SimulatedDefault sim = test::simulateDefault(GetParam());
+  const scenarios::Runner& runner = *sim.runner;
+  const scenarios::ScenarioInfo& info = sim.info;
   render::RunRenderOptions o;
   o.width = 320;  // the camera depends on the aspect only: 16:9 as the default 1280 x 720
   o.height = 180;

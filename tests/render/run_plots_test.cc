@@ -8,17 +8,14 @@
 #include "render/run_plots.h"
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
+#include "tests/support/simulated_default.h"
 
 namespace robosim::render {
 namespace {
 
 TEST(RunPlots, EachPlotKnowsItsAxisAndEachSeriesItsColumnAndTrial) {
-  const scenarios::ScenarioEntry& entry = scenarios::findScenario("planar2r_circle");
-  const auto probe = entry.make();
-  const scenarios::ScenarioInfo info = probe->info();
-  scenarios::Runner runner(entry.make, scenarios::makeParamSet(*probe), info.duration_s, info.dt_s);
-  runner.prepare();
-  runner.simulate();
+  const test::SimulatedDefault sim = test::simulateDefault("planar2r_circle");
+  const scenarios::Runner& runner = *sim.runner;
   const scenarios::Run& run = runner.run();
   ASSERT_EQ(run.trials(), 3);
   const auto plots = resolvePlots(run, runner.visuals());

@@ -11,6 +11,7 @@
 
 #include "scenarios/catalog.h"
 #include "tests/support/scenario_names.h"
+#include "tests/support/simulated_default.h"
 #include "scenarios/runner.h"
 
 namespace robosim::declared_reads_test {
@@ -19,12 +20,8 @@ namespace {
 class DeclaredReads : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DeclaredReads, EveryColumnReadIsDeclared) {
-  const scenarios::ScenarioEntry& entry = scenarios::findScenario(GetParam());
-  const auto probe = entry.make();
-  const scenarios::ScenarioInfo info = probe->info();
-  scenarios::Runner runner(entry.make, scenarios::makeParamSet(*probe), info.duration_s, info.dt_s);
-  runner.prepare();
-  runner.simulate();
+  const test::SimulatedDefault sim = test::simulateDefault(GetParam());
+  scenarios::Runner& runner = *sim.runner;
   const scenarios::Run& run = runner.run();
   ASSERT_TRUE(run.completed()) << run.failure();
 
