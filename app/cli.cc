@@ -190,7 +190,7 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
       ->capture_default_str()
       ->check(CLI::IsMember({"none", "png", "mp4", "all"}));
   app.add_option("--quality", o.quality,
-                 "final: frames with the model's multisampling; draft: without, about 1.7x faster to draw in "
+                 "final: frames with the model's multisampling; draft: without, about 1.6x faster to draw in "
                  "software, edges jagged")
       ->capture_default_str()
       ->check(CLI::IsMember({"draft", "final"}));
@@ -334,6 +334,8 @@ nlohmann::json assembleSummary(const scenarios::Runner& runner, const scenarios:
                        {"video_draw_s", timing.render.video_draw_s},
                        {"video_encode_wait_s", timing.render.video_encode_wait_s},
                        {"video_frames", timing.render.video_frames},
+                       {"video_frames_layered", timing.render.video_frames_layered},
+                       {"video_foreground_share", timing.render.video_foreground_share},
                        {"final_png_s", timing.render.final_png_s},
                        {"plots_s", timing.render.plots_s},
                        {"total_s", total_s}};  // the process until summary.json, start-up included

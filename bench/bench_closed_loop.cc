@@ -7,7 +7,8 @@
 //      Euler mj_step (target: <= 15 %).
 //   2. frames/s of offscreen rendering alone vs rendering + in-process H.264 encoding.
 //   3. a scenario's frames as its run draws them (robot, floor, path, trace, HUD): ms a frame of
-//      rollout.mp4 at 1280 x 720, --quality final and draft (render::renderRun's own timing).
+//      rollout.mp4 at 1280 x 720, --quality final drawn in one pass (as before the layers) and as
+//      layers (render/frame_layers.h), and draft (render::renderRun's own timing).
 // Usage: build/bench/bench_closed_loop [--quick] [--steps-only | --costs-only | --video-only | --frames-only]
 //        [--controller NAME]
 #include <algorithm>
@@ -170,7 +171,7 @@ EvalCost evaluationCost(const controllers::ControllerFactory& f, int reps) {
 
 // ms a frame of a scenario's rollout.mp4 (its default run, the first duration_s seconds of it), as
 // renderRun draws it; the best of `reps`.
-double scenarioFrameMs(const std::string& name, double duration_s, bool draft, int reps) {
+double scenarioFrameMs(const std::string& name, double duration_s, bool draft, bool layered, int reps) {
   const scenarios::ScenarioEntry& entry = scenarios::findScenario(name);
   const auto probe = entry.make();
   const scenarios::ScenarioInfo info = probe->info();
@@ -186,6 +187,7 @@ double scenarioFrameMs(const std::string& name, double duration_s, bool draft, i
     o.png = false;
     o.mp4 = true;
     o.draft = draft;
+    o.layered = layered;
     o.time_scale = info.video_time_scale;
     o.timing = &timing;
     std::vector<std::string> written;
@@ -208,8 +210,8 @@ int main(int argc, char** argv) {
           "                         [--controller NAME]\n"
           "Closed loop against bare mj_step for every registered controller (Euler, RK4), the cost of one\n"
           "compute() and one observation, render / render + MP4 frame rates, and the cost of a frame of four\n"
-          "scenarios' videos (final and draft quality). Takes about 3 minutes; run it on an otherwise idle\n"
-          "machine from the repository root (the models are read from models/).\n");
+          "scenarios' videos (final quality in one pass and as layers, draft). Takes about 4 minutes; run it\n"
+          "on an otherwise idle machine from the repository root (the models are read from models/).\n");
       return 0;
     }
     if (std::strcmp(argv[i], "--controller") == 0 && i + 1 < argc) only = argv[++i];
@@ -225,11 +227,14 @@ int main(int argc, char** argv) {
 
   if (frames_only || (!steps_only && !costs_only)) {
     // A scenario's frames: what a run's video costs, overlays and HUD included.
-    std::printf("%-22s %22s %22s\n", "scenario (1280 x 720)", "final ms a frame", "draft ms a frame");
+    // One pass: every frame drawn whole (as before render/frame_layers.h); layered: as the runs draw them.
+    std::printf("%-22s %18s %18s %18s\n", "ms a frame (1280x720)", "final, one pass", "final, layered", "draft, layered");
     for (const char* name : {"rp_task_frame_fl", "planar2r_circle", "polar2r_adaptive", "mass_pulley_pid"}) {
       const double d = quick ? 1.0 : 3.0;
-      std::printf("%-22s %22.1f %22.1f\n", name, scenarioFrameMs(name, d, false, quick ? 1 : 3),
-                  scenarioFrameMs(name, d, true, quick ? 1 : 3));
+      const int reps = quick ? 1 : 3;
+      const double one_pass = scenarioFrameMs(name, d, false, false, reps);
+      const double layered = scenarioFrameMs(name, d, false, true, reps);
+      std::printf("%-22s %18.1f %18.1f %18.1f\n", name, one_pass, layered, scenarioFrameMs(name, d, true, true, reps));
     }
     std::printf("\n");
     if (frames_only) return 0;

@@ -9,7 +9,7 @@
 namespace robosim::render {
 
 // Raised when the module's interface changes (the loader refuses a module of another version).
-constexpr int kRenderModuleAbi = 2;  // 2: RunRenderOptions::draft
+constexpr int kRenderModuleAbi = 3;  // 2: RunRenderOptions::draft; 3: RenderTiming's layered frames
 
 struct RenderModule {
   int abi;  // kRenderModuleAbi of the module's build

@@ -39,9 +39,9 @@ View viewOf(scenarios::View v) {
 
 class Frames {
  public:
-  Frames(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption, int width, int height,
-         bool draft)
-      : run_(run), v_(v), caption_(caption), log_(run.log()), renderer_(run.plant(), width, height, draft ? 0 : -1) {
+  Frames(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption, const RunRenderOptions& o)
+      : run_(run), v_(v), caption_(caption), log_(run.log()), renderer_(run.plant(), o.width, o.height, o.draft ? 0 : -1) {
+    renderer_.setLayered(o.layered);
     for (const auto& c : run.qColumns()) q_cols_.push_back(log_.column(c));
     if (!v.trace.empty()) {
       for (const char* a : {"_x", "_y", "_z"}) trace_cols_.push_back(log_.column(v.trace + a));
@@ -154,6 +154,8 @@ class Frames {
     }
     renderer_.render(qpos_.data(), lines, markers, labels, values, caption_, rgb);
   }
+  const SceneRenderer::FrameCounts& counts() const { return renderer_.frameCounts(); }
+  long pixels() const { return static_cast<long>(renderer_.width()) * renderer_.height(); }
 
  private:
   void geomSpheresAt(size_t row, std::vector<std::pair<Eigen::Vector3d, double>>& out) {
@@ -186,6 +188,7 @@ long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
   RenderTiming ignored;
   RenderTiming& timing = o.timing ? *o.timing : ignored;
   // Each trial at its own pace: frame k of a trial shows the last row at or before k / fps.
+  const SceneRenderer::FrameCounts before = frames.counts();
   for (int trial = 0; trial < run.trials(); ++trial) {
     const auto [b, e] = run.rowsOf(trial);
     if (b == e) break;
@@ -210,6 +213,10 @@ long writeVideo(const scenarios::Run& run, Frames& frames, const RunRenderOption
   video.finalize();
   timing.video_encode_wait_s += seconds(t0, Clock::now());
   timing.video_frames = written;
+  const long layered = frames.counts().layered - before.layered;
+  timing.video_frames_layered = layered;
+  timing.video_foreground_share =
+      layered > 0 ? double(frames.counts().foreground_px - before.foreground_px) / (double(layered) * frames.pixels()) : 0;
   return written;
 }
 
@@ -222,7 +229,7 @@ long videoFramesOfTrial(double duration_s, const RunRenderOptions& o) {
 FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& v, const RunRenderOptions& o) {
   FramingReport report;
   if (run.empty()) return report;
-  Frames frames(run, v, "", o.width, o.height, o.draft);
+  Frames frames(run, v, "", o);
   const auto t = run.series("t");
   // The video's frames, as writeVideo picks them: frame k of a trial shows the last row at or before k / fps.
   for (int trial = 0; trial < run.trials(); ++trial) {
@@ -247,6 +254,20 @@ FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& 
   return report;
 }
 
+std::vector<std::vector<unsigned char>> drawFrames(const scenarios::Run& run, const scenarios::Visuals& v,
+                                                   const std::string& caption, const RunRenderOptions& o, const std::vector<size_t>& rows,
+                                                   long* layered) {
+  std::vector<std::vector<unsigned char>> out;
+  if (run.empty()) return out;
+  Frames frames(run, v, caption, o);
+  for (size_t row : rows) {
+    out.emplace_back();
+    frames.draw(std::min(row, run.log().rows() - 1), out.back());
+  }
+  if (layered) *layered = frames.counts().layered;
+  return out;
+}
+
 void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std::string& caption,
                const RunRenderOptions& o, const std::string& dir, std::vector<std::string>& written) {
   if (run.empty()) return;
@@ -265,7 +286,7 @@ void renderRun(const scenarios::Run& run, const scenarios::Visuals& v, const std
   RenderTiming& timing = o.timing ? *o.timing : ignored;
   if (o.png || o.mp4) {
     auto t0 = Clock::now();
-    Frames frames(run, v, caption, o.width, o.height, o.draft);
+    Frames frames(run, v, caption, o);
     timing.setup_s = seconds(t0, Clock::now());
     if (o.mp4) {
       attempt([&] {

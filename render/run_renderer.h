@@ -17,6 +17,8 @@ struct RenderTiming {
   double video_draw_s = 0;         // drawing rollout.mp4's frames (render + read back)
   double video_encode_wait_s = 0;  // waiting for the encoder thread (a full queue, the final flush)
   long video_frames = 0;
+  long video_frames_layered = 0;       // of which drawn as layers (render/frame_layers.h), the rest in one pass
+  double video_foreground_share = 0;   // the layered frames' foreground rectangles, a share of their pixels
   double final_png_s = 0;
   double plots_s = 0;
 };
@@ -26,9 +28,12 @@ struct RunRenderOptions {
   bool mp4 = false;  // rollout.mp4
   int width = 1280, height = 720, fps = 30;
   double time_scale = 1;  // video seconds per simulated second (slow motion > 1)
-  // --quality draft: frames without multisampling, 2.5x cheaper in software rendering, with jagged
+  // --quality draft: frames without multisampling, about 1.6x cheaper in software rendering, with jagged
   // edges; false (final): the model's own multisampling.
   bool draft = false;
+  // Frames drawn as layers where they can be (render/frame_layers.h: the same picture, at a fraction of
+  // the cost); false: every frame in one pass (the comparison of the tests and the benchmark).
+  bool layered = true;
   // Polled between video frames: true ends the video there (finalized, playable) and skips the
   // pictures still to draw.
   std::function<bool()> stop;
@@ -47,6 +52,12 @@ struct FramingReport {
   std::string first;
 };
 FramingReport checkFraming(const scenarios::Run& run, const scenarios::Visuals& visuals, const RunRenderOptions& options);
+
+// The frames showing rows `rows` of the run's log (width x height x 3 each, top row first), drawn as
+// renderRun draws the video's; `layered` (if set) gets how many were drawn as layers.
+std::vector<std::vector<unsigned char>> drawFrames(const scenarios::Run& run, const scenarios::Visuals& visuals,
+                                                   const std::string& caption, const RunRenderOptions& options, const std::vector<size_t>& rows,
+                                                   long* layered = nullptr);
 
 // Writes into dir; appends each file written (relative to dir) to `written`. Throws
 // std::runtime_error naming the file and the reason; what was written before stays listed.

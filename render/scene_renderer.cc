@@ -5,6 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <GL/gl.h>
+
 namespace robosim::render {
 
 namespace {
@@ -36,7 +38,6 @@ SceneRenderer::SceneRenderer(const mjModel* m, int width, int height, int multis
   const mjModel* mc = model_copy_.get();
   mjv_makeScene(mc, &scn_, kMaxGeoms + 2 * (mc->ngeom + mc->nsite + mc->ntendon + mc->nbody));
   opt_.frame = mjFRAME_NONE;
-  flipped_.resize(static_cast<size_t>(width) * height * 3);
   // The GL context (meshes, the floor, textures, fonts) is made at the first render(), once the
   // camera is known: the floor is sized to the view and round geoms tessellated for their size in it.
 }
@@ -47,8 +48,10 @@ SceneRenderer::~SceneRenderer() {
 }
 
 void SceneRenderer::freeContext() {
+  layers_.reset();
   if (context_made_) mjr_freeContext(&con_);
   context_made_ = false;
+  background_drawn_ = false;
 }
 
 void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view, double azimuth_deg) {
@@ -91,6 +94,7 @@ void SceneRenderer::frame(const std::vector<Eigen::Vector3d>& points, View view,
     cam_.distance = half / std::tan(half_fovy);
   }
   if (std::isfinite(azimuth_deg) && (view == View::kOblique || view == View::kObliqueLeft)) cam_.azimuth = azimuth_deg;
+  background_drawn_ = false;  // seen from elsewhere
   fitToView(lo, hi);
   // The skybox costs a fifth of a frame in llvmpipe (65 -> 53 ms at 1280 x 720, measured); where the
   // floor fills the whole view it cannot be seen, and the frame is the same without it.
@@ -210,8 +214,9 @@ void SceneRenderer::makeContext(const std::vector<Polyline>& lines, const std::v
   if (largest_px > kOutlinePx) slices = static_cast<int>(std::ceil(M_PI / std::acos(1 - kOutlinePx / largest_px)));
   slices = std::clamp(slices, std::min(kMinSlices, model_slices_), model_slices_);
   m->vis.quality.numslices = slices;
-  m->vis.quality.numstacks = std::clamp(static_cast<int>(std::lround(double(slices) * model_stacks_ / model_slices_)),
-                                        std::min(kMinStacks, model_stacks_), model_stacks_);
+  // A sphere's stacks span half a turn where its slices span a whole one: half as many keep its outline
+  // (seen from the side) as close to a circle. A tube's stacks run along it and change nothing there.
+  m->vis.quality.numstacks = std::clamp((slices + 1) / 2, std::min(kMinStacks, model_stacks_), model_stacks_);
   // HUD text sized to the image: 150 % at 720 p, smaller below, so that it never hides the robot.
   const int font = height_ >= 640 ? mjFONTSCALE_150 : height_ >= 400 ? mjFONTSCALE_100 : mjFONTSCALE_50;
   mjr_makeContext(m, &con_, font);
@@ -221,6 +226,151 @@ void SceneRenderer::makeContext(const std::vector<Polyline>& lines, const std::v
     freeContext();
     throw std::runtime_error("MuJoCo: offscreen framebuffer unavailable in this OpenGL context");
   }
+  try {
+    layers_ = std::make_unique<FrameLayers>(width_, height_);
+  } catch (...) {
+    freeContext();
+    throw;
+  }
+  mjr_restoreBuffer(&con_);
+  // A transparent clear: the foreground's alpha is then its coverage (mjr_render keeps the clear colour).
+  glClearColor(0, 0, 0, 0);
+  static_background_ = backgroundIsStatic();
+}
+
+bool SceneRenderer::backgroundIsStatic() const {
+  const mjModel* m = model_copy_.get();
+  // A shadow or a reflection of the robot on the floor, or a light that moves, changes the background.
+  if (m->vis.quality.shadowsize > 0 && scn_.flags[mjRND_SHADOW]) {
+    for (int i = 0; i < m->nlight; ++i) {
+      if (m->light_castshadow[i]) return false;
+    }
+  }
+  for (int i = 0; i < m->nlight; ++i) {
+    if (m->light_bodyid[i] != 0 || m->light_mode[i] != mjCAMLIGHT_FIXED) return false;
+  }
+  if (scn_.flags[mjRND_REFLECTION]) {
+    for (int i = 0; i < m->nmat; ++i) {
+      if (m->mat_reflectance[i] > 0) return false;
+    }
+  }
+  return true;
+}
+
+int SceneRenderer::partitionFloors() {
+  const mjModel* m = model_copy_.get();
+  const Eigen::Vector3d eye = cameraAxes().eye;
+  floor_z_.clear();
+  // A floor: a plane of the world, facing up (axis-aligned), below the camera. It is the same in every
+  // frame while the camera stands still, and nothing above it can be hidden by it.
+  const auto is_floor = [&](const mjvGeom& g) {
+    if (g.type != mjGEOM_PLANE || g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= m->ngeom) return false;
+    const int id = g.objid;
+    return m->geom_bodyid[id] == 0 && std::abs(m->geom_quat[4 * id]) >= 1 - 1e-12 && eye.z() > g.pos[2];
+  };
+  mjvGeom* begin = scn_.geoms;
+  mjvGeom* end = scn_.geoms + scn_.ngeom;
+  mjvGeom* mid = std::stable_partition(begin, end, [&](const mjvGeom& g) { return !is_floor(g); });
+  for (mjvGeom* g = mid; g != end; ++g) floor_z_.push_back(g->pos[2]);
+  return static_cast<int>(mid - begin);
+}
+
+bool SceneRenderer::foregroundRect(int n_foreground, PixelRect& r) const {
+  const mjModel* m = model_copy_.get();
+  // mjr_render's camera: the average of the two eyes' (each is half the eyes' distance to a side).
+  const mjvGLCamera cam = mjv_averageCamera(scn_.camera, scn_.camera + 1);
+  const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
+  const Eigen::Vector3d fwd(cam.forward[0], cam.forward[1], cam.forward[2]);
+  const Eigen::Vector3d up(cam.up[0], cam.up[1], cam.up[2]);
+  const Eigen::Vector3d right = fwd.cross(up);
+  const double n = cam.frustum_near, b = cam.frustum_bottom, t = cam.frustum_top;
+  const double half_w = 0.5 * (t - b) * width_ / height_, left = cam.frustum_center - half_w;
+  const PixelRect whole{0, 0, width_, height_};
+  double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;  // on the near plane
+  bool covers_all = false;
+  for (int i = 0; i < n_foreground; ++i) {
+    const mjvGeom& g = scn_.geoms[i];
+    if (g.rgba[3] <= 0) continue;                   // not drawn
+    if (g.rgba[3] < 0.995f) return false;           // mjr_render's transparent: its alpha is not coverage
+    const double s0 = g.size[0], s1 = g.size[1], s2 = g.size[2];
+    const double az0 = g.mat[6], az1 = g.mat[7], az2 = g.mat[8];  // the world z of the geom's axes
+    double radius = 0, drop = 0;  // bounding sphere about pos; how far below pos the geom reaches [m]
+    switch (g.type) {
+      case mjGEOM_SPHERE: radius = drop = s0; break;
+      case mjGEOM_CAPSULE: radius = s0 + s2, drop = s2 * std::abs(az2) + s0; break;
+      case mjGEOM_CYLINDER:
+        radius = std::hypot(s0, s2), drop = s2 * std::abs(az2) + s0 * std::sqrt(std::max(0.0, 1 - az2 * az2));
+        break;
+      case mjGEOM_BOX:
+        radius = std::sqrt(s0 * s0 + s1 * s1 + s2 * s2), drop = s0 * std::abs(az0) + s1 * std::abs(az1) + s2 * std::abs(az2);
+        break;
+      case mjGEOM_ELLIPSOID:
+        radius = std::max({s0, s1, s2}), drop = std::sqrt(std::pow(s0 * az0, 2) + std::pow(s1 * az1, 2) + std::pow(s2 * az2, 2));
+        break;
+      case mjGEOM_MESH:
+        if (g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= m->ngeom) return false;
+        radius = drop = m->geom_rbound[g.objid];
+        break;
+      case mjGEOM_PLANE: case mjGEOM_HFIELD: case mjGEOM_SKIN: case mjGEOM_NONE:
+        return false;                                // unbounded, or of no known extent
+      default:                                       // arrows, lines, labels: from pos along their axis
+        radius = drop = 2 * (s0 + s1 + s2);
+    }
+    if (!std::isfinite(radius)) return false;
+    for (double z : floor_z_) {
+      if (g.pos[2] - drop < z - 1e-4) return false;  // the floor would hide some of it
+    }
+    const Eigen::Vector3d v = Eigen::Vector3d(g.pos[0], g.pos[1], g.pos[2]) - pos;
+    const double depth = v.dot(fwd);
+    if (depth - radius <= n) {
+      covers_all = true;                             // reaches the near plane: its image has no bound
+      continue;
+    }
+    // Over the sphere, x / depth lies between its extremes at the ends of both ranges.
+    const double vx = v.dot(right), vy = v.dot(up), d0 = depth - radius, d1 = depth + radius;
+    x_lo = std::min({x_lo, n * (vx - radius) / d0, n * (vx - radius) / d1});
+    x_hi = std::max({x_hi, n * (vx + radius) / d0, n * (vx + radius) / d1});
+    y_lo = std::min({y_lo, n * (vy - radius) / d0, n * (vy - radius) / d1});
+    y_hi = std::max({y_hi, n * (vy + radius) / d0, n * (vy + radius) / d1});
+  }
+  if (covers_all) {
+    r = whole;
+    return true;
+  }
+  if (!(x_lo <= x_hi)) {
+    r = PixelRect{};
+    return true;
+  }
+  // To pixels, a pixel's margin around (multisampled edges), inside the image.
+  const double px = width_ / (2 * half_w), py = height_ / (t - b);
+  r.x0 = std::clamp(static_cast<int>(std::floor((x_lo - left) * px)) - 1, 0, width_);
+  r.x1 = std::clamp(static_cast<int>(std::ceil((x_hi - left) * px)) + 1, 0, width_);
+  r.y0 = std::clamp(static_cast<int>(std::floor((y_lo - b) * py)) - 1, 0, height_);
+  r.y1 = std::clamp(static_cast<int>(std::ceil((y_hi - b) * py)) + 1, 0, height_);
+  return true;
+}
+
+void SceneRenderer::renderForeground(int n, const PixelRect& r) {
+  const mjvGLCamera saved[2] = {scn_.camera[0], scn_.camera[1]};
+  const int ngeom = scn_.ngeom;
+  const mjtByte skybox = scn_.flags[mjRND_SKYBOX];
+  // The frustum of r alone (MuJoCo sets its left and right from the viewport's aspect about the centre).
+  for (mjvGLCamera& c : scn_.camera) {
+    const double pixel = (c.frustum_top - c.frustum_bottom) / height_;
+    const double left = c.frustum_center - 0.5 * pixel * width_;
+    c.frustum_center = static_cast<float>(left + 0.5 * (r.x0 + r.x1) * pixel);
+    const double bottom = c.frustum_bottom;
+    c.frustum_bottom = static_cast<float>(bottom + r.y0 * pixel);
+    c.frustum_top = static_cast<float>(bottom + r.y1 * pixel);
+  }
+  scn_.ngeom = n;
+  scn_.flags[mjRND_SKYBOX] = 0;
+  mjr_restoreBuffer(&con_);
+  mjr_render(mjrRect{r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0}, &scn_, &con_);
+  scn_.flags[mjRND_SKYBOX] = skybox;
+  scn_.ngeom = ngeom;
+  scn_.camera[0] = saved[0];
+  scn_.camera[1] = saved[1];
 }
 
 
@@ -326,16 +476,41 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
     scn_.ngeom++;
   }
   const mjrRect viewport{0, 0, width_, height_};
-  mjr_render(viewport, &scn_, &con_);
+  const int n_foreground = partitionFloors();
+  PixelRect rect;
+  if (layered_allowed_ && static_background_ && foregroundRect(n_foreground, rect)) {
+    if (!background_drawn_) {
+      // The floors and the sky alone, whole: kept while the camera stands still.
+      mjvGeom* const geoms = scn_.geoms;
+      const int ngeom = scn_.ngeom;
+      scn_.geoms += n_foreground;
+      scn_.ngeom -= n_foreground;
+      mjr_restoreBuffer(&con_);
+      mjr_render(viewport, &scn_, &con_);
+      scn_.geoms = geoms;
+      scn_.ngeom = ngeom;
+      layers_->storeBackground(con_.offFBO);
+      background_drawn_ = true;
+    }
+    if (!rect.empty()) {
+      renderForeground(n_foreground, rect);
+      layers_->storeForeground(con_.offFBO, rect);
+    }
+    layers_->composite(rect);
+    ++counts_.layered;
+    counts_.foreground_px += rect.area();
+  } else {
+    mjr_restoreBuffer(&con_);
+    mjr_render(viewport, &scn_, &con_);
+    layers_->storeWhole(con_.offFBO);
+    ++counts_.whole;
+  }
+  // The HUD on the output (not multisampled: its box and glyphs lie on whole pixels).
+  layers_->bindOutput();
   if (!hud_labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, hud_labels.c_str(), hud_values.c_str(), &con_);
   if (!caption.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, caption.c_str(), nullptr, &con_);
-  mjr_readPixels(flipped_.data(), nullptr, viewport, &con_);
-  // mjr_readPixels returns the bottom row first.
-  rgb.resize(flipped_.size());
-  const size_t row = static_cast<size_t>(width_) * 3;
-  for (int y = 0; y < height_; ++y) {
-    std::memcpy(rgb.data() + y * row, flipped_.data() + (height_ - 1 - y) * row, row);
-  }
+  layers_->read(rgb);
+  mjr_restoreBuffer(&con_);
 }
 
 }  // namespace robosim::render

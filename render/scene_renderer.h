@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 #include <mujoco/mujoco.h>
 
+#include "render/frame_layers.h"
 #include "render/osmesa_context.h"
 #include "core/mujoco_handles.h"
 
@@ -63,7 +64,18 @@ class SceneRenderer {
   // Whether the last frame() left the skybox to draw (it is skipped where the floor fills the view).
   bool drawsSkybox() const { return scn_.flags[mjRND_SKYBOX] != 0; }
   // The skybox on or off whatever the view (a test's comparison).
-  void setSkybox(bool on) { scn_.flags[mjRND_SKYBOX] = on ? 1 : 0; }
+  void setSkybox(bool on) {
+    scn_.flags[mjRND_SKYBOX] = on ? 1 : 0;
+    background_drawn_ = false;
+  }
+  // Frames drawn as layers (frame_layers.h: the floors and sky once, the rest over them in the part of
+  // the image it covers) or else in one pass; off: always in one pass (a test's comparison).
+  void setLayered(bool on) { layered_allowed_ = on; }
+  struct FrameCounts {
+    long layered = 0, whole = 0;  // frames drawn as layers, in one pass
+    long foreground_px = 0;       // the foreground rectangles' pixels, over the layered frames
+  };
+  const FrameCounts& frameCounts() const { return counts_; }
   void frame(const std::vector<Eigen::Vector3d>& points_W, bool top_down) {
     frame(points_W, top_down ? View::kTopDown : View::kOblique);
   }
@@ -89,6 +101,18 @@ class SceneRenderer {
   // The GL context for model_copy_ as fitted, round geoms tessellated for their size in the view.
   void makeContext(const std::vector<Polyline>& lines, const std::vector<Marker>& markers);
   void freeContext();
+  // Whether this model can be drawn as layers at all: nothing the robot does changes the background
+  // (no shadows, no reflections, every light fixed in the world). Set by makeContext.
+  bool backgroundIsStatic() const;
+  // Moves the background's geoms of scn_ (the floors: planes of the world below the camera) after the
+  // rest and returns how many come before them; floor_z_ gets their heights [m].
+  int partitionFloors();
+  // The pixels that the first n_foreground geoms of scn_ cover (bounding spheres, a pixel's margin);
+  // false where this frame cannot be composited: a transparent geom or a plane among them (their
+  // alpha is not coverage), or one reaching below a floor (the floor would hide part of it).
+  bool foregroundRect(int n_foreground, PixelRect& r) const;
+  // Draws the first n geoms of scn_ in r alone: the cameras' frusta narrowed to r, the skybox off.
+  void renderForeground(int n, const PixelRect& r);
   // The width of a pixel at depth_m in front of the camera [m].
   double metresPerPixel(double depth_m) const;
   // Every corner ray of the camera meets an opaque, axis-aligned plane of the world below it.
@@ -108,11 +132,14 @@ class SceneRenderer {
   mjvOption opt_;
   mjrContext con_;
   bool context_made_ = false;
+  std::unique_ptr<FrameLayers> layers_;
+  bool layered_allowed_ = true, static_background_ = false, background_drawn_ = false;
+  std::vector<double> floor_z_;  // the floors' heights in the last partitionFloors() [m]
+  FrameCounts counts_;
   int model_slices_ = 28, model_stacks_ = 16;  // the model's <quality numslices numstacks>
   double min_line_radius_m_ = 0;                // frame()'s thinnest line
   double thinnest_line_m_ = 0;                  // fitLines()'s
   bool lines_fitted_ = false;
-  std::vector<unsigned char> flipped_;
 };
 
 }  // namespace robosim::render
