@@ -3,6 +3,7 @@ add_library(robosim_render SHARED
   osmesa_context.cc
   scene_renderer.cc
   frame_layers.cc
+  line_simplify.cc
   png_writer.cc
   mp4_writer.cc
   rgb_to_yuv.cc

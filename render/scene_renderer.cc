@@ -1,5 +1,7 @@
 #include "render/scene_renderer.h"
 
+#include "render/line_simplify.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -438,20 +440,23 @@ bool SceneRenderer::floorFillsView(double aspect, double half_fovy) const {
 void SceneRenderer::addLine(const Polyline& line) {
   const size_t n = line.points_W.size();
   if (n < 2) return;
-  const size_t stride = std::max<size_t>(1, (n - 1 + kMaxLineSegments - 1) / kMaxLineSegments);
-  size_t prev = 0;
-  for (size_t i = stride; prev + 1 < n; i += stride) {
-    const size_t cur = std::min(i, n - 1);
+  // Drawn through as few of its points as keep it within kOutlinePx of all of them (at the depth of its
+  // nearest point), as round geoms are tessellated: each capsule costs hundreds of triangles.
+  const CameraAxes c = cameraAxes();
+  double nearest = INFINITY;
+  for (const auto& p : line.points_W) nearest = std::min(nearest, (p - c.eye).dot(c.forward));
+  const double tol_m = kOutlinePx * metresPerPixel(std::max(nearest, 1e-3));
+  const std::vector<size_t> through = simplifiedLine(line.points_W, tol_m, kMaxLineSegments);
+  for (size_t k = 1; k < through.size(); ++k) {
     if (scn_.ngeom >= scn_.maxgeom) return;
     mjvGeom* g = scn_.geoms + scn_.ngeom;
     mjv_initGeom(g, mjGEOM_CAPSULE, nullptr, nullptr, nullptr, line.rgba.data());
-    const auto& a = line.points_W[prev];
-    const auto& b = line.points_W[cur];
+    const auto& a = line.points_W[through[k - 1]];
+    const auto& b = line.points_W[through[k]];
     mjv_makeConnector(g, mjGEOM_CAPSULE, lineRadius(line.width_m), a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
     g->category = mjCAT_DECOR;
     g->emission = 0.4f;
     scn_.ngeom++;
-    prev = cur;
   }
 }
 
