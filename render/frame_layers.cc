@@ -1,6 +1,6 @@
 #include "render/frame_layers.h"
 
-#include <cstring>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -14,8 +14,9 @@ namespace {
 void checkComplete(const char* what) {
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    throw std::runtime_error(std::string("OpenGL: the frame's ") + what + " framebuffer is incomplete (status 0x" +
-                             std::to_string(status) + ")");
+    char hex[16];
+    std::snprintf(hex, sizeof(hex), "0x%04x", status);
+    throw std::runtime_error(std::string("OpenGL: the frame's ") + what + " framebuffer is incomplete (status " + hex + ")");
   }
 }
 
@@ -90,8 +91,6 @@ void FrameLayers::storeForeground(unsigned drawn_fbo, const PixelRect& r) {
   if (!r.empty()) blit(drawn_fbo, foreground_fbo_, r);
 }
 
-void FrameLayers::storeWhole(unsigned drawn_fbo) { blit(drawn_fbo, output_fbo_, {0, 0, width_, height_}); }
-
 void FrameLayers::composite(const PixelRect& r) {
   blit(background_fbo_, output_fbo_, {0, 0, width_, height_});
   if (r.empty()) return;
@@ -99,6 +98,11 @@ void FrameLayers::composite(const PixelRect& r) {
   glDrawBuffer(GL_COLOR_ATTACHMENT0);
   // MuJoCo's fixed-function state is left as it was: every attribute and both matrices saved.
   glPushAttrib(GL_ALL_ATTRIB_BITS);
+  // Texture unit 0 for the texture matrix and the quad's texture (MuJoCo may leave unit 1 active);
+  // unit 1 (MuJoCo's shadow map) off.
+  glActiveTexture(GL_TEXTURE1);
+  for (GLenum cap : {GL_TEXTURE_2D, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q}) glDisable(cap);
+  glActiveTexture(GL_TEXTURE0);
   glMatrixMode(GL_PROJECTION);
   glPushMatrix();
   glLoadIdentity();
@@ -115,9 +119,6 @@ void FrameLayers::composite(const PixelRect& r) {
                      GL_CLIP_PLANE0, GL_COLOR_MATERIAL, GL_MULTISAMPLE}) {
     glDisable(cap);
   }
-  glActiveTexture(GL_TEXTURE1);
-  glDisable(GL_TEXTURE_2D);
-  glActiveTexture(GL_TEXTURE0);
   glEnable(GL_TEXTURE_2D);
   glBindTexture(GL_TEXTURE_2D, foreground_tex_);
   glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);

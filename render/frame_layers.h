@@ -3,7 +3,11 @@
 // the lines, the markers) drawn each frame, multisampled, in just the rectangle of the image it covers,
 // over a transparent clear; the two composited by premultiplied alpha ("over"); the HUD drawn on top.
 // Multisampling is most of a frame's cost in llvmpipe, and the robot covers a fraction of the image: the
-// samples are spent where the edges are. Needs the OpenGL context current, MuJoCo's offscreen buffer made.
+// samples are spent where the edges are. It relies on MuJoCo 2.2's mjr_render clearing to (0, 0, 0, 0)
+// and drawing an opaque geom with alpha 1: a resolved pixel's alpha is then its coverage. Needs the
+// OpenGL context current and MuJoCo's offscreen buffer made; each call leaves its own framebuffers
+// bound (mjr_restoreBuffer before MuJoCo draws again). Used by SceneRenderer::render, which decides
+// what goes in which layer and when a frame must be drawn in one pass instead.
 #pragma once
 
 #include <vector>
@@ -30,9 +34,7 @@ class FrameLayers {
   void storeBackground(unsigned drawn_fbo);
   // Resolves `r` of `drawn_fbo` (the foreground, drawn over a (0, 0, 0, 0) clear) into the foreground.
   void storeForeground(unsigned drawn_fbo, const PixelRect& r);
-  // Resolves the whole of `drawn_fbo` into the output: a frame drawn in one pass.
-  void storeWhole(unsigned drawn_fbo);
-  // The output: the background with the foreground's `r` composited over it.
+  // The output: the background (storeBackground() first) with the foreground's `r` composited over it.
   void composite(const PixelRect& r);
   // Binds the output for drawing (the HUD goes on top of it) and reading.
   void bindOutput();

@@ -14,9 +14,12 @@ class OsmesaContext {
   ~OsmesaContext();
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
+  // Makes it the thread's current context again (after another's was made current).
+  void makeCurrent();
 
  private:
   void* ctx_ = nullptr;  // OSMesaContext
+  int width_, height_;
   std::vector<unsigned char> buffer_;
 };
 

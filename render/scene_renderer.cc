@@ -1,13 +1,11 @@
 #include "render/scene_renderer.h"
 
-#include "render/line_simplify.h"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 
-#include <GL/gl.h>
+#include "render/line_simplify.h"
 
 namespace robosim::render {
 
@@ -50,6 +48,7 @@ SceneRenderer::~SceneRenderer() {
 }
 
 void SceneRenderer::freeContext() {
+  if (layers_ || context_made_) gl_.makeCurrent();  // its GL objects are named in its own context
   layers_.reset();
   if (context_made_) mjr_freeContext(&con_);
   context_made_ = false;
@@ -235,9 +234,7 @@ void SceneRenderer::makeContext(const std::vector<Polyline>& lines, const std::v
     throw;
   }
   mjr_restoreBuffer(&con_);
-  // A transparent clear: the foreground's alpha is then its coverage (mjr_render keeps the clear colour).
-  glClearColor(0, 0, 0, 0);
-  static_background_ = backgroundIsStatic();
+  layerable_ = backgroundIsStatic();
 }
 
 bool SceneRenderer::backgroundIsStatic() const {
@@ -259,26 +256,29 @@ bool SceneRenderer::backgroundIsStatic() const {
   return true;
 }
 
-int SceneRenderer::partitionFloors() {
+bool SceneRenderer::isFloor(const mjvGeom& g, double eye_z) const {
   const mjModel* m = model_copy_.get();
-  const Eigen::Vector3d eye = cameraAxes().eye;
-  floor_z_.clear();
-  // A floor: a plane of the world, facing up (axis-aligned), below the camera. It is the same in every
-  // frame while the camera stands still, and nothing above it can be hidden by it.
-  const auto is_floor = [&](const mjvGeom& g) {
-    if (g.type != mjGEOM_PLANE || g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= m->ngeom) return false;
-    const int id = g.objid;
-    return m->geom_bodyid[id] == 0 && std::abs(m->geom_quat[4 * id]) >= 1 - 1e-12 && eye.z() > g.pos[2];
-  };
+  if (g.type != mjGEOM_PLANE || g.objtype != mjOBJ_GEOM || g.objid < 0 || g.objid >= m->ngeom) return false;
+  const int id = g.objid;
+  return m->geom_bodyid[id] == 0 && std::abs(m->geom_quat[4 * id]) >= 1 - 1e-12 && eye_z > g.pos[2];
+}
+
+int SceneRenderer::partitionFloors() {
+  const double eye_z = cameraAxes().eye.z();
   mjvGeom* begin = scn_.geoms;
-  mjvGeom* end = scn_.geoms + scn_.ngeom;
-  mjvGeom* mid = std::stable_partition(begin, end, [&](const mjvGeom& g) { return !is_floor(g); });
-  for (mjvGeom* g = mid; g != end; ++g) floor_z_.push_back(g->pos[2]);
+  mjvGeom* mid = std::stable_partition(begin, begin + scn_.ngeom, [&](const mjvGeom& g) { return !isFloor(g, eye_z); });
   return static_cast<int>(mid - begin);
 }
 
-bool SceneRenderer::foregroundRect(int n_foreground, PixelRect& r) const {
+bool SceneRenderer::foregroundRect(PixelRect& r) {
   const mjModel* m = model_copy_.get();
+  // Side-by-side stereo and the scene's own transform are not in the rectangle's arithmetic.
+  if (scn_.stereo != mjSTEREO_NONE || scn_.enabletransform) return false;
+  const double eye_z = cameraAxes().eye.z();
+  floor_z_.clear();
+  for (int i = 0; i < scn_.ngeom; ++i) {
+    if (isFloor(scn_.geoms[i], eye_z)) floor_z_.push_back(scn_.geoms[i].pos[2]);
+  }
   // mjr_render's camera: the average of the two eyes' (each is half the eyes' distance to a side).
   const mjvGLCamera cam = mjv_averageCamera(scn_.camera, scn_.camera + 1);
   const Eigen::Vector3d pos(cam.pos[0], cam.pos[1], cam.pos[2]);
@@ -290,10 +290,13 @@ bool SceneRenderer::foregroundRect(int n_foreground, PixelRect& r) const {
   const PixelRect whole{0, 0, width_, height_};
   double x_lo = INFINITY, x_hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;  // on the near plane
   bool covers_all = false;
-  for (int i = 0; i < n_foreground; ++i) {
+  for (int i = 0; i < scn_.ngeom; ++i) {
     const mjvGeom& g = scn_.geoms[i];
+    if (isFloor(g, eye_z)) continue;
     if (g.rgba[3] <= 0) continue;                   // not drawn
     if (g.rgba[3] < 0.995f) return false;           // mjr_render's transparent: its alpha is not coverage
+    if (g.label[0]) return false;                   // a label is drawn in pixels, clipped by the rectangle
+    if (!std::isfinite(g.pos[0]) || !std::isfinite(g.pos[1]) || !std::isfinite(g.pos[2])) return false;
     const double s0 = g.size[0], s1 = g.size[1], s2 = g.size[2];
     const double az0 = g.mat[6], az1 = g.mat[7], az2 = g.mat[8];  // the world z of the geom's axes
     double radius = 0, drop = 0;  // bounding sphere about pos; how far below pos the geom reaches [m]
@@ -324,6 +327,7 @@ bool SceneRenderer::foregroundRect(int n_foreground, PixelRect& r) const {
     }
     const Eigen::Vector3d v = Eigen::Vector3d(g.pos[0], g.pos[1], g.pos[2]) - pos;
     const double depth = v.dot(fwd);
+    if (depth + radius > 0.7 * cam.frustum_far) return false;  // the skybox (at 0.7 far) would hide some of it
     if (depth - radius <= n) {
       covers_all = true;                             // reaches the near plane: its image has no bound
       continue;
@@ -343,12 +347,13 @@ bool SceneRenderer::foregroundRect(int n_foreground, PixelRect& r) const {
     r = PixelRect{};
     return true;
   }
-  // To pixels, a pixel's margin around (multisampled edges), inside the image.
+  // To pixels, a pixel's margin around (multisampled edges), inside the image (clamped before the cast).
   const double px = width_ / (2 * half_w), py = height_ / (t - b);
-  r.x0 = std::clamp(static_cast<int>(std::floor((x_lo - left) * px)) - 1, 0, width_);
-  r.x1 = std::clamp(static_cast<int>(std::ceil((x_hi - left) * px)) + 1, 0, width_);
-  r.y0 = std::clamp(static_cast<int>(std::floor((y_lo - b) * py)) - 1, 0, height_);
-  r.y1 = std::clamp(static_cast<int>(std::ceil((y_hi - b) * py)) + 1, 0, height_);
+  const auto pixel = [](double v, int hi) { return static_cast<int>(std::clamp(v, 0.0, double(hi))); };
+  r.x0 = pixel(std::floor((x_lo - left) * px) - 1, width_);
+  r.x1 = pixel(std::ceil((x_hi - left) * px) + 1, width_);
+  r.y0 = pixel(std::floor((y_lo - b) * py) - 1, height_);
+  r.y1 = pixel(std::ceil((y_hi - b) * py) + 1, height_);
   return true;
 }
 
@@ -467,6 +472,7 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
   mjData* d = d_.get();
   if (m->nq > 0) std::memcpy(d->qpos, qpos, sizeof(mjtNum) * m->nq);  // a welded robot (nq = 0) has no qpos at all
   mj_forward(m, d);
+  gl_.makeCurrent();  // another renderer's may be
   if (!context_made_) makeContext(lines, markers);
   mjv_updateScene(m, d, &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
   for (const auto& line : lines) addLine(line);
@@ -481,9 +487,27 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
     scn_.ngeom++;
   }
   const mjrRect viewport{0, 0, width_, height_};
-  const int n_foreground = partitionFloors();
+  const auto draw_hud = [&] {
+    if (!hud_labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, hud_labels.c_str(), hud_values.c_str(), &con_);
+    if (!caption.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, caption.c_str(), nullptr, &con_);
+  };
   PixelRect rect;
-  if (layered_allowed_ && static_background_ && foregroundRect(n_foreground, rect)) {
+  if (!layered_allowed_ || !layerable_ || !foregroundRect(rect)) {
+    // One pass, MuJoCo's own: the scene as it is, the HUD, the read-back (bottom row first).
+    mjr_restoreBuffer(&con_);
+    mjr_render(viewport, &scn_, &con_);
+    draw_hud();
+    bottom_up_.resize(static_cast<size_t>(width_) * height_ * 3);
+    mjr_readPixels(bottom_up_.data(), nullptr, viewport, &con_);
+    rgb.resize(bottom_up_.size());
+    const size_t row = static_cast<size_t>(width_) * 3;
+    for (int y = 0; y < height_; ++y) std::memcpy(rgb.data() + y * row, bottom_up_.data() + (height_ - 1 - y) * row, row);
+    ++counts_.whole;
+    return;
+  }
+  // As layers: the floors after the rest (the background is drawn from them alone).
+  const int n_foreground = partitionFloors();
+  {
     if (!background_drawn_) {
       // The floors and the sky alone, whole: kept while the camera stands still.
       mjvGeom* const geoms = scn_.geoms;
@@ -502,20 +526,14 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
       layers_->storeForeground(con_.offFBO, rect);
     }
     layers_->composite(rect);
-    ++counts_.layered;
-    counts_.foreground_px += rect.area();
-  } else {
-    mjr_restoreBuffer(&con_);
-    mjr_render(viewport, &scn_, &con_);
-    layers_->storeWhole(con_.offFBO);
-    ++counts_.whole;
   }
   // The HUD on the output (not multisampled: its box and glyphs lie on whole pixels).
   layers_->bindOutput();
-  if (!hud_labels.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, hud_labels.c_str(), hud_values.c_str(), &con_);
-  if (!caption.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, caption.c_str(), nullptr, &con_);
+  draw_hud();
   layers_->read(rgb);
   mjr_restoreBuffer(&con_);
+  ++counts_.layered;
+  counts_.foreground_px += rect.area();
 }
 
 }  // namespace robosim::render

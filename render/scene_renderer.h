@@ -102,15 +102,19 @@ class SceneRenderer {
   void makeContext(const std::vector<Polyline>& lines, const std::vector<Marker>& markers);
   void freeContext();
   // Whether this model can be drawn as layers at all: nothing the robot does changes the background
-  // (no shadows, no reflections, every light fixed in the world). Set by makeContext.
+  // (no shadows, no reflections, every light fixed in the world). makeContext sets layerable_ from it.
   bool backgroundIsStatic() const;
-  // Moves the background's geoms of scn_ (the floors: planes of the world below the camera) after the
-  // rest and returns how many come before them; floor_z_ gets their heights [m].
+  // A floor, the background's: a plane of the world, facing up (axis-aligned), below the camera (at
+  // height eye_z [m]). It is the same in every frame while the camera stands still, and nothing above
+  // it can be hidden by it.
+  bool isFloor(const mjvGeom& g, double eye_z) const;
+  // Moves scn_'s floors after the rest; returns how many come before them.
   int partitionFloors();
-  // The pixels that the first n_foreground geoms of scn_ cover (bounding spheres, a pixel's margin);
-  // false where this frame cannot be composited: a transparent geom or a plane among them (their
-  // alpha is not coverage), or one reaching below a floor (the floor would hide part of it).
-  bool foregroundRect(int n_foreground, PixelRect& r) const;
+  // The pixels that scn_'s geoms but the floors cover (bounding spheres, a pixel's margin), floor_z_
+  // the floors' heights [m]; false where the frame cannot be composited: a see-through geom (its alpha
+  // is not coverage), a plane, a label, a geom reaching below a floor (the floor would hide part of
+  // it) or beyond the skybox, one not finite, stereo or a scene transform.
+  bool foregroundRect(PixelRect& r);
   // Draws the first n geoms of scn_ in r alone: the cameras' frusta narrowed to r, the skybox off.
   void renderForeground(int n, const PixelRect& r);
   // The width of a pixel at depth_m in front of the camera [m].
@@ -133,8 +137,11 @@ class SceneRenderer {
   mjrContext con_;
   bool context_made_ = false;
   std::unique_ptr<FrameLayers> layers_;
-  bool layered_allowed_ = true, static_background_ = false, background_drawn_ = false;
-  std::vector<double> floor_z_;  // the floors' heights in the last partitionFloors() [m]
+  bool layered_allowed_ = true;
+  bool layerable_ = false;          // backgroundIsStatic(), when the context was made
+  bool background_drawn_ = false;   // layers_ holds the background of the current view
+  std::vector<double> floor_z_;     // the floors' heights in the last foregroundRect() [m]
+  std::vector<unsigned char> bottom_up_;  // a one-pass frame as mjr_readPixels reads it
   FrameCounts counts_;
   int model_slices_ = 28, model_stacks_ = 16;  // the model's <quality numslices numstacks>
   double min_line_radius_m_ = 0;                // frame()'s thinnest line

@@ -19,7 +19,8 @@ namespace {
 
 struct Difference {
   double mean = 0;       // mean |a - b| over every channel of every pixel
-  double share = 0;      // the share of pixels where a channel differs by more than 8
+  long pixels = 0;       // pixels where a channel differs by more than 8
+  double share = 0;      // their share of the image
 };
 
 Difference compare(const std::vector<unsigned char>& a, const std::vector<unsigned char>& b) {
@@ -38,6 +39,7 @@ Difference compare(const std::vector<unsigned char>& a, const std::vector<unsign
     differ += most > 8;
   }
   d.mean = sum / a.size();
+  d.pixels = differ;
   d.share = double(differ) / double(a.size() / 3);
   return d;
 }
@@ -68,29 +70,42 @@ std::string sceneModel(const std::string& name, double box_alpha) {
 }
 
 // The ball high, the ball and box at the image's edge (part of them beyond it), the ball resting on
-// the floor: as layers, each the one-pass frame, the HUD's text and box on top.
+// the floor, then the view turned to look down (the floor fills it: no sky) and the sky switched on:
+// as layers, each the one-pass frame (MuJoCo's own mjr_render, mjr_overlay and mjr_readPixels), the
+// HUD's text and box on top; with multisampling and without (--quality draft).
 TEST(FrameLayers, AFrameOfLayersIsTheFrameDrawnInOnePass) {
   auto m = sim::loadModel(sceneModel("layers_scene.xml", 1));
-  SceneRenderer layered(m.get(), 640, 360), one_pass(m.get(), 640, 360);
-  one_pass.setLayered(false);
-  const std::vector<Eigen::Vector3d> framed{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1)};
-  for (SceneRenderer* r : {&layered, &one_pass}) r->frame(framed, View::kOblique);
-  ASSERT_TRUE(layered.drawsSkybox()) << "the horizon is in view: the sky is part of the background";
-  const Polyline path{{Eigen::Vector3d(-1, -1, 0.05), Eigen::Vector3d(1, 0.5, 0.6)}, {0.1f, 0.6f, 0.2f, 1}, 0.02};
-  const double poses[][2] = {{1.0, 0.0}, {0.3, 0.0}, {2.5, 3.5}, {0.3, -4.0}};
-  for (const auto& q : poses) {
-    std::vector<unsigned char> a, b;
-    layered.render(q, {path}, "height\nx", "+1.0\n+0.0", "caption", a);
-    one_pass.render(q, {path}, "height\nx", "+1.0\n+0.0", "caption", b);
-    const Difference d = compare(a, b);
-    EXPECT_LT(d.share, 5e-4) << "ball at " << q[0] << " m, box at " << q[1] << " m";
-    EXPECT_LT(d.mean, 0.05) << "ball at " << q[0] << " m, box at " << q[1] << " m";
+  for (int samples : {-1, 0}) {
+    SceneRenderer layered(m.get(), 640, 360, samples), one_pass(m.get(), 640, 360, samples);
+    one_pass.setLayered(false);
+    const std::vector<Eigen::Vector3d> framed{Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1)};
+    for (SceneRenderer* r : {&layered, &one_pass}) r->frame(framed, View::kOblique);
+    ASSERT_TRUE(layered.drawsSkybox()) << "the horizon is in view: the sky is part of the background";
+    const Polyline path{{Eigen::Vector3d(-1, -1, 0.05), Eigen::Vector3d(1, 0.5, 0.6)}, {0.1f, 0.6f, 0.2f, 1}, 0.02};
+    const double poses[][2] = {{1.0, 0.0}, {0.3, 0.0}, {2.5, 3.5}, {0.3, -4.0}};
+    long frames = 0;
+    const auto same = [&](const double* q, const std::string& what) {
+      std::vector<unsigned char> a, b;
+      layered.render(q, {path}, "height\nx", "+1.0\n+0.0", "caption", a);
+      one_pass.render(q, {path}, "height\nx", "+1.0\n+0.0", "caption", b);
+      ++frames;
+      const Difference d = compare(a, b);
+      // Nothing lies on anything else here: the pictures agree but for rounding at a few edge pixels.
+      EXPECT_LE(d.pixels, 3) << what << ", samples " << samples;
+      EXPECT_LT(d.mean, 0.01) << what << ", samples " << samples;
+    };
+    for (const auto& q : poses) same(q, "ball at " + std::to_string(q[0]) + " m, box at " + std::to_string(q[1]) + " m");
+    for (SceneRenderer* r : {&layered, &one_pass}) r->frame(framed, View::kTopDown);
+    EXPECT_FALSE(layered.drawsSkybox()) << "from above, the floor fills the view";
+    same(poses[0], "from above");
+    for (SceneRenderer* r : {&layered, &one_pass}) r->setSkybox(true);
+    same(poses[1], "from above, the sky drawn");
+    EXPECT_EQ(layered.frameCounts().layered, frames) << "samples " << samples;
+    EXPECT_EQ(layered.frameCounts().whole, 0);
+    EXPECT_GT(layered.frameCounts().foreground_px, 0);
+    EXPECT_LT(layered.frameCounts().foreground_px, frames * 640 * 360) << "the foreground is a part of the image";
+    EXPECT_EQ(one_pass.frameCounts().layered, 0);
   }
-  EXPECT_EQ(layered.frameCounts().layered, 4);
-  EXPECT_EQ(layered.frameCounts().whole, 0);
-  EXPECT_GT(layered.frameCounts().foreground_px, 0);
-  EXPECT_LT(layered.frameCounts().foreground_px, 4L * 640 * 360) << "the foreground is a part of the image";
-  EXPECT_EQ(one_pass.frameCounts().layered, 0);
 }
 
 // Where the floor would hide part of a body (the ball sunk into it), or a body is see-through (its
@@ -111,8 +126,13 @@ TEST(FrameLayers, ABodyBelowTheFloorOrSeeThroughIsDrawnInOnePass) {
     const double high[2] = {1.0, 0.0};
     layered.render(high, {}, "", "", "", a);
     one_pass.render(high, {}, "", "", "", b);
-    EXPECT_EQ(layered.frameCounts().layered, box_alpha < 1 ? 0 : 1) << "box alpha " << box_alpha;
-    if (box_alpha < 1) EXPECT_EQ(a, b);
+    if (box_alpha < 1) {
+      EXPECT_EQ(layered.frameCounts().layered, 0) << "a see-through box: one pass";
+      EXPECT_EQ(a, b);
+    } else {
+      EXPECT_EQ(layered.frameCounts().layered, 1) << "the ball above the floor again: layers";
+      EXPECT_LE(compare(a, b).pixels, 3);
+    }
   }
 }
 
@@ -143,12 +163,18 @@ TEST_P(LayeredFrames, AreTheOnePassFrames) {
     EXPECT_LT(d.mean, 0.05) << "row " << rows[i];
   }
   EXPECT_EQ(one_pass_count, 0);
-  // See-through: a geom of the model or a line of the visuals with an alpha strictly between 0 and 1.
+  // See-through: a geom (or its material), a site or a tendon of the model, or a line of the visuals,
+  // with an alpha strictly between 0 and 1.
   bool see_through = false;
   const mjModel* m = run.plant();
-  for (int g = 0; g < m->ngeom; ++g) see_through |= m->geom_rgba[4 * g + 3] > 0 && m->geom_rgba[4 * g + 3] < 0.995f;
-  for (const auto& l : visuals.lines) see_through |= l.rgba[3] > 0 && l.rgba[3] < 0.995f;
-  for (const auto& s : visuals.segments) see_through |= s.rgba[3] > 0 && s.rgba[3] < 0.995f;
+  const auto partly = [](float a) { return a > 0 && a < 0.995f; };
+  for (int g = 0; g < m->ngeom; ++g) {
+    see_through |= partly(m->geom_rgba[4 * g + 3]) || (m->geom_matid[g] >= 0 && partly(m->mat_rgba[4 * m->geom_matid[g] + 3]));
+  }
+  for (int i = 0; i < m->nsite; ++i) see_through |= partly(m->site_rgba[4 * i + 3]);
+  for (int i = 0; i < m->ntendon; ++i) see_through |= partly(m->tendon_rgba[4 * i + 3]);
+  for (const auto& l : visuals.lines) see_through |= partly(l.rgba[3]);
+  for (const auto& s : visuals.segments) see_through |= partly(s.rgba[3]);
   if (!see_through) EXPECT_GT(layered_count, 0) << "an opaque scene above its floor is drawn as layers";
 }
 

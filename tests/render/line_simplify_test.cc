@@ -39,6 +39,29 @@ TEST(SimplifiedLine, ACircleStaysWithinTheToleranceWithTheSegmentsItNeeds) {
   EXPECT_EQ(kept.size() - 1, 80u);
 }
 
+// 2001 points (a half turn of radius 1 m): thinned to every 9th (241 at most for a budget of 60),
+// then kept where the thinned ones stray 1e-3 m from the segments: every kept index is a thinned one,
+// every thinned point between two kept ones lies within the tolerance.
+TEST(SimplifiedLine, ALongLineIsThinnedThenKeptWithinTheTolerance) {
+  std::vector<Eigen::Vector3d> p;
+  const int n = 2000;
+  for (int i = 0; i <= n; ++i) p.emplace_back(std::cos(M_PI * i / n), std::sin(M_PI * i / n), 0);
+  const auto kept = simplifiedLine(p, 1e-3, 60);
+  const size_t stride = 9;  // ceil(2000 / 240)
+  ASSERT_GE(kept.size(), 2u);
+  EXPECT_LE(kept.size() - 1, 60u);
+  for (size_t i = 0; i + 1 < kept.size(); ++i) EXPECT_EQ(kept[i] % stride, 0u) << kept[i];
+  EXPECT_EQ(kept.back(), size_t(n));
+  double worst = 0;
+  for (size_t k = 1; k < kept.size(); ++k) {
+    for (size_t j = kept[k - 1] + stride - kept[k - 1] % stride; j < kept[k]; j += stride) {
+      worst = std::max(worst, distanceToSegment(p[j], p[kept[k - 1]], p[kept[k]]));
+    }
+  }
+  EXPECT_LE(worst, 1e-3);
+  EXPECT_GT(kept.size() - 1, 20u) << "a half turn within 1 mm takes more than 20 chords";
+}
+
 TEST(SimplifiedLine, TheBudgetCapsTheSegmentsAndLongLinesAreThinnedFirst) {
   std::vector<Eigen::Vector3d> p;
   for (int i = 0; i <= 10000; ++i) p.emplace_back(std::cos(0.01 * i), std::sin(0.01 * i), 0);  // 16 turns
