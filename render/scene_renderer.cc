@@ -507,26 +507,24 @@ void SceneRenderer::render(const double* qpos, const std::vector<Polyline>& line
   }
   // As layers: the floors after the rest (the background is drawn from them alone).
   const int n_foreground = partitionFloors();
-  {
-    if (!background_drawn_) {
-      // The floors and the sky alone, whole: kept while the camera stands still.
-      mjvGeom* const geoms = scn_.geoms;
-      const int ngeom = scn_.ngeom;
-      scn_.geoms += n_foreground;
-      scn_.ngeom -= n_foreground;
-      mjr_restoreBuffer(&con_);
-      mjr_render(viewport, &scn_, &con_);
-      scn_.geoms = geoms;
-      scn_.ngeom = ngeom;
-      layers_->storeBackground(con_.offFBO);
-      background_drawn_ = true;
-    }
-    if (!rect.empty()) {
-      renderForeground(n_foreground, rect);
-      layers_->storeForeground(con_.offFBO, rect);
-    }
-    layers_->composite(rect);
+  if (!background_drawn_) {
+    // The floors and the sky alone, whole: kept while the camera stands still.
+    mjvGeom* const geoms = scn_.geoms;
+    const int ngeom = scn_.ngeom;
+    scn_.geoms += n_foreground;
+    scn_.ngeom -= n_foreground;
+    mjr_restoreBuffer(&con_);
+    mjr_render(viewport, &scn_, &con_);
+    scn_.geoms = geoms;
+    scn_.ngeom = ngeom;
+    layers_->storeBackground(con_.offFBO);
+    background_drawn_ = true;
   }
+  if (!rect.empty()) {
+    renderForeground(n_foreground, rect);
+    layers_->storeForeground(con_.offFBO, rect);
+  }
+  layers_->composite(rect);
   // The HUD on the output (not multisampled: its box and glyphs lie on whole pixels).
   layers_->bindOutput();
   draw_hud();
