@@ -147,10 +147,19 @@ json otherPlot(const InteractivePlot& p, const Decimation& d) {
     const size_t n = std::min(s.x.size(), y.size());
     const size_t stride = std::max<size_t>(1, (n + per_series - 1) / per_series);
     json js = seriesHead(s, p.sources[k], static_cast<int>(k)), xs = json::array(), ys = json::array();
-    for (size_t i = 0; i < n; i += stride) xs.push_back(rounded(s.x[i], 9)), ys.push_back(rounded(y[i], 7));
-    if (n > 0 && (n - 1) % stride != 0) xs.push_back(rounded(s.x[n - 1], 9)), ys.push_back(rounded(y[n - 1], 7));
+    // A path from the log: each kept point's time too (where the video is on it).
+    const std::vector<double>& t = p.sources[k].t_s;
+    const bool timed = t.size() >= n && n > 0;
+    json ts = json::array();
+    const auto keep = [&](size_t i) {
+      xs.push_back(rounded(s.x[i], 9)), ys.push_back(rounded(y[i], 7));
+      if (timed) ts.push_back(rounded(t[i], 9));
+    };
+    for (size_t i = 0; i < n; i += stride) keep(i);
+    if (n > 0 && (n - 1) % stride != 0) keep(n - 1);
     js["x"] = std::move(xs);
     js["y"] = std::move(ys);
+    if (timed) js["t"] = std::move(ts);
     j["series"].push_back(std::move(js));
   }
   return j;

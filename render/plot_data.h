@@ -22,6 +22,7 @@ struct SeriesSource {
   std::string column;  // the logged column ("" = computed by the scenario, not a log column)
   int trial = -1;      // >= 0: that trial's rows (0-based), x the time within it; -1: not one trial
   std::string unit;    // of y, for the readout ("" = none)
+  std::vector<double> t_s;  // a path (x-y) from the log: each point's time (within `trial`, or of the run)
 };
 
 struct InteractivePlot {

@@ -62,7 +62,12 @@ std::vector<InteractivePlot> resolvePlots(const scenarios::Run& run, const scena
       using In = scenarios::PlotSeries::Style;
       using Out = PlotSeries::Style;
       const Out style = s.style == In::kDesired ? Out::kDashed : s.style == In::kClosedForm ? Out::kDotted : Out::kSolid;
-      if (s.column.empty()) {
+      if (!s.x_column.empty() && !s.column.empty()) {
+        const bool one = s.trial >= 0;
+        spec.series.push_back({s.label, one ? run.series(s.x_column, s.trial) : run.series(s.x_column),
+                               one ? run.series(s.column, s.trial) : run.series(s.column), style, s.colour});
+        ip.sources.push_back({s.column, s.trial, unitOf(s.column, p.ylabel), one ? run.series("t", s.trial) : t_run});
+      } else if (s.column.empty()) {
         spec.series.push_back({s.label, s.x, s.y, style, s.colour});
         ip.sources.push_back({"", s.trial, unitOfLabel(p.ylabel)});
         within_trial |= s.trial >= 0;

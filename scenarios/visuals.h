@@ -27,7 +27,9 @@ enum class View { kTopDown, kOblique, kFront, kObliqueLeft };  // kObliqueLeft: 
 
 // One curve of a plot: a logged column against the log's time (per_trial: one curve per
 // trial, against the time within it; trial >= 0: that trial only, against the time within it), or
-// explicit x/y data when column is empty (trial >= 0 then says the x are that trial's times).
+// explicit x/y data when column is empty (trial >= 0 then says the x are that trial's times), or,
+// with x_column, a path: the logged column against x_column (of trial >= 0, or of the whole run),
+// each point at a known time (the report's plot marks where the video is on it).
 struct PlotSeries {
   enum class Style { kMeasured, kDesired, kClosedForm };  // solid, dashed, dotted (DESIGN.md)
   std::string label;
@@ -37,6 +39,7 @@ struct PlotSeries {
   bool per_trial = false;
   std::vector<double> x, y;
   int trial = -1;
+  std::string x_column;
 };
 
 // The styles by name, for short plot declarations.

@@ -177,7 +177,7 @@
     });
     var size = chartSize(holder);
     var chart = { run: run, file: p.file, axis: p.axis, trials: trials, points: xy ? 0 : p.x.length,
-                  figure: fig, playhead: null, playheadT: null, playheadTrial: null, uplot: null };
+                  figure: fig, playhead: null, playheadT: null, playheadTrial: null, uplot: null, paths: [] };
     // A trial's number on an x that counts trials: whole-number ticks.
     var wholeX = xy && p.series.every(function (s) { return s.x.every(function (v) { return v == null || v === Math.round(v); }); });
     var pan = null;
@@ -215,7 +215,7 @@
           }
         }
       },
-      hooks: { setScale: [function (u, key) { if (key === 'x') placePlayhead(chart); }] }
+      hooks: { setScale: [function (u, key) { if (key === 'x') placePlayhead(chart); placeMarkers(chart); }] }
     };
     var u = new uPlot(opts, data, holder);
     chart.uplot = u;
@@ -224,6 +224,18 @@
     line.hidden = true;
     u.over.appendChild(line);
     chart.playhead = line;
+    // A path (x-y) whose points have times: a dot where the video is on it.
+    if (xy) {
+      p.series.forEach(function (s, i) {
+        if (!Array.isArray(s.t) || s.t.length !== s.x.length) return;
+        var dot = document.createElement('div');
+        dot.className = 'marker';
+        dot.hidden = true;
+        dot.style.borderColor = s.colour;
+        u.over.appendChild(dot);
+        chart.paths.push({ series: i + 1, s: s, el: dot, idx: null });
+      });
+    }
     window.addEventListener('mousemove', function (e) {
       if (!pan) return;
       var dx = (e.clientX - pan.x0) / u.over.clientWidth * (pan.max - pan.min);
@@ -252,7 +264,38 @@
     chart.figure.dataset.playheadT = x == null ? '' : String(x);
   }
 
-  // The video drives every chart's playhead; a click on a chart sends the video there.
+  // The point of a path shown at time t: the last at or before it (its times ascend), else the first.
+  function pointAt(ts, t) {
+    var lo = 0, hi = ts.length - 1;
+    if (hi < 0) return null;
+    if (t <= ts[0]) return 0;
+    while (lo < hi) {
+      var mid = (lo + hi + 1) >> 1;
+      if (ts[mid] <= t) lo = mid; else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  function placeMarkers(chart) {
+    var u = chart.uplot;
+    if (!u || !chart.paths.length) return;
+    chart.paths.forEach(function (p) {
+      var i = p.idx, px = NaN, py = NaN;
+      if (i != null) {
+        px = u.valToPos(p.s.x[i], 'x');
+        py = u.valToPos(p.s.y[i], 'y');
+      }
+      var inside = isFinite(px) && isFinite(py) && px >= 0 && py >= 0 && px <= u.over.clientWidth && py <= u.over.clientHeight;
+      p.el.hidden = !inside;
+      if (inside) {
+        p.el.style.left = px + 'px';
+        p.el.style.top = py + 'px';
+      }
+    });
+    chart.figure.dataset.markerIndex = chart.paths.map(function (p) { return p.idx == null ? '' : String(p.idx); }).join(',');
+  }
+
+  // The video drives every chart's playhead (a path's dot); a click on a chart sends the video there.
   function link(video, timeline, runCharts) {
     // No playhead before the video has been played or scrubbed (at 0 it would pass for an axis).
     var engaged = false;
@@ -260,6 +303,12 @@
       if (!engaged) return;
       var at = runTimeAt(video, timeline);
       runCharts.forEach(function (c) {
+        c.paths.forEach(function (p) {
+          // A path of one trial shows the dot while the video shows that trial; one of the run, always.
+          var t = !at ? null : p.s.trial != null ? (at.trial === p.s.trial ? at.t : null) : at.run_t;
+          p.idx = t == null ? null : pointAt(p.s.t, t);
+        });
+        placeMarkers(c);
         c.playheadT = chartTimeAt(c, at);
         var several = c.axis === 'run_time' ? timeline.trials.length > 1 : c.trials.length !== 1;
         c.playheadTrial = c.playheadT != null && several && at ? at.trial : null;

@@ -162,7 +162,7 @@ class Planar2rCircleAssessment final : public Assessment {
                       Vector3d(C0_[0] - 1.3 * R_, C0_[1] - 1.3 * R_, 0)};
     v.keep_in_view = {"ee", "link2"};
     v.view = View::kTopDown;
-    PlotSeries path{"end effector (q_off)", "", kMeasured, 0, false, run.series("ee_x", 2), run.series("ee_y", 2)};
+    PlotSeries path{"end effector (q_off)", "ee_y", kMeasured, 0, false, {}, {}, 2, "ee_x"};
     PlotSeries want{"circle", "", kDesired, 2, false, {}, {}};
     for (const auto& p : circle.points_W) want.x.push_back(p[0]), want.y.push_back(p[1]);
     v.plots = {

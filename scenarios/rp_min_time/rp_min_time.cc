@@ -249,7 +249,7 @@ class RpMinTimeAssessment final : public Assessment {
                            "Pf: the trajectory ends at q_f at T and rests there");
   }
 
-  Visuals visuals(const Run& run) const override {
+  Visuals visuals(const Run& /*run*/) const override {
     Visuals v;
     v.lines = {{{Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0)}}};
     v.trace = "ee";
@@ -257,7 +257,7 @@ class RpMinTimeAssessment final : public Assessment {
     // The segment, and the base with the rear of the prismatic link behind it.
     v.frame_points = {Vector3d(Pi_[0], Pi_[1], 0), Vector3d(Pf_[0], Pf_[1], 0), Vector3d(-1, -1, 0), Vector3d(1, 1, 0)};
     v.view = View::kTopDown;
-    PlotSeries path{"end-effector path", "", kMeasured, 0, false, run.series("ee_x"), run.series("ee_y")};
+    PlotSeries path{"end-effector path", "ee_y", kMeasured, 0, false, {}, {}, -1, "ee_x"};
     PlotSeries segment{"segment Pi-Pf", "", kDesired, 2, false, {Pi_[0], Pf_[0]}, {Pi_[1], Pf_[1]}};
     v.plots = {
         {"joint_velocity.png", "Joint velocities (as seed 002 Fig. 6)", "q' [rad/s | m/s]",

@@ -1,10 +1,13 @@
 // A scenario's plots resolved against its run (render/run_plots.h): each series' source and axis,
 // as the report's interactive plots use them, and the video timeline of its trials.
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "render/plot_data.h"
 #include "render/run_plots.h"
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
@@ -32,7 +35,29 @@ TEST(RunPlots, EachPlotKnowsItsAxisAndEachSeriesItsColumnAndTrial) {
   EXPECT_EQ(task.spec.series[0].y, run.series("err_rx", 2));
   EXPECT_EQ(task.spec.series[0].x, run.series("t", 2));
 
-  EXPECT_EQ(by_file["path.png"]->axis, PlotAxis::kOther);  // y against x
+  // The path: ee_y against ee_x of the last trial, each point at its time within the trial; in
+  // plot_data.json each kept point with its time (the report's dot where the video is).
+  const InteractivePlot& path = *by_file["path.png"];
+  EXPECT_EQ(path.axis, PlotAxis::kOther);  // y against x
+  EXPECT_EQ(path.sources[0].column, "ee_y");
+  EXPECT_EQ(path.sources[0].trial, 2);
+  EXPECT_EQ(path.spec.series[0].x, run.series("ee_x", 2));
+  EXPECT_EQ(path.spec.series[0].y, run.series("ee_y", 2));
+  EXPECT_EQ(path.sources[0].t_s, run.series("t", 2));
+  EXPECT_TRUE(path.sources[1].t_s.empty()) << "the circle is computed: its points have no time";
+  const auto data = plotData({path}, VideoTimeline{});
+  const auto& js = data["plots"][0]["series"][0];
+  ASSERT_TRUE(js.contains("t"));
+  ASSERT_EQ(js["t"].size(), js["x"].size());
+  const auto t2 = run.series("t", 2), x2 = run.series("ee_x", 2);
+  for (size_t i = 0; i < js["t"].size(); i += 97) {
+    // The point kept at t is the log's row at t.
+    const double t = js["t"][i];
+    const size_t row = std::lower_bound(t2.begin(), t2.end(), t - 1e-9) - t2.begin();
+    ASSERT_LT(row, t2.size());
+    EXPECT_NEAR(double(js["x"][i]), x2[row], 1e-8 * std::max(1.0, std::abs(x2[row]))) << "t = " << t;
+  }
+  EXPECT_FALSE(data["plots"][0]["series"][1].contains("t"));
   const InteractivePlot& matched = *by_file["matched_error.png"];
   EXPECT_EQ(matched.axis, PlotAxis::kTrialTime);
   EXPECT_EQ(matched.sources[0].column, "");  // computed from the log, not a column of it

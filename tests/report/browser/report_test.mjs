@@ -121,7 +121,7 @@ async function checkPlots(page, file, tag, args) {
     summary: c.querySelector('a[href$="summary.json"]')?.getAttribute('href'),
     figures: [...c.querySelectorAll('figure.plot')].map((f) => f.dataset.file),
     hasVideo: !!c.querySelector('video') })));
-  let charts = 0, hovers = 0, compared = 0, seeks = 0, playheads = 0;
+  let charts = 0, hovers = 0, compared = 0, seeks = 0, playheads = 0, dots = 0, dotsShown = 0, timedPaths = 0;
   for (const card of cards) {
     if (!card.summary || card.figures.length === 0) continue;
     const dir = path.dirname(fileURLToPath(new URL(card.summary, pathToFileURL(file))));
@@ -259,6 +259,34 @@ async function checkPlots(page, file, tag, args) {
         const several = q.axis === 'run_time' ? data.video.trials.length > 1 : trials.length !== 1;
         check(c.label === (several ? `trial ${at.trial}` : ''), `${tag}: ${card.run}/${q.file}: ${what}: the playhead reads '${c.label}' in trial ${at.trial}`);
       }
+      // A path (x-y) whose points have times: its dot on the point the video shows (the last at or
+      // before the video's time; none while the video shows another trial than the path's), 1 px.
+      for (const q of data.plots.filter((p) => p.axis === 'other')) {
+        const timed = q.series.filter((s) => Array.isArray(s.t));
+        if (!timed.length) continue;
+        timedPaths += timed.length;
+        const got = await page.evaluate((run, f) => window.robosimPlots.find((x) => x.run === run && x.file === f).paths.map((p) =>
+          ({ idx: p.idx, hidden: p.el.hidden, left: parseFloat(p.el.style.left), top: parseFloat(p.el.style.top) })), card.run, q.file);
+        check(got.length === timed.length, `${tag}: ${card.run}/${q.file}: ${got.length} dots for ${timed.length} timed paths`);
+        for (let k = 0; k < Math.min(got.length, timed.length); ++k) {
+          const s = timed[k], g = got[k];
+          const want = s.trial != null ? (at.trial === s.trial ? at.t : null) : at.run_t;
+          ++dots;
+          if (want == null) {
+            check(g.idx == null && g.hidden, `${tag}: ${card.run}/${q.file}: ${what}: the dot of '${s.label}' (trial ${s.trial}) shows while the video is in trial ${at.trial}`);
+            continue;
+          }
+          const eps = 1e-6 * Math.max(1, want);
+          if (!check(g.idx != null && (g.idx === 0 || s.t[g.idx] <= want + eps) && (g.idx + 1 === s.t.length || s.t[g.idx + 1] > want - eps),
+                     `${tag}: ${card.run}/${q.file}: ${what}: the dot of '${s.label}' is on point ${g.idx} (t = ${s.t[g.idx]}), the video at t = ${want}`)) continue;
+          const xy = await page.evaluate((run, f, x, y) => {
+            const u = window.robosimPlots.find((c) => c.run === run && c.file === f).uplot;
+            return [u.valToPos(x, 'x'), u.valToPos(y, 'y')];
+          }, card.run, q.file, s.x[g.idx], s.y[g.idx]);
+          if (check(!g.hidden && Math.abs(g.left - xy[0]) <= 1 && Math.abs(g.top - xy[1]) <= 1,
+                    `${tag}: ${card.run}/${q.file}: ${what}: the dot is at (${g.left}, ${g.top}) px, its point at (${xy[0]}, ${xy[1]}) px`)) ++dotsShown;
+        }
+      }
       return st.at;
     };
     await seekTo(0.4 * duration);
@@ -272,6 +300,8 @@ async function checkPlots(page, file, tag, args) {
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const after = await expectPlayheads('played 0.7 s');
     check(after > before + 0.2, `${tag}: ${card.run}: the video did not play (${before} s -> ${after} s)`);
+    await seekTo(0.93 * duration);  // the last trial, where a path of it shows its dot
+    await expectPlayheads('scrubbed to 93 %');
 
     // A click on each time plot seeks the video to the time under it; a drag zooms, double-click restores.
     for (const q of timeCharts) {
@@ -352,7 +382,8 @@ async function checkPlots(page, file, tag, args) {
     }, card.run, q.file);
     check(toggled[0] === false && toggled[1] === true, `${tag}: ${card.run}/${q.file}: the legend does not toggle its series (${toggled})`);
   }
-  return { charts, hovers, compared, seeks, playheads };
+  check(timedPaths === 0 || dotsShown > 0, `${tag}: no path's dot was seen on its point (${timedPaths} checks of timed paths)`);
+  return { charts, hovers, compared, seeks, playheads, dots };
 }
 
 // The first card with a video and plots: its video at 45 %, the cursor at 30 % of its first plot.
@@ -585,6 +616,7 @@ async function main() {
       console.log(`${path.relative(process.cwd(), args.pages[i])}: ${r.runs} runs, ${r.images} images, ` +
                   `${r.videos} videos, ${r.errata} erratum links checked; ${r.plots.charts} interactive plots, ` +
                   `${r.plots.hovers} hovers (${r.plots.compared} readouts against log.csv), ${r.plots.playheads} playheads, ` +
+                  `${r.plots.dots} path dots, ` +
                   `${r.plots.seeks} clicks seeking the video`);
     }
   } finally {
