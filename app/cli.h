@@ -14,5 +14,8 @@ namespace robosim::app {
 int runScenarioCli(const std::string& name, int argc, char** argv);
 // The same for any scenario, one of the catalog or an outside project's (app/scenario_main.h).
 int runScenarioCli(const scenarios::ScenarioEntry& entry, int argc, char** argv);
+// An exercise's own program (app/scenario_main.h): `factory`'s scenario, its relative model files
+// found beside the executable.
+int runProgramScenarioCli(const std::string& name, std::unique_ptr<scenarios::Scenario> (*factory)(), int argc, char** argv);
 
 }  // namespace robosim::app

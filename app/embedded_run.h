@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/run_status.h"
 #include "scenarios/catalog.h"
 #include "scenarios/runner.h"
 
@@ -37,6 +38,8 @@ struct EmbeddedRun {
   std::string messages;
   std::string error_kind;
   std::string error;  // bad input: the exception's text, as the binary prints it after "error: "
+  // Out, always: the run's status as every door reports it (app/run_status.h: pythonReport).
+  RunStatus status;
 };
 
 // runScenarioCli (app/cli.h) with an embedding's additions; `embedded` null is the binary itself.

@@ -2,7 +2,33 @@
 
 #include <csignal>
 
+#include "core/errors.h"
+#include "scenarios/runner.h"
+#include "sim/recorder.h"
+
 namespace robosim::app {
+
+Failure classifyFailure(const std::exception& e, RunStage stage) {
+  Failure f;
+  f.message = e.what();
+  const bool column = dynamic_cast<const sim::UnknownColumnError*>(&e) != nullptr;
+  const bool model = dynamic_cast<const core::ModelError*>(&e) != nullptr;
+  switch (stage) {
+    case RunStage::kConfiguring:
+      f.bad_input = true;
+      f.kind = column ? "column" : model ? "model" : "param";
+      break;
+    case RunStage::kOpeningOutput:
+      f.bad_input = true;
+      f.kind = "output";
+      break;
+    case RunStage::kRunning:
+      f.bad_input = column || dynamic_cast<const core::ConfigError*>(&e) != nullptr;
+      f.kind = column ? "column" : f.bad_input ? "param" : "evaluation";
+      break;
+  }
+  return f;
+}
 
 RunStatus runStatus(const RunOutcome& o) {
   RunStatus s;
@@ -13,7 +39,7 @@ RunStatus runStatus(const RunOutcome& o) {
     s.error = !o.run_failure.empty() ? o.run_failure
                                      : std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : "SIGTERM") +
                                            " while " + (o.stop_phase.empty() ? "writing the outputs" : o.stop_phase);
-    s.exit_code = 128 + sig;
+    s.exit_code = exitCodeForSignal(sig);
   } else if (!simulation_error.empty()) {
     s.status = "simulation_failed";
     s.error = simulation_error;
@@ -35,6 +61,23 @@ RunStatus runStatus(const RunOutcome& o) {
     s.status = "ok";
   }
   return s;
+}
+
+RunStatus badInputStatus(const Failure& failure) {
+  RunStatus s;
+  s.status = "bad_input";
+  s.error = failure.message;
+  s.exit_code = kExitBadInput;
+  s.kind = failure.kind;
+  return s;
+}
+
+PythonReport pythonReport(const RunStatus& s) {
+  if (s.status == "bad_input") {
+    return s.kind == "model" ? PythonReport::kModelError : s.kind == "output" ? PythonReport::kOSError : PythonReport::kParamError;
+  }
+  if (s.exit_code == kExitOutputFailed) return PythonReport::kOSError;
+  return PythonReport::kResult;
 }
 
 }  // namespace robosim::app

@@ -1,7 +1,12 @@
-// What a run's outcome means: summary.json's "status" and "error", and the exit code — the
-// README's table ("Exit codes and failure behaviour") in one function.
+// What a run's outcome means, for every door: summary.json's "status" and "error", the binary's exit
+// code, the sweep row's status (the same word) and what robosim.run does with it (a Result, or an
+// exception for bad input and unwritable outputs). The README's table of exit codes in code:
+//   classifyFailure  an exception a run met, sorted into bad input or a failure of the run
+//   runStatus        a run that was not refused: its status from what happened
+//   badInputStatus   a refused run: status bad_input, exit 2
 #pragma once
 
+#include <exception>
 #include <string>
 
 namespace robosim::app {
@@ -11,6 +16,31 @@ constexpr int kExitCheckFailed = 1;      // with --check: a check failed, or one
 constexpr int kExitBadInput = 2;         // usage, parameter, model, configuration, output folder
 constexpr int kExitSimulationFailed = 3; // divergence, a singularity the controller cannot handle
 constexpr int kExitOutputFailed = 4;     // an output (log, render, summary) could not be written
+
+// The exit code of a run stopped by `signal` (SIGINT 130, SIGTERM 143), as a shell reports a process
+// the signal killed.
+constexpr int exitCodeForSignal(int signal) { return 128 + signal; }
+
+// Where in a run an exception was met: what it means depends on it.
+enum class RunStage {
+  kConfiguring,   // options, parameters, models, plan, controller: every exception is bad input
+  kOpeningOutput, // the output folder made, locked, an interrupted commit finished: bad input (output)
+  kRunning,       // simulating and evaluating: bad input only where it shows only now, else a failure
+};
+
+// An exception sorted: bad input (the run is refused, exit 2) or a failure of the run itself.
+struct Failure {
+  bool bad_input = false;
+  // bad input: "model" (a model that does not fit: core::ModelError), "output" (the output folder),
+  // "column" (a log column read but not logged), "param" otherwise; a failure: "evaluation".
+  std::string kind;
+  std::string message;  // the exception's text
+};
+
+// The one place exceptions become outcomes. While running, bad input is core::ConfigError (a command
+// on a passive dof, a plug-in that misbehaves) or sim::UnknownColumnError (a column read but not
+// logged); anything else is a failed evaluation (status simulation_failed).
+Failure classifyFailure(const std::exception& e, RunStage stage);
 
 // How a run that was not refused ended.
 struct RunOutcome {
@@ -26,13 +56,21 @@ struct RunOutcome {
 };
 
 struct RunStatus {
-  std::string status;  // ok | checks_failed | incomplete | simulation_failed | output_failed | interrupted
+  // ok | checks_failed | incomplete | simulation_failed | output_failed | interrupted | bad_input
+  std::string status;
   std::string error;   // summary.json "error" ("" for ok, checks_failed and incomplete)
   int exit_code = kExitOk;
+  std::string kind;    // bad_input: Failure::kind
 };
 
 // Interrupted before a simulation failure before an output failure before the checks; a simulation
 // failure whose outputs could not all be written exits 4, an interrupted run always 128 + signal.
 RunStatus runStatus(const RunOutcome& outcome);
+// A refused run: status bad_input, exit 2, the error the failure's message.
+RunStatus badInputStatus(const Failure& failure);
+
+// What robosim.run does with a status: hands back a Result, or raises.
+enum class PythonReport { kResult, kParamError, kModelError, kOSError };
+PythonReport pythonReport(const RunStatus& status);
 
 }  // namespace robosim::app

@@ -10,7 +10,7 @@
 
 #include "app/cli.h"
 
-#define ROBOSIM_SCENARIO_MAIN(name, factory)                                             \
-  int main(int argc, char** argv) {                                                      \
-    return ::robosim::app::runScenarioCli(::robosim::scenarios::ScenarioEntry{#name, &factory}, argc, argv); \
+#define ROBOSIM_SCENARIO_MAIN(name, factory)                                   \
+  int main(int argc, char** argv) {                                            \
+    return ::robosim::app::runProgramScenarioCli(#name, &factory, argc, argv); \
   }

@@ -17,8 +17,6 @@
 namespace robosim::controllers {
 namespace fs = std::filesystem;
 
-namespace {
-
 std::string sha256Of(const fs::path& file, const std::string& who) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw core::ConfigError(who + ": cannot be read");
@@ -40,6 +38,8 @@ std::string sha256Of(const fs::path& file, const std::string& who) {
   }
   return hex;
 }
+
+namespace {
 
 std::unique_ptr<ControllerPluginRecord> load(const fs::path& file, const std::string& given) {
   const std::string who = "controller plug-in '" + given + "'";

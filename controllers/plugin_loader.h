@@ -5,6 +5,7 @@
 // another interface version, a factory that throws or describes nothing usable.
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "controllers/registry.h"
@@ -19,6 +20,10 @@ struct ControllerPluginRecord {
   std::string implements;  // the registered law it re-implements (ControllerPlugin::implements), or empty
   ControllerFactory factory;
 };
+
+// The SHA-256 of a file's bytes, lower-case hex (a plug-in's record). Throws core::ConfigError naming
+// `who` when the file cannot be read.
+std::string sha256Of(const std::filesystem::path& file, const std::string& who);
 
 // True when `controller` names a file rather than a registered controller: it holds a '/' or ends
 // with ".so" (a library in the working directory is ./libmine.so).

@@ -35,6 +35,15 @@ PyObject* g_model_error = nullptr;
   throw py::error_already_set();
 }
 
+// The same, the exception carrying the run's status as every door names it (e.status: bad_input,
+// output_failed, ...), so that a script can sort a refusal as the binary's exit code does.
+[[noreturn]] void raiseStatus(PyObject* type, const std::string& message, const std::string& status) {
+  py::object error = py::reinterpret_borrow<py::object>(type)(message);
+  error.attr("status") = status;
+  PyErr_SetObject(type, error.ptr());
+  throw py::error_already_set();
+}
+
 // summary.json's JSON as Python objects: dicts, lists, floats, ints, str, bool, None.
 py::object toPython(const nlohmann::json& j) {
   switch (j.type()) {
@@ -185,7 +194,7 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
   try {
     entry = &scenarios::findScenario(name);
   } catch (const std::exception& e) {
-    raise(g_param_error, e.what());
+    raiseStatus(g_param_error, e.what(), "bad_input");
   }
   if (render != "none" && render != "png" && render != "mp4" && render != "all") {
     raise(g_param_error, "render: '" + render + "' is not one of none, png, mp4, all");
@@ -195,7 +204,7 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
     try {
       return number(py::float_(v).cast<double>());
     } catch (const py::error_already_set&) {
-      raise(g_param_error, std::string(what) + ": " + py::repr(v).cast<std::string>() + " is not a number of seconds");
+      raiseStatus(g_param_error, std::string(what) + ": " + py::repr(v).cast<std::string>() + " is not a number of seconds", "bad_input");
     }
   };
   std::vector<std::string> args = {name, "--quiet", "--render", render};
@@ -245,15 +254,14 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
     errors->restore();
     throw py::error_already_set();
   }
-  if (code == app::kExitBadInput) {
-    std::string message = e.error.empty() ? e.messages : e.error;
-    while (!message.empty() && message.back() == '\n') message.pop_back();
-    raise(e.error_kind == "model" ? g_model_error : e.error_kind == "output" ? PyExc_OSError : g_param_error, message);
-  }
-  if (code == app::kExitOutputFailed) {
-    std::string message = e.messages;
-    while (!message.empty() && message.back() == '\n') message.pop_back();
-    raise(PyExc_OSError, message);
+  // What the run's status means for Python (app/run_status.h: the same table as the exit codes).
+  std::string message = code == app::kExitBadInput && !e.error.empty() ? e.error : e.messages;
+  while (!message.empty() && message.back() == '\n') message.pop_back();
+  switch (app::pythonReport(e.status)) {
+    case app::PythonReport::kParamError: raiseStatus(g_param_error, message, e.status.status);
+    case app::PythonReport::kModelError: raiseStatus(g_model_error, message, e.status.status);
+    case app::PythonReport::kOSError: raiseStatus(PyExc_OSError, message, e.status.status);
+    case app::PythonReport::kResult: break;
   }
   return makeResult(e, code);
 }

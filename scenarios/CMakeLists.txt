@@ -12,6 +12,7 @@ add_library(robosim_scenarios SHARED
   modes.cc
   planar_task_error.cc
   catalog.cc
+  exercise_loader.cc
 )
 # One folder per scenario of the catalog (scenarios/catalog.def): scenarios/<name>/<name>.cc beside
 # its test (<name>_test.cc, in scenarios_tests) and its golden final state (golden.json).

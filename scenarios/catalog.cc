@@ -2,11 +2,13 @@
 
 #include <stdexcept>
 
+#include "scenarios/exercise_loader.h"
+
 namespace robosim::scenarios {
 
 const std::vector<ScenarioEntry>& scenarioCatalog() {
   static const std::vector<ScenarioEntry> entries = {
-#define ROBOSIM_SCENARIO(name, factory) {#name, factory},
+#define ROBOSIM_SCENARIO(name, factory) {#name, factory, "", "", ""},
 #include "scenarios/catalog.def"
 #undef ROBOSIM_SCENARIO
   };
@@ -14,6 +16,7 @@ const std::vector<ScenarioEntry>& scenarioCatalog() {
 }
 
 const ScenarioEntry& findScenario(const std::string& name) {
+  if (isExercisePath(name)) return loadExercisePlugin(name);
   std::string names;
   for (const auto& e : scenarioCatalog()) {
     if (e.name == name) return e;

@@ -2,6 +2,7 @@
 // the tests use.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,11 +13,16 @@ namespace robosim::scenarios {
 
 struct ScenarioEntry {
   std::string name;
-  std::unique_ptr<Scenario> (*make)();
+  std::function<std::unique_ptr<Scenario>()> make;
+  // An exercise plug-in's (scenarios/exercise_loader.h): its library's absolute path, version and
+  // SHA-256; empty for the catalog's.
+  std::string file, version, sha256;
 };
 
 const std::vector<ScenarioEntry>& scenarioCatalog();
-// Throws std::invalid_argument listing the catalog if the name is unknown.
+// A scenario of the catalog by name, or an exercise plug-in by its path (a '/' in it, or a name
+// ending in .so: scenarios/exercise_plugin.h). Throws std::invalid_argument listing the catalog if the
+// name is unknown, core::ConfigError (an invalid_argument too) for a plug-in that cannot be loaded.
 const ScenarioEntry& findScenario(const std::string& name);
 
 // One factory per scenario file (catalog.def).

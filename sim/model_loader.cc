@@ -56,6 +56,14 @@ void installMujocoHandlers() {
   });
 }
 
+std::string robosimOwnFile(const std::string& relative) {
+  const std::string installed = core::installedDataDir();
+  const fs::path own_files = installed.empty() ? fs::path(ROBOSIM_SOURCE_DIR) : fs::path(installed);
+  std::error_code ec;
+  const fs::path in_own = own_files / relative;
+  return fs::path(relative).is_relative() && fs::is_regular_file(in_own, ec) ? in_own.string() : std::string();
+}
+
 // A relative path is looked up in the working directory, then in robosim's own files: the installed
 // share/robosim of an installed robosim (core/install_dirs.h), the source tree of a build tree.
 std::string resolveModelPath(const std::string& path) {

@@ -19,6 +19,9 @@ using core::DataPtr;
 // under the source tree (so binaries work from any directory). Throws ModelError
 // naming both places when neither exists.
 std::string resolveModelPath(const std::string& path);
+// `relative` among robosim's own files (the installed share/robosim, or the source tree of a build
+// tree): its path there, or "" when it is not one of them.
+std::string robosimOwnFile(const std::string& relative);
 
 // Loads an MJCF (.xml) or URDF (.urdf) file. Throws ModelError with MuJoCo's
 // message (which carries the XML line) prefixed by the file name. A model in which no two geoms

@@ -20,10 +20,12 @@ std::string num(double v) {
 bool bad(double x) { return !(std::abs(x) <= mjMAXVAL); }
 }  // namespace
 
-Simulation::Simulation(mjModel* plant, const mjModel* controller_model, core::Controller& controller,
+Simulation::Simulation(const mjModel* plant, const mjModel* controller_model, core::Controller& controller,
                        SimulationOptions options)
-    : m_(plant),
-      d_(mj_makeData(plant)),
+    : bound_(plant),
+      stepped_(mj_copyModel(nullptr, plant)),
+      m_(stepped_.get()),
+      d_(mj_makeData(m_)),
       cm_(controller_model ? controller_model : plant),
       controller_(controller),
       opt_(std::move(options)),
@@ -42,7 +44,7 @@ Simulation::Simulation(mjModel* plant, const mjModel* controller_model, core::Co
     throw std::invalid_argument("control_period (" + num(period) + " s) must be a whole multiple of dt (" +
                                 num(opt_.dt_s) + " s)");
   }
-  m_->opt.timestep = opt_.dt_s;
+  setStepSize(opt_.dt_s);
   terms_ = std::make_unique<core::ModelTerms>(cm_, request_.frames);
   terms_->setActuated(actuation_.actuated());
   for (const std::string& name : request_.sensors) {
@@ -315,7 +317,7 @@ void Simulation::step() {
   for (int i = 0; i < nends; ++i) {
     const double end = ends[i];
     const bool left = continuous && !std::isnan(breakpointNear(end));
-    m_->opt.timestep = end - start;
+    setStepSize(end - start);
     if (opt_.integrator == Integrator::kEuler) {
       eulerStep(start, end - start, i == 0, dynamics);
     } else {
@@ -323,7 +325,7 @@ void Simulation::step() {
     }
     start = end;
   }
-  m_->opt.timestep = h;
+  setStepSize(h);
   ++steps_;
   // Time on the exact grid (no drift over long runs), snapped onto a breakpoint it meets.
   d_->time = steps_ * h;

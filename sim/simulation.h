@@ -67,10 +67,13 @@ class Simulation {
  public:
   using Hook = std::function<void(const Sample&)>;
 
-  // plant: the stepped model (not owned; its opt.timestep is set here). controller_model: the
-  // model of the controller's terms, nullptr = the plant's own. Calls controller.configure().
-  // Throws core::ModelError, core::ConfigError or std::invalid_argument for bad input.
-  Simulation(mjModel* plant, const mjModel* controller_model, core::Controller& controller,
+  // plant: the bound model, frozen (not owned, never written: one model may be shared by threads).
+  // The simulation steps a working copy of its own, whose opt.timestep it sets to each step's (or
+  // sub-interval's) length before MuJoCo integrates, since MuJoCo 2.2 reads the step from the model
+  // (mj_Euler, the constraints' reference safety). controller_model: the model of the controller's
+  // terms, nullptr = the plant's own. Calls controller.configure(). Throws core::ModelError,
+  // core::ConfigError or std::invalid_argument for bad input.
+  Simulation(const mjModel* plant, const mjModel* controller_model, core::Controller& controller,
              SimulationOptions options);
   ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -89,7 +92,7 @@ class Simulation {
   double time() const { return d_->time; }
   int trial() const { return trial_; }
   long steps() const { return steps_; }  // in the current trial
-  const mjModel* plant() const { return m_; }
+  const mjModel* plant() const { return bound_; }
   const mjData* data() const { return d_.get(); }
   const core::ModelTerms& controllerTerms() const { return *terms_; }
   const core::Controller& controller() const { return controller_; }
@@ -114,7 +117,12 @@ class Simulation {
   bool controllerDue(bool first_stage) const;
   double breakpointNear(double t) const;  // the breakpoint within 1e-9 dt of t, or NaN
 
-  mjModel* m_;
+  // The step size of the working copy's next MuJoCo integration [s]: the one write to a model.
+  void setStepSize(double h_s) { m_->opt.timestep = h_s; }
+
+  const mjModel* bound_;  // the frozen plant
+  ModelPtr stepped_;      // its working copy, owned: only opt.timestep differs, set per step
+  mjModel* m_;            // stepped_.get()
   DataPtr d_;
   const mjModel* cm_;
   core::Controller& controller_;

@@ -7,7 +7,9 @@
 
 #include <filesystem>
 
+#include "app/run_pipeline.h"
 #include "app/run_status.h"
+#include "app/summary.h"
 #include "report/atomic_file.h"
 
 namespace robosim::sweep {
@@ -57,49 +59,10 @@ RunRow rowFromJson(const nlohmann::json& j) {
   return r;
 }
 
-RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<bool()>& stop, const std::string& keep_dir) {
-  const auto t0 = std::chrono::steady_clock::now();
-  RunRow row;
-  row.index = point.index;
-  for (const auto& [key, value] : point.values) row.swept.push_back(cell(value));
-  const auto finish = [&] {
-    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return row;
-  };
-  scenarios::Report report;
-  std::unique_ptr<scenarios::Runner> runner;
-  try {
-    scenarios::ParamSet params = *base.params;
-    applyPoint(point, params);
-    runner = std::make_unique<scenarios::Runner>(base.entry->make, params, base.duration_s, base.dt_s, 0, base.controller);
-    runner->prepare();
-  } catch (const std::exception& e) {
-    row.status = "bad_input";
-    row.error = e.what();
-    return finish();
-  }
-  app::RunOutcome outcome;
-  try {
-    runner->setStopRequest(stop, [] { return std::string("the sweep was stopped"); });
-    runner->simulate();
-    runner->evaluate(report);
-  } catch (const scenarios::StopRequested&) {
-    outcome.interrupted = true;
-  } catch (const core::ConfigError& e) {
-    row.status = "bad_input";
-    row.error = e.what();
-    return finish();
-  } catch (const std::exception& e) {
-    outcome.evaluation_error = std::string("evaluation failed: ") + e.what();
-  }
-  const scenarios::Run& run = runner->run();
-  outcome.interrupted = outcome.interrupted || runner->interrupted();
-  if (!run.completed()) outcome.run_failure = run.failure();
-  outcome.failed_checks = report.failed();
-  outcome.required_skipped = report.requiredSkipped();
-  const app::RunStatus status = app::runStatus(outcome);
-  row.status = status.status;
-  row.error = status.error;
+namespace {
+
+// The sweep's columns of one evaluated run: the summary's values, then the --metric figures.
+void addValues(const SweepBase& base, const scenarios::Run& run, const scenarios::Report& report, bool finished, RunRow& row) {
   for (const auto& [key, value] : report.values().items()) flatten(key, value, row.values);
   // The log's figures of a run that ran to its end (a diverged run's rows up to the divergence
   // would give a settling time of something else): an empty cell otherwise.
@@ -109,7 +72,7 @@ RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<
                    ": the summary has a value of that name (left out)";
       continue;
     }
-    row.values.emplace_back(metric.name, run.completed() && !outcome.interrupted ? cell(evaluateMetric(run, metric)) : "");
+    row.values.emplace_back(metric.name, finished ? cell(evaluateMetric(run, metric)) : "");
   }
   row.passed = report.passed();
   row.failed = report.failed();
@@ -117,21 +80,60 @@ RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<
   for (const auto& c : report.checks()) {
     if (!c.passed() && !c.skippedCheck()) row.failed_checks.push_back(c.name);
   }
-  if (!keep_dir.empty() && row.status != "interrupted") {
+}
+
+// --keep-runs: the run's summary.json (the binary's builder) and log.csv in `dir`.
+void keepRun(const scenarios::ScenarioEntry& entry, const scenarios::Runner& runner, const app::Evaluated& evaluated, const app::RunStatus& status,
+             const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  runner.run().log().writeCsv(dir + "/log.csv", runner.csvRows());
+  app::RunTiming timing;
+  timing.simulate_s = evaluated.simulate_s;
+  timing.evaluate_s = evaluated.evaluate_s;
+  timing.total_s = evaluated.simulate_s + evaluated.evaluate_s;
+  const nlohmann::json summary = app::buildSummary(entry, runner, evaluated.report, status, {{"summary.json", "log.csv"}, "", ""}, timing);
+  report::writeFileAtomically(dir + "/summary.json", app::summaryText(summary));
+}
+
+}  // namespace
+
+RunRow runOne(const SweepBase& base, const RunPoint& point, const std::function<bool()>& stop, const std::string& keep_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  RunRow row;
+  row.index = point.index;
+  for (const auto& [key, value] : point.values) row.swept.push_back(cell(value));
+  const auto finish = [&](const app::RunStatus& status) {
+    row.status = status.status;
+    row.error = status.error + (row.error.empty() || status.error.empty() ? "" : "; ") + row.error;
+    row.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return row;
+  };
+  std::unique_ptr<scenarios::Runner> runner;
+  try {
+    app::ResolvedRun resolved(*base.params);
+    applyPoint(point, resolved.params);
+    resolved.duration_s = base.duration_s;
+    resolved.dt_s = base.dt_s;
+    resolved.controller = base.controller;
+    runner = app::prepareRun(*base.entry, std::move(resolved));
+  } catch (const std::exception& e) {
+    return finish(app::badInputStatus(app::classifyFailure(e, app::RunStage::kConfiguring)));
+  }
+  runner->setStopRequest(stop, [] { return std::string("the sweep was stopped"); });
+  const app::Evaluated evaluated = app::simulateAndEvaluate(*runner);
+  if (evaluated.bad_input) return finish(app::badInputStatus(*evaluated.bad_input));
+  app::RunOutcome outcome = app::outcomeOf(*runner, evaluated);
+  outcome.interrupted = outcome.interrupted || evaluated.stopped_while_evaluating;
+  const app::RunStatus status = app::runStatus(outcome);
+  addValues(base, runner->run(), evaluated.report, runner->run().completed() && !outcome.interrupted, row);
+  if (!keep_dir.empty() && status.status != "interrupted") {
     try {
-      std::filesystem::create_directories(keep_dir);
-      run.log().writeCsv(keep_dir + "/log.csv", runner->csvRows());
-      nlohmann::json summary = scenarios::summaryJson(*runner, report);
-      summary["status"] = row.status;
-      if (!row.error.empty()) summary["error"] = row.error;
-      summary["outputs"] = {"summary.json", "log.csv"};
-      report::writeFileAtomically(keep_dir + "/summary.json",
-                                  summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+      keepRun(*base.entry, *runner, evaluated, status, keep_dir);
     } catch (const std::exception& e) {
       row.error += (row.error.empty() ? "" : "; ") + std::string("--keep-runs: ") + e.what();
     }
   }
-  return finish();
+  return finish(status);
 }
 
 }  // namespace robosim::sweep

@@ -182,4 +182,6 @@ if(ROBOSIM_PYTHON_BUILT)
       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ROBOSIM_BINARY_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg;${ROBOSIM_TEST_ENVIRONMENT}")
   endforeach()
   set_tests_properties(python/test_installed PROPERTIES FIXTURES_REQUIRED "scenario_defaults;outside_prefix")
+  # The same statuses at every door, plug-ins among the inputs; the outside exercise at every door.
+  set_tests_properties(python/test_doors python/test_exercise_plugin PROPERTIES FIXTURES_REQUIRED "scenario_defaults;outside_projects")
 endif()

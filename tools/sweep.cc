@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/output_lock.h"
+#include "app/run_request.h"
 #include "app/run_status.h"
 #include "app/time_options.h"
 #include "report/atomic_file.h"
@@ -45,8 +46,9 @@ volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void onStop(int sig) { g_stop_signal = sig; }
 
 struct Options {
-  std::string scenario, out, duration_s, dt_s, config, controller, controller_config, boundary, answers_file;
-  std::vector<std::string> grid, random, sets, controller_sets, plot, metrics, answers;
+  std::string scenario, out, boundary, answers_file;
+  app::RunRequest request;  // what every run shares, as the scenario binary reads it
+  std::vector<std::string> grid, random, plot, metrics, answers;
   int decimals = -1;
   std::string command;  // the command line, for the variant sheet
   long samples = 0, max_runs = 1000000;
@@ -64,15 +66,8 @@ nlohmann::json machine() {
           {"arch", u.machine}};
 }
 
-// Everything up to the runs, on every rank: what is swept and the shared settings, validated. Only
-// rank 0 (`writer`) opens the output folder. Bad input throws.
-int run(const Options& o, const sweep::MpiSession* mpi) {
-  const bool writer = !mpi || mpi->rank() == 0;
-  const scenarios::ScenarioEntry& entry = scenarios::findScenario(o.scenario);  // invalid_argument: unknown
-  const std::unique_ptr<scenarios::Scenario> probe = entry.make();
-  const scenarios::ScenarioInfo info = probe->info();
-
-  // What is swept, validated before any run.
+// What is swept, validated before any run.
+sweep::SweepSpec parseSpec(const Options& o) {
   sweep::SweepSpec spec;
   for (const auto& g : o.grid) spec.grid.push_back(sweep::parseGrid(g));
   for (const auto& r : o.random) spec.random.push_back(sweep::parseRandom(r));
@@ -83,59 +78,37 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
   spec.seed = o.seed;
   spec.decimals = o.decimals;
   if (!o.boundary.empty()) sweep::parseBoundary(o.boundary);
-  // The variant sheet: a file in the output folder, and what it answers.
-  std::vector<std::pair<std::string, std::string>> asked;
-  if (!o.answers_file.empty()) {
-    if (o.answers_file.find('/') != std::string::npos || o.answers_file == "." || o.answers_file == ".." ||
-        o.answers_file == "sweep.csv" || o.answers_file == "sweep.json") {
-      throw scenarios::ParamError("--answers " + o.answers_file + ": a file name, written into the output folder (--out)");
-    }
-    if (o.answers.empty()) {
-      asked = sweep::askedValues(info.name);
-      if (asked.empty()) {
-        throw scenarios::ParamError("--answers: " + info.name + " records no printed answers (scenarios/" + info.name +
-                                    "/seed_answers.yaml): name the values with --answer VALUE");
-      }
-    } else {
-      const auto known = sweep::askedValues(info.name);
-      for (const auto& a : o.answers) {
-        const auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == a; });
-        asked.emplace_back(a, it == known.end() ? "" : it->second);
-      }
-    }
-  } else if (!o.answers.empty()) {
-    throw scenarios::ParamError("--answer needs --answers FILE");
-  }
-  const long n = sweep::runCount(spec, o.max_runs);
+  return spec;
+}
 
-  // The settings every run shares, as the scenario binary reads them.
-  auto params = std::make_shared<scenarios::ParamSet>(scenarios::makeParamSet(*probe));
-  sweep::SweepBase base;
-  base.entry = &entry;
-  if (!o.config.empty()) {
-    const scenarios::ConfigFile file = scenarios::readConfigFile(o.config);
-    file.applyTo(*params);
-    base.controller.name = file.controller;
-    base.controller.config = file.controller_params;
-    base.controller.config_path = file.path;
+// The variant sheet's answers: (value, unit) pairs, the seed's printed ones by default.
+std::vector<std::pair<std::string, std::string>> askedAnswers(const Options& o, const std::string& scenario) {
+  std::vector<std::pair<std::string, std::string>> asked;
+  if (o.answers_file.empty()) {
+    if (!o.answers.empty()) throw scenarios::ParamError("--answer needs --answers FILE");
+    return asked;
   }
-  for (const auto& s : o.sets) params->setAssignment(s);
-  if (!o.controller.empty()) base.controller.name = o.controller;
-  if (!o.controller_config.empty()) {
-    base.controller.controller_config = scenarios::readControllerConfigFile(o.controller_config);
-    base.controller.controller_config_path = o.controller_config;
+  if (o.answers_file.find('/') != std::string::npos || o.answers_file == "." || o.answers_file == ".." ||
+      o.answers_file == "sweep.csv" || o.answers_file == "sweep.json") {
+    throw scenarios::ParamError("--answers " + o.answers_file + ": a file name, written into the output folder (--out)");
   }
-  base.controller.sets = o.controller_sets;
-  base.duration_s = app::timeOption("--duration", o.duration_s, info.duration_s);
-  base.dt_s = app::timeOption("--dt", o.dt_s, info.dt_s);
-  app::checkDurationAndStep(base.duration_s, base.dt_s);
-  base.params = params;
-  // Every point's values in range before any run: a bad grid is refused whole.
-  for (long i = 0; i < n; ++i) {
-    scenarios::ParamSet p = *params;
-    sweep::applyPoint(sweep::runPoint(spec, i), p);
+  const auto known = sweep::askedValues(scenario);
+  if (o.answers.empty()) {
+    if (known.empty()) {
+      throw scenarios::ParamError("--answers: " + scenario + " records no printed answers (scenarios/" + scenario +
+                                  "/seed_answers.yaml): name the values with --answer VALUE");
+    }
+    return known;
   }
-  // The log's figures, on columns the scenario logs (those of the first run's plan).
+  for (const auto& a : o.answers) {
+    const auto it = std::find_if(known.begin(), known.end(), [&](const auto& k) { return k.first == a; });
+    asked.emplace_back(a, it == known.end() ? "" : it->second);
+  }
+  return asked;
+}
+
+// The log's figures (--metric), on columns the scenario logs (those of the first run's plan).
+void addMetrics(const Options& o, const sweep::SweepSpec& spec, sweep::SweepBase& base) {
   for (const auto& m : o.metrics) {
     base.metrics.push_back(sweep::parseMetric(m));
     for (size_t k = 0; k + 1 < base.metrics.size(); ++k) {
@@ -145,218 +118,280 @@ int run(const Options& o, const sweep::MpiSession* mpi) {
       if (c == base.metrics.back().name) throw scenarios::ParamError("--metric " + m + ": " + c + " is a swept column");
     }
   }
-  if (!base.metrics.empty()) {
-    scenarios::ParamSet p = *params;
-    sweep::applyPoint(sweep::runPoint(spec, 0), p);
-    scenarios::Runner runner(entry.make, p, base.duration_s, base.dt_s, 0, base.controller);
-    runner.prepare();
-    std::vector<std::string> columns = runner.run().log().columns();
-    for (const auto& d : runner.plan().derived) {
-      if (!d.own_law_only || runner.exerciseController()) columns.push_back(d.name);
+  if (base.metrics.empty()) return;
+  scenarios::ParamSet p = *base.params;
+  sweep::applyPoint(sweep::runPoint(spec, 0), p);
+  scenarios::Runner runner(base.entry->make, p, base.duration_s, base.dt_s, 0, base.controller);
+  runner.prepare();
+  std::vector<std::string> columns = runner.run().log().columns();
+  for (const auto& d : runner.plan().derived) {
+    if (!d.own_law_only || runner.exerciseController()) columns.push_back(d.name);
+  }
+  if (const std::string missing = sweep::missingMetricColumns(base.metrics, columns); !missing.empty()) {
+    throw scenarios::ParamError(missing);
+  }
+}
+
+// One sweep, stage by stage: validate (every rank) -> open the output folder (rank 0) -> run the
+// points (threads, or MPI ranks) -> write sweep.csv, sweep.json, the plots and the variant sheet.
+class Sweep {
+ public:
+  Sweep(const Options& o, const sweep::MpiSession* mpi)
+      : o_(o), mpi_(mpi), writer_(!mpi || mpi->rank() == 0), entry_(scenarios::findScenario(o.scenario)),
+        info_(entry_.make()->info()), table_({}) {}
+
+  int run() {
+    validate();
+    if (const int code = openOutput(); code >= 0) return code;
+    runPoints();
+    if (mpi_ && !writer_) return g_stop_signal ? app::exitCodeForSignal(g_stop_signal) : app::kExitOk;
+    save();
+    writeSummary(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());
+    if (!write_error_.empty()) {
+      std::cerr << "sweep: error while writing outputs: " << write_error_ << "\n";
+      return app::kExitOutputFailed;
     }
-    if (const std::string missing = sweep::missingMetricColumns(base.metrics, columns); !missing.empty()) {
-      throw scenarios::ParamError(missing);
+    if (g_stop_signal) return interrupted();
+    return finishOutputs();
+  }
+
+ private:
+  // Everything up to the runs, on every rank: what is swept and the shared settings. Bad input throws.
+  void validate() {
+    spec_ = parseSpec(o_);
+    asked_ = askedAnswers(o_, info_.name);
+    n_ = sweep::runCount(spec_, o_.max_runs);
+    // The settings every run shares, as the scenario binary reads them (app/run_request.h).
+    const std::unique_ptr<scenarios::Scenario> probe = entry_.make();
+    app::ResolvedRun resolved = app::resolveRunRequest(o_.request, *probe);
+    base_.entry = &entry_;
+    base_.params = std::make_shared<scenarios::ParamSet>(resolved.params);
+    base_.controller = resolved.controller;
+    base_.duration_s = resolved.duration_s;
+    base_.dt_s = resolved.dt_s;
+    // Every point's values in range before any run: a bad grid is refused whole.
+    for (long i = 0; i < n_; ++i) {
+      scenarios::ParamSet p = *base_.params;
+      sweep::applyPoint(sweep::runPoint(spec_, i), p);
     }
+    addMetrics(o_, spec_, base_);
+    identity_ = identity();
+    table_ = sweep::SweepTable(sweep::sweptColumns(spec_));
   }
 
   // What makes the sweep's rows what they are: a --resume must be the same sweep (else its table would
   // mix the runs of two), and sweep.json records it.
-  nlohmann::json grid_json = nlohmann::json::array(), random_json = nlohmann::json::array(), metrics_json = nlohmann::json::array();
-  for (const auto& g : spec.grid) grid_json.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
-  for (const auto& r : spec.random) random_json.push_back({{"key", r.target.column()}, {"spec", r.text}});
-  for (const auto& m : base.metrics) metrics_json.push_back(m.text);
-  const nlohmann::json settings = {{"duration_s", base.duration_s}, {"dt_s", base.dt_s}, {"set", o.sets}, {"config", o.config},
-                                   {"controller", o.controller}, {"controller_set", o.controller_sets},
-                                   {"controller_config", o.controller_config}, {"metrics", metrics_json},
-                                   {"decimals", o.decimals}};
-  const nlohmann::json identity = {{"scenario", info.name}, {"grid", grid_json}, {"random", random_json},
-                                   {"samples", spec.random.empty() ? 0 : spec.samples}, {"seed", spec.seed},
-                                   {"settings", settings}};
+  nlohmann::json identity() {
+    grid_json_ = nlohmann::json::array();
+    random_json_ = nlohmann::json::array();
+    nlohmann::json metrics_json = nlohmann::json::array();
+    for (const auto& g : spec_.grid) grid_json_.push_back({{"key", g.target.column()}, {"spec", g.text}, {"values", g.values}});
+    for (const auto& r : spec_.random) random_json_.push_back({{"key", r.target.column()}, {"spec", r.text}});
+    for (const auto& m : base_.metrics) metrics_json.push_back(m.text);
+    const app::RunRequest& q = o_.request;
+    settings_ = {{"duration_s", base_.duration_s}, {"dt_s", base_.dt_s}, {"set", q.sets}, {"config", q.config},
+                 {"controller", q.controller}, {"controller_set", q.controller_sets},
+                 {"controller_config", q.controller_config}, {"metrics", metrics_json}, {"decimals", o_.decimals}};
+    return {{"scenario", info_.name}, {"grid", grid_json_}, {"random", random_json_},
+            {"samples", spec_.random.empty() ? 0 : spec_.samples}, {"seed", spec_.seed}, {"settings", settings_}};
+  }
 
-  // The output folder: locked for the sweep; an earlier sweep.csv is continued (--resume) or
-  // replaced only when asked (--fresh), never silently. Rank 0's alone.
-  const fs::path out = o.out.empty() ? fs::path("out") / ("sweep_" + info.name) : fs::path(o.out);
-  const fs::path csv = out / "sweep.csv", json_file = out / "sweep.json";
-  std::unique_ptr<app::OutputLock> lock;
-  sweep::SweepTable table(sweep::sweptColumns(spec));
-  std::string refusal;
-  if (writer) {
-    try {
-      std::error_code ec;
-      if (fs::exists(csv, ec) && !o.resume && !o.fresh) {
-        throw scenarios::ParamError(csv.string() + " exists (an earlier sweep): --resume continues it, --fresh replaces it");
+  // The output folder: locked for the sweep; an earlier sweep.csv is continued (--resume) or replaced
+  // only when asked (--fresh), never silently. Rank 0's alone; every rank starts the runs, or none does.
+  // Returns an exit code when the sweep ends here, -1 to go on.
+  int openOutput() {
+    out_ = o_.out.empty() ? fs::path("out") / ("sweep_" + info_.name) : fs::path(o_.out);
+    csv_ = out_ / "sweep.csv";
+    json_file_ = out_ / "sweep.json";
+    std::string refusal;
+    if (writer_) {
+      try {
+        lockOutput();
+      } catch (const std::exception& e) {
+        refusal = e.what();
       }
-      fs::create_directories(out, ec);
-      if (ec) throw scenarios::ParamError("cannot make the output folder " + out.string() + ": " + ec.message());
-      const int dirfd = open(out.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-      if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out.string());
-      lock = std::make_unique<app::OutputLock>(dirfd, out.string(), false);
-      close(dirfd);
-      if (o.resume) {
-        // The earlier sweep's record, where it has one: another sweep's rows are not continued.
-        std::ifstream earlier(json_file);
-        nlohmann::json before = nlohmann::json::parse(earlier, nullptr, false);
-        if (earlier && !before.is_discarded() && before.is_object()) {
-          for (const auto& [key, value] : identity.items()) {
-            if (before.contains(key) && before[key] != value) {
-              throw scenarios::ParamError("--resume: " + json_file.string() + " was made by another sweep: its " + key + " " +
-                                          before[key].dump() + ", this one's " + value.dump() +
-                                          " (the same options continue it; --fresh replaces it)");
-            }
-          }
+    }
+    if (mpi_ && !mpi_->allAgree(refusal.empty())) {
+      if (writer_) std::cerr << "sweep: error: " << refusal << "\n";
+      return app::kExitBadInput;
+    }
+    if (!refusal.empty()) throw scenarios::ParamError(refusal);
+    for (long i = 0; i < n_; ++i) resumed_ += table_.has(i) ? 1 : 0;
+    return -1;
+  }
+
+  void lockOutput() {
+    std::error_code ec;
+    if (fs::exists(csv_, ec) && !o_.resume && !o_.fresh) {
+      throw scenarios::ParamError(csv_.string() + " exists (an earlier sweep): --resume continues it, --fresh replaces it");
+    }
+    fs::create_directories(out_, ec);
+    if (ec) throw scenarios::ParamError("cannot make the output folder " + out_.string() + ": " + ec.message());
+    const int dirfd = open(out_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out_.string());
+    lock_ = std::make_unique<app::OutputLock>(dirfd, out_.string(), false);
+    close(dirfd);
+    if (!o_.resume) return;
+    // The earlier sweep's record, where it has one: another sweep's rows are not continued.
+    std::ifstream earlier(json_file_);
+    nlohmann::json before = nlohmann::json::parse(earlier, nullptr, false);
+    if (earlier && !before.is_discarded() && before.is_object()) {
+      for (const auto& [key, value] : identity_.items()) {
+        if (before.contains(key) && before[key] != value) {
+          throw scenarios::ParamError("--resume: " + json_file_.string() + " was made by another sweep: its " + key + " " +
+                                      before[key].dump() + ", this one's " + value.dump() +
+                                      " (the same options continue it; --fresh replaces it)");
         }
-        table.load(csv.string());
       }
-    } catch (const std::exception& e) {
-      refusal = e.what();
     }
+    table_.load(csv_.string());
   }
-  // Every rank starts the runs, or none does.
-  if (mpi && !mpi->allAgree(refusal.empty())) {
-    if (writer) std::cerr << "sweep: error: " << refusal << "\n";
-    return app::kExitBadInput;
-  }
-  if (!refusal.empty()) throw scenarios::ParamError(refusal);
-  long resumed = 0;
-  for (long i = 0; i < n; ++i) resumed += table.has(i) ? 1 : 0;
 
-  std::signal(SIGPIPE, SIG_IGN);
-  struct sigaction sa {};
-  sa.sa_handler = onStop;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-
-  // Default: every core, shared by the ranks on this machine.
-  const char* local_ranks = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-  const int per_machine = mpi && local_ranks ? std::max(1, std::atoi(local_ranks)) : 1;
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / per_machine);
-  sweep::Progress progress(n, resumed, writer ? sweep::Progress::modeFor(o.quiet) : sweep::Progress::Mode::kQuiet);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto last_write = t0;
-  std::string write_error;
-  const auto save = [&] {
+  void save() {
     try {
-      table.write(csv.string());
+      table_.write(csv_.string());
     } catch (const std::exception& e) {
-      write_error = e.what();
+      write_error_ = e.what();
     }
-  };
-  const auto stop = [] { return g_stop_signal != 0; };
-  std::vector<long> unreturned;  // MPI: runs another rank took and never sent back
+  }
+
   // sweep.json: what is swept and how far the sweep got; written before the runs too ("complete":
   // false), so that a sweep killed outright does not leave an earlier one's summary.
-  const auto writeSummary = [&](double wall_s) {
+  void writeSummary(double wall_s) {
     long counted = 0;
-    for (long i = 0; i < n; ++i) counted += table.has(i) ? 1 : 0;
-    nlohmann::json summary = {{"scenario", info.name},
-                              {"robosim_version", ROBOSIM_VERSION},
-                              {"grid", grid_json},
-                              {"random", random_json},
-                              {"settings", settings},
-                              {"samples", spec.random.empty() ? 0 : spec.samples},
-                              {"seed", spec.seed},
-                              {"runs", n},
-                              {"runs_done", counted},
-                              {"runs_resumed", resumed},
-                              {"statuses", table.statusCounts()},
-                              {"jobs", jobs},
-                              {"ranks", mpi ? mpi->size() : 1},
-                              {"wall_s", wall_s},
-                              {"machine", machine()},
-                              {"complete", counted == n}};
+    for (long i = 0; i < n_; ++i) counted += table_.has(i) ? 1 : 0;
+    nlohmann::json summary = {{"scenario", info_.name},       {"robosim_version", ROBOSIM_VERSION},
+                              {"grid", grid_json_},           {"random", random_json_},
+                              {"settings", settings_},        {"samples", spec_.random.empty() ? 0 : spec_.samples},
+                              {"seed", spec_.seed},           {"runs", n_},
+                              {"runs_done", counted},         {"runs_resumed", resumed_},
+                              {"statuses", table_.statusCounts()}, {"jobs", jobs_},
+                              {"ranks", mpi_ ? mpi_->size() : 1},  {"wall_s", wall_s},
+                              {"machine", machine()},         {"complete", counted == n_}};
     if (g_stop_signal) summary["interrupted_by"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
-    if (!unreturned.empty()) summary["unreturned_runs"] = unreturned;
+    if (!unreturned_.empty()) summary["unreturned_runs"] = unreturned_;
     try {
-      report::writeFileAtomically(json_file, summary.dump(2) + "\n");
+      report::writeFileAtomically(json_file_, summary.dump(2) + "\n");
     } catch (const std::exception& e) {
-      write_error += (write_error.empty() ? "" : "; ") + std::string(e.what());
+      write_error_ += (write_error_.empty() ? "" : "; ") + std::string(e.what());
     }
-  };
-  if (writer) writeSummary(0);
-  sweep::PoolCallbacks cb;
-  cb.skip = [&](long i) { return table.has(i); };
-  cb.run = [&](long i) {
-    const std::string keep = o.keep_runs ? (out / "runs" / std::to_string(i)).string() : std::string();
-    sweep::RunRow row = sweep::runOne(base, sweep::runPoint(spec, i), stop, keep);
-    // A heap that still fragments (glibc's caches on: the user's GLIBC_TUNABLES, or no re-execution;
-    // sweep/heap_settings.h) hands its free pages back once more than 512 MB lie free, so that the
-    // sweep's memory stays bounded whatever its length.
-    if (mallinfo2().fordblks > (512u << 20)) malloc_trim(0);
-    return row;
-  };
-  cb.done = [&](const sweep::RunRow& row) {
-    if (row.status == "interrupted") return;  // not a result: run again by --resume
-    table.add(row);
-    progress.advance(row.status != "ok" && row.status != "incomplete");
-    // The table on disk every second: an interrupted or killed sweep keeps what was done.
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_write >= std::chrono::seconds(1)) {
-      save();
-      last_write = now;
-    }
-  };
-  cb.stop = stop;
-  cb.unreturned = [&](const std::vector<long>& indices) { unreturned = indices; };
-  if (mpi) {
-    sweep::runOnMpiRanks(*mpi, n, jobs, cb);
-    if (!writer) return g_stop_signal ? 128 + g_stop_signal : app::kExitOk;
-  } else {
-    sweep::runOnThreads(0, n, jobs, cb);
   }
-  save();
-  writeSummary(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
-  if (!write_error.empty()) {
-    std::cerr << "sweep: error while writing outputs: " << write_error << "\n";
-    return app::kExitOutputFailed;
+  // The runs, on this process's threads or spread over MPI ranks; the table on disk every second, so
+  // that an interrupted or killed sweep keeps what was done.
+  void runPoints() {
+    std::signal(SIGPIPE, SIG_IGN);
+    struct sigaction sa {};
+    sa.sa_handler = onStop;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    // Default: every core, shared by the ranks on this machine.
+    const char* local_ranks = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    const int per_machine = mpi_ && local_ranks ? std::max(1, std::atoi(local_ranks)) : 1;
+    jobs_ = o_.jobs > 0 ? o_.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / per_machine);
+    progress_ = std::make_unique<sweep::Progress>(n_, resumed_, writer_ ? sweep::Progress::modeFor(o_.quiet) : sweep::Progress::Mode::kQuiet);
+    t0_ = std::chrono::steady_clock::now();
+    auto last_write = t0_;
+    const auto stop = [] { return g_stop_signal != 0; };
+    if (writer_) writeSummary(0);
+    sweep::PoolCallbacks cb;
+    cb.skip = [&](long i) { return table_.has(i); };
+    cb.run = [&](long i) {
+      const std::string keep = o_.keep_runs ? (out_ / "runs" / std::to_string(i)).string() : std::string();
+      sweep::RunRow row = sweep::runOne(base_, sweep::runPoint(spec_, i), stop, keep);
+      // A heap that still fragments (glibc's caches on: the user's GLIBC_TUNABLES, or no re-execution;
+      // sweep/heap_settings.h) hands its free pages back once more than 512 MB lie free, so that the
+      // sweep's memory stays bounded whatever its length.
+      if (mallinfo2().fordblks > (512u << 20)) malloc_trim(0);
+      return row;
+    };
+    cb.done = [&](const sweep::RunRow& row) {
+      if (row.status == "interrupted") return;  // not a result: run again by --resume
+      table_.add(row);
+      progress_->advance(row.status != "ok" && row.status != "incomplete");
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_write >= std::chrono::seconds(1)) {
+        save();
+        last_write = now;
+      }
+    };
+    cb.stop = stop;
+    cb.unreturned = [&](const std::vector<long>& indices) { unreturned_ = indices; };
+    if (mpi_) sweep::runOnMpiRanks(*mpi_, n_, jobs_, cb);
+    else sweep::runOnThreads(0, n_, jobs_, cb);
   }
-  if (g_stop_signal) {
+
+  int interrupted() {
     std::string owed;
-    for (long i : unreturned) owed += (owed.empty() ? "" : ", ") + std::to_string(i);
-    progress.finish("interrupted by " + std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") + "; " + csv.string() +
-                    " keeps the finished runs (--resume continues)" +
-                    (owed.empty() ? "" : "; runs handed to other ranks that never came back: " + owed));
-    return 128 + g_stop_signal;
+    for (long i : unreturned_) owed += (owed.empty() ? "" : ", ") + std::to_string(i);
+    progress_->finish("interrupted by " + std::string(g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM") + "; " + csv_.string() +
+                      " keeps the finished runs (--resume continues)" +
+                      (owed.empty() ? "" : "; runs handed to other ranks that never came back: " + owed));
+    return app::exitCodeForSignal(g_stop_signal);
   }
-  // The plots of a whole sweep: the values asked for, and the pass/fail map.
-  const size_t keys = spec.grid.size() + spec.random.size();
-  if (keys == 1 || (spec.grid.size() == 2 && spec.random.empty()) || !o.plot.empty() || !o.boundary.empty()) {
+
+  // A step after sweep.csv: a refusal (ParamError) is exit 2, another failure exit 4.
+  int afterTable(const char* what, const std::function<void()>& step) {
     try {
-      sweep::writeSweepPlots(spec, table, o.plot, info.name, out.string(), o.boundary);
+      step();
+      return app::kExitOk;
     } catch (const scenarios::ParamError& e) {
-      std::cerr << "sweep: error: " << e.what() << " (" << csv.string() << " is written)\n";
+      std::cerr << "sweep: error: " << e.what() << " (" << csv_.string() << " is written)\n";
       return app::kExitBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "sweep: error while writing the plots: " << e.what() << "\n";
+      std::cerr << "sweep: error while writing " << what << ": " << e.what() << "\n";
       return app::kExitOutputFailed;
     }
   }
-  if (!o.answers_file.empty()) {
-    sweep::AnswerSheetInput sheet;
-    sheet.scenario = info.name;
-    sheet.seed_exercise = info.seed;
-    if (const auto* a = report::embeddedSeedAnswers().findScenario(info.name)) sheet.exercise = a->exercise;
-    for (const auto& [name, unit] : asked) {
-      sheet.answers.push_back(name);
-      sheet.answer_units.push_back(unit);
+
+  // The plots of a whole sweep (the values asked for, and the pass/fail map), the variant sheet.
+  int finishOutputs() {
+    const size_t keys = spec_.grid.size() + spec_.random.size();
+    if (keys == 1 || (spec_.grid.size() == 2 && spec_.random.empty()) || !o_.plot.empty() || !o_.boundary.empty()) {
+      const int code = afterTable("the plots", [&] { sweep::writeSweepPlots(spec_, table_, o_.plot, info_.name, out_.string(), o_.boundary); });
+      if (code != app::kExitOk) return code;
     }
-    sheet.command = o.command;
-    try {
-      report::writeFileAtomically(out / o.answers_file, sweep::answerSheetMarkdown(sheet, spec, table, *params));
-    } catch (const scenarios::ParamError& e) {
-      std::cerr << "sweep: error: " << e.what() << " (" << csv.string() << " is written)\n";
-      return app::kExitBadInput;
-    } catch (const std::exception& e) {
-      std::cerr << "sweep: error while writing the variant sheet: " << e.what() << "\n";
-      return app::kExitOutputFailed;
+    if (!o_.answers_file.empty()) {
+      sweep::AnswerSheetInput sheet;
+      sheet.scenario = info_.name;
+      sheet.seed_exercise = info_.seed;
+      if (const auto* a = report::embeddedSeedAnswers().findScenario(info_.name)) sheet.exercise = a->exercise;
+      for (const auto& [name, unit] : asked_) {
+        sheet.answers.push_back(name);
+        sheet.answer_units.push_back(unit);
+      }
+      sheet.command = o_.command;
+      const int code = afterTable("the variant sheet", [&] {
+        report::writeFileAtomically(out_ / o_.answers_file, sweep::answerSheetMarkdown(sheet, spec_, table_, *base_.params));
+      });
+      if (code != app::kExitOk) return code;
     }
+    progress_->finish("wrote " + csv_.string());
+    const auto counts = table_.statusCounts();
+    const long ok = counts.count("ok") ? counts.at("ok") : 0;
+    return o_.check && ok < n_ ? app::kExitCheckFailed : app::kExitOk;
   }
-  progress.finish("wrote " + csv.string());
-  const auto counts = table.statusCounts();
-  const long ok = counts.count("ok") ? counts.at("ok") : 0;
-  return o.check && ok < n ? app::kExitCheckFailed : app::kExitOk;
-}
+
+  const Options& o_;
+  const sweep::MpiSession* mpi_;
+  const bool writer_;
+  const scenarios::ScenarioEntry& entry_;  // std::invalid_argument: unknown (bad input)
+  const scenarios::ScenarioInfo info_;
+  sweep::SweepSpec spec_;
+  std::vector<std::pair<std::string, std::string>> asked_;
+  long n_ = 0, resumed_ = 0;
+  sweep::SweepBase base_;
+  nlohmann::json grid_json_, random_json_, settings_, identity_;
+  fs::path out_, csv_, json_file_;
+  std::unique_ptr<app::OutputLock> lock_;
+  sweep::SweepTable table_;
+  int jobs_ = 1;
+  std::unique_ptr<sweep::Progress> progress_;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+  std::string write_error_;
+  std::vector<long> unreturned_;  // MPI: runs another rank took and never sent back
+};
 
 }  // namespace
 
@@ -409,15 +444,7 @@ int main(int argc, char** argv) {
   app.add_flag("--check", o.check, "exit 1 unless every run's status is ok");
   app.add_flag("--quiet", o.quiet, "no progress output");
   app.add_option("--max-runs", o.max_runs, "the most runs a sweep may make")->capture_default_str();
-  app.add_option("--set", o.sets, "a parameter of every run, KEY=VALUE (as the scenario binary's --set)")
-      ->allow_extra_args(false);
-  app.add_option("--config", o.config, "parameters of every run from a YAML file (as the scenario binary's)");
-  app.add_option("--duration", o.duration_s, "simulated time of one trial [s] (default: the scenario's)");
-  app.add_option("--dt", o.dt_s, "integration step [s] (default: the scenario's)");
-  app.add_option("--controller", o.controller, "another registered controller, or a plug-in's file, for every run");
-  app.add_option("--controller-set", o.controller_sets, "a parameter of the controller, KEY=VALUE")
-      ->allow_extra_args(false);
-  app.add_option("--controller-config", o.controller_config, "the controller's parameters from a YAML file");
+  app::addRunRequestOptions(app, o.request, nullptr, " of every run");
   app.footer("Exit codes: 0 the sweep completed (runs that failed are rows with their status); 1 with --check, a run's\n"
              "status was not ok; 2 bad input (scenario, grid, key, distribution, value out of range, output folder):\n"
              "nothing is run; 4 an output could not be written; 130/143 interrupted by SIGINT/SIGTERM (sweep.csv\n"
@@ -443,7 +470,7 @@ int main(int argc, char** argv) {
   }
   // Every rank validates the same arguments the same way: a refusal is every rank's.
   try {
-    return run(o, mpi.get());
+    return Sweep(o, mpi.get()).run();
   } catch (const std::exception& e) {
     if (!quiet_rank) std::cerr << "sweep: error: " << e.what() << "\n";
     return app::kExitBadInput;

@@ -10,7 +10,14 @@ endif()
 # An installed robosim: cmake -DCMAKE_PREFIX_PATH=<its prefix> (not needed for /usr or /usr/local).
 find_package(robosim 0.3 REQUIRED)
 
-# build/@NAME@: the exercise with robosim's standard command line (--help, --set, --check, --render,
-# --controller, summary.json, report.html, the exit codes).
+# build/lib@NAME@.so: the exercise as a plug-in, run by its path at every door with robosim's standard
+# command line (--help, --set, --check, --render, --controller, summary.json, report.html, the exit
+# codes): robosim build/lib@NAME@.so, robosim-sweep build/lib@NAME@.so --grid ..., robosim.run(...).
+add_library(@NAME@_exercise MODULE @NAME@.cc)
+set_target_properties(@NAME@_exercise PROPERTIES OUTPUT_NAME @NAME@)
+target_link_libraries(@NAME@_exercise PRIVATE robosim::scenarios)
+
+# build/@NAME@: the same exercise as a program of its own.
 add_executable(@NAME@ @NAME@.cc)
+target_compile_definitions(@NAME@ PRIVATE ROBOSIM_EXERCISE_PROGRAM)
 target_link_libraries(@NAME@ PRIVATE robosim::scenarios)

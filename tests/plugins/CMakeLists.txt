@@ -48,3 +48,13 @@ plugin(faulty faulty.cc)
 add_library(no_factory MODULE no_factory.cc)
 add_library(wrong_abi MODULE wrong_abi.cc)
 set_target_properties(no_factory wrong_abi PROPERTIES PREFIX "lib")
+
+# Exercise plug-ins (scenarios/exercise_plugin.h), linking robosim::scenarios: a good one whose model
+# lies beside the library (models/ is copied next to it), and the same with a misspelt declared read.
+file(COPY models DESTINATION ${CMAKE_CURRENT_BINARY_DIR})
+foreach(exercise exercise_drop exercise_drop_misspelt_read)
+  add_library(${exercise} MODULE ${exercise}.cc)
+  set_target_properties(${exercise} PROPERTIES PREFIX "lib")
+  target_link_libraries(${exercise} PRIVATE robosim::scenarios)
+  target_compile_options(${exercise} PRIVATE ${_flags})
+endforeach()
