@@ -189,16 +189,12 @@ std::string relativeHref(const fs::path& target, const fs::path& html_dir) {
   return rel.empty() ? "file://" + urlPath(target.generic_string()) : urlPath(rel.generic_string());
 }
 
-json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& html_dir, const json& counts) {
+// The card's title block: names, the exercise, the robot, the status and the check counts.
+void addIdentity(json& card, const RunFolder& r, const SeedAnswers& answers, const ScenarioAnswers* sa, const json& counts) {
   const json& s = r.summary;
-  const std::string scenario = s["scenario"].get<std::string>();
-  const ScenarioAnswers* sa = answers.findScenario(scenario);
-  std::string prefix = relativeHref(r.dir, html_dir);
-  prefix = prefix == "." ? "" : prefix + "/";
-  json card;
   card["name"] = r.name;
   card["anchor"] = anchorOf(r.name);
-  card["scenario"] = scenario;
+  card["scenario"] = s["scenario"].get<std::string>();
   card["seed"] = str(s, "seed");
   card["seed_title"] = answers.seedTitle(str(s, "seed"));
   card["exercise"] = sa ? sa->exercise : "";
@@ -208,7 +204,6 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   if (robot.empty()) robot = fs::path(str(s, "model")).stem().string();
   card["robot"] = robot;
   card["controller"] = str(s, "controller");
-
   const std::string status = s.contains("status") ? s["status"].get<std::string>() : "";
   const StatusLook look = statusLook(status);
   card["status"] = status.empty() ? "unknown" : status;
@@ -221,8 +216,10 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   card["skipped"] = counts["skipped"];
   card["failed_zero"] = counts["failed"] == 0;
   card["skipped_zero"] = counts["skipped"] == 0;
+}
 
-  // Wall time: the whole run when the summary has `timing`, else the simulation's wall_s.
+// Wall time: the whole run when the summary has `timing`, else the simulation's wall_s.
+void addTiming(json& card, const json& s) {
   json timing = json::array();
   if (s.contains("timing")) {
     // The phases in the order they run (app/cli.cc); a key this list does not know is shown as
@@ -262,12 +259,21 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
     card["wall"] = "";
     card["wall_title"] = "";
   }
+}
 
+// What ran: the plug-ins (which library, exactly, and how the exercise graded it) and the times.
+void addMeta(json& card, const json& s) {
   json meta = json::array();
   auto addMeta = [&](const char* label, const char* key, const char* unit) {
     if (s.contains(key)) meta.push_back({{"label", label}, {"value", formatInline(s[key]) + unit}});
   };
-  // A plug-in (--controller FILE): which library, exactly, and how the exercise graded it.
+  if (s.contains("exercise_plugin") && s["exercise_plugin"].is_object()) {
+    const json& p = s["exercise_plugin"];
+    const std::string version = str(p, "version");
+    meta.push_back({{"label", "exercise plug-in"},
+                    {"value", fs::path(str(p, "file")).filename().string() + (version.empty() ? "" : " " + version) +
+                                  " (sha256 " + str(p, "sha256").substr(0, 12) + "…)"}});
+  }
   if (s.contains("plugin") && s["plugin"].is_object()) {
     const json& p = s["plugin"];
     const std::string file = str(p, "file"), version = str(p, "version"), sha = str(p, "sha256");
@@ -283,12 +289,14 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   addMeta("trials", "trials", "");
   addMeta("steps", "steps", "");
   card["meta"] = meta;
+}
 
-  const std::string model = str(s, "model");
+// The pictures and the files: the model, final.png, the video, the plots and their data.
+void addFiles(json& card, const RunFolder& r, const fs::path& html_dir, const std::string& prefix) {
+  const std::string model = str(r.summary, "model");
   card["model"] = model;
   card["has_model_href"] = r.model_file.has_value();
   card["model_href"] = r.model_file ? relativeHref(*r.model_file, html_dir) : "";
-
   card["has_final_png"] = r.has_final_png;
   card["final_png"] = prefix + "final.png";
   card["has_video"] = r.has_video;
@@ -307,7 +315,14 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   card["plot_data"] = plot_data;
   card["has_plot_data_problem"] = !r.plot_data_problem.empty();
   card["plot_data_problem"] = r.plot_data_problem;
+  json files = json::array();
+  files.push_back({{"label", "summary.json"}, {"href", prefix + "summary.json"}});
+  if (r.has_log) files.push_back({{"label", "log.csv"}, {"href", prefix + "log.csv"}});
+  card["files"] = files;
+}
 
+// The numbers: values (the seed's printed ones first), checks, notes, parameters and errata.
+void addResults(json& card, const json& s, const SeedAnswers& answers, const ScenarioAnswers* sa) {
   json values = json::array();
   const json no_values = json::object();
   const json& v = s.contains("values") ? s["values"] : no_values;
@@ -324,18 +339,15 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   card["has_data_changed"] = !changed.empty();
   card["values"] = values;
   card["has_values"] = !values.empty();
-
   json checks = json::array();
   if (s.contains("checks")) {
     for (const auto& c : s["checks"]) checks.push_back(checkRow(c));
   }
   card["checks"] = checks;
   card["has_checks"] = !checks.empty();
-
   json notes = s.contains("notes") ? s["notes"] : json::array();
   card["notes"] = notes;
   card["has_notes"] = !notes.empty();
-
   json params = json::array();
   if (s.contains("params")) {
     for (auto it = s["params"].begin(); it != s["params"].end(); ++it) {
@@ -345,20 +357,26 @@ json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& htm
   card["params"] = params;
   card["has_params"] = !params.empty();
   card["param_count"] = params.size();
-
   json errata = json::array();
   for (const auto& e : answers.errata) {
     for (const auto& n : e.scenarios) {
-      if (n == scenario) errata.push_back({{"id", e.id}});
+      if (n == str(s, "scenario")) errata.push_back({{"id", e.id}});
     }
   }
   card["errata"] = errata;
   card["has_errata"] = !errata.empty();
+}
 
-  json files = json::array();
-  files.push_back({{"label", "summary.json"}, {"href", prefix + "summary.json"}});
-  if (r.has_log) files.push_back({{"label", "log.csv"}, {"href", prefix + "log.csv"}});
-  card["files"] = files;
+json runCard(const RunFolder& r, const SeedAnswers& answers, const fs::path& html_dir, const json& counts) {
+  const ScenarioAnswers* sa = answers.findScenario(r.summary["scenario"].get<std::string>());
+  std::string prefix = relativeHref(r.dir, html_dir);
+  prefix = prefix == "." ? "" : prefix + "/";
+  json card;
+  addIdentity(card, r, answers, sa, counts);
+  addTiming(card, r.summary);
+  addMeta(card, r.summary);
+  addFiles(card, r, html_dir, prefix);
+  addResults(card, r.summary, answers, sa);
   return card;
 }
 

@@ -58,6 +58,38 @@ std::vector<std::pair<std::string, std::string>> askedValues(const std::string& 
   return out;
 }
 
+// "Common to every variant: key = value unit; ...": the parameters no variant changes (a vector's
+// swept components by their column's name: q0 = (0, q0[1])).
+static std::string commonSettings(const scenarios::ParamSet& params, const std::vector<std::string>& swept) {
+  std::ostringstream os;
+  os << "Common to every variant:";
+  bool first = true;
+  for (const auto& s : params.specs()) {
+    if (kRunSettings.count(s.key)) continue;
+    if (std::any_of(swept.begin(), swept.end(), [&](const std::string& c) { return c == s.key; })) continue;
+    std::string value;
+    if (s.kind == scenarios::ParamSpec::Kind::kNumber || s.kind == scenarios::ParamSpec::Kind::kVector) {
+      // A vector's swept components by their column's name: q0 = (0, q0[1]).
+      const auto& v = params.numbers(s.key);
+      size_t swept_components = 0;
+      for (size_t i = 0; i < v.size(); ++i) {
+        const std::string column = s.key + "[" + std::to_string(i) + "]";
+        const bool is_swept = std::find(swept.begin(), swept.end(), column) != swept.end();
+        swept_components += is_swept ? 1 : 0;
+        value += (i ? ", " : "") + (is_swept ? column : shortNumber(v[i]));
+      }
+      if (swept_components == v.size()) continue;  // all in the data table
+      if (v.size() > 1) value = "(" + value + ")";
+    } else {
+      value = params.text(s.key);
+    }
+    const std::string unit = s.unit == "-" ? "" : s.unit;
+    os << (first ? " " : "; ") << s.key << " = " << value << (unit.empty() ? "" : " " + unit);
+    first = false;
+  }
+  return os.str();
+}
+
 std::string answerSheetMarkdown(const AnswerSheetInput& in, const SweepSpec& spec, const SweepTable& table,
                                 const scenarios::ParamSet& params) {
   const std::vector<std::string> columns = table.columns();
@@ -139,31 +171,7 @@ std::string answerSheetMarkdown(const AnswerSheetInput& in, const SweepSpec& spe
        << ", as the seed states it with its own numbers — each variant replaces the data of the first table:\n\n> "
        << in.exercise << "\n\n";
   }
-  os << "Common to every variant:";
-  bool first = true;
-  for (const auto& s : params.specs()) {
-    if (kRunSettings.count(s.key)) continue;
-    if (std::any_of(swept.begin(), swept.end(), [&](const std::string& c) { return c == s.key; })) continue;
-    std::string value;
-    if (s.kind == scenarios::ParamSpec::Kind::kNumber || s.kind == scenarios::ParamSpec::Kind::kVector) {
-      // A vector's swept components by their column's name: q0 = (0, q0[1]).
-      const auto& v = params.numbers(s.key);
-      size_t swept_components = 0;
-      for (size_t i = 0; i < v.size(); ++i) {
-        const std::string column = s.key + "[" + std::to_string(i) + "]";
-        const bool is_swept = std::find(swept.begin(), swept.end(), column) != swept.end();
-        swept_components += is_swept ? 1 : 0;
-        value += (i ? ", " : "") + (is_swept ? column : shortNumber(v[i]));
-      }
-      if (swept_components == v.size()) continue;  // all in the data table
-      if (v.size() > 1) value = "(" + value + ")";
-    } else {
-      value = params.text(s.key);
-    }
-    const std::string unit = s.unit == "-" ? "" : s.unit;
-    os << (first ? " " : "; ") << s.key << " = " << value << (unit.empty() ? "" : " " + unit);
-    first = false;
-  }
+  os << commonSettings(params, swept);
   os << ".\n\n## Data\n\n" << data.str() << "\n## Answers\n\n" << answers.str() << "\n";
   os << "Each answer is its run's own value (summary.json `values`, printed to 4 decimals). A variant is kept only when "
         "every check of its run passed — the checks compare the simulated plant with the exercise's derivation written "

@@ -185,3 +185,7 @@ if(ROBOSIM_PYTHON_BUILT)
   # The same statuses at every door, plug-ins among the inputs; the outside exercise at every door.
   set_tests_properties(python/test_doors python/test_exercise_plugin PROPERTIES FIXTURES_REQUIRED "scenario_defaults;outside_projects")
 endif()
+
+# The layout's own rules: no function in app/, tools/, sweep/ or report/ longer than 100 lines.
+add_test(NAME layout/function_length COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/layout/function_length.py
+         ${PROJECT_SOURCE_DIR})

@@ -138,12 +138,9 @@
     return { width: w, height: Math.round(Math.min(360, Math.max(200, w * 0.55))) };
   }
 
-  function makeChart(fig, p, run) {
-    var xy = p.axis === 'other';
-    var holder = document.createElement('div');
-    holder.className = 'iplot';
-    fig.insertBefore(holder, fig.firstChild);
-    fig.classList.add('has-chart');
+  // uPlot's series and data of one plot: the x (time) first unless it is an x-y path, then each
+  // series with its readout in its unit; and the trials the plot's series belong to.
+  function seriesOf(p, xy) {
     var series = [xy ? {} : {
       label: p.axis === 'trial_time' ? 't in the trial' : 't',
       value: function (u, v) { return withUnit(v, 's'); }
@@ -175,6 +172,16 @@
       if (s.trial != null && trials.indexOf(s.trial) < 0) trials.push(s.trial);
       series.push(opts);
     });
+    return { series: series, data: data, trials: trials };
+  }
+
+  function makeChart(fig, p, run) {
+    var xy = p.axis === 'other';
+    var holder = document.createElement('div');
+    holder.className = 'iplot';
+    fig.insertBefore(holder, fig.firstChild);
+    fig.classList.add('has-chart');
+    var built = seriesOf(p, xy), series = built.series, data = built.data, trials = built.trials;
     var size = chartSize(holder);
     var chart = { run: run, file: p.file, axis: p.axis, trials: trials, points: xy ? 0 : p.x.length,
                   figure: fig, playhead: null, playheadT: null, playheadTrial: null, uplot: null, paths: [] };

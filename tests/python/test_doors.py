@@ -63,7 +63,7 @@ CASES = [
     Case("checks_failed", "mass_pulley_pid", "KP", "60", "checks_failed", duration=1),
     Case("incomplete", "mass_pulley_pid", "KP", "60", "incomplete", duration=6),
     Case("unknown_key", "mass_pulley_pid", "KPP", "60", "bad_input"),
-    Case("out_of_range", "mass_pulley_pid", "KP", "-1", "bad_input"),
+    Case("out_of_range", "mass_pulley_pid", "M", "-1", "bad_input"),
     Case("not_a_number", "mass_pulley_pid", "KP", "abc", "bad_input"),
     Case("not_finite", "mass_pulley_pid", "KP", "nan", "bad_input"),
     Case("vector_length", "mass_pulley_pid", "KP", "60", "bad_input", sets={"q0": "1,2,3"}),
