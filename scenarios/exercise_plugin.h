@@ -48,8 +48,12 @@ struct ExercisePlugin {
       ::robosim::scenarios::kExercisePluginAbi;                                                        \
   extern "C" __attribute__((visibility("default"))) void robosim_exercise_plugin(                      \
       ::robosim::scenarios::ExercisePlugin* out) {                                                     \
-    *out = ::robosim::scenarios::ExercisePlugin{#name, ROBOSIM_EXERCISE_VERSION_STRING, &factory, ""}; \
+    *out = ::robosim::scenarios::ExercisePlugin{ROBOSIM_EXERCISE_TEXT(name), ROBOSIM_EXERCISE_VERSION_STRING, \
+                                                &factory, ""};                                         \
   }
+// The name as a string, macros in it expanded first.
+#define ROBOSIM_EXERCISE_TEXT(x) ROBOSIM_EXERCISE_TEXT_(x)
+#define ROBOSIM_EXERCISE_TEXT_(x) #x
 
 #ifndef ROBOSIM_EXERCISE_VERSION_STRING
 #define ROBOSIM_EXERCISE_VERSION_STRING ""

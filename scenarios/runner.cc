@@ -36,6 +36,30 @@ std::string jointColumn(const mjModel* m, int j) {
   return n && *n ? n : "joint" + std::to_string(j);
 }
 
+// The exercise's parameter that gives its own law's parameter `key` its value (`value`): the one named
+// the same but for case (KP for kp), else the only number whose value is the same; "" when none is.
+std::string exerciseKeyFor(const ParamSet& exercise, const std::string& key, const std::vector<double>& value) {
+  const auto lower = [](std::string t) {
+    for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    return t;
+  };
+  std::vector<std::string> same_value, components;
+  for (const ParamSpec& s : exercise.specs()) {
+    if (s.kind != ParamSpec::Kind::kNumber && s.kind != ParamSpec::Kind::kVector) continue;
+    if (lower(s.key) == lower(key)) return s.key + "=VALUE";
+    const std::vector<double>& v = exercise.numbers(s.key);
+    if (v == value) same_value.push_back(s.key);
+    // A per-axis gain made of several of the exercise's numbers: kp = (kp_t, kp_n).
+    if (v.size() == 1 && lower(s.key).rfind(lower(key), 0) == 0 && std::find(value.begin(), value.end(), v[0]) != value.end()) {
+      components.push_back(s.key);
+    }
+  }
+  if (same_value.size() == 1) return same_value.front() + "=VALUE";
+  std::string joined;
+  for (const std::string& k : components) joined += (joined.empty() ? "" : " --set ") + k + "=VALUE";
+  return components.size() > 1 ? joined : std::string();
+}
+
 }  // namespace
 
 DerivedColumn closedFormColumn(std::string name, std::string unit, std::function<double(double, int)> f) {
@@ -236,8 +260,14 @@ void Runner::buildControllers() {
     for (const std::string& s : selection_.sets) user.setAssignment(s, "--controller-set");
     for (const std::string& key : user.setKeys()) {
       if (exercise && p->wasSet(key)) {
+        std::vector<double> value;
+        for (const auto& [k, v] : choice.numbers) {
+          if (k == key) value = v;
+        }
+        const std::string own_key = exerciseKeyFor(*params_, key, value);
         throw ParamError("controller parameter '" + key + "' of " + name +
-                         " is the exercise's (its checks' closed forms use it): change it with --set (see --list-params)");
+                         " is the exercise's (its checks' closed forms use it): change it with " +
+                         (own_key.empty() ? std::string("--set (see --list-params)") : "--set " + own_key));
       }
     }
     for (const auto& [key, value] : selection_.config) p->set(key, value, section);

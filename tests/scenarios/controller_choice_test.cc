@@ -315,6 +315,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "commands joint torques, but planar3r_task_frame's plant takes joint velocities"},
         BadChoice{"planar2r_circle", "--controller computed_torque", "commands joint torques, but planar2r_circle's plant takes joint velocities"},
         BadChoice{"mass_pulley_pid", "--controller-set ki=0", "'ki' of pid is the exercise's"},
+        // The exercise's own key to use instead: by name, or the per-axis gain's components.
+        BadChoice{"mass_pulley_pid", "--controller-set kp=5", "change it with --set KP=VALUE"},
+        BadChoice{"rp_task_frame_fl", "--controller-set kd=5", "change it with --set kd_t=VALUE --set kd_n=VALUE"},
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set kp=1,2", "has 2 values, the task 1 axes"},
         BadChoice{"mass_pulley_pid", "--controller computed_torque --controller-set nope=1", "unknown parameter 'nope'; valid keys: kp, kd, space"},
         BadChoice{"ft_contact", "--controller pid", "has no controller"}),
