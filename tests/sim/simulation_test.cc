@@ -392,5 +392,50 @@ TEST(Simulation, ContinuousStateIsIntegratedWithThePlant) {
   }
 }
 
+// The bound model is frozen: a simulation steps a copy of its own, so that the model's bytes are the
+// same after a run (at another dt, through a breakpoint's sub-interval) and one const model serves
+// simulations on two threads at once, each as it does alone.
+std::vector<char> modelBytes(const mjModel* m) {
+  std::vector<char> bytes(static_cast<size_t>(mj_sizeModel(m)));
+  mj_saveModel(m, nullptr, bytes.data(), static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+double runOnFrozen(const mjModel* m, double dt) {
+  Pd pd(8, 2);
+  SimulationOptions o;
+  o.dt_s = dt;
+  o.integrator = Integrator::kEuler;  // mj_Euler reads the step from the model
+  Simulation sim(m, nullptr, pd, o);
+  sim.startTrial(Vec::Constant(1, 1.0), Vec::Constant(1, 0.5));
+  for (int i = 0; i < 2000; ++i) sim.step();
+  sim.endTrial();
+  return sim.data()->qpos[0];
+}
+
+TEST(FrozenModel, ARunWritesNothingIntoTheBoundModel) {
+  const core::ModelPtr m = loadModelFromString(railXml(2));
+  const std::vector<char> before = modelBytes(m.get());
+  const double timestep_before = m->opt.timestep;
+  const mjModel* frozen = m.get();
+  const double q = runOnFrozen(frozen, 0.0025);  // not the file's 0.002
+  EXPECT_TRUE(std::isfinite(q));
+  EXPECT_EQ(m->opt.timestep, timestep_before);
+  EXPECT_EQ(modelBytes(m.get()), before) << "the bound model changed during the run";
+}
+
+TEST(FrozenModel, OneConstModelServesTwoThreadsAsEachAlone) {
+  const core::ModelPtr m = loadModelFromString(railXml(2));
+  const double alone_a = runOnFrozen(m.get(), 1e-3), alone_b = runOnFrozen(m.get(), 3e-3);
+  double a = 0, b = 0;
+  std::thread t1([&] { a = runOnFrozen(m.get(), 1e-3); });
+  std::thread t2([&] { b = runOnFrozen(m.get(), 3e-3); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(a, alone_a);
+  EXPECT_EQ(b, alone_b);
+  EXPECT_NE(alone_a, alone_b) << "the two steps give two results";
+}
+
 }  // namespace
 }  // namespace robosim::sim
