@@ -41,6 +41,7 @@ GuardedController::GuardedController(std::unique_ptr<core::Controller> inner, st
   request_ = guarded(who_, "request()", [&] { return c.request(); });
   state_ = guarded(who_, "state()", [&] { return c.state(); });
   signals_ = guarded(who_, "signals()", [&] { return c.signals(); });
+  memory_ = guarded(who_, "memory()", [&] { return c.memory(); });
   breakpoints_ = guarded(who_, "breakpoints()", [&] { return c.breakpoints(); });
   if (name_.empty()) throw core::ConfigError(who_ + ": its controller's name() is empty");
 }
@@ -51,7 +52,20 @@ void GuardedController::configure(const core::ModelTerms& model) {
   core::Controller& c = *inner_;
   state_ = guarded(who_, "state()", [&] { return c.state(); });
   signals_ = guarded(who_, "signals()", [&] { return c.signals(); });
+  memory_ = guarded(who_, "memory()", [&] { return c.memory(); });
   breakpoints_ = guarded(who_, "breakpoints()", [&] { return c.breakpoints(); });
+}
+
+void GuardedController::initialMemory(Eigen::Ref<Eigen::VectorXd> m0) const {
+  guarded(who_, "initialMemory()", [&] { inner_->initialMemory(m0); });
+}
+
+void GuardedController::updateMemory(const core::Observation& last, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> memory) {
+  try {
+    inner_->updateMemory(last, x, memory);
+  } catch (...) {
+    throw std::runtime_error(who_ + ": updateMemory() threw: " + currentExceptionText());
+  }
 }
 
 void GuardedController::reset(const core::Observation& first, Eigen::Ref<Eigen::VectorXd> x0) {

@@ -30,6 +30,9 @@ class GuardedController : public core::Controller {
   void configure(const core::ModelTerms& model) override;
   std::vector<core::SignalSpec> state() const override { return state_; }
   std::vector<core::SignalSpec> signals() const override { return signals_; }
+  std::vector<core::SignalSpec> memory() const override { return memory_; }
+  void initialMemory(Eigen::Ref<Eigen::VectorXd> m0) const override;
+  void updateMemory(const core::Observation& last, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> memory) override;
   std::vector<double> breakpoints() const override { return breakpoints_; }
   void reset(const core::Observation& first, Eigen::Ref<Eigen::VectorXd> x0) override;
   void compute(const core::Observation& obs, const Eigen::VectorXd& x, core::ControllerOutput& out) override;
@@ -45,7 +48,7 @@ class GuardedController : public core::Controller {
   std::string name_;
   core::CommandKind kind_ = core::CommandKind::kTorque;
   core::ObservationRequest request_;
-  std::vector<core::SignalSpec> state_, signals_;
+  std::vector<core::SignalSpec> state_, signals_, memory_;
   std::vector<double> breakpoints_;
   std::string failure_;  // the message ControllerOutput::failure points at
   long allocations_ = 0, calls_ = 0;

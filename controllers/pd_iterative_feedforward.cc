@@ -20,7 +20,6 @@ PdIterativeFeedforward::PdIterativeFeedforward(PdIterativeFeedforwardParams para
     throw core::ConfigError(std::string(who) + ": reference has dimension " + std::to_string(p_.reference->dim()) +
                             ", expected " + std::to_string(n) + " (one per joint)");
   }
-  v_ = p_.v0;
   qd_.setZero(n);
   qdd_.setZero(n);
   qdd2_.setZero(n);
@@ -28,14 +27,18 @@ PdIterativeFeedforward::PdIterativeFeedforward(PdIterativeFeedforwardParams para
 
 void PdIterativeFeedforward::configure(const core::ModelTerms& model) {
   joints_ = JointSet::resolve(model, p_.joints, "pd_iterative_feedforward");
-  v_ = p_.v0;
 }
 
 std::vector<core::SignalSpec> PdIterativeFeedforward::signals() const {
   std::vector<core::SignalSpec> s;
   for (size_t j = 0; j < joints_.names.size(); ++j) s.push_back({"e_" + joints_.names[j], joints_.units[j], "error q_d - q"});
+  return s;
+}
+
+std::vector<core::SignalSpec> PdIterativeFeedforward::memory() const {
+  std::vector<core::SignalSpec> s;
   for (size_t j = 0; j < joints_.names.size(); ++j) {
-    s.push_back({"v_" + joints_.names[j], joints_.units[j] == "m" ? "N" : "N m", "feedforward of this trial"});
+    s.push_back({"v_" + joints_.names[j], joints_.units[j] == "m" ? "N" : "N m", "feedforward of this trial, learned from the earlier ones"});
   }
   return s;
 }
@@ -46,15 +49,14 @@ void PdIterativeFeedforward::compute(const core::Observation& obs, const Eigen::
   out.command.value.setZero();
   for (Eigen::Index j = 0; j < n; ++j) {
     const double e = qd_[j] - obs.q[joints_.qpos[j]], ed = qdd_[j] - obs.qd[joints_.dofs[j]];
-    out.command.value[joints_.dofs[j]] = p_.kp[j] * e + p_.kd[j] * ed + v_[j];
+    out.command.value[joints_.dofs[j]] = p_.kp[j] * e + p_.kd[j] * ed + (*obs.memory)[j];
     out.signals[j] = e;
-    out.signals[n + j] = v_[j];
   }
 }
 
-void PdIterativeFeedforward::endTrial(const core::Observation& last, const Eigen::VectorXd&) {
+void PdIterativeFeedforward::updateMemory(const core::Observation& last, const Eigen::VectorXd&, Eigen::Ref<Eigen::VectorXd> v) {
   p_.reference->evaluate(last.t, qd_, qdd_, qdd2_);
-  for (Eigen::Index j = 0; j < v_.size(); ++j) v_[j] += p_.learning_gain[j] * (qd_[j] - last.q[joints_.qpos[j]]);
+  for (Eigen::Index j = 0; j < v.size(); ++j) v[j] += p_.learning_gain[j] * (qd_[j] - last.q[joints_.qpos[j]]);
 }
 
 }  // namespace robosim::controllers

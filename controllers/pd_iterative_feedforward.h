@@ -2,7 +2,8 @@
 //   u_j = KP_j e_j + KD_j ė_j + v_j,   e = q_d(t) - q,
 // with the feedforward v constant during a trial and updated at its end, where the trial has
 // (ideally) settled at q_i:  v_i = v_{i-1} + KL (q_d - q_i),  v_0 given (0 by default).
-// The feedforward is the controller's memory across trials: reset() keeps it, endTrial() updates it.
+// The feedforward is the controller's declared memory across trials (core::Controller::memory(), held
+// by the simulation, logged as v_<joint>): updateMemory() updates it; the controller keeps no state.
 #pragma once
 
 #include <memory>
@@ -34,18 +35,19 @@ class PdIterativeFeedforward final : public core::Controller {
   std::string name() const override { return "pd_iterative_feedforward"; }
   core::CommandKind commandKind() const override { return core::CommandKind::kTorque; }
   void configure(const core::ModelTerms& model) override;
-  // e_<joint>, v_<joint> (the feedforward of this trial)
+  // e_<joint>
   std::vector<core::SignalSpec> signals() const override;
+  // v_<joint>: the feedforward of this trial, learned from the earlier ones (v0 before the first)
+  std::vector<core::SignalSpec> memory() const override;
+  void initialMemory(Eigen::Ref<Eigen::VectorXd> m0) const override { m0 = p_.v0; }
   std::vector<double> breakpoints() const override { return p_.reference->breakpoints(); }
   void compute(const core::Observation& obs, const Eigen::VectorXd& x, core::ControllerOutput& out) override;
-  void endTrial(const core::Observation& last, const Eigen::VectorXd& x) override;
-
-  const Eigen::VectorXd& feedforward() const { return v_; }  // (n) v of the next trial
+  // v_{k+1} = v_k + KL (q_d(T) - q_k(T))
+  void updateMemory(const core::Observation& last, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> memory) override;
 
  private:
   PdIterativeFeedforwardParams p_;
   JointSet joints_;
-  Eigen::VectorXd v_;
   Eigen::VectorXd qd_, qdd_, qdd2_;
 };
 

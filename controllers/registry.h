@@ -5,7 +5,7 @@
 // factory as any other controller a user picks for it.
 //
 // To add a controller: its header and .cc in controllers/, one entry in registry.cc's list, the
-// .cc in controllers/CMakeLists.txt (README, "Add a controller").
+// .cc in controllers/CMakeLists.txt (docs/dev/adding-a-controller.md).
 #pragma once
 
 #include <functional>

@@ -8,7 +8,9 @@
 //   reset(first, x0)    at the start of each trial: sets the initial continuous state x_c(0)
 //   compute(obs, x, out) at every control evaluation (every RK4 stage in continuous timing):
 //                       the command, ẋ_c = f(t, obs, x_c) and the published signals; must not allocate
-//   endTrial(last, x)   at the end of each trial (iterative schemes update their memory here)
+//   endTrial(last, x)   at the end of each trial
+//   updateMemory(last, x, memory)  then: an iterative scheme updates its declared memory of the
+//                       earlier trials (memory(): named, held and logged by the simulation, restorable)
 //
 // The simulation integrates [q, q̇, act, x_c] together with the same scheme (Euler or RK4; act:
 // MuJoCo's actuator activations), so every stage sees a consistent x_c and a stateful controller
@@ -52,6 +54,14 @@ class Controller {
   virtual void configure(const ModelTerms& model) = 0;
   // The continuous state x_c, one entry each (empty: stateless).
   virtual std::vector<SignalSpec> state() const { return {}; }
+  // The memory carried from one trial to the next (an iterative scheme's learned feedforward), one
+  // entry each (empty: none). The simulation holds it, not the controller, so that a controller's whole
+  // state is what it declares: x_c within a trial, this memory across trials. It is read in compute()
+  // as obs.memory, logged as columns (constant within a trial), changed only by updateMemory() at a
+  // trial's end, and restorable (sim::Simulation::setMemory: a trial run again from a given memory).
+  virtual std::vector<SignalSpec> memory() const { return {}; }
+  // The memory before the first trial (default zeros). (memory().size())
+  virtual void initialMemory(Eigen::Ref<Eigen::VectorXd> m0) const { m0.setZero(); }
   virtual std::vector<SignalSpec> signals() const { return {}; }
   // Times [s] where the controller's reference jumps in acceleration (see Reference::breakpoints).
   virtual std::vector<double> breakpoints() const { return {}; }
@@ -63,6 +73,12 @@ class Controller {
   virtual void endTrial(const Observation& last, const Eigen::VectorXd& x) {
     (void)last;
     (void)x;
+  }
+  // After endTrial(): the memory for the next trial from this one's end (default: unchanged).
+  virtual void updateMemory(const Observation& last, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> memory) {
+    (void)last;
+    (void)x;
+    (void)memory;
   }
 };
 

@@ -32,6 +32,9 @@ struct Observation {
   // torque, accelerometer) depend on the command and hold the previous stage's value.
   std::vector<Eigen::VectorXd> sensors;
   const ModelTerms* model = nullptr;  // controller-model terms at (q, qd), with the requested frames
+  // (Controller::memory().size()) the controller's declared memory of the earlier trials, held by
+  // the simulation; null outside one.
+  const Eigen::VectorXd* memory = nullptr;
 };
 
 }  // namespace robosim::core

@@ -40,7 +40,7 @@ namespace robosim::core {
 
 // Raised whenever a type that crosses the plug-in boundary changes (the controller contract, Task,
 // ParamSpec, Observation, ModelTerms, ControllerPlugin): a plug-in is rebuilt against the new headers.
-constexpr int kControllerPluginAbi = 1;
+constexpr int kControllerPluginAbi = 2;  // 2: Controller::memory(), Observation::memory
 
 struct ControllerPlugin {
   std::string name;         // the controller's name in summary.json, the report and messages

@@ -519,6 +519,7 @@ void Runner::buildLog() {
     };
     for (const auto& s : controller->signals()) add(s, "signal");
     for (const auto& s : controller->state()) add(s, "state");
+    for (const auto& s : controller->memory()) add(s, "memory");
   }
   for (const std::string& f : plan_.traced) {
     const int site = mj_name2id(m, mjOBJ_SITE, f.c_str());
@@ -564,6 +565,7 @@ void Runner::buildLog() {
     }
     for (Eigen::Index i = 0; i < s.signals.size(); ++i) row_[c++] = s.signals[i];
     for (Eigen::Index i = 0; i < s.state.size(); ++i) row_[c++] = s.state[i];
+    for (Eigen::Index i = 0; i < s.memory.size(); ++i) row_[c++] = s.memory[i];
     for (size_t f = 0; f < traced_site_.size(); ++f) {
       const mjtNum* p = traced_site_[f] >= 0 ? s.data->site_xpos + 3 * traced_site_[f] : s.data->xpos + 3 * traced_body_[f];
       for (int k = 0; k < 3; ++k) row_[c++] = p[k];

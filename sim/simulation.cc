@@ -70,6 +70,9 @@ Simulation::Simulation(const mjModel* plant, const mjModel* controller_model, co
   obs_.q.setZero(m_->nq);
   obs_.qd.setZero(nv);
   obs_.model = terms_.get();
+  memory_.setZero(static_cast<Eigen::Index>(controller_.memory().size()));
+  controller_.initialMemory(memory_);
+  obs_.memory = &memory_;
   tau_.setZero(nv);
   acc_.setZero(nv);
   qpos0_.setZero(m_->nq);
@@ -200,7 +203,7 @@ void Simulation::evaluateStage(double t, bool controller_due, bool dynamics) {
 }
 
 void Simulation::record() {
-  if (hook_) hook_(Sample{trial_, d_->time, m_, d_.get(), out_.command, out_.signals, x_stage_});
+  if (hook_) hook_(Sample{trial_, d_->time, m_, d_.get(), out_.command, out_.signals, x_stage_, memory_});
 }
 
 void Simulation::throwIfFailed() const {
@@ -349,6 +352,22 @@ void Simulation::endTrial() {
   throwIfFailed();
   fillObservation(d_->time);
   controller_.endTrial(obs_, x_);
+  controller_.updateMemory(obs_, x_, memory_);
+  for (Eigen::Index i = 0; i < memory_.size(); ++i) {
+    if (bad(memory_[i])) {
+      throw SimulationError("controller '" + controller_.name() + "': its memory '" + controller_.memory()[i].name +
+                            "' is not finite after trial " + std::to_string(trial_ + 1));
+    }
+  }
+}
+
+void Simulation::setMemory(const Eigen::VectorXd& memory) {
+  if (trial_open_) throw std::logic_error("Simulation::setMemory() while a trial is open");
+  if (memory.size() != memory_.size()) {
+    throw std::invalid_argument("memory has " + std::to_string(memory.size()) + " entries; controller '" +
+                                controller_.name() + "' declares " + std::to_string(memory_.size()));
+  }
+  memory_ = memory;
 }
 
 void Simulation::checkHealth() {

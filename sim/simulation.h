@@ -61,6 +61,7 @@ struct Sample {
   const core::Command& command;     // applied from t on
   const Eigen::VectorXd& signals;   // the controller's published signals at t
   const Eigen::VectorXd& state;     // x_c(t)
+  const Eigen::VectorXd& memory;    // the controller's memory of the earlier trials (this trial's)
 };
 
 class Simulation {
@@ -80,6 +81,12 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   void setHook(Hook hook) { hook_ = std::move(hook); }
+
+  // The controller's declared memory (core::Controller::memory()): this trial's, or after a trial
+  // the next one's. setMemory() restores one between trials (a trial run again from where it was);
+  // throws std::invalid_argument for another size.
+  const Eigen::VectorXd& memory() const { return memory_; }
+  void setMemory(const Eigen::VectorXd& memory);
 
   // Starts the next trial at time 0 from q0 (nq), qd0 (nv): controller.reset() sets x_c(0).
   void startTrial(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0);
@@ -138,6 +145,7 @@ class Simulation {
   core::ControllerOutput out_;
   Eigen::VectorXd x_;        // (nx) controller state at the current time
   Eigen::VectorXd x_stage_;  // (nx) controller state of the stage being evaluated
+  Eigen::VectorXd memory_;   // (memory().size()) the controller's memory of the earlier trials
   Eigen::VectorXd tau_, acc_;  // (nv) servo scratch
   // Integrator scratch: the state at the interval's start, and the stages' derivatives.
   Eigen::VectorXd qpos0_, qvel0_, act0_, x0_, vbar_;

@@ -49,7 +49,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Refusal{"text_file", notALibrary(), "is not a shared library that can be loaded"},
                       Refusal{"folder", outsideDir() + "/plugins", "is a folder, not a shared library"},
                       Refusal{"missing_symbol", plugin("no_factory"), "exports no robosim_controller_plugin"},
-                      Refusal{"wrong_abi", plugin("wrong_abi"), "was built for plug-in interface version 42; this robosim has version 1"},
+                      Refusal{"wrong_abi", plugin("wrong_abi"), "was built for plug-in interface version 42; this robosim has version 2"},
                       Refusal{"describe_throws", plugin("describe_throws"), "robosim_controller_plugin() threw: an exception that is not a std::exception"},
                       Refusal{"implements_no_law", plugin("not_a_law"), "says it implements 'no_such_law', which is no registered law"}),
     test::NamedByPrinted());

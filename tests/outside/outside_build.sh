@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The suite's outside projects (README, "Your own controller"), one step per call, as a user would do
+# The suite's outside projects (docs/user/own-controller.md), one step per call, as a user would do
 # it: against an installed robosim only, with a fresh CMake whose environment is emptied and whose
 # projects are copies outside the source tree. Called by ctest's fixtures (tests/CMakeLists.txt):
 #   outside_build.sh install   BUILD_DIR OUT_DIR          cmake --install BUILD_DIR --prefix OUT/prefix

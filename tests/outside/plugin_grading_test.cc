@@ -1,4 +1,4 @@
-// Controllers from outside the tree, run by the installed robosim (README, "Your own controller"):
+// Controllers from outside the tree, run by the installed robosim (docs/user/own-controller.md):
 // the plug-ins of tests/plugins/ — a correct re-implementation of four exercises' laws, each graded
 // as that law and passing every check, and a wrong one of each that a teacher would recognise,
 // failing the checks one would expect with messages that say what went wrong — and what the runner
