@@ -190,7 +190,7 @@ int listParams(const scenarios::ScenarioEntry& entry, const Options& o) {
   }
   std::cout << "\nRegistered controllers (--controller NAME):";
   for (const auto& f : controllers::controllerRegistry()) std::cout << " " << f.name;
-  std::cout << "\nor a controller plug-in of one's own: --controller ./libmine.so (README, \"Your own controller\")\n";
+  std::cout << "\nor a controller plug-in of one's own: --controller ./libmine.so (docs/user/own-controller.md)\n";
   return kExitOk;
 }
 

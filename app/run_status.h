@@ -1,6 +1,6 @@
 // What a run's outcome means, for every door: summary.json's "status" and "error", the binary's exit
 // code, the sweep row's status (the same word) and what robosim.run does with it (a Result, or an
-// exception for bad input and unwritable outputs). The README's table of exit codes in code:
+// exception for bad input and unwritable outputs). The table of exit codes of docs/user/command-line.md in code:
 //   classifyFailure  an exception a run met, sorted into bad input or a failure of the run
 //   runStatus        a run that was not refused: its status from what happened
 //   badInputStatus   a refused run: status bad_input, exit 2

@@ -5,7 +5,7 @@
 //   std::unique_ptr<robosim::scenarios::Scenario> makeMyExercise();   // scenarios/scenario.h
 //   ROBOSIM_SCENARIO_MAIN(my_exercise, makeMyExercise)
 //
-// (robosim-new scenario NAME DIR writes such a project: README, "Your own controller".)
+// (robosim-new scenario NAME DIR writes such a project: docs/user/own-controller.md.)
 #pragma once
 
 #include "app/cli.h"

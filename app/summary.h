@@ -1,4 +1,4 @@
-// The one builder of summary.json (DESIGN.md's contract; README "Outputs"): what the run decided
+// The one builder of summary.json (DESIGN.md's contract; docs/user/outputs-and-report.md): what the run decided
 // (scenarios::summaryJson: the scenario, parameters, values, checks, notes), then its status, the
 // files written and where the time went. The binary, robosim.run and a sweep's --keep-runs folders all
 // write what it builds.

@@ -1,12 +1,12 @@
-"""The Python module's costs (README, "Python"), on this machine:
+"""The Python module's costs (docs/user/python.md), on this machine:
   1. robosim's overhead per evaluation of a Python controller: the same 30 s mass_pulley_pid run with
      a Python controller that reads q, q' and writes the command but computes nothing, against the
      C++ PID, per evaluation (RK4: four per step): the call, the GIL and the views, the user's
-     arithmetic aside; and the same with the README's scalar PID;
+     arithmetic aside; and the same with docs/user/python.md's scalar PID;
   2. the wall time of a 30 s mass_pulley_pid run (its simulation, and the whole run with the reruns
      at dt/2 and dt/4 that size its checks' tolerances) with the C++ PID, the Python PID, and the same
      closed loop written in plain NumPy with SciPy's solve_ivp (RK45 with max_step = dt, logged at
-     every step, as a student writes it today; the PID of the README's example, KP 80, KD 10, KI 40);
+     every step, as a student writes it today; the PID of docs/user/python.md's example, KP 80, KD 10, KI 40);
   3. two exercises on two threads against one after the other.
     PYTHONPATH=build/python python3 bench/bench_python.py
 Each figure is the best of 3."""
@@ -36,7 +36,7 @@ class Touch(robosim.Controller):
 
 
 class ScalarPid(robosim.Controller):
-    """The PID of the README's example, as a student writes it: scalar arithmetic on the views."""
+    """The PID of docs/user/python.md's example, as a student writes it: scalar arithmetic on the views."""
     def state(self):
         return [("z", "m s", "integral of the error")]
 

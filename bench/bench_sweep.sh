@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The sweep's speed against the ways a user would otherwise make many runs (README, "Sweeps and Monte
-# Carlo"): N runs of rp_task_frame_fl over a kp_t grid, --render none, each way timed on this machine.
+# The sweep's speed against the ways a user would otherwise make many runs (docs/user/sweeps.md):
+# N runs of rp_task_frame_fl over a kp_t grid, --render none, each way timed on this machine.
 #   bash bench/bench_sweep.sh [N] [BUILD_DIR]     (default 1000 runs, build/)
 # Prints a Markdown table: runs/s of `sweep --jobs 1`, `sweep --jobs 2`, `mpirun -n 2 sweep --jobs 1`,
 # a shell loop over the scenario binary, and GNU parallel over it (-j 2).

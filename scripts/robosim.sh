@@ -13,8 +13,8 @@ case "$mode" in
 esac
 
 bash scripts/install-deps.sh
-# clang++ compiles robosim's Eigen-heavy code in about two thirds of g++'s CPU time (README, "Build
-# and test times"); g++ builds it as well. A CXX of the caller's, or a build folder configured
+# clang++ compiles robosim's Eigen-heavy code in about two thirds of g++'s CPU time (docs/performance.md);
+# g++ builds it as well. A CXX of the caller's, or a build folder configured
 # before, keeps its compiler.
 compiler=()
 if [ -z "${CXX:-}" ] && [ ! -f build/CMakeCache.txt ] && command -v clang++ >/dev/null 2>&1; then

@@ -3,7 +3,7 @@
 // frees (its logs, its reruns', its mjData) cannot merge, and the next run takes fresh memory from the
 // system and faults it in: a 300-run sweep of rp_task_frame_fl grew to 2.2 GB (9 MB a run), and 95 %
 // of its page faults were memset() of new pages. With both caches off (and the thresholds of
-// heap_settings.cc) the same sweep peaks at 114 MB and runs 1.5x faster (measured, README "Benchmark").
+// heap_settings.cc) the same sweep peaks at 114 MB and runs 1.5x faster (measured, docs/performance.md).
 #pragma once
 
 namespace robosim::sweep {

@@ -148,7 +148,7 @@ foreach(script ${_derivations})
   set_tests_properties(derivations/${_name} PROPERTIES LABELS derivations TIMEOUT 120)
 endforeach()
 
-# Outside projects (README, "Your own controller"): the build installed into build/outside/prefix,
+# Outside projects (docs/user/own-controller.md): the build installed into build/outside/prefix,
 # then, against that prefix only, the plug-ins of tests/plugins/ and both robosim-new templates built
 # by a fresh CMake (tests/outside/outside_build.sh); the tests of tests/outside/ run them with the
 # installed robosim.
@@ -185,6 +185,9 @@ if(ROBOSIM_PYTHON_BUILT)
   # The same statuses at every door, plug-ins among the inputs; the outside exercise at every door.
   set_tests_properties(python/test_doors python/test_exercise_plugin PROPERTIES FIXTURES_REQUIRED "scenario_defaults;outside_projects")
 endif()
+
+# The documentation's tests: the lists that repeat the catalog, and every command the docs show.
+add_subdirectory(docs)
 
 # The layout's own rules: no function in app/, tools/, sweep/ or report/ longer than 100 lines.
 add_test(NAME layout/function_length COMMAND ${Python3_EXECUTABLE} -B ${CMAKE_CURRENT_SOURCE_DIR}/layout/function_length.py

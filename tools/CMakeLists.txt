@@ -19,7 +19,7 @@ foreach(tool report render_model sweep)
     message(STATUS \"Installing: \${_link} -> ${_to_tool}\")" COMPONENT runtime)
 endforeach()
 
-# sweep: many runs of one scenario in one process (README, "Sweeps and Monte Carlo").
+# sweep: many runs of one scenario in one process (docs/user/sweeps.md).
 add_executable(sweep sweep.cc)
 target_link_libraries(sweep PRIVATE robosim_sweep robosim_report robosim_warnings CLI11::CLI11 robosim_allocation_hook)
 target_compile_definitions(sweep PRIVATE ROBOSIM_VERSION="${PROJECT_VERSION}")

@@ -1,4 +1,4 @@
-// sweep: many runs of one scenario in one process (README, "Sweeps and Monte Carlo").
+// sweep: many runs of one scenario in one process (docs/user/sweeps.md).
 //   build/tools/sweep NAME --grid KEY=a:b:n [--grid KEY=v1,v2] [--random KEY=uniform(a,b) --samples N --seed S]
 //                     [--set ... --duration ... --controller ...] [--jobs N] [--out DIR] [--resume]
 // writes DIR/sweep.csv (one row per run) and DIR/sweep.json (what was swept, the totals, the machine).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The sweep examples of the README ("Sweeps and Monte Carlo"), reproduced: each writes its folder
-# under out/sweeps/, and the figures the README shows are copies of its plots/ files (docs/sweeps/).
+# The sweep examples of docs/user/sweeps.md, reproduced: each writes its folder
+# under out/sweeps/, and the figures docs/user/sweeps.md shows are copies of its plots/ files (docs/sweeps/).
 #   bash docs/sweeps/examples.sh [BUILD_DIR]
 set -euo pipefail
 build="${1:-build}"
@@ -43,7 +43,7 @@ PY
   --random 'v=uniform(1,4)' --random 'q0[1]=uniform(0.3,1.2)' --samples 30 --seed 2026 --decimals 2 \
   --answers variants.md --fresh --out out/sweeps/variants
 
-# The figures and the sheet the README shows.
+# The figures and the sheet docs/user/sweeps.md shows.
 cp out/sweeps/rp_gains/plots/settling_time.png docs/sweeps/rp_settling_time.png
 cp out/sweeps/rp_gains/plots/overshoot.png docs/sweeps/rp_overshoot.png
 cp out/sweeps/routh_boundary/plots/stable.png docs/sweeps/routh_boundary.png

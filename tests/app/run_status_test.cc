@@ -1,4 +1,4 @@
-// The outcome of a run -> status and exit code: the README's table ("Exit codes and failure
+// The outcome of a run -> status and exit code: the table of docs/user/command-line.md ("Exit codes and failure
 // behaviour"), case by case, including the precedences where two things went wrong at once.
 #include "app/run_status.h"
 

@@ -1,4 +1,4 @@
-// The controller of the README ("The controller contract"), verbatim between the markers, run
+// The controller example of docs/user/own-controller.md ("The controller contract"), verbatim between the markers, run
 // on a damped rail: it must configure, integrate its state and converge like any other.
 #include <gtest/gtest.h>
 
