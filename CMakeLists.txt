@@ -30,7 +30,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
-# A sanitizer build: -DROBOSIM_SANITIZE=address,undefined (README, "Sanitizer build"). Every target,
+# A sanitizer build: -DROBOSIM_SANITIZE=address,undefined (docs/dev/testing.md). Every target,
 # tests and scenario binaries included; LeakSanitizer's suppressions for third-party libraries are in
 # tests/sanitizers/lsan.supp (ctest passes them).
 set(ROBOSIM_SANITIZE "" CACHE STRING "comma-separated -fsanitize= list, e.g. address,undefined (empty: none)")
@@ -123,7 +123,7 @@ add_subdirectory(python)
 add_subdirectory(tools)
 add_subdirectory(bench)
 
-# The installed package (README, "Your own controller"): the libraries and headers above, the models
+# The installed package (docs/user/own-controller.md): the libraries and headers above, the models
 # (share/robosim/models: installed binaries load these, not the source tree's), the templates of
 # robosim-new, and the CMake package an outside project finds with find_package(robosim 0.3).
 install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/robosim/models COMPONENT runtime
