@@ -546,7 +546,7 @@ void Runner::buildLog() {
     }
     const sim::Recorder resolved(schema);
     resolved.requireColumns(plan_.reads, info_.name + "'s checks or pictures");
-    if (run_->exercise_controller_) resolved.requireColumns(plan_.own_law_reads, info_.name + "'s checks or pictures of its own law");
+    if (run_->exercise_controller_) requireOwnLawSignals(resolved);
   }
   run_->trial_col_ = 1;
   run_->t_col_ = 0;
@@ -649,6 +649,22 @@ long Runner::pluginComputeAllocations() const {
   return g ? g->computeAllocations() : -1;
 }
 
+void Runner::requireOwnLawSignals(const sim::Recorder& schema) const {
+  std::vector<std::string> names;
+  for (const Plan::LawSignal& r : plan_.own_law_reads) names.push_back(r.column);
+  // A law of one's own that says it implements the exercise's: what it does not publish is bad input.
+  if (plugin_ != nullptr || selection_.factory != nullptr) {
+    const std::vector<std::string>& have = schema.columns();
+    for (const Plan::LawSignal& r : plan_.own_law_reads) {
+      if (std::find(have.begin(), have.end(), r.column) != have.end()) continue;
+      throw ParamError(run_->controller_name_ + " implements " + plan_.controller.name + ", whose checks read its signal '" +
+                       r.column + "' (" + r.meaning + "): publish it in signals() with that name (core/controller.h), " +
+                       "or declare no implements to be graded as another law");
+    }
+  }
+  schema.requireColumns(names, info_.name + "'s checks or pictures of its own law");
+}
+
 long Runner::pluginComputeCalls() const {
   const auto* g = plugin_ ? dynamic_cast<const controllers::GuardedController*>(controller()) : nullptr;
   return g ? g->computeCalls() : 0;
@@ -663,6 +679,45 @@ void Runner::evaluate(Report& report) {
   }
   if (!run_->completed() && !plan_.assessment->evaluatesFailedRuns()) return;
   plan_.assessment->evaluate(*run_, report);
+  evaluateByScope(report);
+}
+
+void Runner::evaluateByScope(Report& report) const {
+  const std::vector<std::string>& own_checks = plan_.own_law_checks;
+  const auto declared = [&own_checks](const std::string& name) {
+    return std::find(own_checks.begin(), own_checks.end(), name) != own_checks.end();
+  };
+  for (const Check& c : report.checks()) {
+    if (declared(c.name)) {
+      throw std::logic_error(info_.name + ": evaluate() made the check '" + c.name +
+                             "', which the plan declares a check of the exercise's own law (own_law_checks): make it in "
+                             "evaluateOwnLaw()");
+    }
+  }
+  const size_t before = report.checks().size();
+  if (run_->exercise_controller_) {
+    plan_.assessment->evaluateOwnLaw(*run_, report);
+    for (size_t i = before; i < report.checks().size(); ++i) {
+      if (!declared(report.checks()[i].name)) {
+        throw std::logic_error(info_.name + ": evaluateOwnLaw() made the check '" + report.checks()[i].name +
+                               "', which the plan does not declare in own_law_checks");
+      }
+    }
+    return;
+  }
+  plan_.assessment->evaluateAnotherLaw(*run_, report);
+  if (own_checks.empty()) return;
+  const std::string law = plan_.controller.name.empty() && !plan_.trial_controllers.empty() ? plan_.trial_controllers.front().name
+                                                                                          : plan_.controller.name;
+  const std::string why = "a check of the exercise's own law (" + law + " with the exercise's values of its parameters), "
+                          "whose closed form does not describe " + run_->controller_name_;
+  for (const std::string& name : own_checks) report.notApplicable(name, why);
+  const std::string count = std::to_string(own_checks.size()) + (own_checks.size() == 1 ? " check" : " checks");
+  // A plug-in or a Python controller can say which law it is; a registered one is the law it is.
+  const bool can_declare = plugin_ != nullptr || selection_.factory != nullptr;
+  report.note(can_declare ? count + " of the exercise's own law do not apply; declare implements = \"" + law +
+                                "\" to be graded as it"
+                          : count + " of the exercise's own law (" + law + ") do not apply to " + run_->controller_name_);
 }
 
 // A joint that reaches its range's end meets MuJoCo's limit constraint, a force no closed form of

@@ -122,6 +122,11 @@ class Runner {
   void checkStart(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const std::string& what,
                   const std::string& model) const;
   void noteJointLimits(Report& report) const;
+  // The checks of the exercise's own law (Plan::own_law_checks): made when that law runs, else each
+  // not applicable with the reason and a note of how many.
+  void evaluateByScope(Report& report) const;
+  // The signals the own law's checks read (Plan::own_law_reads), in the log's schema before the run.
+  void requireOwnLawSignals(const sim::Recorder& schema) const;
   void appendDerived();
   std::unique_ptr<Run> refinedRun(int level) const;
 

@@ -145,6 +145,20 @@ class Assessment {
   // The named values and checks of the completed run (of a failed one too if the next says so:
   // run.completed() tells which).
   virtual void evaluate(const Run& run, Report& report) const = 0;
+  // Each check declares its scope by where it is made. evaluate(): the task, whatever law runs.
+  // evaluateOwnLaw(): the exercise's own law with its prescribed gains (a PID's poles, an adaptive
+  // law's Lyapunov function), made only when that law runs (the exercise's, or a plug-in or Python
+  // controller that implements it); the names it may make are Plan::own_law_checks, which the runner
+  // lists as not applicable, with the reason, when another law runs. evaluateAnotherLaw(): what
+  // another law is graded on in their place (the task's outcome without the law's closed form).
+  virtual void evaluateOwnLaw(const Run& run, Report& report) const {
+    (void)run;
+    (void)report;
+  }
+  virtual void evaluateAnotherLaw(const Run& run, Report& report) const {
+    (void)run;
+    (void)report;
+  }
   virtual bool evaluatesFailedRuns() const { return false; }
   virtual Visuals visuals(const Run& run) const = 0;
 };
@@ -175,9 +189,18 @@ struct Plan {
   // derived columns) once the controllers are configured and before anything runs, so a misspelt
   // name is a programming error (exit 2) naming it and the columns there are, not a failed run.
   std::vector<std::string> reads;
-  // Columns read only when the exercise's own law runs (its signals, e.g. a PID's integral action):
-  // resolved like `reads` then, and not read for another controller (--controller).
-  std::vector<std::string> own_law_reads;
+  // Columns read only when the exercise's own law runs (its signals, e.g. a PID's integral action),
+  // each with what it is: resolved like `reads` then, and not read for another controller
+  // (--controller). A plug-in or Python controller that implements the law must publish them; one
+  // that does not is refused before the run, naming the signal and its meaning.
+  struct LawSignal {
+    std::string column;
+    std::string meaning;  // with its unit: "the PID's integral action KI z [N]"
+  };
+  std::vector<LawSignal> own_law_reads;
+  // The checks Assessment::evaluateOwnLaw() may make (their scope: the exercise's own law). For
+  // another law each is not applicable, and the run says how many and how to be graded as that law.
+  std::vector<std::string> own_law_checks;
 };
 
 class Scenario {

@@ -57,7 +57,8 @@ class ElasticJointEnergyAssessment final : public Assessment {
                        return v;
                      }}};
     plan.reads = {"u_theta1", "u_theta2"};  // the commands
-    plan.own_law_reads = {"T_tot_model", "dls"};  // the controller model's energy, the damped factor's use
+    plan.own_law_reads = {{"T_tot_model", "the total kinetic energy T_tot of the law's own model [J]"},
+                           {"dls", "1 while the damped least-squares factor is in use, else 0"}};
     return plan;
   }
 

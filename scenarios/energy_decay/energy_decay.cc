@@ -47,7 +47,8 @@ class EnergyDecayAssessment final : public Assessment {
                        return v;
                      }}};
     plan.reads = {"u_q1", "u_q2", "u_q3"};  // the commands
-    plan.own_law_reads = {"T_model"};  // the controller model's kinetic energy
+    plan.own_law_reads = {{"T_model", "the kinetic energy T of the law's own model [J]"}};
+    plan.own_law_checks = {"T_model"};
     return plan;
   }
 
@@ -79,11 +80,11 @@ class EnergyDecayAssessment final : public Assessment {
               "max over the run of |T - T(0) exp(-alpha t)| / (T(0) exp(-alpha t)): Tdot = q'^T (tau - g) = -alpha T by "
               "the skew symmetry of Mdot - 2C (eq. 14-17)",
               1.0);
-    // The controller's own view of T agrees with MuJoCo's (both models are the plant here).
-    if (!run.exerciseController()) {
-      r.notApplicable("T_model", "the energy-shaping law's own model of T; " + run.controllerName() + " publishes none");
-      return;
-    }
+  }
+
+  // The energy-shaping law's own view of T agrees with MuJoCo's (both models are the plant here).
+  void evaluateOwnLaw(const Run& run, Report& r) const override {
+    const double T0 = run.first()["T"];
     const auto Tm = run.series("T_model"), T = run.series("T");
     double diff = 0;
     for (size_t k = 0; k < T.size(); ++k) diff = std::max(diff, std::abs(Tm[k] - T[k]));

@@ -75,27 +75,42 @@ class MassPulleyIlcAssessment final : public Assessment {
                        return theta;
                      }}};
     plan.reads = {"u_theta"};  // the commands
-    plan.own_law_reads = {"v_theta"};  // the learned feedforward
+    plan.own_law_reads = {{"v_theta", "the feedforward learned over the trials [N] (the law's memory)"}};
+    plan.own_law_checks = {"theta_iter", "v_iter", "iterations_to_converge", "steady_state_iterations"};
     return plan;
   }
 
+  // Any law's: where each trial ends, and the cable's tension.
   void evaluate(const Run& run, Report& r) const override {
-    if (!run.exerciseController()) return evaluateAnotherLaw(run, r);
+    const VectorXd theta = trialEnds(run);
+    r.value("theta_iter", theta);
+    r.value("v_iter", nullptr);  // the ILC's own (evaluateOwnLaw)
+    const int n_sim = firstConverged(theta);
+    // 0: no trial within converge_tol (null in values).
+    r.value("iterations_to_converge", n_sim > 0 ? nlohmann::json(n_sim) : nlohmann::json(nullptr));
+    cableNotes(run, r);
+  }
+
+  VectorXd trialEnds(const Run& run) const {
+    VectorXd theta(trials_);
+    for (int i = 0; i < trials_; ++i) theta[i] = run.lastOf(i)["theta"];
+    return theta;
+  }
+
+  // The ILC's own: the feedforward it learned, against the closed-form sequence of the finite trials.
+  void evaluateOwnLaw(const Run& run, Report& r) const override {
     const mp::IlcSequence& cf = cf_;
     const mp::IlcSequence ideal = mp::ilcSteadyStates(plant_, KP_, KP_, theta_d_, trials_);
-    VectorXd theta(trials_), v(trials_);
+    const VectorXd theta = trialEnds(run);
+    VectorXd v(trials_);
     for (int i = 0; i < trials_; ++i) {
-      theta[i] = run.lastOf(i)["theta"];
       // v_i is the feedforward of trial i + 1; the last one is never applied, so it follows from the
       // update with the simulated theta_N.
       v[i] = i + 1 < trials_ ? run.first(i + 1)["v_theta"] : run.lastOf(i)["v_theta"] + KP_ * (theta_d_ - theta[i]);
     }
-    r.value("theta_iter", theta);
     r.value("v_iter", v);
     const int n_sim = firstConverged(theta), n_cf = firstConverged(Eigen::Map<const VectorXd>(cf.theta.data(), trials_));
     const int n_ideal = firstConverged(Eigen::Map<const VectorXd>(ideal.theta.data(), trials_));
-    // 0: no trial within converge_tol (null in values).
-    r.value("iterations_to_converge", n_sim > 0 ? nlohmann::json(n_sim) : nlohmann::json(nullptr));
     r.value("iterations_ideal", n_ideal > 0 ? nlohmann::json(n_ideal) : nlohmann::json(nullptr));
     r.value("theta_iter_ideal", Eigen::Map<const VectorXd>(ideal.theta.data(), trials_).eval());
 
@@ -119,7 +134,6 @@ class MassPulleyIlcAssessment final : public Assessment {
     // form says the trials settle to within converge_tol.
     const double unsettled = (theta_cf - Eigen::Map<const VectorXd>(ideal.theta.data(), trials_)).cwiseAbs().maxCoeff();
     r.value("seed_claim_two_iterations", n_sim == 2);
-    cableNotes(run, r);
     if (unsettled <= tol_) {
       r.check("steady_state_iterations", n_ideal, n_sim, 0,
               "the seed's steady-state argument: theta_i = theta_d + (v_{i-1} + M g0) / KP gives theta_2 = theta_d (two "
@@ -163,20 +177,11 @@ class MassPulleyIlcAssessment final : public Assessment {
   }
 
   // Another law learns no feedforward and has no closed-form trial sequence: it is graded on what the
-  // exercise asks of any law — the last trial ends at theta_d, within converge_tol —, and the
-  // learning's own checks do not apply.
-  void evaluateAnotherLaw(const Run& run, Report& r) const {
-    VectorXd theta(trials_);
-    for (int i = 0; i < trials_; ++i) theta[i] = run.lastOf(i)["theta"];
-    r.value("theta_iter", theta);
-    r.value("v_iter", nullptr);
-    const int n_sim = firstConverged(theta);
-    r.value("iterations_to_converge", n_sim > 0 ? nlohmann::json(n_sim) : nlohmann::json(nullptr));
-    const std::string why = "the ILC's own sequence (feedforward learned between trials); " + run.controllerName() + " learns none";
-    for (const char* name : {"theta_iter", "v_iter", "iterations_to_converge", "steady_state_iterations"}) r.notApplicable(name, why);
+  // exercise asks of any law — the last trial ends at theta_d, within converge_tol.
+  void evaluateAnotherLaw(const Run& run, Report& r) const override {
+    const VectorXd theta = trialEnds(run);
     r.check("reaches_theta_d", 0.0, std::max(0.0, std::abs(theta[trials_ - 1] - theta_d_) - tol_), 0,
             "|theta - theta_d| at the end of the last trial within converge_tol (check value: the excess, 0 when met)");
-    cableNotes(run, r);
   }
 
   Visuals visuals(const Run& run) const override {

@@ -58,43 +58,62 @@ class MassPulleyPidAssessment final : public Assessment {
                        return e;
                      }}};
     plan.reads = {"theta", "theta_dot", "u_theta", "theta_error", "theta_cf", "e_cf", "gravity_load"};
-    plan.own_law_reads = {"u_i_theta"};  // the PID's integral action, shown when the PID runs
+    plan.own_law_reads = {{"u_i_theta", "the PID's integral action KI z on theta [N], shown when the PID runs"}};
+    plan.own_law_checks = {"stable", "envelope_rate", "poles", "theta_max_dev", "F_final", "theta_to_theta_d",
+                           "integral_force_to_gravity"};
     return plan;
   }
 
   // A run that diverged is unstable for all to see: its values and the stability check still count.
   bool evaluatesFailedRuns() const override { return true; }
 
+  // The loop's stability, from the gains (Routh, the characteristic roots) and from the simulation
+  // alone: the error envelope over the second half of the run shrinks (growth rate below -1e-3 1/s;
+  // a constant error is not asymptotic stability).
+  struct Stability {
+    double margin = 0;
+    Eigen::VectorXcd poles;
+    double rate = 0;
+    bool stable = false;
+  };
+  Stability stability(const Run& run) const {
+    Stability s;
+    s.margin = mp::routhMargin(plant_, KP_, KD_, KI_);
+    s.poles = reference::polynomialRoots(mp::pidCharacteristic(plant_, KP_, KD_, KI_));
+    s.rate = envelopeRate(run.series("t"), run.series("theta_error"), run.last().t() / 2);
+    s.stable = s.rate < -1e-3;
+    return s;
+  }
+
+  // KI z of the PID from the plant's state and the force it received: F - KP e + KD theta'.
+  double integralAction(const Row& x) const { return x["u_theta"] - KP_ * (theta_d_ - x["theta"]) + KD_ * x["theta_dot"]; }
+
+  // The values of any law's run.
   void evaluate(const Run& run, Report& r) const override {
     const Row end = run.last();
-    const double t_end = end.t();
-    const double margin = mp::routhMargin(plant_, KP_, KD_, KI_);
-    const Eigen::VectorXcd poles = reference::polynomialRoots(mp::pidCharacteristic(plant_, KP_, KD_, KI_));
-    const bool pid = run.exerciseController();
-    const std::string other = "the exercise's PID closed form (gains KP, KD, KI) does not describe " + run.controllerName();
+    const Stability st = stability(run);
     r.value("theta_final", end["theta"]);
     r.value("F_final", end["u_theta"]);
-    // KI z of the PID from the plant's state and the force it received: F - KP e + KD theta'.
-    const auto integral_action = [this](const Row& x) { return x["u_theta"] - KP_ * (theta_d_ - x["theta"]) + KD_ * x["theta_dot"]; };
-    if (pid) r.value("F_integral_final", integral_action(end));
-    else r.value("F_integral_final", nullptr);
-    r.value("routh_margin", margin);
-    r.value("poles", interleaved(poles));
+    r.value("F_integral_final", nullptr);  // the PID's own (evaluateOwnLaw)
+    r.value("routh_margin", st.margin);
+    r.value("poles", interleaved(st.poles));
+    r.value("stable", st.stable);
+    r.value("envelope_rate", st.rate);
+  }
 
-    // Stability from the simulation alone: the error envelope over the second half of the run
-    // shrinks (growth rate below -1e-3 1/s; a constant error is not asymptotic stability).
-    const double rate = envelopeRate(run.series("t"), run.series("theta_error"), t_end / 2);
-    const bool stable = rate < -1e-3;
-    r.value("stable", stable);
-    r.value("envelope_rate", rate);
-    if (!pid) {
-      lawIndependentChecks(run, r);
-      for (const char* name : {"stable", "envelope_rate", "poles", "theta_max_dev", "F_final", "theta_to_theta_d",
-                               "integral_force_to_gravity"}) {
-        r.notApplicable(name, other);
-      }
-      return;
-    }
+  // Another law: graded on the task alone.
+  void evaluateAnotherLaw(const Run& run, Report& r) const override { lawIndependentChecks(run, r); }
+
+  // The exercise's PID with its gains KP, KD, KI: its closed form, poles and steady state.
+  void evaluateOwnLaw(const Run& run, Report& r) const override {
+    const Row end = run.last();
+    const double t_end = end.t();
+    const Stability st = stability(run);
+    const double margin = st.margin;
+    const Eigen::VectorXcd& poles = st.poles;
+    const double rate = st.rate;
+    const bool stable = st.stable;
+    r.value("F_integral_final", integralAction(end));
     r.check("stable", margin > 0 && KI_ > 0 ? 1.0 : 0.0, stable ? 1.0 : 0.0, 0,
             "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI (KD, KI > 0, KP - (B + M) KI / KD > 0; 1 = stable) vs "
             "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
@@ -198,7 +217,7 @@ class MassPulleyPidAssessment final : public Assessment {
       r.compare(run, "theta_to_theta_d", VectorXd::Constant(1, theta_d_), final_theta, residual + cable.tol + 1e-12,
                 "the closed-form steady state theta_d; tolerance: the closed form's transient left at the end (under 1e-3 "
                 "of the step) and the cable's");
-      const auto integral_force = [&integral_action](const Run& x) { return VectorXd::Constant(1, integral_action(x.last())); };
+      const auto integral_force = [this](const Run& x) { return VectorXd::Constant(1, integralAction(x.last())); };
       r.compare(run, "integral_force_to_gravity", VectorXd::Constant(1, -plant_.M * plant_.g0), integral_force,
                 std::abs(KI_ * x_cf[2] + plant_.M * plant_.g0) + KI_ * t_end * (cable.tol + 1e-12),
                 "the closed-form steady state KI z = -M g0 (the integral balances gravity); tolerance: the closed form's "

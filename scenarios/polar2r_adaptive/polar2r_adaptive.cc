@@ -78,7 +78,12 @@ class Polar2rAdaptiveAssessment final : public Assessment {
       const double rk = rho_[k];
       plan.derived.push_back(closedFormColumn("rho" + std::to_string(k + 1), "", [rk](double, int) { return rk; }));
     }
-    plan.own_law_reads = {"e_q1", "e_q2", "s_q1", "s_q2", "rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"};  // the tracking errors, the sliding variable and the estimates
+    plan.own_law_reads = {{"e_q1", "the tracking error q_d - q of joint 1 [rad]"}, {"e_q2", "the tracking error of joint 2 [rad]"},
+                           {"s_q1", "the sliding variable e' + Lambda e of joint 1 [rad/s]"},
+                           {"s_q2", "the sliding variable of joint 2 [rad/s]"},
+                           {"rho1_hat", "the estimate of rho_1 [kg m^2]"}, {"rho2_hat", "the estimate of rho_2 [kg m^2]"},
+                           {"rho3_hat", "the estimate of rho_3 [kg m^2]"}, {"rho4_hat", "the estimate of rho_4 = m_p [kg]"}};
+    plan.own_law_checks = {"lyapunov_max_increase", "lyapunov_identity", "rho_converges"};
     return plan;
   }
 
@@ -88,7 +93,7 @@ class Polar2rAdaptiveAssessment final : public Assessment {
 
   void evaluate(const Run& run, Report& r) const override {
     if (!run.completed()) {
-      evaluateDiverged(run, r);
+      if (!run.empty()) trackingCheck(run, r, divergedAt(run));
       return;
     }
     const Row end = run.last();
@@ -97,15 +102,19 @@ class Polar2rAdaptiveAssessment final : public Assessment {
     r.value("rho_true", VectorXd(rho_));
     r.value("pi_true", VectorXd(Vector4d(truth_.Ipx, truth_.Ipy, truth_.Ipz, truth_.mp)));
     trackingCheck(run, r);
-    if (!run.exerciseController()) {
-      // Another law has no estimates and no Lyapunov function of them.
-      r.value("rho_hat_final", nullptr);
-      r.value("pi_hat_final", nullptr);
-      r.value("estimate_error_final", nullptr);
-      const std::string why = "the Slotine-Li law's Lyapunov function and estimates rho_hat do not exist for " + run.controllerName();
-      for (const char* name : {"lyapunov_max_increase", "lyapunov_identity", "rho_converges"}) r.notApplicable(name, why);
+    // The adaptive law's own (evaluateOwnLaw); another law has no estimates.
+    r.value("rho_hat_final", nullptr);
+    r.value("pi_hat_final", nullptr);
+    r.value("estimate_error_final", nullptr);
+  }
+
+  // The Slotine-Li law's: its estimates and its Lyapunov function.
+  void evaluateOwnLaw(const Run& run, Report& r) const override {
+    if (!run.completed()) {
+      if (!run.empty()) divergedLyapunov(run, r);
       return;
     }
+    const Row end = run.last();
     const Vector4d rho_hat = end.get({"rho1_hat", "rho2_hat", "rho3_hat", "rho4_hat"});
     r.value("rho_hat_final", VectorXd(rho_hat));
     r.value("pi_hat_final", VectorXd(pr::payloadParameters(rho_hat, a2_)));
@@ -186,13 +195,13 @@ class Polar2rAdaptiveAssessment final : public Assessment {
   }
 
  private:
-  // The checks a diverged run can still answer, on its rows up to the divergence: the tracking error
-  // and, for the adaptive law, whether V stayed non-increasing (no reruns: they diverge too).
-  void evaluateDiverged(const Run& run, Report& r) const {
-    if (run.empty()) return;
-    const std::string upto = " (the run diverged at t = " + core::shortNumber(run.last().t()) + " s: its rows up to there)";
-    trackingCheck(run, r, upto);
-    if (!run.exerciseController()) return;
+  // A diverged run is graded on its rows up to the divergence (no reruns: they diverge too).
+  static std::string divergedAt(const Run& run) {
+    return " (the run diverged at t = " + core::shortNumber(run.last().t()) + " s: its rows up to there)";
+  }
+  // The adaptive law's check a diverged run can still answer: whether V stayed non-increasing.
+  void divergedLyapunov(const Run& run, Report& r) const {
+    const std::string upto = divergedAt(run);
     const auto V = run.series("V");
     double max_increase = 0;
     for (size_t k = 0; k + 1 < V.size(); ++k) {

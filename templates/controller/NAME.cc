@@ -34,10 +34,16 @@ std::vector<robosim::core::SignalSpec> @CLASS@::state() const {
   return s;
 }
 
+// Logged as columns. u_i_<joint> is what the checks of an exercise's own PID read (mass_pulley_pid's
+// steady state, its plot of KI z) when this law declares implements = "pid": keep the name.
 std::vector<robosim::core::SignalSpec> @CLASS@::signals() const {
   std::vector<robosim::core::SignalSpec> s;
   for (size_t j = 0; j < task_.joints.size(); ++j) {
     s.push_back({"e_" + task_.joints[j], j < units_.size() ? units_[j] : "", "error q_d - q"});
+  }
+  for (size_t j = 0; j < task_.joints.size(); ++j) {
+    const bool linear = j < units_.size() && units_[j] == "m";
+    s.push_back({"u_i_" + task_.joints[j], linear ? "N" : "N m", "integral action KI z"});
   }
   return s;
 }
@@ -54,6 +60,7 @@ void @CLASS@::compute(const robosim::core::Observation& obs, const Eigen::Vector
     out.command.value[i] = kp_[j] * e + kd_[j] * e_dot + ki_[j] * z[j];
     out.state_dot[j] = e;  // z' = e
     out.signals[j] = e;
+    out.signals[dofs_.size() + j] = ki_[j] * z[j];
   }
 }
 

@@ -39,6 +39,9 @@ TEST(@CLASS@, CommandsThePidLawAndIntegratesTheError) {
   EXPECT_NEAR(out.state_dot[0], e, 1e-15);
   EXPECT_EQ(out.command.value[1], 0.0) << "the passive dof gets nothing";
   EXPECT_NEAR(out.signals[0], e, 1e-15);
+  ASSERT_EQ(c->signals().size(), 2u);
+  EXPECT_EQ(c->signals()[1].name, "u_i_theta") << "the PID's integral action, as the exercise's own-law checks name it";
+  EXPECT_NEAR(out.signals[1], 50 * 0.2, 1e-12);
   mj_deleteModel(m);
 }
 

@@ -16,15 +16,22 @@ namespace fs = std::filesystem;
 
 TEST(ControllerTemplate, RunsOnTheMassPulleyAndPassesWhatItAchieves) {
   const std::string dir = test::freshDir(test::testName());
-  const auto r = runInstalled("mass_pulley_pid --controller " + templatePlugin() + " --check --quiet --render none --out " + dir);
+  // Not --quiet: what the terminal says is part of the test.
+  const auto r = runInstalled("mass_pulley_pid --controller " + templatePlugin() + " --check --render none --out " + dir);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto s = test::readSummary(dir);
   EXPECT_EQ(s["controller"], "my_controller");
   EXPECT_EQ(s["plugin"]["graded_as"], "another law");
   ASSERT_FALSE(test::findCheck(s, "theta_reaches_theta_d").is_null());
   EXPECT_TRUE(test::findCheck(s, "theta_reaches_theta_d")["pass"].get<bool>());
-  // The exercise's PID closed-form checks (its gains) do not describe another law: not applicable.
+  // The exercise's PID closed-form checks (its gains) do not describe another law: not applicable,
+  // and the run says how many and how to be graded as the PID.
   EXPECT_TRUE(test::findCheck(s, "poles").value("skipped", false));
+  const std::string said = "7 checks of the exercise's own law do not apply; declare implements = \"pid\" to be graded as it";
+  bool noted = false;
+  for (const auto& n : s["notes"]) noted |= n.get<std::string>() == said;
+  EXPECT_TRUE(noted) << s["notes"].dump();
+  EXPECT_NE(r.output.find(said), std::string::npos) << "the terminal says it too:\n" << r.output;
   // Its signal, logged with its unit.
   EXPECT_FALSE(test::readCsvColumns(dir + "/log.csv", {"e_theta"})[0].empty());
   EXPECT_EQ(s["units"]["e_theta"], "m");

@@ -142,3 +142,30 @@ def test_the_state_is_integrated_with_the_plant():
             out.state_dot[0] = 1.0
     r = robosim.run("mass_pulley_pid", duration=0.5, controller=Clock())
     assert np.max(np.abs(r.log["clock"] - r.log["t"])) < 1e-12
+
+
+def test_a_law_that_implements_the_pid_without_its_signal_is_refused_naming_it():
+    # Declares implements = "pid" but publishes only its error: the PID's own-law checks read its
+    # integral action, so the run is refused before it starts, the signal named with its meaning.
+    class PidWithoutIntegralSignal(laws.Pid):
+        def signals(self):
+            return [("e_" + x, "m", "error q_d - q") for x in self.model_joints()]
+
+        def compute(self, obs, x, out):
+            qd, _, _ = self.model.joint_reference(obs.t)
+            for j, i in enumerate(self.dofs):
+                out.command[i] = self.kp[j] * (qd[j] - obs.q[i])
+    with pytest.raises(robosim.ParamError) as e:
+        robosim.run("mass_pulley_pid", duration=0.1, controller=PidWithoutIntegralSignal())
+    assert e.value.status == "bad_input"
+    assert "'u_i_theta' (the PID's integral action KI z on theta [N]" in str(e.value), str(e.value)
+    assert "publish it in signals()" in str(e.value)
+
+
+def test_another_law_is_told_how_many_checks_do_not_apply_and_how_to_be_graded_as_the_law():
+    class Hold(robosim.Controller):
+        def compute(self, obs, x, out):
+            out.command[:] = 0
+    r = robosim.run("mass_pulley_pid", duration=0.5, controller=Hold())
+    assert ("7 checks of the exercise's own law do not apply; declare implements = \"pid\" to be graded as it"
+            in r.summary["notes"]), r.summary["notes"]

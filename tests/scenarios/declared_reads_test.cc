@@ -51,7 +51,7 @@ TEST_P(DeclaredReads, EveryColumnReadIsDeclared) {
   // scenario's own derived columns (a misspelt name in a reader of those is still undeclared).
   const scenarios::Plan& plan = runner.plan();
   std::set<std::string> allowed(plan.reads.begin(), plan.reads.end());
-  allowed.insert(plan.own_law_reads.begin(), plan.own_law_reads.end());
+  for (const auto& r : plan.own_law_reads) allowed.insert(r.column);
   allowed.insert({"t", "trial", ""});
   allowed.insert(run.qColumns().begin(), run.qColumns().end());
   allowed.insert(run.qdColumns().begin(), run.qdColumns().end());
