@@ -58,7 +58,7 @@ TEST_P(MassPulleyPidVariants, ChecksPass) {
   EXPECT_EQ(r.code, 0) << GetParam() << "\n" << r.output;
 }
 INSTANTIATE_TEST_SUITE_P(Settings, MassPulleyPidVariants,
-                         ::testing::Values("--set KP=5 --duration 600 --dt 0.005", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
+                         ::testing::Values("--set KP=5 --duration 600 --dt 0.02", "--set KI=0", "--set KP=20 --set KD=5 --set KI=10",
                                            "--set B=4 --set M=2 --set theta_d=-0.3", "--set g0=1.62",
                                            "--set integrator=euler", "--set timing=sampled --set control_period=0.01",
                                            "--set q0=0.2,0.2 --set qd0=-1,-1"),

@@ -35,6 +35,10 @@ EXCLUDED = {
     "~/robosim/bin/robosim-new scenario my_drop my_drop": OUTSIDE,
     "cmake -S my_drop -B my_drop/build -DCMAKE_PREFIX_PATH=~/robosim && cmake --build my_drop/build": OUTSIDE,
     "my_drop/build/my_drop --check": OUTSIDE,
+    "python3 docs/derivations/check_all.py": "runs every derivation script, which ctest's derivations/* run one by one "
+                                             "(and docs/catalog_lists checks the scripts it finds against the catalog)",
+    "PYTHONPATH=build/python python3 examples/python/pid_anti_windup.py /tmp/pid_anti_windup.png":
+        "ctest's python/test_examples runs every example, this one included, and checks what it prints",
     "bash docs/sweeps/examples.sh": "four sweeps of 30 to 256 runs (3 min) that also rewrite the figures in "
                                     "docs/sweeps/",
 }

@@ -88,6 +88,11 @@ CASES = [
 ]
 
 
+# SIGINT this long after the start: the 600 s run is still simulating then at every door (the binary and
+# the sweep start in tens of milliseconds; Python's timer starts after the import).
+INTERRUPT_AFTER_S = 0.5
+
+
 def interrupted_after(cmd, seconds, **kw):
     """Runs cmd, sends it SIGINT once it has simulated for `seconds`, returns the CompletedProcess."""
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
@@ -103,7 +108,7 @@ def binary_status(case, tmp):
     out = pathlib.Path(case.out or tmp / "binary")
     cmd = [str(ROBOSIM), case.scenario, "--quiet", "--render", "none", "--out", str(out),
            "--set", f"{case.key}={case.value}"] + case.options()
-    done = interrupted_after(cmd, 2, cwd=SOURCE) if case.interrupt else subprocess.run(
+    done = interrupted_after(cmd, INTERRUPT_AFTER_S, cwd=SOURCE) if case.interrupt else subprocess.run(
         cmd, capture_output=True, text=True, cwd=SOURCE, timeout=120)
     summary = out / "summary.json"
     if case.out is None and summary.exists():
@@ -117,7 +122,7 @@ def sweep_status(case, tmp):
     out = pathlib.Path(case.out or tmp / "sweep")
     cmd = [str(SWEEP), case.scenario, "--quiet", "--out", str(out), "--grid", f"{case.key}={case.value}"] + case.options()
     if case.interrupt:
-        done = interrupted_after(cmd, 2, cwd=SOURCE)
+        done = interrupted_after(cmd, INTERRUPT_AFTER_S, cwd=SOURCE)
         # An interrupted run is no row (--resume runs it again): the sweep says so by its exit code.
         return ("interrupted" if done.returncode == 128 + signal.SIGINT else f"exit {done.returncode}"), done
     done = subprocess.run(cmd, capture_output=True, text=True, cwd=SOURCE, timeout=120)
@@ -134,7 +139,7 @@ PYTHON_RUN = textwrap.dedent("""
     import robosim
     case = json.loads(sys.argv[1])
     if case["interrupt"]:
-        threading.Timer(2, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+        threading.Timer(case["interrupt_after_s"], lambda: os.kill(os.getpid(), signal.SIGINT)).start()
     kw = dict(set={**case["sets"], case["key"]: case["value"]})
     for k in ("duration", "dt", "controller", "controller_set", "out"):
         if case[k] is not None:
@@ -150,6 +155,7 @@ PYTHON_RUN = textwrap.dedent("""
 def python_status(case, tmp):
     spec = {k: getattr(case, k) for k in ("scenario", "key", "value", "sets", "duration", "dt", "controller",
                                           "controller_set", "out", "interrupt")}
+    spec["interrupt_after_s"] = INTERRUPT_AFTER_S
     if spec["out"] is None:
         spec["out"] = str(tmp / "python")
     env = dict(os.environ, PYTHONPATH=str(BUILD / "python"))

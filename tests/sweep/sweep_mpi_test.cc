@@ -64,7 +64,7 @@ TEST(SweepMpi, TwoRanksWriteTheThreadsTable) {
 // --resume then makes exactly the missing runs, and the table is the uninterrupted sweep's.
 TEST(SweepMpi, ARankThatDiesLosesNoRunSilently) {
   const std::string dir = test::freshDir(test::testName()), whole = test::freshDir(test::testName() + "_whole");
-  const std::string args = "mass_pulley_pid --grid KP=20:80:150 --duration 2 --quiet";
+  const std::string args = "mass_pulley_pid --grid KP=20:80:150 --duration 1 --quiet";
   const pid_t mpirun = fork();
   if (mpirun == 0) {
     execl("/bin/sh", "sh", "-c", ("exec env " + twoRanks(args + " --jobs 1 --out " + dir) + " >/dev/null 2>&1").c_str(), nullptr);

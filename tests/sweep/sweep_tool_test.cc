@@ -38,7 +38,7 @@ std::string column(const std::vector<std::vector<std::string>>& t, size_t row, c
   return "(no column " + name + ")";
 }
 
-const char* kGrid = "mass_pulley_pid --grid KP=20:80:4 --grid KI=10,40 --duration 6 --quiet";
+const char* kGrid = "mass_pulley_pid --grid KP=20:80:4 --grid KI=10,40 --duration 2 --quiet";
 
 TEST(Sweep, TheTableIsTheSameForAnyNumberOfThreads) {
   const std::string one = test::freshDir(test::testName() + "_1"), two = test::freshDir(test::testName() + "_2");
@@ -178,7 +178,7 @@ int interruptAfter(const std::string& args, const std::string& csv, size_t rows,
 
 TEST(Sweep, AnInterruptedSweepKeepsWholeRowsAndResumeCompletesIt) {
   const std::string dir = test::freshDir(test::testName()), whole = test::freshDir(test::testName() + "_whole");
-  const std::string args = "mass_pulley_pid --grid KP=20:80:30 --duration 4 --quiet";
+  const std::string args = "mass_pulley_pid --grid KP=20:80:30 --duration 2 --quiet";
   const int code = interruptAfter(args + " --jobs 1 --out " + dir, dir + "/sweep.csv", 2, SIGINT);
   ASSERT_EQ(code, 130);
   const auto part = table(dir + "/sweep.csv");

@@ -116,12 +116,16 @@ function timeOfVideo(video, vt) {
 // The interactive plots of one page: every chart drawn from its run's plots/plot_data.json (series
 // and points), the readout under the cursor against log.csv, the playhead in step with the video,
 // a click on a chart seeking the video, drag-to-zoom, double-click back and the legend's toggle.
-async function checkPlots(page, file, tag, args) {
+// thorough: every hover, scrub, play, click, drag and legend toggle (the index page); else the charts,
+// their points and one hover each (a single run's page: the same runs and the same plots.js as on the
+// index, checked there in full).
+async function checkPlots(page, file, tag, args, thorough) {
   const cards = await page.$$eval('article.card', (cs) => cs.map((c) => ({ run: c.dataset.run,
     summary: c.querySelector('a[href$="summary.json"]')?.getAttribute('href'),
     figures: [...c.querySelectorAll('figure.plot')].map((f) => f.dataset.file),
     hasVideo: !!c.querySelector('video') })));
   let charts = 0, hovers = 0, compared = 0, seeks = 0, playheads = 0, dots = 0, dotsShown = 0, timedPaths = 0;
+  let gesturesChecked = false;
   for (const card of cards) {
     if (!card.summary || card.figures.length === 0) continue;
     const dir = path.dirname(fileURLToPath(new URL(card.summary, pathToFileURL(file))));
@@ -184,7 +188,7 @@ async function checkPlots(page, file, tag, args) {
 
     // Hovering: the readout of every logged series is log.csv's value at the cursor's time, with its unit.
     for (const p of data.plots.filter((q) => q.axis !== 'other')) {
-      for (const frac of [0.23, 0.51, 0.87]) {
+      for (const frac of thorough ? [0.23, 0.51, 0.87] : [0.51]) {
         const r = await page.evaluate((run, f, frac) => {
           const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
           c.figure.scrollIntoView({ block: 'center' });
@@ -219,7 +223,7 @@ async function checkPlots(page, file, tag, args) {
     }
     await page.mouse.move(0, 0);
 
-    if (!card.hasVideo || !data.video) continue;
+    if (!thorough || !card.hasVideo || !data.video) continue;
     const timeCharts = data.plots.filter((q) => q.axis !== 'other');
     // The video's length is the timeline's.
     const duration = await page.evaluate((run) => document.querySelector(`article.card[data-run="${run}"] video`).duration, card.run);
@@ -331,6 +335,10 @@ async function checkPlots(page, file, tag, args) {
       const scale = await page.evaluate((run, f) => { const u = window.robosimPlots.find((x) => x.run === run && x.file === f).uplot; return [u.scales.x.min, u.scales.x.max]; }, card.run, q.file);
       check(scale[0] === pos.min && scale[1] === pos.max, `${tag}: ${card.run}/${q.file}: a click changed the x range`);
     }
+    // The gestures of a chart (drag to zoom, shift-drag to pan, double-click, the legend) are plots.js's
+    // and the same on every chart: checked on the first card's first time plot.
+    if (gesturesChecked) continue;
+    gesturesChecked = true;
     const q = timeCharts[0];
     const pos = await page.evaluate((run, f) => {
       const c = window.robosimPlots.find((x) => x.run === run && x.file === f);
@@ -390,12 +398,6 @@ async function checkPlots(page, file, tag, args) {
 async function plotsScreenshot(page, out) {
   const run = await page.evaluate(() => window.robosimPlots.find((c) => c.axis !== 'other' && c.figure.closest('article').querySelector('video'))?.run);
   if (!run) return;
-  await page.evaluate((run) => new Promise((res) => {
-    const v = document.querySelector(`article.card[data-run="${run}"] video`);
-    v.addEventListener('seeked', () => v.requestVideoFrameCallback(() => res()), { once: true });
-    setTimeout(res, 3000);
-    v.currentTime = 0.45 * v.duration;
-  }), run);
   // The region (video to the last plot) inside a viewport tall enough for it, so that the capture
   // needs no relayout and the cursor stays where it was put.
   const height = await page.evaluate((run) => {
@@ -413,6 +415,13 @@ async function plotsScreenshot(page, out) {
     return { x: a.left + window.scrollX, y: a.top + window.scrollY, width: a.width, height: b.bottom - a.top,
              hx: c.left + 0.3 * c.width, hy: c.top + 0.5 * c.height };
   }, run);
+  // Seeked once in view: a video off screen presents no frame, and the wait would run to its timeout.
+  await page.evaluate((run) => new Promise((res) => {
+    const v = document.querySelector(`article.card[data-run="${run}"] video`);
+    v.addEventListener('seeked', () => v.requestVideoFrameCallback(() => res()), { once: true });
+    setTimeout(res, 3000);
+    v.currentTime = 0.45 * v.duration;
+  }), run);
   await page.mouse.move(box.hx, box.hy, { steps: 3 });
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
   await page.screenshot({ path: out, captureBeyondViewport: false, clip: { x: box.x, y: box.y, width: box.width, height: box.height } });
@@ -577,7 +586,7 @@ async function checkPage(browser, file, args, index) {
   }
 
   // The interactive plots (after the screenshot: they seek and play the videos).
-  const plots = await checkPlots(page, file, tag, args);
+  const plots = await checkPlots(page, file, tag, args, index === 0);
   check(plots.charts > 0, `${tag}: no interactive plot on the page`);
   if (index === 0 && args.plotsScreenshot) await plotsScreenshot(page, args.plotsScreenshot);
 
