@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/exercise_program.h"
 #include "app/output_transaction.h"
 #include "app/render_loader.h"
 #include "app/run_pipeline.h"
@@ -22,6 +23,7 @@
 #include "report/html_report.h"
 #include "scenarios/catalog.h"
 #include "scenarios/exercise_loader.h"
+#include "scenarios/exercise_plugin.h"
 #include "scenarios/runner.h"
 
 namespace robosim::app {
@@ -498,6 +500,18 @@ int runProgramScenarioCli(const std::string& name, std::unique_ptr<scenarios::Sc
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   const std::string dir = ec ? fs::current_path(ec).string() : exe.parent_path().string();
   scenarios::ScenarioEntry entry{name, [factory, dir] { return scenarios::relocatedScenario(factory(), dir); }, "", "", ""};
+  return runScenarioCli(entry, argc, argv, nullptr);
+}
+
+int runExerciseProgram(void (*describe)(scenarios::ExercisePlugin*), int argc, char** argv) {
+  scenarios::ExercisePlugin plugin;
+  describe(&plugin);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  const fs::path beside = ec ? fs::current_path(ec) : exe.parent_path();
+  const std::string dir = (beside / plugin.model_dir).lexically_normal().string();
+  scenarios::ScenarioEntry entry{plugin.name, [make = plugin.make, dir] { return scenarios::relocatedScenario(make(), dir); },
+                                 "", "", ""};
   return runScenarioCli(entry, argc, argv, nullptr);
 }
 

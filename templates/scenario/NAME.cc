@@ -5,7 +5,6 @@
 // parameters, the plan and the checks to your exercise.
 #include <memory>
 
-#include "app/scenario_main.h"
 #include "core/joint_references.h"
 #include "scenarios/exercise_plugin.h"
 #include "scenarios/scenario.h"
@@ -91,9 +90,5 @@ std::unique_ptr<Scenario> make@CLASS@() { return std::make_unique<@CLASS@>(); }
 }  // namespace
 
 // The exercise as a plug-in that every door runs by its path (build/lib@NAME@.so: robosim, robosim-sweep,
-// robosim.run), and as a program of its own (build/@NAME@, built with ROBOSIM_EXERCISE_PROGRAM).
-#ifdef ROBOSIM_EXERCISE_PROGRAM
-ROBOSIM_SCENARIO_MAIN(@NAME@, make@CLASS@)
-#else
+// robosim.run); @NAME@_main.cc makes the same compiled exercise a program of its own (build/@NAME@).
 ROBOSIM_EXERCISE_PLUGIN(@NAME@, make@CLASS@)
-#endif

@@ -415,10 +415,11 @@ async function plotsScreenshot(page, out) {
     return { x: a.left + window.scrollX, y: a.top + window.scrollY, width: a.width, height: b.bottom - a.top,
              hx: c.left + 0.3 * c.width, hy: c.top + 0.5 * c.height };
   }, run);
-  // Seeked once in view: a video off screen presents no frame, and the wait would run to its timeout.
+  // Seeked once in view, then two animation frames for the frame to be composited (a paused video
+  // presents no new frame to requestVideoFrameCallback after a seek in headless Chromium).
   await page.evaluate((run) => new Promise((res) => {
     const v = document.querySelector(`article.card[data-run="${run}"] video`);
-    v.addEventListener('seeked', () => v.requestVideoFrameCallback(() => res()), { once: true });
+    v.addEventListener('seeked', () => requestAnimationFrame(() => requestAnimationFrame(() => res())), { once: true });
     setTimeout(res, 3000);
     v.currentTime = 0.45 * v.duration;
   }), run);
@@ -429,10 +430,10 @@ async function plotsScreenshot(page, out) {
   console.log(`plots screenshot: ${out} (${run})`);
 }
 
-async function checkPage(browser, file, args, index) {
+async function checkPage(context, file, args, index) {
   const tag = path.relative(process.cwd(), file);
   check(fs.existsSync(file), `${tag}: the page does not exist`);
-  const page = await browser.newPage();
+  const page = await context.newPage();
   const problems = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console error: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
@@ -620,8 +621,19 @@ async function main() {
            '--disable-default-apps', '--disable-extensions', '--mute-audio', `--user-data-dir=${profile}`],
   });
   try {
+    // The pages side by side, each in a context (a window) of its own, so that each is the visible tab
+    // of its window (a background tab gets no animation frames and throttled timers): most of a page's
+    // time is waiting for its videos to load, seek and play, which the others' waiting overlaps.
+    const results = await Promise.all(args.pages.map(async (file, i) => {
+      const context = await browser.createBrowserContext();
+      try {
+        return await checkPage(context, file, args, i);
+      } finally {
+        await context.close();
+      }
+    }));
     for (let i = 0; i < args.pages.length; ++i) {
-      const r = await checkPage(browser, args.pages[i], args, i);
+      const r = results[i];
       console.log(`${path.relative(process.cwd(), args.pages[i])}: ${r.runs} runs, ${r.images} images, ` +
                   `${r.videos} videos, ${r.errata} erratum links checked; ${r.plots.charts} interactive plots, ` +
                   `${r.plots.hovers} hovers (${r.plots.compared} readouts against log.csv), ${r.plots.playheads} playheads, ` +
