@@ -59,86 +59,29 @@ class ElasticJointEnergyAssessment final : public Assessment {
     plan.reads = {"u_theta1", "u_theta2"};  // the commands
     plan.own_law_reads = {{"T_tot_model", "the total kinetic energy T_tot of the law's own model [J]"},
                            {"dls", "1 while the damped least-squares factor is in use, else 0"}};
+    plan.own_law_checks = {"tau0", "T_tot_model"};
     return plan;
   }
 
+  // Any law's: the energy at the start and its decay over the run; eq. (33)'s torque, its damped
+  // factor and its model's energy are the exercise's law's own (evaluateOwnLaw).
   void evaluate(const Run& run, Report& r) const override {
-    // Another law is graded by what the plant's energy did over the whole run; eq. (33)'s torque,
-    // its damped factor and its model's energy are the exercise's law's own.
-    const bool own = run.exerciseController();
-    const std::string other = own ? "" : run.controllerName();
     const double T0 = run.first()["T_tot"];
     r.value("Ttot0", T0);
-    // T_tot(0) by hand: 1/2 m |v_c|^2 + 1/2 I w^2 of the two rods, 1/2 Mm theta'^2 of the rotors.
-    const mjModel* m = run.plant();
-    const Row first = run.first();
-    const VectorXd q = first.get(run.qColumns()), qd = first.get(run.qdColumns());
-    double T_hand = 0;
-    {
-      const int b1 = mj_name2id(m, mjOBJ_BODY, "link1"), b2 = mj_name2id(m, mjOBJ_BODY, "link2");
-      const int r1 = mj_name2id(m, mjOBJ_BODY, "rotor1"), r2 = mj_name2id(m, mjOBJ_BODY, "rotor2");
-      const double l1 = m->body_pos[3 * b2], c1 = m->body_ipos[3 * b1], c2 = m->body_ipos[3 * b2];
-      const double w1 = qd[0], w2 = qd[0] + qd[1];
-      // Centre velocities of the rods in the plane: link 1's at c1, link 2's from the elbow.
-      const Eigen::Vector2d e1(-std::sin(q[0]), std::cos(q[0])), e2(-std::sin(q[0] + q[1]), std::cos(q[0] + q[1]));
-      const Eigen::Vector2d v1 = c1 * w1 * e1, v2 = l1 * w1 * e1 + c2 * w2 * e2;
-      T_hand = 0.5 * m->body_mass[b1] * v1.squaredNorm() + 0.5 * m->body_inertia[3 * b1 + 2] * w1 * w1 +
-               0.5 * m->body_mass[b2] * v2.squaredNorm() + 0.5 * m->body_inertia[3 * b2 + 2] * w2 * w2 +
-               0.5 * m->body_inertia[3 * r1 + 2] * qd[2] * qd[2] + 0.5 * m->body_inertia[3 * r2 + 2] * qd[3] * qd[3];
-    }
-    r.check("Ttot0", T_hand, T0, 1e-12 * (1 + T0),
+    r.check("Ttot0", kineticEnergyByHand(run), T0, 1e-12 * (1 + T0),
             "1/2 q'^T M q' + 1/2 theta'^T Mm theta' by hand (two uniform rods, two rotors) vs MuJoCo's mj_energyVel at t = 0");
-
-    // The torque at t = 0 from eq. (33) as printed, tau_J = K (theta - q) by hand, M(q) and g(q) of the
-    // links from MuJoCo (mj_fullM, the bias force at rest), the motor inertia Mm.
-    {
-      mjData* d = mj_makeData(m);
-      const core::DataPtr guard(d);
-      for (int i = 0; i < 4; ++i) d->qpos[i] = q[i];
-      mj_forward(m, d);
-      Eigen::Matrix4d Mfull;
-      mj_fullM(m, Mfull.data(), d->qM);
-      const Eigen::Vector2d g(d->qfrc_bias[0], d->qfrc_bias[1]);
-      const Eigen::Matrix2d M = Mfull.topLeftCorner<2, 2>();
-      const Eigen::Vector2d ql = q.head<2>(), th = q.tail<2>(), qld = qd.head<2>(), thd = qd.tail<2>();
-      const Eigen::Vector2d tau_J = K_ * (th - ql);
-      const Eigen::Vector2d tau = tau_J - 0.5 * beta_ * Mm_ * thd - thd / thd.squaredNorm() * qld.dot(tau_J - g + 0.5 * beta_ * M * qld);
-      const Eigen::Vector2d u0(first["u_theta1"], first["u_theta2"]);
-      r.value("tau0", u0);
-      if (!own) {
-        r.notApplicable("tau0", "eq. (33)'s torque at t = 0; " + other + "'s is its own (max_rel_dev grades what it does)");
-      } else if (thd.norm() >= dls_speed_) {
-        r.check("tau0", tau, u0, 1e-9 * (1 + tau.norm()),
-                "eq. (33) at t = 0 with tau_J = K (theta - q), M(q), g(q) of the links (mj_fullM, bias at rest) vs the "
-                "controller's torque (from the model's spring forces and actuated dofs)");
-      } else {
-        r.notApplicable("tau0", "the motors start below dls_speed: the damped factor, not eq. (33)'s");
-      }
-    }
-    const auto dls = own ? run.series("dls") : std::vector<double>();
-    double active = 0;
-    for (double f : dls) active += f;
-    if (own) {
-      r.value("dls_active_fraction", dls.empty() ? 0.0 : active / dls.size());
-    } else {
-      r.value("dls_active_fraction", nullptr);
-    }
-    const auto t = run.series("t");
-    double first_dls = NAN;
-    for (size_t k = 0; k < dls.size(); ++k) {
-      if (dls[k] > 0.5) {
-        first_dls = t[k];
-        break;
-      }
-    }
-    r.value("dls_first_t", std::isnan(first_dls) ? nlohmann::json(nullptr) : nlohmann::json(first_dls));  // null: never (or another law)
+    const Row first = run.first();
+    r.value("tau0", Eigen::Vector2d(first["u_theta1"], first["u_theta2"]));
+    r.value("dls_active_fraction", nullptr);  // the law's own (evaluateOwnLaw)
+    r.value("dls_first_t", nullptr);
 
     // T_tot(t) / (T_tot(t_s) exp(-beta (t - t_s))) - 1 over each stretch of steps with the exact
-    // factor at both ends, t_s the stretch's start: Tdot = -beta T wherever theta' != 0.
+    // factor at both ends, t_s the stretch's start: Tdot = -beta T wherever theta' != 0. The stretches
+    // are where the law's `dls` signal is 0; a law without that signal is one stretch.
     // Also counts the steps with the exact factor at both ends into *exact_steps (when given).
     const auto counted_deviation = [this](const Run& x, long* exact_steps) {
       const auto t = x.series("t"), T = x.series("T_tot");
-      const auto f = x.exerciseController() ? x.series("dls") : std::vector<double>(t.size(), 0.0);  // another law: one stretch
+      const auto f = x.log().hasColumn("dls") ? x.series("dls") : std::vector<double>(t.size(), 0.0);
       double d = 0;
       size_t start = 0;
       for (size_t k = 1; k < t.size(); ++k) {
@@ -155,8 +98,6 @@ class ElasticJointEnergyAssessment final : public Assessment {
     const auto deviation = [&counted_deviation](const Run& x) { return counted_deviation(x, nullptr); };
     long exact_steps = 0;
     r.value("max_rel_dev", counted_deviation(run, &exact_steps)[0]);
-    const bool held = run.settings().timing == sim::ControlTiming::kSampled &&
-                      run.settings().control_period_s > run.settings().dt_s * (1 + 1e-9);
     if (exact_steps == 0) {
       r.notApplicable("max_rel_dev", "the damped factor is in use at every step (the motors start below dls_speed): "
                                      "eq. (33)'s decay is never in force");
@@ -170,23 +111,65 @@ class ElasticJointEnergyAssessment final : public Assessment {
     const auto T = run.series("T_tot");
     const double T_max = *std::max_element(T.begin(), T.end());
     r.value("Ttot_max", T_max);
-    if (T_max > T0 * (1 + 1e-9) && !own) {
-      r.note("T_tot rises to " + core::shortNumber(T_max) + " J, " + core::shortNumber(T_max / T0) + " times T_tot(0), under " + other);
-    } else if (T_max > T0 * (1 + 1e-9)) {
+    if (T_max > T0 * (1 + 1e-9)) {
       char msg[256];
-      std::snprintf(msg, sizeof(msg),
-                    "T_tot rises to %.4g J, %.3g times T_tot(0), while the damped factor is in use (it cannot take the "
-                    "links' power out through motors at rest)",
-                    T_max, T_max / T0);
+      std::snprintf(msg, sizeof(msg), "T_tot rises to %.4g J, %.3g times T_tot(0), under %s%s", T_max, T_max / T0,
+                    run.controllerName().c_str(),
+                    run.log().hasColumn("dls") ? ", while the damped factor is in use (it cannot take the links' power out "
+                                                 "through motors at rest)"
+                                               : "");
       r.note(msg);
     }
-    if (!own) {
-      r.notApplicable("T_tot_model", "the elastic energy-shaping law's own model of T_tot; " + other + " publishes none");
-      return;
+  }
+
+  // Eq. (33)'s own: its torque at t = 0, its damped factor's use, its model's energy.
+  void evaluateOwnLaw(const Run& run, Report& r) const override {
+    const Row first = run.first();
+    const VectorXd q = first.get(run.qColumns()), qd = first.get(run.qdColumns());
+    const double T0 = first["T_tot"];
+    // The torque at t = 0 from eq. (33) as printed, tau_J = K (theta - q) by hand, M(q) and g(q) of the
+    // links from MuJoCo (mj_fullM, the bias force at rest), the motor inertia Mm.
+    {
+      const mjModel* m = run.plant();
+      mjData* d = mj_makeData(m);
+      const core::DataPtr guard(d);
+      for (int i = 0; i < 4; ++i) d->qpos[i] = q[i];
+      mj_forward(m, d);
+      Eigen::Matrix4d Mfull;
+      mj_fullM(m, Mfull.data(), d->qM);
+      const Eigen::Vector2d g(d->qfrc_bias[0], d->qfrc_bias[1]);
+      const Eigen::Matrix2d M = Mfull.topLeftCorner<2, 2>();
+      const Eigen::Vector2d ql = q.head<2>(), th = q.tail<2>(), qld = qd.head<2>(), thd = qd.tail<2>();
+      const Eigen::Vector2d tau_J = K_ * (th - ql);
+      const Eigen::Vector2d tau = tau_J - 0.5 * beta_ * Mm_ * thd - thd / thd.squaredNorm() * qld.dot(tau_J - g + 0.5 * beta_ * M * qld);
+      const Eigen::Vector2d u0(first["u_theta1"], first["u_theta2"]);
+      if (thd.norm() >= dls_speed_) {
+        r.check("tau0", tau, u0, 1e-9 * (1 + tau.norm()),
+                "eq. (33) at t = 0 with tau_J = K (theta - q), M(q), g(q) of the links (mj_fullM, bias at rest) vs the "
+                "controller's torque (from the model's spring forces and actuated dofs)");
+      } else {
+        r.notApplicable("tau0", "the motors start below dls_speed: the damped factor, not eq. (33)'s");
+      }
     }
-    const auto Tm = run.series("T_tot_model");
+    const auto dls = run.series("dls");
+    double active = 0;
+    for (double f : dls) active += f;
+    r.value("dls_active_fraction", dls.empty() ? 0.0 : active / dls.size());
+    const auto t = run.series("t");
+    double first_dls = NAN;
+    for (size_t k = 0; k < dls.size(); ++k) {
+      if (dls[k] > 0.5) {
+        first_dls = t[k];
+        break;
+      }
+    }
+    r.value("dls_first_t", std::isnan(first_dls) ? nlohmann::json(nullptr) : nlohmann::json(first_dls));  // null: never
+
+    const auto T = run.series("T_tot"), Tm = run.series("T_tot_model");
     double diff = 0;
     for (size_t k = 0; k < T.size(); ++k) diff = std::max(diff, std::abs(Tm[k] - T[k]));
+    const bool held = run.settings().timing == sim::ControlTiming::kSampled &&
+                      run.settings().control_period_s > run.settings().dt_s * (1 + 1e-9);
     if (held) {
       r.notApplicable("T_tot_model", "the controller's signals are held over the control period");
     } else {
@@ -194,6 +177,23 @@ class ElasticJointEnergyAssessment final : public Assessment {
               "consistency: 1/2 x'^T M x' of the controller's model terms (M from mj_fullM) vs mj_energyVel (body "
               "velocities), every row");
     }
+  }
+
+  // T_tot(0) by hand: 1/2 m |v_c|^2 + 1/2 I w^2 of the two rods, 1/2 Mm theta'^2 of the rotors.
+  static double kineticEnergyByHand(const Run& run) {
+    const mjModel* m = run.plant();
+    const Row first = run.first();
+    const VectorXd q = first.get(run.qColumns()), qd = first.get(run.qdColumns());
+    const int b1 = mj_name2id(m, mjOBJ_BODY, "link1"), b2 = mj_name2id(m, mjOBJ_BODY, "link2");
+    const int r1 = mj_name2id(m, mjOBJ_BODY, "rotor1"), r2 = mj_name2id(m, mjOBJ_BODY, "rotor2");
+    const double l1 = m->body_pos[3 * b2], c1 = m->body_ipos[3 * b1], c2 = m->body_ipos[3 * b2];
+    const double w1 = qd[0], w2 = qd[0] + qd[1];
+    // Centre velocities of the rods in the plane: link 1's at c1, link 2's from the elbow.
+    const Eigen::Vector2d e1(-std::sin(q[0]), std::cos(q[0])), e2(-std::sin(q[0] + q[1]), std::cos(q[0] + q[1]));
+    const Eigen::Vector2d v1 = c1 * w1 * e1, v2 = l1 * w1 * e1 + c2 * w2 * e2;
+    return 0.5 * m->body_mass[b1] * v1.squaredNorm() + 0.5 * m->body_inertia[3 * b1 + 2] * w1 * w1 +
+           0.5 * m->body_mass[b2] * v2.squaredNorm() + 0.5 * m->body_inertia[3 * b2 + 2] * w2 * w2 +
+           0.5 * m->body_inertia[3 * r1 + 2] * qd[2] * qd[2] + 0.5 * m->body_inertia[3 * r2 + 2] * qd[3] * qd[3];
   }
 
   Visuals visuals(const Run& run) const override {

@@ -144,6 +144,11 @@ class TaskPriorityEnergyAssessment final : public Assessment {
     // The circle's point, from the exercise's closed form (not a law's signal), for the pictures.
     plan.derived.push_back(closedFormColumn("ref_x", "m", [self](double t, int) { return circlePoint(self->C_, self->R_, self->v_, t).p[0]; }));
     plan.derived.push_back(closedFormColumn("ref_z", "m", [self](double t, int) { return circlePoint(self->C_, self->R_, self->v_, t).p[1]; }));
+    for (const Variant& x : variants_) {
+      const std::string Hk = "H" + std::to_string(x.cost);
+      plan.own_law_checks.push_back("min_" + Hk + "_t0");
+      plan.own_law_checks.push_back("excess_" + Hk + "_" + x.name);
+    }
     return plan;
   }
 
@@ -177,46 +182,6 @@ class TaskPriorityEnergyAssessment final : public Assessment {
       for (size_t i = 0; i < variants_.size(); ++i) c.push_back(run.first(static_cast<int>(i))["H" + std::to_string(k)]);
       r.value("cost_H" + std::to_string(k), c);
     }
-    for (size_t i = 0; i < variants_.size(); ++i) {
-      const Variant& x = variants_[i];
-      const std::string Hk = "H" + std::to_string(x.cost);
-      if (!run.exerciseController()) {
-        // Each trial's norm is a variant's of the exercise's law: another law is not that variant.
-        const std::string why = "eq. (" + std::string(x.name) + ")'s torque is the cheapest in " + Hk + "; " +
-                                run.controllerName() + " is not that variant (task_acc_err_max and task_err_max_dev grade it)";
-        r.notApplicable("min_" + Hk + "_t0", why);
-        r.notApplicable(std::string("excess_") + Hk + "_" + x.name, why);
-        continue;
-      }
-      // The cheapest torque in H_k, searched along the null space from another variant's torque
-      // (the same line: every torque that realizes the task lies on it).
-      const Row own = run.first(static_cast<int>(i)), other = run.first(static_cast<int>((i + 1) % variants_.size()));
-      const std::string check = "min_" + Hk + "_t0";
-      if (variants_.size() > 1) {
-        const double H_min = other[Hk] - other["excess_" + Hk];
-        r.check(check, H_min, own[Hk], 1e-9 * (1 + own[Hk]),
-                std::string("at t = 0: the minimum of ") + Hk +
-                    " over all torques realizing the task (the quadratic minimized along the null space of J M^-1 "
-                    "through eq. (" + variants_[(i + 1) % variants_.size()].name +
-                    ")'s torque, the plant's M and J) vs " + Hk + " of eq. (" + x.name + ")'s torque");
-      } else {
-        r.notApplicable(check, "one variant: no other variant's torque to search from (excess_" + Hk + "_" + x.name +
-                                   " checks the minimum at every row)");
-      }
-      const auto excess = run.series("excess_" + Hk, static_cast<int>(i)), H = run.series(Hk, static_cast<int>(i));
-      double ex = 0, h = 0;
-      for (size_t k = 0; k < excess.size(); ++k) ex = std::max(ex, excess[k]), h = std::max(h, H[k]);
-      const std::string name = std::string("excess_") + Hk + "_" + x.name;
-      if (held) {
-        r.notApplicable(name, "the torque is held over the control period: between control instants it was not "
-                              "computed at the logged state");
-      } else {
-        r.check(name, 0.0, ex, 1e-9 * (1 + h),
-                std::string("max over the run of ") + Hk + " of eq. (" + x.name + ")'s torque above the minimum of " + Hk +
-                    " among torques realizing the same task acceleration, at each logged state");
-      }
-    }
-
     // The task error: e'' + KD e' + KP e = 0 from e(0), e'(0) of each trial.
     const auto deviation = [this](const Run& x) {
       double d = 0;
@@ -246,6 +211,45 @@ class TaskPriorityEnergyAssessment final : public Assessment {
     // |e(t_end)| is covered by the deviation check above (it includes the last row); a comparison of
     // two numbers near zero on its own would measure only the discretization error.
     r.value("e_final", final_errors(run));
+  }
+
+  // Each variant of the exercise's law: its torque the cheapest in its norm H_k among the torques
+  // that realize the task (another law is not that variant: the task's checks above grade it).
+  void evaluateOwnLaw(const Run& run, Report& r) const override {
+    const bool held = run.settings().timing == sim::ControlTiming::kSampled &&
+                      run.settings().control_period_s > run.settings().dt_s * (1 + 1e-9);
+    for (size_t i = 0; i < variants_.size(); ++i) {
+      const Variant& x = variants_[i];
+      const std::string Hk = "H" + std::to_string(x.cost);
+      // The cheapest torque in H_k, searched along the null space from another variant's torque
+      // (the same line: every torque that realizes the task lies on it).
+      const Row own = run.first(static_cast<int>(i)), other = run.first(static_cast<int>((i + 1) % variants_.size()));
+      const std::string check = "min_" + Hk + "_t0";
+      if (variants_.size() > 1) {
+        const double H_min = other[Hk] - other["excess_" + Hk];
+        r.check(check, H_min, own[Hk], 1e-9 * (1 + own[Hk]),
+                std::string("at t = 0: the minimum of ") + Hk +
+                    " over all torques realizing the task (the quadratic minimized along the null space of J M^-1 "
+                    "through eq. (" + variants_[(i + 1) % variants_.size()].name +
+                    ")'s torque, the plant's M and J) vs " + Hk + " of eq. (" + x.name + ")'s torque");
+      } else {
+        r.notApplicable(check, "one variant: no other variant's torque to search from (excess_" + Hk + "_" + x.name +
+                                   " checks the minimum at every row)");
+      }
+      const auto excess = run.series("excess_" + Hk, static_cast<int>(i)), H = run.series(Hk, static_cast<int>(i));
+      double ex = 0, h = 0;
+      for (size_t k = 0; k < excess.size(); ++k) ex = std::max(ex, excess[k]), h = std::max(h, H[k]);
+      const std::string name = std::string("excess_") + Hk + "_" + x.name;
+      if (held) {
+        r.notApplicable(name, "the torque is held over the control period: between control instants it was not "
+                              "computed at the logged state");
+      } else {
+        r.check(name, 0.0, ex, 1e-9 * (1 + h),
+                std::string("max over the run of ") + Hk + " of eq. (" + x.name + ")'s torque above the minimum of " + Hk +
+                    " among torques realizing the same task acceleration, at each logged state");
+      }
+    }
+
   }
 
   Visuals visuals(const Run& run) const override {
