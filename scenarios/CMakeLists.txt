@@ -8,6 +8,7 @@ add_library(robosim_scenarios SHARED
   binding.cc
   run.cc
   runner.cc
+  refiner.cc
   envelope.cc
   modes.cc
   planar_task_error.cc

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "scenarios/refiner.h"
+
 namespace robosim::scenarios {
 
 namespace {
@@ -85,8 +87,8 @@ std::vector<double> Run::series(const std::string& column, int trial) const {
 const Run* Run::refined(int level) const {
   auto it = refined_.find(level);
   if (it != refined_.end()) return it->second.get();
-  if (!refine_) return nullptr;
-  auto run = refine_(level);
+  if (!refiner_) return nullptr;
+  auto run = refiner_->rerun(level);
   const Run* p = run.get();
   refined_[level] = std::move(run);
   return p;

@@ -30,6 +30,8 @@ struct RunSettings {
 };
 
 // One logged row (the state at the start of a step, or at the end of a trial).
+class Refiner;
+
 class Row {
  public:
   Row(const sim::Recorder& log, size_t index) : log_(&log), index_(index) {}
@@ -107,7 +109,7 @@ class Run {
   size_t trial_col_ = 0, t_col_ = 0;
   std::vector<std::string> q_columns_, qd_columns_;
   std::map<std::string, std::string> units_;
-  std::function<std::unique_ptr<Run>(int level)> refine_;
+  std::shared_ptr<Refiner> refiner_;  // the reruns at dt/2, dt/4 (scenarios/refiner.h); null: none
   mutable std::map<int, std::unique_ptr<Run>> refined_;
 };
 

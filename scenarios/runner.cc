@@ -14,6 +14,7 @@
 #include "core/errors.h"
 #include "core/model_terms.h"
 #include "scenarios/catalog.h"
+#include "scenarios/refiner.h"
 #include "sim/model_loader.h"
 
 namespace robosim::scenarios {
@@ -299,7 +300,6 @@ void Runner::prepare() {
     s.velocity = p.text("velocity") == "servo" ? sim::VelocityRealization::kServo : sim::VelocityRealization::kIdeal;
   }
   run_->params_ = params_;
-  run_->refine_ = [this](int level) { return refinedRun(level); };
 
   const std::string model = p.wasSet("model") ? p.text("model") : scenario_->defaultModel(p);
   run_->model_path_ = model;
@@ -321,6 +321,9 @@ void Runner::prepare() {
   plan_ = scenario_->plan(setup);
   if (!plan_.assessment) throw std::logic_error(info_.name + "'s plan() returned no assessment (see planWith())");
   run_->trials_ = plan_.trials;
+  run_->refiner_ = std::make_shared<Refiner>(scenario_, params_, duration_s_, dt_s_, refine_level_, selection_, plan_.trials,
+                                             kMaxSteps);
+  run_->refiner_->setStopRequest(stop_, stop_reason_);
   if (plan_.trials < 1) throw std::invalid_argument("a scenario needs at least one trial");
   if (!plan_.starts.empty() && static_cast<int>(plan_.starts.size()) != plan_.trials) {
     throw std::logic_error("a scenario's plan needs one start per trial");
@@ -747,17 +750,16 @@ void Runner::noteJointLimits(Report& report) const {
 
 Visuals Runner::visuals() const { return plan_.assessment->visuals(*run_); }
 
-std::unique_ptr<Run> Runner::refinedRun(int level) const {
-  // Another plan() of the same scenario: the rerun's assessment and controllers are its own.
-  const double steps = duration_s_ / (dt_s_ * std::ldexp(1.0, -(refine_level_ + level))) * plan_.trials;
-  if (steps > kMaxSteps) return nullptr;  // too long to rerun: the tolerance stays unwidened (and says so)
-  Runner r(scenario_, *params_, duration_s_, dt_s_, refine_level_ + level, selection_);
-  r.setStopRequest(stop_, stop_reason_);  // a long rerun heeds SIGINT as the run itself does
-  r.prepare();
-  r.simulate();
-  if (r.interrupted()) throw StopRequested(r.run_->failure_);
-  r.run_->refine_ = nullptr;  // it would call back into r, which ends here
-  return std::move(r.run_);
+void Runner::setStopRequest(std::function<bool()> stop, std::function<std::string()> reason) {
+  stop_ = std::move(stop);
+  stop_reason_ = std::move(reason);
+  if (run_->refiner_) run_->refiner_->setStopRequest(stop_, stop_reason_);  // its reruns heed it too
+}
+
+std::unique_ptr<Run> Runner::releaseRefinedRun() {
+  if (interrupted_) throw StopRequested(run_->failure_);
+  run_->refiner_.reset();  // a rerun is not refined again
+  return std::move(run_);
 }
 
 nlohmann::json summaryJson(const Runner& runner, const Report& report) {

@@ -86,11 +86,10 @@ class Runner {
   // configuration found while running (a command on a passive dof) throws core::ConfigError.
   void simulate();
   // Polled between steps: true stops the run there, kept as a failure naming `reason()`'s text.
-  void setStopRequest(std::function<bool()> stop, std::function<std::string()> reason) {
-    stop_ = std::move(stop);
-    stop_reason_ = std::move(reason);
-  }
+  void setStopRequest(std::function<bool()> stop, std::function<std::string()> reason);
   bool interrupted() const { return interrupted_; }
+  // A simulated rerun's Run, handed to the Refiner that made it (throws StopRequested if stopped).
+  std::unique_ptr<Run> releaseRefinedRun();
   // The scenario's values and checks of a completed run.
   void evaluate(Report& report);
   Visuals visuals() const;
@@ -128,7 +127,6 @@ class Runner {
   // The signals the own law's checks read (Plan::own_law_reads), in the log's schema before the run.
   void requireOwnLawSignals(const sim::Recorder& schema) const;
   void appendDerived();
-  std::unique_ptr<Run> refinedRun(int level) const;
 
   std::shared_ptr<const Scenario> scenario_;
   ScenarioInfo info_;
