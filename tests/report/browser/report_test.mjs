@@ -492,11 +492,7 @@ async function checkPage(context, file, args, index) {
           `${tag}: video ${src} did not seek to ${seek.target} s (at ${seek.at} s, readyState ${seek.ready})`);
   }
 
-  // Playing: every video, muted, from the start for a second; the time must advance. The
-  // screenshot is taken then, so each card shows a frame of its playing video (not the poster):
-  // the viewport is the whole page meanwhile, since Chromium paints no frame of a video off screen.
-  const fullHeight = await page.evaluate(() => document.documentElement.scrollHeight);
-  if (index === 0 && args.screenshot) await page.setViewport({ width: 1280, height: fullHeight });
+  // Playing: every video, muted, from the start for a second; the time must advance.
   const played = await page.evaluate(() => Promise.all([...document.querySelectorAll('video')].map(async (v) => {
     v.muted = true;
     v.currentTime = 0;
@@ -507,15 +503,23 @@ async function checkPage(context, file, args, index) {
     }
     await new Promise((r) => setTimeout(r, 1000));
     v.pause();
-    // The paused frame must have been presented (composited) before the screenshot.
-    await new Promise((r) => { v.requestVideoFrameCallback(() => r()); v.currentTime = v.currentTime; setTimeout(r, 2000); });
     return { src: v.getAttribute('src'), error: null, at: v.currentTime };
   })));
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(r, 300)))));
   for (const p of played) {
     check(!p.error && p.at > 0.2, `${tag}: video ${p.src} did not play (at ${p.at} s after 1 s${p.error ? ': ' + p.error : ''})`);
   }
+  // The screenshot shows each card's video at the frame it stopped at (not the poster): the viewport
+  // is the whole page, since Chromium paints no frame of a video off screen, and each video seeks to
+  // where it is so that it presents that frame (two animation frames for it to be composited). The
+  // page is painted that large only for this, not while the videos play.
   if (index === 0 && args.screenshot) {
+    const fullHeight = await page.evaluate(() => document.documentElement.scrollHeight);
+    await page.setViewport({ width: 1280, height: fullHeight });
+    await page.evaluate(() => Promise.all([...document.querySelectorAll('video')].map((v) => new Promise((r) => {
+      v.addEventListener('seeked', () => requestAnimationFrame(() => requestAnimationFrame(() => r())), { once: true });
+      setTimeout(r, 2000);
+      v.currentTime = v.currentTime;
+    }))));
     await page.screenshot({ path: args.screenshot });
     await page.setViewport({ width: 1280, height: 900 });
   }
