@@ -5,6 +5,7 @@ add_library(robosim_scenarios SHARED
   params_json.cc
   config_file.cc
   check.cc
+  column.cc
   binding.cc
   run.cc
   runner.cc

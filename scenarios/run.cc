@@ -21,6 +21,21 @@ std::string fmt(const char* f, double v) {
 double Row::t() const { return log_->at(index_, log_->column("t")); }
 int Row::trial() const { return static_cast<int>(log_->at(index_, log_->column("trial"))) - 1; }
 double Row::operator[](const std::string& column) const { return log_->at(index_, log_->column(column)); }
+namespace {
+// The position of a declared column in this log; the name found there is compared with the handle's,
+// so that a log of another schema is refused rather than read in the wrong place.
+size_t position(const sim::Recorder& log, const Column& column) {
+  const size_t i = column.index();
+  if (i >= log.columns().size() || log.columns()[i] != column.name()) {
+    throw std::logic_error("programming error: the log column handle '" + column.name() +
+                           "' was resolved for a log of another schema");
+  }
+  return i;
+}
+}  // namespace
+
+double Row::operator[](const Column& column) const { return log_->at(index_, position(*log_, column)); }
+
 Eigen::VectorXd Row::get(const std::vector<std::string>& columns) const {
   Eigen::VectorXd v(columns.size());
   for (size_t i = 0; i < columns.size(); ++i) v[i] = (*this)[columns[i]];
@@ -72,6 +87,16 @@ std::optional<Row> Run::at(double t_s, int trial) const {
   if (r >= e) return std::nullopt;
   if (std::abs(log_.at(r, t_col_) - t_s) > 0.5 * settings_.dt_s + 1e-12) return std::nullopt;
   return Row(log_, r);
+}
+
+std::vector<double> Run::series(const Column& column, int trial) const {
+  const size_t c = position(log_, column);
+  size_t b = 0, e = log_.rows();
+  if (trial >= 0) std::tie(b, e) = rowsOf(trial);
+  std::vector<double> out;
+  out.reserve(e - b);
+  for (size_t r = b; r < e; ++r) out.push_back(log_.at(r, c));
+  return out;
 }
 
 std::vector<double> Run::series(const std::string& column, int trial) const {

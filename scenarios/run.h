@@ -13,6 +13,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/mujoco_handles.h"
+#include "scenarios/column.h"
 #include "scenarios/params.h"
 #include "scenarios/visuals.h"
 #include "sim/recorder.h"
@@ -40,6 +41,8 @@ class Row {
   size_t index() const { return index_; }
   // The value of a column; throws std::out_of_range naming it.
   double operator[](const std::string& column) const;
+  // The value of a declared column (Plan::read), by its position.
+  double operator[](const Column& column) const;
   Eigen::VectorXd get(const std::vector<std::string>& columns) const;
 
  private:
@@ -84,6 +87,7 @@ class Run {
   std::optional<Row> at(double t_s, int trial = 0) const;
   // A column over the whole run, or over one trial.
   std::vector<double> series(const std::string& column, int trial = -1) const;
+  std::vector<double> series(const Column& column, int trial = -1) const;
   // Row range [begin, end) of a trial (empty if it never started).
   std::pair<size_t, size_t> rowsOf(int trial) const;
 

@@ -549,6 +549,10 @@ void Runner::buildLog() {
     }
     const sim::Recorder resolved(schema);
     resolved.requireColumns(plan_.reads, info_.name + "'s checks or pictures");
+    // The typed handles (Plan::read): each column's position, before the first step.
+    for (const auto& handle : plan_.read_handles) {
+      handle->index = static_cast<long>(std::find(schema.begin(), schema.end(), handle->name) - schema.begin());
+    }
     if (run_->exercise_controller_) requireOwnLawSignals(resolved);
   }
   run_->trial_col_ = 1;
@@ -644,6 +648,13 @@ void Runner::appendDerived() {
     if (d.own_law_only && !run_->exercise_controller_) continue;
     run_->log_.appendColumn(d.name, d.values(*run_));
     run_->units_[d.name] = d.unit;
+  }
+  // The log is now the schema the handles were resolved against.
+  const std::vector<std::string>& columns = run_->log_.columns();
+  for (const auto& handle : plan_.read_handles) {
+    if (handle->index < 0 || static_cast<size_t>(handle->index) >= columns.size() || columns[handle->index] != handle->name) {
+      throw std::logic_error(info_.name + ": the log column '" + handle->name + "' is not where its handle was resolved");
+    }
   }
 }
 

@@ -17,6 +17,7 @@
 #include "core/task.h"
 #include "scenarios/binding.h"
 #include "scenarios/check.h"
+#include "scenarios/column.h"
 #include "scenarios/params.h"
 #include "scenarios/run.h"
 #include "scenarios/visuals.h"
@@ -189,6 +190,14 @@ struct Plan {
   // derived columns) once the controllers are configured and before anything runs, so a misspelt
   // name is a programming error (exit 2) naming it and the columns there are, not a failed run.
   std::vector<std::string> reads;
+  // A read declared with a typed handle: the name joins `reads`, and the handle is resolved to the
+  // column's position with them, before the first step (scenarios/column.h).
+  Column read(const std::string& column) {
+    reads.push_back(column);
+    read_handles.push_back(std::make_shared<Column::State>(Column::State{column, -1}));
+    return Column(read_handles.back());
+  }
+  std::vector<std::shared_ptr<Column::State>> read_handles;
   // Columns read only when the exercise's own law runs (its signals, e.g. a PID's integral action),
   // each with what it is: resolved like `reads` then, and not read for another controller
   // (--controller). A plug-in or Python controller that implements the law must publish them; one

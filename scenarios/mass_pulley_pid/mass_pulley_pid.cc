@@ -57,7 +57,12 @@ class MassPulleyPidAssessment final : public Assessment {
                        for (double& x : e) x = self->theta_d_ - x;
                        return e;
                      }}};
-    plan.reads = {"theta", "theta_dot", "u_theta", "theta_error", "theta_cf", "e_cf", "gravity_load"};
+    // The columns the checks read, as typed handles resolved before the first step; the pictures'.
+    theta_ = plan.read("theta");
+    theta_dot_ = plan.read("theta_dot");
+    force_ = plan.read("u_theta");
+    theta_error_ = plan.read("theta_error");
+    for (const char* c : {"theta_cf", "e_cf", "gravity_load"}) plan.read(c);
     plan.own_law_reads = {{"u_i_theta", "the PID's integral action KI z on theta [N], shown when the PID runs"}};
     plan.own_law_checks = {"stable", "envelope_rate", "poles", "theta_max_dev", "F_final", "theta_to_theta_d",
                            "integral_force_to_gravity"};
@@ -80,20 +85,20 @@ class MassPulleyPidAssessment final : public Assessment {
     Stability s;
     s.margin = mp::routhMargin(plant_, KP_, KD_, KI_);
     s.poles = reference::polynomialRoots(mp::pidCharacteristic(plant_, KP_, KD_, KI_));
-    s.rate = envelopeRate(run.series("t"), run.series("theta_error"), run.last().t() / 2);
+    s.rate = envelopeRate(run.series("t"), run.series(theta_error_), run.last().t() / 2);
     s.stable = s.rate < -1e-3;
     return s;
   }
 
   // KI z of the PID from the plant's state and the force it received: F - KP e + KD theta'.
-  double integralAction(const Row& x) const { return x["u_theta"] - KP_ * (theta_d_ - x["theta"]) + KD_ * x["theta_dot"]; }
+  double integralAction(const Row& x) const { return x[force_] - KP_ * (theta_d_ - x[theta_]) + KD_ * x[theta_dot_]; }
 
   // The values of any law's run.
   void evaluate(const Run& run, Report& r) const override {
     const Row end = run.last();
     const Stability st = stability(run);
-    r.value("theta_final", end["theta"]);
-    r.value("F_final", end["u_theta"]);
+    r.value("theta_final", end[theta_]);
+    r.value("F_final", end[force_]);
     r.value("F_integral_final", nullptr);  // the PID's own (evaluateOwnLaw)
     r.value("routh_margin", st.margin);
     r.value("poles", interleaved(st.poles));
@@ -154,8 +159,8 @@ class MassPulleyPidAssessment final : public Assessment {
     }
 
     // The loop's poles identified from the logged error (Prony, order 3; the gains are not used).
-    const auto identified = [&poles](const Run& x) {
-      const auto e = x.series("theta_error");
+    const auto identified = [this, &poles](const Run& x) {
+      const auto e = x.series(theta_error_);
       const size_t stride = std::max<size_t>(1, std::lround(0.05 / x.settings().dt_s));
       std::vector<double> y;
       for (size_t k = 0; k < e.size(); k += stride) y.push_back(e[k]);
@@ -177,7 +182,7 @@ class MassPulleyPidAssessment final : public Assessment {
     const RigidCableTolerance cable = rigidCableTolerance(run);
     const auto deviation = [this](const Run& x) {
       double dev = 0;
-      const auto th = x.series("theta"), th_cf = closedFormTheta(x);
+      const auto th = x.series(theta_), th_cf = closedFormTheta(x);
       for (size_t k = 0; k < th.size(); ++k) dev = std::max(dev, std::abs(th[k] - th_cf[k]));
       return VectorXd::Constant(1, dev);
     };
@@ -187,7 +192,7 @@ class MassPulleyPidAssessment final : public Assessment {
               std::abs(theta_d_ - x0_[0]));  // the step the loop makes
     const VectorXd x_cf = closedForm(t_end);  // (theta, theta', z)
     const double F_cf = KP_ * (theta_d_ - x_cf[0]) - KD_ * x_cf[1] + KI_ * x_cf[2];
-    const auto final_force = [](const Run& x) { return VectorXd::Constant(1, x.last()["u_theta"]); };
+    const auto final_force = [this](const Run& x) { return VectorXd::Constant(1, x.last()[force_]); };
     r.compare(run, "F_final", VectorXd::Constant(1, F_cf), final_force,
               (KP_ + KD_ + KI_ * t_end) * (cable.tol + 1e-12) + 1e-9 * (1 + std::abs(F_cf)),
               "the PID law on the closed-form state at the end; the cable tolerance carried through the gains");
@@ -213,7 +218,7 @@ class MassPulleyPidAssessment final : public Assessment {
       r.skip("integral_force_to_gravity", why);
     } else {
       r.value("theta_steady", theta_d_);
-      const auto final_theta = [](const Run& x) { return VectorXd::Constant(1, x.last()["theta"]); };
+      const auto final_theta = [this](const Run& x) { return VectorXd::Constant(1, x.last()[theta_]); };
       r.compare(run, "theta_to_theta_d", VectorXd::Constant(1, theta_d_), final_theta, residual + cable.tol + 1e-12,
                 "the closed-form steady state theta_d; tolerance: the closed form's transient left at the end (under 1e-3 "
                 "of the step) and the cable's");
@@ -235,10 +240,10 @@ class MassPulleyPidAssessment final : public Assessment {
     if (run.completed()) cable = rigidCableTolerance(run);
     else r.note("the run diverged at t = " + core::shortNumber(run.last().t()) + " s");
     const double step = std::max(std::abs(theta_d_ - x0_[0]), 1e-3), weight = plant_.M * plant_.g0;
-    r.check("theta_reaches_theta_d", theta_d_, run.last()["theta"], 1e-3 * step + cable.tol + 1e-12,
+    r.check("theta_reaches_theta_d", theta_d_, run.last()[theta_], 1e-3 * step + cable.tol + 1e-12,
             "the set point theta_d at the end of the run; tolerance 1e-3 of the step (no closed form of another law's "
             "transient) and the cable's");
-    r.check("force_balances_gravity", -weight, run.last()["u_theta"], 1e-3 * std::max(weight, 1e-3) + 1e-9,
+    r.check("force_balances_gravity", -weight, run.last()[force_], 1e-3 * std::max(weight, 1e-3) + 1e-9,
             "-M g0: at rest the force on B holds the hanging mass (the exercise's statics); tolerance 1e-3 of M g0");
     noteCableTension(run, r);
   }
@@ -288,6 +293,8 @@ class MassPulleyPidAssessment final : public Assessment {
   double KP_ = 0, KD_ = 0, KI_ = 0, theta_d_ = 0, duration_ = 0;
   VectorXd x0_;
   mp::LinearLoop loop_;
+  // The log columns the checks read (Plan::read: resolved before the first step).
+  Column theta_, theta_dot_, force_, theta_error_;
 };
 
 class MassPulleyPid final : public Scenario {
