@@ -119,9 +119,24 @@ class MassPulleyPidAssessment final : public Assessment {
     const double rate = st.rate;
     const bool stable = st.stable;
     r.value("F_integral_final", integralAction(end));
-    r.check("stable", margin > 0 && KI_ > 0 ? 1.0 : 0.0, stable ? 1.0 : 0.0, 0,
-            "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI (KD, KI > 0, KP - (B + M) KI / KD > 0; 1 = stable) vs "
-            "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
+    // A stable loop shows it in the envelope once its slowest mode has decayed by e over the run's
+    // second half; a shorter run cannot tell (its envelope may still grow while the modes mix).
+    double slowest = INFINITY;  // the smallest decay rate |Re p| [1/s]
+    for (int i = 0; i < poles.size(); ++i) slowest = std::min(slowest, -poles[i].real());
+    const bool routh_stable = margin > 0 && KI_ > 0;
+    if (routh_stable && run.completed() && slowest * t_end / 2 < 1) {
+      const double needed_s = std::ceil(2 / slowest);
+      char why[240];
+      std::snprintf(why, sizeof(why),
+                    "the run is too short to see the slowest mode (decay rate %.3g 1/s) decay by e over its second half: "
+                    "it needs about %.0f s (--duration %.0f)",
+                    slowest, needed_s, needed_s);
+      r.skip("stable", why);
+    } else {
+      r.check("stable", routh_stable ? 1.0 : 0.0, stable ? 1.0 : 0.0, 0,
+              "Routh criterion on (B + M) s^3 + KD s^2 + KP s + KI (KD, KI > 0, KP - (B + M) KI / KD > 0; 1 = stable) vs "
+              "the simulated error envelope (growth rate of max |e| over the second half < -1e-3 1/s)");
+    }
     if (!run.completed()) {
       r.note("the run diverged at t = " + core::shortNumber(t_end) + " s: only the stability verdict is checked");
       return;

@@ -90,6 +90,20 @@ TEST(MassPulleyPid, AShortRunDoesNotClaimTheSteadyState) {
   EXPECT_TRUE(seen);
 }
 
+// Too short for the slowest mode to decay by e over the second half: the envelope cannot tell a
+// stable loop, so the stability check is skipped with the duration it needs, not failed.
+TEST(MassPulleyPid, ARunTooShortToSeeTheSlowestModeDoesNotJudgeStability) {
+  const std::string dir = freshDir(test::testName());
+  EXPECT_EQ(run("--check --quiet --render none --duration 1 --out " + dir).code, 1);
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "incomplete");
+  const auto c = test::findCheck(s, "stable");
+  ASSERT_FALSE(c.is_null());
+  EXPECT_TRUE(c["skipped"].get<bool>()) << c.dump();
+  EXPECT_TRUE(c["required"].get<bool>()) << "the defaults evaluate it";
+  EXPECT_NE(c["reason"].get<std::string>().find("(--duration 4)"), std::string::npos) << c.dump();
+}
+
 TEST(MassPulleyPid, RefusesAnInconsistentRigidCableStart) {
   const test::Result r = run("--quiet --render none --set q0=0,0.1 --out " + freshDir(test::testName()));
   EXPECT_EQ(r.code, 2);

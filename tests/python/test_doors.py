@@ -60,7 +60,7 @@ def plugin(name):
 
 CASES = [
     Case("ok", "rp_task_frame_fl", "kp_t", "16", "ok"),
-    Case("checks_failed", "mass_pulley_pid", "KP", "60", "checks_failed", duration=1),
+    Case("checks_failed", "rp_task_frame_fl", "kp_t", "16", "checks_failed", controller="computed_torque"),
     Case("incomplete", "mass_pulley_pid", "KP", "60", "incomplete", duration=6),
     Case("unknown_key", "mass_pulley_pid", "KPP", "60", "bad_input"),
     Case("out_of_range", "mass_pulley_pid", "M", "-1", "bad_input"),
