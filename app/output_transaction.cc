@@ -79,13 +79,15 @@ std::string kindOf(const struct stat& st) {
                               "itself; robosim does not follow or remove it: move it away, or choose another --out");
 }
 
-// An output's name as a run writes it: one of the fixed files, or plots/<name>.png. A journal or an
-// earlier summary.json is read as untrusted: any other name (a path out of the folder) is ignored.
+// An output's name as a run writes it: one of the fixed files, plots/plot_data.json (the interactive
+// plots' data), or plots/<name>.png. A journal or an earlier summary.json is read as untrusted: any
+// other name (a path out of the folder) is ignored.
 bool isOutputName(const std::string& name) {
   for (const char* f : kFixedOutputs) {
     if (name == f) return true;
   }
   const std::string prefix = "plots/";
+  if (name == prefix + "plot_data.json") return true;
   if (name.rfind(prefix, 0) != 0) return false;
   const std::string base = name.substr(prefix.size());
   return base.size() > 4 && base.find('/') == std::string::npos && base.compare(base.size() - 4, 4, ".png") == 0 &&

@@ -13,6 +13,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -257,6 +258,74 @@ TEST(OutputTransaction, ARealRunKilledOrOutOfSpaceAtEachCallLeavesOneWholeRun) {
     }
   }
   EXPECT_GT(injected, 30) << "faults injected";
+}
+
+// A run that writes no plots over one that did: the earlier run's plots/plot_data.json goes with its
+// pictures (the new summary does not list it), as every file of the earlier run the new one does not
+// write (issue 36, item 7).
+TEST(OutputTransaction, ARerunWithoutPlotsRemovesTheEarlierRunsPlotData) {
+  const std::string bin = test::scenarioBinary("energy_decay");
+  const fs::path dir = test::freshDir("rerun_without_plots");
+  ASSERT_EQ(test::runCommand(bin + " " + kEarlierArgs + " --out " + dir.string()).code, 0);
+  ASSERT_TRUE(fs::exists(dir / "plots" / "plot_data.json")) << "the earlier run writes its plot data";
+  ASSERT_EQ(test::runCommand(bin + " " + kNewArgs + " --out " + dir.string()).code, 0);
+  const nlohmann::json s = nlohmann::json::parse(slurp(dir / "summary.json"));
+  std::set<std::string> listed;
+  for (const auto& f : s["outputs"]) listed.insert(f.get<std::string>());
+  for (const auto& [name, text] : snapshot(dir)) {
+    if (name.back() == '/') continue;  // a folder (plots/, empty now) is no file of a run
+    EXPECT_TRUE(listed.count(name)) << name << " is in the folder, and the run's summary.json does not list it";
+  }
+}
+
+// A run that writes plots over one that did, killed at each rename of its commit: the journal's
+// replay installs every file the new run lists, its plot data included, so that the folder is one run
+// (issue 36, item 1: the replay took plots/*.png only, and the earlier plot_data.json stayed).
+TEST(OutputTransaction, AKillDuringTheCommitIsReplayedWithEveryFileTheRunLists) {
+  ASSERT_EQ(test::runCommand("strace -V > /dev/null 2>&1").code, 0) << "strace is missing (scripts/install-deps.sh installs it)";
+  const std::string bin = test::scenarioBinary("energy_decay");
+  const std::string plots = "--quiet --render png --width 32 --height 24 --duration 0.05";
+  const fs::path pristine = test::freshDir("replay_pristine"), dir = test::freshDir("replay_run"),
+                 reference = test::freshDir("replay_reference");
+  ASSERT_EQ(test::runCommand(bin + " " + plots + " --out " + pristine.string()).code, 0);
+  fs::copy(pristine, reference, fs::copy_options::recursive);
+  const std::string rerun = bin + " " + plots + " --set alpha=3 --out ";
+  ASSERT_EQ(test::runCommand(rerun + reference.string()).code, 0);
+  // report.html shows the run's wall times, which differ between two runs of the same arguments.
+  const auto without_page = [](Files f) {
+    f.erase("report.html");
+    return f;
+  };
+  const Files a = without_page(comparable(snapshot(pristine))), b = without_page(comparable(snapshot(reference)));
+  ASSERT_NE(a.at("plots/plot_data.json"), b.at("plots/plot_data.json")) << "the two runs' plot data differ";
+  const std::string calls = "rename,renameat,renameat2";
+  fs::remove_all(dir);
+  fs::copy(pristine, dir, fs::copy_options::recursive);
+  int renames = 0;
+  for (const std::string call : {"rename", "renameat", "renameat2"}) renames += countCalls(call, rerun + dir.string());
+  ASSERT_GT(renames, 3) << "the commit renames the journal and each file into place";
+  int replayed = 0;
+  for (int n = 1; n <= renames; ++n) {
+    fs::remove_all(dir);
+    fs::copy(pristine, dir, fs::copy_options::recursive);
+    const std::string when = "SIGKILL at rename #" + std::to_string(n);
+    const test::Result r = test::runCommand("strace -f -qq -o /dev/null -e trace=" + calls + " -e inject=" + calls +
+                                            ":signal=KILL:when=" + std::to_string(n) + " " + rerun + dir.string());
+    recoverFolder(dir);
+    EXPECT_TRUE(fs::exists(dir / "report.html")) << when;
+    const Files now = without_page(comparable(snapshot(dir)));
+    std::string differs;
+    for (const auto& [name, text] : now) {
+      if (!b.count(name) || b.at(name) != text) differs += " " + name + (a.count(name) && a.at(name) == text ? "(=a)" : "");
+    }
+    for (const auto& [name, text] : b) {
+      if (!now.count(name)) differs += " missing:" + name;
+    }
+    EXPECT_TRUE(now == a || now == b) << when << " (exit " << r.code << "): neither the earlier run nor the new one; "
+                                      << "differs from the new one in" << differs;
+    if (now == b && r.code != 0) ++replayed;
+  }
+  EXPECT_GT(replayed, 0) << "some kill fell after the commit point, so the journal was replayed";
 }
 
 // --- The folder's own names ----------------------------------------------------------------------
