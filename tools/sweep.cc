@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/output_lock.h"
+#include "app/run_pipeline.h"
 #include "app/run_request.h"
 #include "app/run_status.h"
 #include "app/time_options.h"
@@ -174,9 +175,28 @@ class Sweep {
       scenarios::ParamSet p = *base_.params;
       sweep::applyPoint(sweep::runPoint(spec_, i), p);
     }
+    refuseBadSharedSettings();
     addMetrics(o_, spec_, base_);
     identity_ = identity();
     table_ = sweep::SweepTable(sweep::sweptColumns(spec_));
+  }
+
+  // The settings every run shares, prepared once on their own (the swept keys at their --set or
+  // default values): a controller, model or plug-in that cannot be used is refused before any run,
+  // not found again as a bad_input row at every point. A value only a swept point makes bad stays
+  // that point's row.
+  void refuseBadSharedSettings() const {
+    app::ResolvedRun shared(*base_.params);
+    shared.controller = base_.controller;
+    shared.duration_s = base_.duration_s;
+    shared.dt_s = base_.dt_s;
+    try {
+      (void)app::prepareRun(entry_, std::move(shared));
+    } catch (const std::exception& e) {
+      const app::Failure f = app::classifyFailure(e, app::RunStage::kConfiguring);
+      if (!f.bad_input) throw;
+      throw scenarios::ParamError("the settings every run shares: " + f.message);
+    }
   }
 
   // What makes the sweep's rows what they are: a --resume must be the same sweep (else its table would

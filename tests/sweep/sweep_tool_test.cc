@@ -131,7 +131,14 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSweep{"metric_named_as_swept", "mass_pulley_pid --grid KP=1,2 --metric 'KP=max(theta)'", "KP is a swept column"},
                       BadSweep{"answers_outside_out", "planar2r_circle --grid R=0.1,0.15 --answers ../variants.md", "a file name, written into the output folder"},
                       BadSweep{"answer_without_sheet", "planar2r_circle --grid R=0.1,0.15 --answer q0_up", "--answer needs --answers"},
-                      BadSweep{"boundary_level", "mass_pulley_pid --grid KP=1,2 --grid KI=1,2 --boundary routh_margin=x", ""}),
+                      BadSweep{"boundary_level", "mass_pulley_pid --grid KP=1,2 --grid KI=1,2 --boundary routh_margin=x", ""},
+                      // The settings every run shares, refused once before any run (issue 36, item 9).
+                      BadSweep{"shared_unknown_controller", "mass_pulley_pid --grid KP=50,60 --controller nope",
+                               "the settings every run shares: "},
+                      BadSweep{"shared_missing_model", "mass_pulley_pid --grid KP=50,60 --set model=/nonexistent.xml",
+                               "/nonexistent.xml"},
+                      BadSweep{"shared_controller_key", "rp_task_frame_fl --grid kp_t=4,16 --controller computed_torque "
+                               "--controller-set zz=1", "zz"}),
     [](const auto& info) { return std::string(info.param.label); });
 
 TEST(Sweep, AnEarlierTableIsNeverReplacedUnasked) {
