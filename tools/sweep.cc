@@ -289,7 +289,9 @@ class Sweep {
                               {"ranks", mpi_ ? mpi_->size() : 1},  {"wall_s", wall_s},
                               {"machine", machine()},         {"complete", counted == n_}};
     if (g_stop_signal) summary["interrupted_by"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
-    if (!unreturned_.empty()) summary["unreturned_runs"] = unreturned_;
+    // Over MPI, a sweep that did not complete says what the other ranks still owed, [] when nothing (a
+    // rank killed between two runs): the list is there whenever a run could have been lost.
+    if ((mpi_ && mpi_->size() > 1 && counted != n_) || !unreturned_.empty()) summary["unreturned_runs"] = unreturned_;
     try {
       report::writeFileAtomically(json_file_, summary.dump(2) + "\n");
     } catch (const std::exception& e) {
