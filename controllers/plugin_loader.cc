@@ -114,15 +114,18 @@ bool isPluginPath(const std::string& controller) {
          (controller.size() > so.size() && controller.compare(controller.size() - so.size(), so.size(), so) == 0);
 }
 
-const ControllerPluginRecord& loadControllerPlugin(const std::string& path) {
-  static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<ControllerPluginRecord>> loaded;
-  const std::string who = "controller plug-in '" + path + "'";
+std::string pluginFile(const std::string& path, const std::string& who) {
   std::error_code ec;
   if (!fs::exists(path, ec)) throw core::ConfigError(who + " not found");
   if (fs::is_directory(path, ec)) throw core::ConfigError(who + " is a folder, not a shared library");
   if (!fs::is_regular_file(path, ec)) throw core::ConfigError(who + " is not a regular file");
-  const fs::path file = fs::weakly_canonical(fs::absolute(path), ec);
+  return fs::weakly_canonical(fs::absolute(path), ec).string();
+}
+
+const ControllerPluginRecord& loadControllerPlugin(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<ControllerPluginRecord>> loaded;
+  const fs::path file = pluginFile(path, "controller plug-in '" + path + "'");
   std::lock_guard<std::mutex> lock(mutex);
   auto& slot = loaded[file.string()];
   if (!slot) slot = load(file, path);

@@ -28,6 +28,9 @@ std::string sha256Of(const std::filesystem::path& file, const std::string& who);
 // True when `controller` names a file rather than a registered controller: it holds a '/' or ends
 // with ".so" (a library in the working directory is ./libmine.so).
 bool isPluginPath(const std::string& controller);
+// The plug-in file at `path`, absolute and canonical, checked to be a regular file; core::ConfigError
+// naming `who` ("controller plug-in 'x.so'") otherwise. Every plug-in loader's first step.
+std::string pluginFile(const std::string& path, const std::string& who);
 
 // Loads the plug-in at `path` once per process (later calls return the same record; the library
 // stays loaded until the process ends). Throws core::ConfigError.

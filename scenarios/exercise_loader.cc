@@ -124,12 +124,7 @@ std::unique_ptr<Scenario> relocatedScenario(std::unique_ptr<Scenario> scenario, 
 const ScenarioEntry& loadExercisePlugin(const std::string& path) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<ScenarioEntry>> loaded;
-  const std::string who = "exercise plug-in '" + path + "'";
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw core::ConfigError(who + " not found");
-  if (fs::is_directory(path, ec)) throw core::ConfigError(who + " is a folder, not a shared library");
-  if (!fs::is_regular_file(path, ec)) throw core::ConfigError(who + " is not a regular file");
-  const fs::path file = fs::weakly_canonical(fs::absolute(path), ec);
+  const fs::path file = controllers::pluginFile(path, "exercise plug-in '" + path + "'");
   std::lock_guard<std::mutex> lock(mutex);
   auto& slot = loaded[file.string()];
   if (!slot) slot = load(file, path);

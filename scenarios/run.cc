@@ -89,23 +89,16 @@ std::optional<Row> Run::at(double t_s, int trial) const {
   return Row(log_, r);
 }
 
-std::vector<double> Run::series(const Column& column, int trial) const {
-  const size_t c = position(log_, column);
-  size_t b = 0, e = log_.rows();
-  if (trial >= 0) std::tie(b, e) = rowsOf(trial);
-  std::vector<double> out;
-  out.reserve(e - b);
-  for (size_t r = b; r < e; ++r) out.push_back(log_.at(r, c));
-  return out;
-}
+std::vector<double> Run::series(const Column& column, int trial) const { return seriesAt(position(log_, column), trial); }
 
-std::vector<double> Run::series(const std::string& column, int trial) const {
-  const size_t c = log_.column(column);
+std::vector<double> Run::series(const std::string& column, int trial) const { return seriesAt(log_.column(column), trial); }
+
+std::vector<double> Run::seriesAt(size_t column, int trial) const {
   size_t b = 0, e = log_.rows();
   if (trial >= 0) std::tie(b, e) = rowsOf(trial);
   std::vector<double> out;
   out.reserve(e - b);
-  for (size_t r = b; r < e; ++r) out.push_back(log_.at(r, c));
+  for (size_t r = b; r < e; ++r) out.push_back(log_.at(r, column));
   return out;
 }
 

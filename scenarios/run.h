@@ -101,6 +101,7 @@ class Run {
 
  private:
   friend class Runner;
+  std::vector<double> seriesAt(size_t column, int trial) const;  // the column at that position
   std::shared_ptr<const ParamSet> params_;
   RunSettings settings_;
   int trials_ = 1;

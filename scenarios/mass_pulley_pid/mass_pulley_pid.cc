@@ -221,9 +221,7 @@ class MassPulleyPidAssessment final : public Assessment {
       r.notApplicable("integral_force_to_gravity", why);
     } else if (residual > 1e-3 * step) {
       // How long it would take: the slowest pole's decay e^(Re p t) from what is left at the end.
-      double decay = 0;  // the smallest |Re p| [1/s]
-      for (int i = 0; i < poles.size(); ++i) decay = i == 0 ? -poles[i].real() : std::min(decay, -poles[i].real());
-      const double needed_s = std::ceil(t_end + std::log(residual / (1e-3 * step)) / decay);
+      const double needed_s = std::ceil(t_end + std::log(residual / (1e-3 * step)) / slowest);
       char why[240];
       std::snprintf(why, sizeof(why),
                     "the run ends before settling: the closed form is still %.3g m from theta_d; it settles to 1e-3 of "
