@@ -96,7 +96,8 @@ bool isOutputName(const std::string& name) {
 
 // Reads a small regular file of the folder (not through a link). Empty optional-like: ok = false.
 bool readAt(int dirfd, const std::string& name, std::string& text) {
-  Fd f(::openat(dirfd, name.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC));
+  // O_NONBLOCK: a FIFO planted under the name must not hold the run (and the lock) in open().
+  Fd f(::openat(dirfd, name.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC));
   if (f.fd < 0) return false;
   struct stat st;
   if (::fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_size > (64 << 20)) return false;
@@ -158,24 +159,73 @@ bool removeTree(int parentfd, const std::string& name, const char* last = nullpt
 // robosim's, so the next open removes the rest.
 bool removeStage(int dirfd) { return removeTree(dirfd, kStage, kStageOwner); }
 
-// The earlier run's outputs in the folder: the fixed files there, and the plots its summary.json
-// lists as its own (other files in plots/, a user's, are not listed, so they stay).
-std::vector<std::string> earlierOutputs(int dirfd) {
-  std::vector<std::string> outputs;
-  struct stat st;
-  for (const char* f : kFixedOutputs) {
-    if (entryAt(dirfd, f, st) && !S_ISDIR(st.st_mode)) outputs.push_back(f);  // a folder of that name is not a run's
-  }
+// The outputs the folder's summary.json lists, when it is a robosim run's: a regular file holding an
+// object whose "outputs" is a list (names that are not output names, paths out of the folder, are
+// dropped: the file is untrusted). False when there is no such summary.json.
+bool listedOutputs(int dirfd, std::vector<std::string>& listed) {
+  listed.clear();
   std::string text;
-  if (readAt(dirfd, "summary.json", text)) {
-    const nlohmann::json previous = nlohmann::json::parse(text, nullptr, false);
-    if (previous.is_object() && previous.contains("outputs") && previous["outputs"].is_array()) {
-      for (const auto& o : previous["outputs"]) {
-        if (o.is_string() && isOutputName(o.get<std::string>()) && o.get<std::string>().rfind("plots/", 0) == 0) {
-          outputs.push_back(o.get<std::string>());
-        }
-      }
+  if (!readAt(dirfd, "summary.json", text)) return false;
+  const nlohmann::json summary = nlohmann::json::parse(text, nullptr, false);
+  if (!summary.is_object() || !summary.contains("outputs") || !summary["outputs"].is_array()) return false;
+  for (const auto& o : summary["outputs"]) {
+    if (o.is_string() && isOutputName(o.get<std::string>())) listed.push_back(o.get<std::string>());
+  }
+  return true;
+}
+
+// The entry of output `name` (a fixed file or plots/<file>), not following a link; false if none.
+bool outputEntry(int dirfd, const std::string& name, struct stat& st) {
+  const size_t slash = name.find('/');
+  if (slash == std::string::npos) return entryAt(dirfd, name, st);
+  Fd folder(::openat(dirfd, name.substr(0, slash).c_str(), O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC));
+  return folder.fd >= 0 && entryAt(folder.fd, name.substr(slash + 1), st);
+}
+
+// Before a run writes anything: the folder holds, under robosim's output names, nothing or one robosim
+// run (a summary.json of robosim's and the files it lists). Anything else there is a user's, and a
+// run would replace or remove it, so it is refused (ParamError, exit 2), named: a FIFO, a socket or a
+// device (opening one blocks), a summary.json that is not robosim's, and a file of an output's name
+// that no summary.json lists (final.png of the user's own). Folders of those names are left to
+// blockedTargets (exit 4, the rest written). Returns whether there is an earlier run.
+bool checkOutputNames(int dirfd, const std::string& dir) {
+  const auto refuse = [&dir](const std::string& name, const std::string& what) {
+    throw scenarios::ParamError("'" + dir + "/" + name + "' " + what + "; robosim never opens, replaces or removes a file " +
+                                "it did not write: move it away, or choose another --out");
+  };
+  std::vector<std::string> names(std::begin(kFixedOutputs), std::end(kFixedOutputs));
+  names.push_back("plots/plot_data.json");
+  struct stat st;
+  for (const std::string& name : names) {
+    if (outputEntry(dirfd, name, st) && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode) && !S_ISLNK(st.st_mode)) {
+      refuse(name, "is a " + kindOf(st) + " (" + (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISSOCK(st.st_mode) ? "a socket" : "a device") +
+                       "), in the place of one of robosim's outputs");
     }
+  }
+  std::vector<std::string> listed;
+  const bool earlier_run = listedOutputs(dirfd, listed);
+  if (!earlier_run && entryAt(dirfd, "summary.json", st) && !S_ISDIR(st.st_mode)) {
+    refuse("summary.json", S_ISLNK(st.st_mode) ? "is a symbolic link, not a robosim run's summary"
+                                               : "is not a robosim run's summary (no list of \"outputs\")");
+  }
+  for (const std::string& name : names) {
+    if (name == "summary.json" || !outputEntry(dirfd, name, st) || S_ISDIR(st.st_mode)) continue;
+    if (std::find(listed.begin(), listed.end(), name) == listed.end()) {
+      refuse(name, earlier_run ? "is not one of the earlier run's outputs (its summary.json does not list it)"
+                               : "is not a robosim run's output (the folder holds no robosim run: no summary.json)");
+    }
+  }
+  return earlier_run;
+}
+
+// The earlier run's outputs in the folder: those its summary.json lists that are there (other files,
+// a user's in plots/ among them, are not listed, so they stay).
+std::vector<std::string> earlierOutputs(int dirfd) {
+  std::vector<std::string> listed, outputs;
+  listedOutputs(dirfd, listed);
+  struct stat st;
+  for (const std::string& name : listed) {
+    if (outputEntry(dirfd, name, st) && !S_ISDIR(st.st_mode)) outputs.push_back(name);  // a folder of that name is not a run's
   }
   return outputs;
 }
@@ -321,8 +371,7 @@ OutputTransaction::OutputTransaction(fs::path dir, bool wait) : dir_(std::move(d
     if (dirfd_ < 0) throw scenarios::ParamError("cannot open output folder '" + dir_.string() + "': " + reason());
     lock_ = std::make_unique<OutputLock>(dirfd_, dir_.string(), wait);
     recover(dirfd_, dir_.string());
-    struct stat st;
-    earlier_run_ = entryAt(dirfd_, "summary.json", st) && S_ISREG(st.st_mode);
+    earlier_run_ = checkOutputNames(dirfd_, dir_.string());
     // The stage, with a file written and synced in it: the folder is writable, and the reason known if not.
     if (sysMkdirat(dirfd_, kStage, 0755) != 0) {
       throw scenarios::ParamError("output folder '" + dir_.string() + "' is not writable: " + reason());

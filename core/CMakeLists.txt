@@ -8,6 +8,7 @@ add_library(robosim_core SHARED
   min_time_trajectory.cc
   install_dirs.cc
   allocation_count.cc
+  bounded_file.cc
 )
 target_link_libraries(robosim_core
   PUBLIC mujoco::mujoco Eigen3::Eigen

@@ -55,7 +55,7 @@ add_library(robosim_report SHARED
 target_include_directories(robosim_report SYSTEM PUBLIC ${KAINJOW_MUSTACHE_INCLUDE_DIR})
 target_link_libraries(robosim_report
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE robosim_warnings yaml-cpp)
+  PRIVATE robosim_core robosim_warnings yaml-cpp)
 robosim_layer(robosim_report report)
 robosim_library(robosim_report report report)
 robosim_pch(robosim_report "<nlohmann/json.hpp>" "<filesystem>" "<map>" "<string>" "<vector>" "<memory>" "<functional>" "<cmath>")

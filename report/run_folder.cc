@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/bounded_file.h"
 #include "report/embedded_files.h"
 
 namespace robosim::report {
@@ -102,16 +103,18 @@ std::vector<std::string> plotsOf(const json& summary, const fs::path& dir) {
 // plots/plot_data.json, as render/plot_data.h writes it: an object whose "plots" are objects named by
 // "file". Its data goes into the page as it is (the page's script reads it defensively); a file that
 // is not that is left out and said on the card, the run's page is still written.
+constexpr std::size_t kMaxPlotDataBytes = 256 << 20;
+constexpr std::size_t kMaxSummaryBytes = 64 << 20;
+
 void readPlotData(RunFolder& r) {
   const fs::path file = r.dir / "plots" / "plot_data.json";
   if (!isFile(file)) return;
-  std::ifstream in(file, std::ios::binary);
   const json::parser_callback_t depth_guard = [](int depth, json::parse_event_t, json&) {
     if (depth > 8) throw std::runtime_error("nested deeper than a plot's data");
     return true;
   };
   try {
-    json j = json::parse(in, depth_guard);
+    json j = json::parse(core::readBoundedFile(file.string(), kMaxPlotDataBytes), depth_guard);
     if (!j.is_object() || !j.contains("plots") || !j["plots"].is_array()) throw std::runtime_error("no \"plots\" list");
     for (const auto& p : j["plots"]) {
       if (!p.is_object() || !p.contains("file") || !p["file"].is_string()) throw std::runtime_error("a plot without its \"file\"");
@@ -154,12 +157,12 @@ RunFolder readRunFolder(const fs::path& dir) {
   if (ec) r.dir = fs::absolute(dir);
   r.name = displayName(r.dir.filename().string());
   const fs::path file = r.dir / "summary.json";
-  if (fs::exists(file, ec) && !fs::is_regular_file(file, ec)) {
-    throw std::runtime_error(file.string() + ": not a file (" + (fs::is_directory(file, ec) ? "a folder" : "a special file") +
-                             ")");
+  std::string text;
+  try {
+    text = core::readBoundedFile(file.string(), kMaxSummaryBytes);
+  } catch (const core::FileReadError& e) {
+    throw std::runtime_error(file.string() + ": cannot be read: " + e.what() + " (is this a run's output folder?)");
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read (is this a run's output folder?)");
   // A summary.json nests a few levels (a matrix of values); far deeper is not one of ours, and the
   // page's formatting (recursive) must not meet it.
   constexpr int kMaxDepth = 64;
@@ -171,7 +174,7 @@ RunFolder readRunFolder(const fs::path& dir) {
     return true;
   };
   try {
-    r.summary = json::parse(in, depth_guard);
+    r.summary = json::parse(text, depth_guard);
   } catch (const json::exception& e) {  // a syntax error, and a number out of range ('1e400') too
     throw std::runtime_error(file.string() + ": not valid JSON (" + e.what() + ")");
   }

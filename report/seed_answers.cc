@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/bounded_file.h"
 #include "report/embedded_files.h"
 
 namespace robosim::report {
@@ -189,17 +190,15 @@ SeedAnswers parseSeedAnswers(const std::string& yaml_text, const std::string& so
 }
 
 namespace {
+// An answer sheet is a few KB of YAML.
+constexpr std::size_t kMaxAnswersBytes = 1 << 20;
+
 std::string readText(const std::filesystem::path& file) {
-  std::error_code ec;
-  // A FIFO or a device would block or never end: only a regular file (or a link to one) is read.
-  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec)) {
-    throw std::runtime_error(file.string() + ": cannot be read: not a regular file");
+  try {
+    return core::readBoundedFile(file.string(), kMaxAnswersBytes);
+  } catch (const core::FileReadError& e) {
+    throw std::runtime_error(file.string() + ": cannot be read: " + e.what());
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw std::runtime_error(file.string() + ": cannot be read");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 }  // namespace
 

@@ -8,9 +8,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/bounded_file.h"
+
 namespace robosim::scenarios {
 
 namespace {
+
+// A parameter file is a few lines; far more is not one (and the YAML parser must not meet it).
+constexpr std::size_t kMaxConfigBytes = 1 << 20;
 
 // YAML's own spellings of infinity and NaN (.inf, -.Inf, .NaN) as the parameters read them, so
 // that they are refused as "must be finite" rather than "not a number".
@@ -55,19 +60,13 @@ std::vector<std::pair<std::string, std::string>> readPairs(const YAML::Node& map
 }  // namespace
 
 ConfigFile readConfigFile(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw ParamError("cannot read config file '" + path + "': it is a folder");
-  // A FIFO or a device would block or never end: only a regular file (or a link to one) is read.
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
-    throw ParamError("cannot read config file '" + path + "': not a regular file");
+  std::string text;
+  try {
+    text = core::readBoundedFile(path, kMaxConfigBytes);
+  } catch (const core::FileReadError& e) {
+    throw ParamError("cannot read config file '" + path + "': " + e.what());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ParamError("cannot read config file '" + path + "'");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const std::string text = bytes.str();
   // What the YAML parser would misreport ("unknown escape character", "bad file") or recurse on.
-  if (text.size() > (1 << 20)) throw ParamError("config file '" + path + "' is larger than 1 MB: not a parameter file");
   if (text.find('\0') != std::string::npos) {
     throw ParamError("config file '" + path + "' is not a text file (it holds a NUL byte)");
   }

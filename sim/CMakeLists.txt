@@ -1,6 +1,7 @@
 # Engine layer: loading, model parameters, actuation, the closed-loop step and trials, recording.
 add_library(robosim_sim SHARED
   model_loader.cc
+  finite_model.cc
   model_params.cc
   actuation.cc
   simulation.cc

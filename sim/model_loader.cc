@@ -1,22 +1,54 @@
 #include "sim/model_loader.h"
 
 #include <algorithm>
+#include <cstring>
+#include <regex>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <list>
 #include <memory>
 #include <mutex>
 
+#include "core/bounded_file.h"
 #include "core/install_dirs.h"
+#include "sim/finite_model.h"
 
 namespace robosim::sim {
 namespace fs = std::filesystem;
 
 namespace {
 void throwingError(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
-void printingWarning(const char* msg) { std::fprintf(stderr, "MuJoCo warning: %s\n", msg); }
+// MuJoCo 2.2 reads an attribute holding a NaN as absent (its default), with only this warning: the
+// model compiled is then not the file's. The load that meets it is refused (nanRefusal).
+constexpr const char* kNanWarning = "XML contains a 'NaN'";
+thread_local bool t_nan_seen = false;
+void printingWarning(const char* msg) {
+  if (std::strncmp(msg, kNanWarning, std::strlen(kNanWarning)) == 0) {
+    t_nan_seen = true;
+    return;
+  }
+  std::fprintf(stderr, "MuJoCo warning: %s\n", msg);
+}
+
+// The element and attribute of the file's first NaN, as a user finds it: "<body name="arm">,
+// pos="nan 0 0" (line 3)". A search of the text for the message only: MuJoCo has parsed it.
+std::string whereTheNanIs(const std::string& text) {
+  static const std::regex attribute(R"(<([A-Za-z_][\w.-]*)([^<>]*?)\s([\w:.-]+)\s*=\s*(["'])([^"'<>]*\bnan\b[^"'<>]*)\4)",
+                                    std::regex::icase);
+  static const std::regex name(R"(\bname\s*=\s*["']([^"']*)["'])");
+  std::smatch m;
+  if (!std::regex_search(text, m, attribute)) return "an attribute";
+  std::smatch n;
+  const std::string before = m[2].str();
+  const std::string named = std::regex_search(before, n, name) ? " name=\"" + n[1].str() + "\"" : "";
+  const long line = 1 + std::count(text.begin(), text.begin() + m.position(0), '\n');
+  return "<" + m[1].str() + named + ">, " + m[3].str() + "=\"" + m[5].str() + "\" (line " + std::to_string(line) + ")";
+}
+
+[[noreturn]] void nanRefusal(const std::string& path, const std::string& text) {
+  throw ModelError("cannot load model '" + path + "': " + whereTheNanIs(text) + " holds a NaN, which MuJoCo would replace " +
+                   "by the attribute's default: every number of a model must be finite");
+}
 
 // MuJoCo runs its collision pipeline (broad phase, the constraint set-up) at every evaluation even
 // when no two geoms can ever touch — a third of a small model's step. Where no pair can collide
@@ -88,7 +120,9 @@ struct FileStamp {
 };
 
 // Models larger than this are not kept (their text would be compared at every load).
-constexpr std::uintmax_t kMaxCachedFileBytes = 4 << 20;
+constexpr std::size_t kMaxCachedFileBytes = 4 << 20;
+// No model file of a robot is near this (the NAO's whole MJCF is 30 KB; meshes are files of their own).
+constexpr std::size_t kMaxModelFileBytes = 64 << 20;
 
 // A few compiled models, most recently used first. A run loads its plant again for each rerun at
 // dt/2 and dt/4, and a test process or a sweep loads one model many times: compiling the XML (its
@@ -135,14 +169,14 @@ ModelPtr loadModel(const std::string& path) {
   installMujocoHandlers();
   const std::string resolved = resolveModelPath(path);
   FileStamp stamp{fs::absolute(resolved).lexically_normal().string(), ""};
-  std::error_code ec;
-  const auto size = fs::file_size(resolved, ec);
-  bool stamped = !ec && size <= kMaxCachedFileBytes;
-  if (stamped) {
-    std::ifstream in(resolved, std::ios::binary);
-    stamp.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    stamped = static_cast<bool>(in) || in.eof();
+  // Read here first, bounded and without blocking (core/bounded_file.h): MuJoCo's own read would wait
+  // for ever on a FIFO or /proc/kmsg, and take a 3 GB file whole.
+  try {
+    stamp.text = core::readBoundedFile(resolved, kMaxModelFileBytes);
+  } catch (const core::FileReadError& e) {
+    throw ModelError("cannot read model '" + path + "': " + e.what());
   }
+  const bool stamped = stamp.text.size() <= kMaxCachedFileBytes;
   if (stamped) {
     if (ModelPtr cached = modelCache().copyOf(stamp)) return cached;
   }
@@ -153,13 +187,17 @@ ModelPtr loadModel(const std::string& path) {
   }
   char error[1024] = "";
   mjModel* m = nullptr;
+  t_nan_seen = false;
   try {
     m = mj_loadXML(resolved.c_str(), nullptr, error, sizeof(error));
   } catch (const std::exception& e) {
     throw ModelError("cannot load model '" + path + "': " + e.what());
   }
+  ModelPtr compiled(m);
+  if (t_nan_seen) nanRefusal(path, stamp.text);
   if (!m) throw ModelError("cannot load model '" + path + "': " + error);
-  ModelPtr model = withSmallStack(withoutImpossibleContacts(ModelPtr(m)), stamped ? stamp.text : std::string("nstack"));
+  requireFiniteModel(compiled.get(), path);
+  ModelPtr model = withSmallStack(withoutImpossibleContacts(std::move(compiled)), stamp.text);
   if (stamped) modelCache().keep(stamp, model.get());
   return model;
 }
@@ -179,6 +217,7 @@ ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
   std::lock_guard<std::mutex> compiling(compileMutex());
   char error[1024] = "";
   mjModel* m = nullptr;
+  t_nan_seen = false;
   try {
     m = mj_loadXML(name.c_str(), vfs.get(), error, sizeof(error));
   } catch (const std::exception& e) {
@@ -186,8 +225,11 @@ ModelPtr loadModelFromString(const std::string& xml, const std::string& name) {
     throw ModelError("cannot load model '" + name + "': " + e.what());
   }
   mj_deleteVFS(vfs.get());
+  ModelPtr compiled(m);
+  if (t_nan_seen) nanRefusal(name, xml);
   if (!m) throw ModelError("cannot load model '" + name + "': " + error);
-  return withSmallStack(withoutImpossibleContacts(ModelPtr(m)), xml);
+  requireFiniteModel(compiled.get(), name);
+  return withSmallStack(withoutImpossibleContacts(std::move(compiled)), xml);
 }
 
 }  // namespace robosim::sim

@@ -7,6 +7,7 @@
 
 #include "render/heatmap.h"
 #include "render/line_plot.h"
+#include "report/atomic_file.h"
 
 namespace robosim::sweep {
 
@@ -100,7 +101,8 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
     for (double x : column) any = any || std::isfinite(x);
     if (!any) throw scenarios::ParamError("--plot " + v + ": the sweep's table has no number in a column '" + v + "'");
   }
-  fs::create_directories(fs::path(dir) / "plots");
+  // No link followed, nothing written outside the sweep's folder (report/atomic_file.h).
+  report::requireRealFolder(fs::path(dir) / "plots");
   if (one_key) {
     const std::string key = sweptColumns(spec).front();
     const std::vector<double> x = table.numbers(key);
@@ -121,7 +123,7 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
         series.y.push_back(y[i]);
       }
       p.series = {series};
-      render::writeLinePlot((fs::path(dir) / file).string(), p);
+      report::writeThroughTemporary(fs::path(dir) / file, [&](const std::string& at) { render::writeLinePlot(at, p); });
       written.push_back(file);
     };
     for (const std::string& v : values) {
@@ -151,7 +153,7 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
     h.value_label = v;
     h.z = overGrid(ax, ay, indices, table.numbers(v));
     const std::string file = "plots/" + fileStem(v) + ".png";
-    render::writeHeatmap((fs::path(dir) / file).string(), h);
+    report::writeThroughTemporary(fs::path(dir) / file, [&](const std::string& at) { render::writeHeatmap(at, h); });
     written.push_back(file);
   }
   render::HeatmapSpec checks = base;
@@ -159,7 +161,7 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
   checks.value_label = "";
   checks.pass_fail = true;
   checks.z = overGrid(ax, ay, indices, passed(table));
-  render::writeHeatmap((fs::path(dir) / "plots/checks.png").string(), checks);
+  report::writeThroughTemporary(fs::path(dir) / "plots/checks.png", [&](const std::string& at) { render::writeHeatmap(at, checks); });
   written.push_back("plots/checks.png");
   return written;
 }

@@ -85,8 +85,10 @@ void addValues(const SweepBase& base, const scenarios::Run& run, const scenarios
 // --keep-runs: the run's summary.json (the binary's builder) and log.csv in `dir`.
 void keepRun(const scenarios::ScenarioEntry& entry, const scenarios::Runner& runner, const app::Evaluated& evaluated, const app::RunStatus& status,
              const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  runner.run().log().writeCsv(dir + "/log.csv", runner.csvRows());
+  // runs/ was made a real folder before the runs (tools/sweep.cc); runs/INDEX is made here, and no
+  // link in either is followed (report/atomic_file.h).
+  report::requireRealFolder(dir);
+  report::writeThroughTemporary(dir + "/log.csv", [&](const std::string& at) { runner.run().log().writeCsv(at, runner.csvRows()); });
   app::RunTiming timing;
   timing.simulate_s = evaluated.simulate_s;
   timing.evaluate_s = evaluated.evaluate_s;

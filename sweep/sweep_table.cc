@@ -5,12 +5,16 @@
 #include <set>
 #include <sstream>
 
+#include "core/bounded_file.h"
 #include "report/atomic_file.h"
+#include "scenarios/params.h"
 
 namespace robosim::sweep {
 
 namespace {
 const std::vector<std::string> kTail = {"passed", "failed", "skipped", "failed_checks", "status", "error", "wall_s"};
+// A table of the 1e6 runs --max-runs allows, at a few hundred bytes a row.
+constexpr std::size_t kMaxTableBytes = std::size_t(1) << 30;
 }  // namespace
 
 std::string csvCell(const std::string& text) {
@@ -73,9 +77,15 @@ std::map<std::string, long> SweepTable::statusCounts() const {
   return n;
 }
 
-void SweepTable::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return;  // nothing to resume
+void SweepTable::load(const std::string& path, long runs, const std::function<std::vector<std::string>(long)>& swept_of) {
+  std::string text;
+  try {
+    text = core::readBoundedFile(path, kMaxTableBytes);
+  } catch (const core::FileReadError& e) {
+    if (std::string(e.what()) == "no such file") return;  // nothing to resume
+    throw scenarios::ParamError("--resume: cannot read " + path + ": " + e.what());
+  }
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line)) return;
   const std::vector<std::string> header = parseCsvLine(line);
@@ -89,24 +99,44 @@ void SweepTable::load(const std::string& path) {
     throw scenarios::ParamError("--resume: " + path + " is not a table of this sweep (its columns begin '" +
                                 line.substr(0, 80) + "', this sweep's '" + want + "'): another --out, or leave out --resume");
   }
+  // Every row kept must be provably this sweep's: a whole row, an index of this sweep, once, and the
+  // swept values of that index. Anything else is a table of another sweep, or edited by hand.
   const size_t first_value = 1 + swept_.size(), end_value = header.size() - kTail.size();
-  while (std::getline(in, line)) {
+  for (long number = 2; std::getline(in, line); ++number) {
+    const std::string row = path + " line " + std::to_string(number);
+    const auto refuse = [&](const std::string& why) {
+      throw scenarios::ParamError("--resume: " + row + " is not a row of this sweep: " + why +
+                                  " (a table of another sweep, or edited by hand): --fresh starts the sweep again");
+    };
+    if (line.find('\0') != std::string::npos) refuse("it holds a NUL byte");
     const std::vector<std::string> cells = parseCsvLine(line);
-    if (cells.size() != header.size()) continue;  // not a whole row
+    if (cells.size() != header.size()) refuse(std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
     long index = -1;
+    size_t used = 0;
     try {
-      index = std::stol(cells[0]);
+      index = std::stol(cells[0], &used);
     } catch (const std::exception&) {
-      continue;
+      used = 0;
     }
-    auto& row = rows_[index];
+    if (used == 0 || used != cells[0].size() || index < 0 || index >= runs) {
+      refuse("its index '" + cells[0].substr(0, 40) + "' is not one of this sweep's runs 0.." + std::to_string(runs - 1));
+    }
+    if (rows_.count(index)) refuse("run " + std::to_string(index) + " appears twice");
+    const std::vector<std::string> expected = swept_of(index);
+    for (size_t k = 0; k < swept_.size() && k < expected.size(); ++k) {
+      if (cells[1 + k] != expected[k]) {
+        refuse("run " + std::to_string(index) + " has " + swept_[k] + " = " + cells[1 + k].substr(0, 40) + ", this sweep's run " +
+               std::to_string(index) + " has " + swept_[k] + " = " + expected[k]);
+      }
+    }
+    auto& kept = rows_[index];
     std::vector<std::string>& order = value_order_[index];
     for (size_t i = 0; i < header.size(); ++i) {
       if (i >= first_value && i < end_value) {
         if (cells[i].empty()) continue;  // the row had no such value
         order.push_back(header[i]);
       }
-      row[header[i]] = cells[i];
+      kept[header[i]] = cells[i];
     }
   }
 }

@@ -6,6 +6,7 @@
 // so that at any time it holds whole rows only; --resume reads it back.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,9 +25,11 @@ class SweepTable {
   // Rows of status ok, and the count of each status.
   std::map<std::string, long> statusCounts() const;
 
-  // The rows of an earlier sweep.csv (--resume). Throws scenarios::ParamError when the file is not a
-  // sweep table of the same swept columns (another sweep's).
-  void load(const std::string& path);
+  // The rows of an earlier sweep.csv (--resume), none if there is no such file. Throws
+  // scenarios::ParamError, naming the line, unless every row is provably this sweep's: the same swept
+  // columns, whole rows, each index in 0..runs-1 once, and each row's swept cells equal to
+  // swept_of(index), the cells this sweep writes for that run.
+  void load(const std::string& path, long runs, const std::function<std::vector<std::string>(long)>& swept_of);
   // A column over the rows in index order, as numbers (NaN where a cell is empty or not a number),
   // and the rows' indices.
   std::vector<double> numbers(const std::string& column) const;

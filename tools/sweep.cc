@@ -3,6 +3,7 @@
 //                     [--set ... --duration ... --controller ...] [--jobs N] [--out DIR] [--resume]
 // writes DIR/sweep.csv (one row per run) and DIR/sweep.json (what was swept, the totals, the machine).
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <malloc.h>
 #include <sys/utsname.h>
 #include <unistd.h>
@@ -24,6 +25,7 @@
 #include "app/run_request.h"
 #include "app/run_status.h"
 #include "app/time_options.h"
+#include "core/bounded_file.h"
 #include "report/atomic_file.h"
 #include "report/seed_answers.h"
 #include "scenarios/catalog.h"
@@ -92,6 +94,11 @@ std::vector<std::pair<std::string, std::string>> askedAnswers(const Options& o, 
   if (o.answers_file.find('/') != std::string::npos || o.answers_file == "." || o.answers_file == ".." ||
       o.answers_file == "sweep.csv" || o.answers_file == "sweep.json") {
     throw scenarios::ParamError("--answers " + o.answers_file + ": a file name, written into the output folder (--out)");
+  }
+  // The names robosim keeps for itself in a folder: the lock, the stage, the journal; and the folders.
+  if (o.answers_file.rfind(".robosim", 0) == 0 || o.answers_file == "plots" || o.answers_file == "runs") {
+    throw scenarios::ParamError("--answers " + o.answers_file + ": a name robosim keeps for itself in the output folder; " +
+                                "give the sheet another name (answers.md)");
   }
   const auto known = sweep::askedValues(scenario);
   if (o.answers.empty()) {
@@ -251,20 +258,66 @@ class Sweep {
     if (dirfd < 0) throw scenarios::ParamError("cannot open the output folder " + out_.string());
     lock_ = std::make_unique<app::OutputLock>(dirfd, out_.string(), false);
     close(dirfd);
-    if (!o_.resume) return;
-    // The earlier sweep's record, where it has one: another sweep's rows are not continued.
-    std::ifstream earlier(json_file_);
-    nlohmann::json before = nlohmann::json::parse(earlier, nullptr, false);
-    if (earlier && !before.is_discarded() && before.is_object()) {
-      for (const auto& [key, value] : identity_.items()) {
-        if (before.contains(key) && before[key] != value) {
-          throw scenarios::ParamError("--resume: " + json_file_.string() + " was made by another sweep: its " + key + " " +
-                                      before[key].dump() + ", this one's " + value.dump() +
-                                      " (the same options continue it; --fresh replaces it)");
-        }
+    refusePlantedEntries();
+    if (!o_.resume) {
+      // --fresh: the earlier table goes now, before sweep.json names this sweep, so that a sweep killed
+      // before its first row never leaves another sweep's rows under its own record.
+      if (o_.fresh && fs::exists(csv_, ec)) table_.write(csv_.string());
+      return;
+    }
+    if (!fs::exists(csv_, ec)) return;  // nothing to resume: every run is made
+    requireOwnRecord();
+    table_.load(csv_.string(), n_, [this](long index) {
+      std::vector<std::string> cells;
+      for (const auto& [key, value] : sweep::runPoint(spec_, index).values) cells.push_back(sweep::cell(value));
+      return cells;
+    });
+  }
+
+  // --resume continues only a table whose sweep.json says it is this sweep's: the scenario, the grid,
+  // the draws (seed, samples) and the settings every run shares. Without one (deleted, damaged, not a
+  // sweep's record), nothing proves whose rows the table holds.
+  void requireOwnRecord() {
+    std::string text;
+    try {
+      text = core::readBoundedFile(json_file_.string(), 64 << 20);
+    } catch (const core::FileReadError& e) {
+      throw scenarios::ParamError("--resume: " + json_file_.string() + " (the record of the sweep that wrote " + csv_.string() +
+                                  ") cannot be read: " + e.what() + "; without it the table's rows cannot be proved this " +
+                                  "sweep's: --fresh starts again");
+    }
+    const nlohmann::json before = nlohmann::json::parse(text, nullptr, false);
+    if (!before.is_object()) {
+      throw scenarios::ParamError("--resume: " + json_file_.string() + " is not a sweep's record (not a JSON object); without it " +
+                                  "the table's rows cannot be proved this sweep's: --fresh starts again");
+    }
+    for (const auto& [key, value] : identity_.items()) {
+      if (!before.contains(key) || before[key] != value) {
+        throw scenarios::ParamError("--resume: " + json_file_.string() + " was made by another sweep: its " + key + " " +
+                                    (before.contains(key) ? before[key].dump() : std::string("(none)")) + ", this one's " +
+                                    value.dump() + " (the same options continue it; --fresh replaces it)");
       }
     }
-    table_.load(csv_.string());
+  }
+
+  // Before any run: the sweep's own names in --out are its files and folders, or absent. A link or a
+  // special file there (plots -> /tmp/V, a FIFO as sweep.json) is refused, never followed or opened.
+  void refusePlantedEntries() {
+    std::vector<std::string> files = {"sweep.csv", "sweep.json"};
+    if (!o_.answers_file.empty()) files.push_back(o_.answers_file);
+    for (const std::string& f : files) {
+      struct stat st {};
+      if (::lstat((out_ / f).c_str(), &st) != 0 || S_ISREG(st.st_mode)) continue;
+      throw scenarios::ParamError("'" + (out_ / f).string() + "' is " + (S_ISLNK(st.st_mode) ? "a symbolic link" : S_ISDIR(st.st_mode) ? "a folder" : "a special file") +
+                                  ", where the sweep writes a file of its own: robosim writes only inside --out and follows no " +
+                                  "link there; move it away, or choose another --out");
+    }
+    try {
+      report::requireRealFolder(out_ / "plots");
+      if (o_.keep_runs) report::requireRealFolder(out_ / "runs");
+    } catch (const std::runtime_error& e) {
+      throw scenarios::ParamError(e.what());
+    }
   }
 
   void save() {

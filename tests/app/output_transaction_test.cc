@@ -8,6 +8,7 @@
 // removes only folders it made.
 #include "app/output_transaction.h"
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -48,6 +49,7 @@ Files snapshot(const fs::path& dir) {
     if (rel == ".robosim.lock") continue;
     if (it->is_symlink()) files[rel] = "-> " + fs::read_symlink(it->path()).string();
     else if (it->is_directory()) files[rel + "/"] = "";
+    else if (!it->is_regular_file()) files[rel] = "(special file)";  // a FIFO: reading it would block
     else files[rel] = slurp(it->path());
   }
   return files;
@@ -351,15 +353,76 @@ TEST(OutputTransaction, LinksPlantedUnderItsNamesAreRefusedNotFollowed) {
   }
 }
 
-TEST(OutputTransaction, LinksPlantedUnderOutputNamesAreReplacedNotFollowed) {
-  const fs::path dir = test::freshDir("planted_outputs"), victim = fs::path(test::freshDir("planted_outputs_victim")) / "file";
+// The refusal of an open: a ParamError naming `name`, the folder as it was.
+void expectOpenRefused(const fs::path& dir, const std::string& name, const std::string& why) {
+  const Files before = snapshot(dir);
+  try {
+    OutputTransaction out(dir, false);
+    ADD_FAILURE() << dir << ": opened over " << name;
+  } catch (const scenarios::ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("/" + name + "' " + why), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(snapshot(dir), before) << "a refused open changed the folder";
+}
+
+// Links under output names: in a folder with no run they are the user's, refused and kept; over an
+// earlier run that lists the name, the link is replaced as a link. Neither is ever followed.
+TEST(OutputTransaction, LinksPlantedUnderOutputNamesAreNeverFollowed) {
+  const fs::path victim = fs::path(test::freshDir("planted_outputs_victim")) / "file";
   plant(victim, "not robosim's");
-  fs::create_directories(dir);
-  for (const char* name : {"summary.json", "log.csv", "report.html"}) fs::create_symlink(victim, dir / name);
+  for (const char* name : {"summary.json", "log.csv", "report.html"}) {
+    const fs::path dir = test::freshDir(std::string("planted_output_") + name);
+    fs::create_directories(dir);
+    fs::create_symlink(victim, dir / name);
+    expectOpenRefused(dir, name, std::string(name) == "summary.json" ? "is a symbolic link" : "is not a robosim run's output");
+    EXPECT_TRUE(fs::is_symlink(dir / name));
+  }
+  const fs::path dir = test::freshDir("planted_over_a_run");
   ASSERT_EQ(writeRun(dir, "A", {}, false), "");
+  fs::remove(dir / "log.csv");
+  fs::create_symlink(victim, dir / "log.csv");
+  ASSERT_EQ(writeRun(dir, "B", {}, false), "");
   EXPECT_EQ(slurp(victim), "not robosim's");
-  EXPECT_FALSE(fs::is_symlink(dir / "summary.json"));
-  EXPECT_EQ(slurp(dir / "log.csv"), "t,q\n0,A\n");
+  EXPECT_FALSE(fs::is_symlink(dir / "log.csv"));
+  EXPECT_EQ(slurp(dir / "log.csv"), "t,q\n0,B\n");
+}
+
+// A FIFO, a socket or a device under an output's name is never opened (a FIFO would block the run,
+// and its lock, in open()): refused, in a fresh folder and over an earlier run, and left in place.
+TEST(OutputTransaction, ASpecialFileUnderAnOutputNameIsRefusedUnopened) {
+  for (const std::string name : {"summary.json", "log.csv", "plots/plot_data.json"}) {
+    for (const bool over_a_run : {false, true}) {
+      const fs::path dir = test::freshDir("special_" + std::to_string(over_a_run) + fs::path(name).filename().string());
+      fs::create_directories(dir / "plots");
+      if (over_a_run) {
+        ASSERT_EQ(writeRun(dir, "A", {"p1.png"}, false), "");
+        fs::remove(dir / name);
+      }
+      ASSERT_EQ(::mkfifo((dir / name).c_str(), 0644), 0);
+      expectOpenRefused(dir, name, "is a special file (a FIFO)");
+      EXPECT_EQ(fs::status(dir / name).type(), fs::file_type::fifo);
+    }
+  }
+}
+
+// Files of robosim's names that no run of robosim's wrote are never deleted: a folder holding them
+// is refused, naming one. So is a summary.json that is not a run's, and a file that the earlier
+// run's summary.json does not list.
+TEST(OutputTransaction, AUsersFilesUnderOutputNamesAreRefusedNotDeleted) {
+  const fs::path mine = test::freshDir("users_outputs");
+  for (const char* name : {"final.png", "rollout.mp4", "report.html", "log.csv"}) plant(mine / name, std::string("mine: ") + name);
+  expectOpenRefused(mine, "log.csv", "is not a robosim run's output (the folder holds no robosim run");
+  const fs::path summary = test::freshDir("users_summary");
+  plant(summary / "summary.json", "{\"my\": \"results\"}");
+  expectOpenRefused(summary, "summary.json", "is not a robosim run's summary");
+  const fs::path unlisted = test::freshDir("unlisted_output");
+  ASSERT_EQ(writeRun(unlisted, "A", {}, false), "");  // no picture: final.png is not A's
+  plant(unlisted / "final.png", "the user's picture");
+  expectOpenRefused(unlisted, "final.png", "is not one of the earlier run's outputs");
+  // Moved away, the earlier run is replaced as before.
+  fs::remove(unlisted / "final.png");
+  EXPECT_EQ(writeRun(unlisted, "B", {}, true), "");
+  EXPECT_EQ(slurp(unlisted / "final.png"), "picture of B");
 }
 
 TEST(OutputTransaction, PlotsAsALinkIsAnOutputFailureNotAWriteElsewhere) {

@@ -254,7 +254,7 @@ TEST(PageData, HostileSummariesAreRefusedOrDefused) {
   test::writeFile(root / "overflow" / "summary.json", "{\"scenario\": \"rp_task_frame_fl\", \"dt\": 1e400}");
   EXPECT_NE(folderError(root / "overflow").find("overflow/summary.json: not valid JSON"), std::string::npos);
   fs::create_directories(root / "folder" / "summary.json");
-  EXPECT_NE(folderError(root / "folder").find("folder/summary.json: not a file (a folder)"), std::string::npos);
+  EXPECT_NE(folderError(root / "folder").find("folder/summary.json: cannot be read: a folder, not a regular file"), std::string::npos);
 
   // A plot path out of the run folder is not linked.
   json escape = summary("rp_task_frame_fl", 1, 0);

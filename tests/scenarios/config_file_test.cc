@@ -73,7 +73,7 @@ TEST(ConfigFile, YamlDuplicatesDocumentsAndFolders) {
     readConfigFile(::testing::TempDir());
     FAIL();
   } catch (const ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("it is a folder"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a folder, not a regular file"), std::string::npos) << e.what();
   }
 }
 

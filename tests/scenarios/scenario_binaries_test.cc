@@ -155,7 +155,12 @@ const std::vector<BadInput>& badInputs() {
       {"too_many_frames", "--dt 0.001 --render mp4 --duration 600 --fps 240", "frames"},
       {"long_period", "--set timing=sampled --set control_period=1000", "exceeds --duration"},
       {"period_without_sampling", "--set control_period=0.002", "control_period applies only with timing=sampled"},
-      {"fifo_config", "--config {fifo}", "not a regular file"},
+      {"fifo_config", "--config {fifo}", "a FIFO, not a regular file"},
+      {"nan_model", "--set model={nan_model}", "<body name=\"link1\">, pos=\"nan 0 0\" (line 1) holds a NaN"},
+      {"kmsg_config", "--config /proc/kmsg", "cannot read config file '/proc/kmsg': a file of the kernel's"},
+      {"mem_config", "--config /proc/self/mem", "cannot read config file '/proc/self/mem': a file of the kernel's"},
+      {"sparse_config", "--config {sparse}", "larger than 1 MB (3221225472 bytes)"},
+      {"kmsg_model", "--set model=/proc/kmsg", "cannot read model '/proc/kmsg': a file of the kernel's"},
       {"long_value", "--set q0={long}", "... (3000 characters)"},
       {"fraction_shown", "--dt 0.001 --duration 1.0000001", "1000.0001 steps"},
       {"few_frames", "--render mp4 --max-frames 10", "(about 0.33 s of rendering)"},
@@ -164,28 +169,39 @@ const std::vector<BadInput>& badInputs() {
 }
 
 // Placeholders in a case's arguments and message, per scenario: {broken} a malformed model file,
+// {nan_model} a model with pos="nan 0 0" (MuJoCo only warns),
 // written by the test itself (test processes run in parallel: each writes its own); {other_model}
 // a model with another number of joints; {q0_long} a q0 one entry too long, {nq} its right length;
-// {fifo} a named pipe (reading it would block forever); {long} a 3000-character number.
+// {fifo} a named pipe (reading it would block forever); {sparse} a 3 GB sparse file; {long} a
+// 3000-character number. /proc/kmsg blocks a reader and /proc/self/mem fails one: both are refused
+// unread.
 TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
   const std::string& scenario = GetParam();
   const size_t nq = scenarios::findScenario(scenario).make()->info().q0.size();
   const std::string broken = ::testing::TempDir() + "/robosim_broken_" + scenario + ".xml";
   std::ofstream(broken) << "<mujoco>\n<worldbody>\n<body name=\"link1\">\n</worldbody>\n</mujoco>\n";
+  const std::string nan_model = ::testing::TempDir() + "/robosim_nan_" + scenario + ".xml";
+  std::ofstream(nan_model) << "<mujoco><worldbody><body name=\"link1\" pos=\"nan 0 0\"><joint type=\"hinge\"/>"
+                              "<geom size=\"0.1\" mass=\"1\"/></body></worldbody></mujoco>\n";
   std::string q0_long = "0";
   for (size_t i = 0; i < nq; ++i) q0_long += ",0";
   const std::string fifo = ::testing::TempDir() + "/robosim_fifo_" + scenario + ".yaml";
   ::unlink(fifo.c_str());
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  // 3 GB that take no disk: refused by its size, before a byte of it is read.
+  const std::string sparse = ::testing::TempDir() + "/robosim_sparse_" + scenario + ".yaml";
+  ASSERT_EQ(::truncate((std::ofstream(sparse), sparse.c_str()), 3LL << 30), 0);
   for (const BadInput& bad : badInputs()) {
     SCOPED_TRACE(std::string(bad.name) + ": " + bad.args);
     const std::string dir = freshDir(std::string("bad_") + scenario + bad.name);
     std::string args = bad.args, message = bad.message;
     replaceAll(args, "{broken}", broken);
+    replaceAll(args, "{nan_model}", nan_model);
     replaceAll(args, "{other_model}", nq == 4 ? "models/rp_planar.xml" : "models/spatial4r.xml");
     replaceAll(message, "{other_nq}", nq == 4 ? "2" : "4");
     replaceAll(args, "{q0_long}", q0_long);
     replaceAll(args, "{fifo}", fifo);
+    replaceAll(args, "{sparse}", sparse);
     replaceAll(args, "{long}", std::string(3000, '7'));
     replaceAll(message, "{nq} numbers", nq == 0 ? "no numbers" : std::to_string(nq) + " numbers");
     replaceAll(message, "{nq}", std::to_string(nq));
@@ -194,6 +210,7 @@ TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
     EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir)) << "nothing may be written for bad input";
   }
+  ::unlink(sparse.c_str());
 }
 
 // An option given an empty string (a script's unset variable) is refused, not taken as absent.
@@ -285,6 +302,36 @@ TEST(Scenarios, ARerunRemovesTheEarlierRunsPlotsButNotAUsersFiles) {
   EXPECT_FALSE(fs::exists(dir + "/report.html")) << "the earlier run's page goes with its files";
   EXPECT_TRUE(fs::exists(dir + "/plots/my_notes.png"));
   EXPECT_FALSE(fs::exists(dir + "/summary.json.tmp"));
+}
+
+// A folder of the user's under robosim's names (no run of robosim's in it): nothing is deleted, not even
+// the files a --render none run would not write; the run is refused, naming one. A FIFO as
+// summary.json does not hold the run in open(): refused at once, the FIFO left as it was.
+TEST(Scenarios, AFolderOfTheUsersFilesUnderOutputNamesIsRefusedAndKept) {
+  const std::string dir = freshDir("users_names");
+  fs::create_directories(dir);
+  for (const char* name : {"final.png", "rollout.mp4", "report.html", "log.csv"}) std::ofstream(dir + "/" + name) << "mine: " << name;
+  test::Result r = runBinary("rp_task_frame_fl", "--quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("is not a robosim run's output (the folder holds no robosim run"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("move it away, or choose another --out"), std::string::npos) << r.output;
+  for (const char* name : {"final.png", "rollout.mp4", "report.html", "log.csv"}) {
+    std::ifstream f(dir + "/" + name);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, std::string("mine: ") + name);
+  }
+  EXPECT_FALSE(fs::exists(dir + "/summary.json"));
+
+  const std::string fifo_dir = freshDir("fifo_summary");
+  fs::create_directories(fifo_dir);
+  ASSERT_EQ(::mkfifo((fifo_dir + "/summary.json").c_str(), 0644), 0);
+  // timeout: before the fix the run waited in open() for ever.
+  r = test::runCommand("timeout 20 " + test::scenarioBinary("rp_task_frame_fl") + " --quiet --render none --out " + fifo_dir);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("summary.json' is a special file (a FIFO)"), std::string::npos) << r.output;
+  struct stat st {};
+  EXPECT_TRUE(::lstat((fifo_dir + "/summary.json").c_str(), &st) == 0 && S_ISFIFO(st.st_mode)) << "the FIFO was replaced";
+  EXPECT_FALSE(fs::exists(fifo_dir + "/log.csv"));
 }
 
 TEST(Scenarios, AModelPathThatIsNotUtf8StillGivesAValidSummary) {

@@ -130,6 +130,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSweep{"metric_band", "mass_pulley_pid --grid KP=1,2 --metric 'ts=settling_time(theta,2)'", "a fraction in (0, 1)"},
                       BadSweep{"metric_named_as_swept", "mass_pulley_pid --grid KP=1,2 --metric 'KP=max(theta)'", "KP is a swept column"},
                       BadSweep{"answers_outside_out", "planar2r_circle --grid R=0.1,0.15 --answers ../variants.md", "a file name, written into the output folder"},
+                      BadSweep{"answers_as_lock", "planar2r_circle --grid R=0.1,0.15 --answers .robosim.lock",
+                               "a name robosim keeps for itself"},
                       BadSweep{"answer_without_sheet", "planar2r_circle --grid R=0.1,0.15 --answer q0_up", "--answer needs --answers"},
                       BadSweep{"boundary_level", "mass_pulley_pid --grid KP=1,2 --grid KI=1,2 --boundary routh_margin=x", ""},
                       // The settings every run shares, refused once before any run (issue 36, item 9).
@@ -157,13 +159,70 @@ TEST(Sweep, AnEarlierTableIsNeverReplacedUnasked) {
   const auto seed = sweepRun("mass_pulley_pid --grid KP=20,40 --duration 2 --quiet --resume --out " + dir);
   EXPECT_EQ(seed.code, 2) << seed.output;
   EXPECT_NE(seed.output.find("its settings"), std::string::npos) << seed.output;
-  // A table without its sweep.json is checked by its columns.
+  // A table without its sweep.json, or with one that is not a record, proves nothing: refused, even
+  // with the table's own grid (issue 36, item 5).
+  const std::string record = test::runCommand("cat '" + dir + "/sweep.json'").output;
   fs::remove(dir + "/sweep.json");
-  const auto columns = sweepRun("mass_pulley_pid --grid KI=30,50 --duration 1 --quiet --resume --out " + dir);
-  EXPECT_EQ(columns.code, 2) << columns.output;
-  EXPECT_NE(columns.output.find("is not a table of this sweep"), std::string::npos) << columns.output;
+  for (const std::string& grid : {"KI=30,50", "KP=20,40"}) {
+    const auto missing = sweepRun("mass_pulley_pid --grid " + grid + " --duration 1 --quiet --resume --out " + dir);
+    EXPECT_EQ(missing.code, 2) << missing.output;
+    EXPECT_NE(missing.output.find("sweep.json (the record of the sweep that wrote"), std::string::npos) << missing.output;
+  }
+  for (const char* garbage : {"not json", "[1,2]"}) {
+    std::ofstream(dir + "/sweep.json") << garbage;
+    const auto damaged = sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --resume --out " + dir);
+    EXPECT_EQ(damaged.code, 2) << damaged.output;
+    EXPECT_NE(damaged.output.find("is not a sweep's record"), std::string::npos) << damaged.output;
+  }
+  // Rows edited by hand: each refused, naming its line.
+  std::ofstream(dir + "/sweep.json") << record;
+  const std::string csv = test::runCommand("cat '" + dir + "/sweep.csv'").output;
+  const size_t row1 = csv.find('\n') + 1;  // the first row: "0,20,..."
+  const struct {
+    std::string from, to, message;
+    int line;
+  } edits[] = {{"0,20,", "9999,20,", "its index '9999' is not one of this sweep's runs 0..1", 2},
+               {"0,20,", "-5,20,", "its index '-5' is not one of this sweep's runs", 2},
+               {"0,20,", "0,999,", "run 0 has KP = 999, this sweep's run 0 has KP = 20", 2},
+               {"0,20,", "1,40,", "run 1 appears twice", 3},
+               {"0,20,", std::string("0,2\0", 4) + "0,", "it holds a NUL byte", 2}};
+  for (const auto& e : edits) {
+    std::string edited = csv;
+    edited.replace(row1, e.from.size(), e.to);
+    std::ofstream(dir + "/sweep.csv", std::ios::binary) << edited;
+    const auto r = sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --resume --out " + dir);
+    EXPECT_EQ(r.code, 2) << e.to << ": " << r.output;
+    EXPECT_NE(r.output.find("sweep.csv line " + std::to_string(e.line) + " is not a row of this sweep: " + e.message), std::string::npos)
+        << r.output;
+  }
+  std::ofstream(dir + "/sweep.csv", std::ios::binary) << csv;
+  EXPECT_EQ(sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --quiet --resume --out " + dir).code, 0);
   EXPECT_EQ(sweepRun("mass_pulley_pid --grid KP=30,50 --duration 1 --quiet --fresh --out " + dir).code, 0);
   EXPECT_EQ(column(table(dir + "/sweep.csv"), 1, "KP"), "30");
+}
+
+// Links planted in --out under the sweep's names (plots, runs, sweep.json) are refused before any run,
+// never followed: nothing is written outside --out (issue 36, item 6). The temporary files' names
+// (sweep.csv.tmp-<pid>) are made exclusively: tests/report/atomic_file_test.cc.
+TEST(Sweep, LinksPlantedUnderItsNamesAreRefusedNotFollowed) {
+  const fs::path victim = test::freshDir(test::testName() + "_victim");
+  fs::create_directories(victim);
+  std::ofstream(victim / "file") << "not robosim's";
+  for (const std::string name : {"plots", "runs", "sweep.json", "sweep.csv"}) {
+    const fs::path dir = test::freshDir(test::testName() + "_" + name);
+    fs::create_directories(dir);
+    if (name == "plots" || name == "runs") fs::create_directory_symlink(victim, dir / name);
+    else fs::create_symlink(victim / "file", dir / name);
+    const auto r = sweepRun("mass_pulley_pid --grid KP=20,40 --duration 1 --keep-runs --quiet --fresh --out " + dir.string());
+    EXPECT_EQ(r.code, 2) << name << ": " << r.output;
+    EXPECT_NE(r.output.find("'" + (dir / name).string() + "' is a symbolic link"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::is_symlink(dir / name)) << name;
+    EXPECT_FALSE(fs::exists(dir / "sweep.csv") && !fs::is_symlink(dir / "sweep.csv")) << name << ": the sweep ran";
+  }
+  size_t entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(victim)) ++entries;
+  EXPECT_EQ(entries, 1u) << "something was written through a link into " << victim;
+  EXPECT_EQ(test::runCommand("cat '" + (victim / "file").string() + "'").output, "not robosim's");
 }
 
 // Starts a sweep, waits until its sweep.csv holds `rows` rows, sends `sig`; returns the exit code.
@@ -200,6 +259,30 @@ TEST(Sweep, AnInterruptedSweepKeepsWholeRowsAndResumeCompletesIt) {
   EXPECT_EQ(s["complete"], true);
   ASSERT_EQ(sweepRun(args + " --jobs 2 --out " + whole).code, 0);
   EXPECT_EQ(table(dir + "/sweep.csv"), table(whole + "/sweep.csv"));
+}
+
+// A --fresh sweep of another seed, killed as soon as its sweep.json names it, leaves none of the earlier
+// sweep's rows to adopt: its resume makes every row with its own draws (issue 36, item 5).
+TEST(Sweep, AFreshSweepKilledAtOnceLeavesNoEarlierRowsToAdopt) {
+  const std::string dir = test::freshDir(test::testName()), whole = test::freshDir(test::testName() + "_whole");
+  const std::string args = "mass_pulley_pid --random 'KP=uniform(20,80)' --samples 6 --duration 1 --quiet --jobs 1";
+  ASSERT_EQ(sweepRun(args + " --seed 7 --out " + dir).code, 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", ("exec '" + sweepTool() + "' " + args + " --seed 8 --fresh --out " + dir + " >/dev/null 2>&1").c_str(), nullptr);
+    _exit(127);
+  }
+  for (int i = 0; i < 600; ++i) {
+    const nlohmann::json record = nlohmann::json::parse(test::runCommand("cat '" + dir + "/sweep.json' 2>/dev/null").output, nullptr, false);
+    if (record.is_object() && record.value("seed", 0) == 8) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  const auto resumed = sweepRun(args + " --seed 8 --resume --out " + dir);
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  ASSERT_EQ(sweepRun(args + " --seed 8 --out " + whole).code, 0);
+  EXPECT_EQ(table(dir + "/sweep.csv"), table(whole + "/sweep.csv")) << "rows of the seed-7 sweep were kept";
 }
 
 TEST(Sweep, SigtermIsExit143WithTheFinishedRows) {
