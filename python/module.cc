@@ -18,6 +18,7 @@
 #include "app/embedded_run.h"
 #include "app/run_status.h"
 #include "core/errors.h"
+#include "python/classic_locale.h"
 #include "python/py_controller.h"
 #include "python/py_views.h"
 #include "scenarios/catalog.h"
@@ -84,8 +85,16 @@ std::string valueText(const py::handle v) {
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
   if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v) || py::hasattr(v, "__float__")) {
     if (!py::hasattr(v, "__len__")) {
+      double x = 0;
+      try {
+        x = v.cast<double>();
+      } catch (const std::exception&) {  // 10**400: no double holds it
+        const std::string text = py::repr(v).cast<std::string>();
+        throw scenarios::ParamError((text.size() > 40 ? "a number of " + std::to_string(text.size()) + " digits" : text) +
+                                    " is too large for a double (|x| > 1.8e308)");
+      }
       char buf[40];
-      std::snprintf(buf, sizeof(buf), "%.17g", v.cast<double>());
+      std::snprintf(buf, sizeof(buf), "%.17g", x);
       return buf;
     }
   }
@@ -190,6 +199,7 @@ up to there. The GIL is released while the simulation runs; a Python controller 
 Result run(const std::string& name, const py::object& set, const py::object& duration, const py::object& dt,
            const py::object& integrator, const py::object& timing, const std::string& render, const py::object& out,
            const py::object& controller, const py::object& controller_set) {
+  const ClassicLocale classic;  // robosim's numbers as text, whatever the host's LC_NUMERIC
   const scenarios::ScenarioEntry* entry = nullptr;
   try {
     entry = &scenarios::findScenario(name);
@@ -208,8 +218,17 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
     }
   };
   std::vector<std::string> args = {name, "--quiet", "--render", render};
+  // A value no double holds (10**400) is refused by its key, as --set refuses it.
+  const auto keyValue = [](const char* what, const py::handle k, const py::handle v) {
+    const std::string key = py::str(k).cast<std::string>();
+    try {
+      return key + "=" + valueText(v);
+    } catch (const scenarios::ParamError& e) {
+      raiseStatus(g_param_error, std::string(what) + ": parameter '" + key + "': " + e.what(), "bad_input");
+    }
+  };
   if (!set.is_none()) {
-    for (const auto& [k, v] : set.cast<py::dict>()) args.insert(args.end(), {"--set", py::str(k).cast<std::string>() + "=" + valueText(v)});
+    for (const auto& [k, v] : set.cast<py::dict>()) args.insert(args.end(), {"--set", keyValue("set", k, v)});
   }
   if (!duration.is_none()) args.insert(args.end(), {"--duration", seconds(duration, "duration")});
   if (!dt.is_none()) args.insert(args.end(), {"--dt", seconds(dt, "dt")});
@@ -217,7 +236,7 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
   if (!timing.is_none()) args.insert(args.end(), {"--set", "timing=" + py::str(timing).cast<std::string>()});
   if (!controller_set.is_none()) {
     for (const auto& [k, v] : controller_set.cast<py::dict>()) {
-      args.insert(args.end(), {"--controller-set", py::str(k).cast<std::string>() + "=" + valueText(v)});
+      args.insert(args.end(), {"--controller-set", keyValue("controller_set", k, v)});
     }
   }
   app::EmbeddedRun e;
@@ -290,6 +309,7 @@ py::list scenarioList() {
 }
 
 py::list paramList(const std::string& name) {
+  const ClassicLocale classic;
   const scenarios::ScenarioEntry* entry = nullptr;
   try {
     entry = &scenarios::findScenario(name);

@@ -17,6 +17,7 @@ packages=(
   libkainjow-mustache-dev chromium
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-scipy
   strace
+  locales
 )
 
 missing=()

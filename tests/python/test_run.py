@@ -155,3 +155,30 @@ def test_threads_give_the_sequential_results():
     for a, b in zip(sequential, parallel):
         assert a.summary["values"] == b.summary["values"]
         assert all(np.array_equal(a.log[k], b.log[k]) for k in a.log)
+
+
+def test_a_decimal_comma_locale_in_the_host_changes_no_number(tmp_path):
+    """A host that sets a decimal-comma locale (issue 36, item 12): robosim's numbers stay "1.5" inside
+    robosim.run, the host keeps its locale after it, and a value no double holds is a ParamError."""
+    import subprocess
+    import sys
+    # The German locale, built here (Debian's `locales`, which scripts/install-deps.sh installs).
+    subprocess.run(["localedef", "-i", "de_DE", "-f", "UTF-8", str(tmp_path / "de_DE.UTF-8")], check=True)
+    script = """
+import locale, robosim
+locale.setlocale(locale.LC_ALL, "de_DE.UTF-8")
+assert locale.localeconv()["decimal_point"] == ","
+r = robosim.run("mass_pulley_pid", set={"M": 1.5, "q0": [0.25, 0.25]}, duration=1.0)
+assert r.status != "bad_input", r.error
+assert r.summary["params"]["M"] == 1.5, r.summary["params"]["M"]
+assert locale.str(1.5) == "1,5", "the host's locale was not restored"
+try:
+    robosim.run("mass_pulley_pid", set={"M": 10**400}, duration=1.0)
+    raise SystemExit("10**400 accepted")
+except robosim.ParamError as e:
+    assert "parameter 'M'" in str(e) and "too large for a double" in str(e), e
+print("ok")
+"""
+    env = dict(os.environ, LOCPATH=str(tmp_path))
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stdout + done.stderr
