@@ -1,6 +1,6 @@
 # The top layer: the command line of the scenario binaries (runs, renders, writes, exit codes).
 # It does not link the renderer: render_loader.cc loads the module on the first render.
-add_library(robosim_app SHARED cli.cc output_lock.cc output_transaction.cc render_loader.cc run_pipeline.cc run_request.cc
+add_library(robosim_app SHARED cli.cc exit_guard.cc run_watchdog.cc output_lock.cc output_transaction.cc render_loader.cc run_pipeline.cc run_request.cc
             run_status.cc summary.cc time_options.cc)
 target_link_libraries(robosim_app
   PUBLIC robosim_render_api robosim_scenarios ${CMAKE_DL_LIBS}

@@ -2,6 +2,7 @@
 #include "app/embedded_run.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include <CLI/CLI.hpp>
 
@@ -18,6 +20,8 @@
 #include "app/run_pipeline.h"
 #include "app/run_request.h"
 #include "app/run_status.h"
+#include "app/run_watchdog.h"
+#include "app/exit_guard.h"
 #include "app/summary.h"
 #include "controllers/registry.h"
 #include "report/html_report.h"
@@ -48,6 +52,7 @@ struct Options {
   int log_every = 1;
   long max_frames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
   bool force = false;
+  double timeout_s = 0;  // --timeout: 0 = none
 };
 
 std::string fmt(const char* f, double v) {
@@ -63,6 +68,23 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 // The signal that asked the run to stop (SIGINT, SIGTERM), 0 while none has.
 volatile std::sig_atomic_t g_stop_signal = 0;
 extern "C" void onStopSignal(int sig) { g_stop_signal = sig; }
+
+// --timeout: the moment the run's time runs out (set before the run's threads start), and whether it has.
+std::chrono::steady_clock::time_point g_deadline = std::chrono::steady_clock::time_point::max();
+std::atomic<bool> g_timed_out{false};
+
+// A signal came, or --timeout's time ran out (noted once, for every thread that polls).
+bool stopRequested() {
+  if (g_stop_signal != 0 || g_timed_out.load()) return true;
+  if (std::chrono::steady_clock::now() < g_deadline) return false;
+  g_timed_out = true;
+  return true;
+}
+
+// The exit guard (exit_guard.h): while the watched run's thread works, an exit() there (a plug-in's)
+// ends the run as a failure, written from where it stood.
+std::function<void()> g_on_plugin_exit;
+std::thread::id g_watched_thread;
 
 void installStopHandlers() {
   struct sigaction sa {};
@@ -98,6 +120,10 @@ void addOutputOptions(CLI::App& app, Options& o) {
       ->capture_default_str()
       ->check(CLI::Range(1L, 1000000000L));
   app.add_flag("--force", o.force, "run above the cost limits (1e7 steps, a 2 GB log.csv; not --max-frames)");
+  app.add_option("--timeout", o.timeout_s,
+                 "end the run after S seconds of wall time, whatever its controller is doing: exit 124, status "
+                 "timed_out, the log up to there (default: none)")
+      ->check(CLI::Range(0.0, 1e9));
 }
 
 // Parse: the command line into `o`. Returns an exit code when the run ends here (--help, a usage
@@ -111,7 +137,8 @@ int parseCommandLine(const scenarios::ScenarioInfo& info, int argc, char** argv,
       "Exit codes: 0 ok; 1 a check failed (with --check); 2 bad input (usage, parameter, model file,\n"
       "controller configuration, unwritable output folder: nothing is written); 3 simulation failure\n"
       "(divergence, a singularity the controller cannot handle: what was computed is written);\n"
-      "4 an output could not be written; 130/143 interrupted by SIGINT/SIGTERM (summary status 'interrupted').\n"
+      "4 an output could not be written; 124 --timeout ran out (status 'timed_out'); 130/143 interrupted by\n"
+      "SIGINT/SIGTERM (summary status 'interrupted'): both within 2 s, with the log up to there.\n"
       "Parameters: see --list-params.");
   try {
     app.parse(argc, argv);
@@ -235,8 +262,12 @@ class CliRun {
       return code;
     }
     if (o_.list_params) return listParams(entry_, o_);
-    if (!configure()) return kExitBadInput;
-    simulate();
+    if (embedded_) {
+      if (!configure()) return kExitBadInput;
+      simulate();
+    } else if (!configureAndSimulateWatched()) {
+      return kExitBadInput;
+    }
     if (evaluated_.bad_input) return refuse(*evaluated_.bad_input);  // `out_` aborts: nothing written
     if (embedded_ && !embedded_->write_outputs) return handBackUnwritten();
     return writeAndCommit();
@@ -273,6 +304,97 @@ class CliRun {
     return true;
   }
 
+  // The binary's configure and simulate, watched (run_watchdog.h): a signal or --timeout that the run
+  // does not heed within 1.5 s — a controller plug-in inside a call that never returns — ends it
+  // here, written whole up to its last finished step. Returns configure()'s verdict.
+  bool configureAndSimulateWatched() {
+    installStopHandlers();
+    if (o_.timeout_s > 0) {
+      g_deadline = started_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o_.timeout_s));
+    }
+    bool configured = false;
+    Watch watch;
+    watch.stop_requested = [] { return stopRequested(); };
+    watch.take_over = [this] { return takeOverFrozenRun(); };
+    watch.abandon = [this] {
+      err_ << info_.name << ": " << stopReason() << " while loading or configuring a plug-in that does not return; "
+           << "nothing was written\n";
+      return stopExitCode();
+    };
+    runWatched([&] {
+      g_watched_thread = std::this_thread::get_id();
+      g_on_plugin_exit = [this] { endAfterPluginExit(); };
+      setExitGuard([] {
+        if (!g_on_plugin_exit || std::this_thread::get_id() != g_watched_thread) return;
+        const std::function<void()> end = std::move(g_on_plugin_exit);
+        g_on_plugin_exit = nullptr;
+        end();  // ends the process
+      });
+      configured = configure();
+      if (!configured) return;
+      phase_ = kSimulating;
+      simulate();
+      g_on_plugin_exit = nullptr;
+    }, watch);
+    g_on_plugin_exit = nullptr;
+    setExitGuard(nullptr);
+    return configured;
+  }
+
+  // exit() called on the run's thread (by a plug-in: robosim's own code never calls it): loading or
+  // configuring, bad input with nothing written (exit 2); later, a simulation failure written up to
+  // the last finished step (exit 3). Never returns.
+  [[noreturn]] void endAfterPluginExit() {
+    const std::string why = "a controller plug-in called exit() (a plug-in must return, or throw)";
+    int code = kExitBadInput;
+    if (phase_ == kConfiguring || !runner_) {
+      err_ << info_.name << ": error: " << why << " while it was loaded or configured: nothing was written\n";
+      if (out_) out_->abort();
+    } else {
+      ending_after_exit_ = true;
+      if (phase_ == kSimulating) {
+        runner_->markFailedWhileFrozen(why + " while the run simulated, stopped");
+        evaluated_ = Evaluated{};
+      } else {
+        evaluated_ = Evaluated{};
+        evaluated_.evaluation_error = "evaluation failed: " + why + " while the checks were evaluated";
+      }
+      outcome_ = outcomeOf(*runner_, evaluated_);
+      code = writeAndCommit();
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(code);
+  }
+
+  std::string stopReason() const {
+    if (g_timed_out) return "timed out after " + fmt("%g", o_.timeout_s) + " s (--timeout)";
+    return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM");
+  }
+  int stopExitCode() const { return g_timed_out ? kExitTimedOut : exitCodeForSignal(g_stop_signal ? g_stop_signal : SIGTERM); }
+
+  // The run frozen at the plug-in gate, its thread inside a plug-in call: written as interrupted (or
+  // timed out) up to its last finished step; the evaluation, if it had begun, loses its checks.
+  int takeOverFrozenRun() {
+    const std::string stuck = "; the controller plug-in did not return within 1.5 s, so robosim ended the run";
+    if (phase_ == kConfiguring || !runner_) {
+      err_ << info_.name << ": " << stopReason() << " while configuring" << stuck << ": nothing was written\n";
+      if (out_) out_->abort();
+      return stopExitCode();
+    }
+    if (phase_ == kSimulating) {
+      runner_->markStoppedWhileFrozen(stopReason() + stuck);
+      evaluated_ = Evaluated{};
+      timing_.simulate_s = secondsSince(started_);
+    } else {
+      err_ << info_.name << ": " << stopReason() << " while evaluating the checks" << stuck << "; the checks are not written\n";
+      evaluated_ = Evaluated{};
+      evaluated_.stopped_while_evaluating = true;
+    }
+    outcome_ = outcomeOf(*runner_, evaluated_);
+    return writeAndCommit();
+  }
+
   // Simulate and evaluate (with the reruns at dt/2, dt/4 that size the tolerances), stoppable by
   // SIGINT/SIGTERM or the embedding's stop request (an embedding keeps its own signal handlers).
   void simulate() {
@@ -282,18 +404,17 @@ class CliRun {
                 << run.settings().duration_s << " s at dt = " << run.settings().dt_s << " s (log.csv about "
                 << fmt("%.2g", runner_->estimatedLogBytes() / 1e6) << " MB)" << std::endl;
     }
-    std::function<bool()> stop = [] { return g_stop_signal != 0; };
-    std::function<std::string()> reason = [] { return std::string("interrupted by ") + (g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM"); };
+    std::function<bool()> stop = [] { return stopRequested(); };
+    std::function<std::string()> reason = [this] { return stopReason(); };
     if (embedded_) {
       EmbeddedRun* e = embedded_;
       auto stopped = stopped_;
       stop = [e, stopped] { return *stopped = *stopped || (e->stop && e->stop()); };
       reason = [e] { return e->stop_reason; };
-    } else {
-      installStopHandlers();
     }
     runner_->setStopRequest(stop, reason);
     evaluated_ = simulateAndEvaluate(*runner_, [this] {
+      phase_ = kEvaluating;
       if (!o_.quiet && stopSignal() == 0) {
         std::cout << info_.name << ": evaluating the checks (reruns at dt/2 and dt/4 size their tolerances)" << std::endl;
       }
@@ -302,7 +423,7 @@ class CliRun {
     timing_.evaluate_s = evaluated_.evaluate_s;
     outcome_ = outcomeOf(*runner_, evaluated_);
     // A signal after the simulation and before the outputs came while the checks were evaluated.
-    if (!embedded_ && g_stop_signal != 0 && !runner_->interrupted()) outcome_.stop_phase = "evaluating the checks";
+    if (!embedded_ && stopRequested() && !runner_->interrupted()) outcome_.stop_phase = "evaluating the checks";
   }
 
   // The signal that stopped the run: SIGINT's for an embedding's stop.
@@ -312,12 +433,13 @@ class CliRun {
   RunStatus settle() {
     if (embedded_ && embedded_->stop && !*stopped_) *stopped_ = embedded_->stop();  // a stop met after the last poll
     outcome_.stop_signal = stopSignal();
+    if (!embedded_ && g_timed_out) outcome_.timed_out_s = o_.timeout_s;
     outcome_.check = o_.check;
     return runStatus(outcome_);
   }
 
   void reportStatus(const RunStatus& status) {
-    if (status.status == "interrupted") err_ << info_.name << ": " << status.error << "\n";
+    if (status.status == "interrupted" || status.status == "timed_out") err_ << info_.name << ": " << status.error << "\n";
     if (status.status == "simulation_failed") err_ << info_.name << ": error: " << status.error << "\n";
   }
 
@@ -357,7 +479,7 @@ class CliRun {
     }
     timing_.log_s = secondsSince(phase);
     // Interrupted while simulating: the log and the summary of what was computed, no renders.
-    if (o_.render == "none" || !outcome_.output_error.empty() || g_stop_signal != 0) return;
+    if (o_.render == "none" || !outcome_.output_error.empty() || (!embedded_ && stopRequested()) || ending_after_exit_) return;
     render::RunRenderOptions ro;
     ro.png = o_.render == "png" || o_.render == "all";
     ro.mp4 = o_.render == "mp4" || o_.render == "all";
@@ -366,7 +488,7 @@ class CliRun {
     ro.fps = o_.fps;
     ro.draft = o_.quality == "draft";
     ro.time_scale = info_.video_time_scale;
-    ro.stop = [] { return g_stop_signal != 0; };
+    ro.stop = [] { return stopRequested(); };
     ro.timing = &timing_.render;
     if (!o_.quiet && ro.mp4) {
       std::cout << info_.name << ": rendering rollout.mp4 ("
@@ -435,6 +557,13 @@ class CliRun {
            << " check(s) that the default settings evaluate were skipped (see summary.json)\n";
     }
     if (embedded_) handBack(written, status);
+    // A signal during the commit or the lines above: the folder holds the whole run, but the run was
+    // asked to stop, and the exit code says so.
+    if (!embedded_ && status.status != "interrupted" && status.status != "timed_out" && stopRequested()) {
+      err_ << info_.name << ": " << stopReason() << " after the run was written: " << out_->dir().string()
+           << " holds the whole run\n";
+      return stopExitCode();
+    }
     return status.exit_code;
   }
 
@@ -446,10 +575,11 @@ class CliRun {
       report::writeScenarioReport(out_->stage(), report::embeddedSeedAnswers(), out_->dir());
       return kExitOk;
     } catch (const std::exception& e) {
-      if (out_->holdsEarlierRun()) return failed(e.what());
-      err_ << info_.name << ": error while writing outputs: " << e.what() << "\n";
+      const std::string error = asUserSees(e.what(), *out_);  // the folder the user sees, not the stage
+      if (out_->holdsEarlierRun()) return failed(error);
+      err_ << info_.name << ": error while writing outputs: " << error << "\n";
       files_.pop_back();
-      addOutputError(e.what());
+      addOutputError(error);
       status = runStatus(outcome_);
     }
     try {
@@ -476,6 +606,10 @@ class CliRun {
   RunOutcome outcome_;
   RunTiming timing_;
   std::vector<std::string> files_;  // written into the stage, relative to it
+  // Where the watched run is (the watchdog reads it once the run is frozen).
+  enum Phase { kConfiguring, kSimulating, kEvaluating };
+  std::atomic<int> phase_{kConfiguring};
+  bool ending_after_exit_ = false;  // written from the exit guard: no renders (the process is ending)
 };
 
 }  // namespace

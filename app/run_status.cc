@@ -1,6 +1,7 @@
 #include "app/run_status.h"
 
 #include <csignal>
+#include <cstdio>
 
 #include "core/errors.h"
 #include "scenarios/runner.h"
@@ -33,7 +34,14 @@ Failure classifyFailure(const std::exception& e, RunStage stage) {
 RunStatus runStatus(const RunOutcome& o) {
   RunStatus s;
   const std::string& simulation_error = !o.run_failure.empty() ? o.run_failure : o.evaluation_error;
-  if (o.stop_signal != 0 || o.interrupted) {
+  if (o.timed_out_s > 0) {
+    s.status = "timed_out";
+    char limit[64];
+    std::snprintf(limit, sizeof(limit), "timed out after %g s (--timeout)", o.timed_out_s);
+    s.error = !o.run_failure.empty() ? o.run_failure
+                                     : std::string(limit) + " while " + (o.stop_phase.empty() ? "writing the outputs" : o.stop_phase);
+    s.exit_code = kExitTimedOut;
+  } else if (o.stop_signal != 0 || o.interrupted) {
     s.status = "interrupted";
     const int sig = o.stop_signal ? o.stop_signal : SIGTERM;
     s.error = !o.run_failure.empty() ? o.run_failure

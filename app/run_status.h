@@ -16,6 +16,7 @@ constexpr int kExitCheckFailed = 1;      // with --check: a check failed, or one
 constexpr int kExitBadInput = 2;         // usage, parameter, model, configuration, output folder
 constexpr int kExitSimulationFailed = 3; // divergence, a singularity the controller cannot handle
 constexpr int kExitOutputFailed = 4;     // an output (log, render, summary) could not be written
+constexpr int kExitTimedOut = 124;       // --timeout S ran out (as GNU timeout reports it)
 
 // The exit code of a run stopped by `signal` (SIGINT 130, SIGTERM 143), as a shell reports a process
 // the signal killed.
@@ -46,6 +47,7 @@ Failure classifyFailure(const std::exception& e, RunStage stage);
 struct RunOutcome {
   int stop_signal = 0;           // SIGINT or SIGTERM that asked the run to stop; 0: none
   bool interrupted = false;      // the simulation stopped at a stop request (run_failure says where)
+  double timed_out_s = 0;        // > 0: the stop request was --timeout's, after this many seconds
   std::string stop_phase;        // where a stop request after the simulation was met: "evaluating the checks"; "": writing
   std::string run_failure;       // why the simulation did not complete (divergence, ...); "" if it did
   std::string evaluation_error;  // the evaluation of a completed run threw; "" if not
@@ -56,7 +58,7 @@ struct RunOutcome {
 };
 
 struct RunStatus {
-  // ok | checks_failed | incomplete | simulation_failed | output_failed | interrupted | bad_input
+  // ok | checks_failed | incomplete | simulation_failed | output_failed | interrupted | timed_out | bad_input
   std::string status;
   std::string error;   // summary.json "error" ("" for ok, checks_failed and incomplete)
   int exit_code = kExitOk;

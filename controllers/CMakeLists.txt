@@ -17,6 +17,7 @@ add_library(robosim_controllers SHARED
   task_priority_energy.cc
   computed_torque.cc
   guarded_controller.cc
+  plugin_gate.cc
   plugin_loader.cc
 )
 target_link_libraries(robosim_controllers

@@ -3,6 +3,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "controllers/plugin_gate.h"
 #include "core/allocation_count.h"
 #include "core/errors.h"
 
@@ -21,8 +22,10 @@ std::string currentExceptionText() {
 namespace {
 
 // Runs f; a throw becomes core::ConfigError "<who>: <call> threw: <what>".
+// The plug-in's code runs outside the gate (plugin_gate.h): a watchdog may freeze the run meanwhile.
 template <class F>
 auto guarded(const std::string& who, const char* call, F&& f) -> decltype(f()) {
+  const OutsideGate outside;
   try {
     return f();
   } catch (...) {
@@ -62,6 +65,7 @@ void GuardedController::initialMemory(Eigen::Ref<Eigen::VectorXd> m0) const {
 
 void GuardedController::updateMemory(const core::Observation& last, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> memory) {
   try {
+    const OutsideGate outside;
     inner_->updateMemory(last, x, memory);
   } catch (...) {
     throw std::runtime_error(who_ + ": updateMemory() threw: " + currentExceptionText());
@@ -76,6 +80,7 @@ void GuardedController::compute(const core::Observation& obs, const Eigen::Vecto
   const Eigen::Index nu = out.command.value.size(), nx = out.state_dot.size(), ns = out.signals.size();
   const long before = core::allocationsOnThisThread();
   try {
+    const OutsideGate outside;
     inner_->compute(obs, x, out);
   } catch (...) {
     failure_ = who_ + ": compute() threw: " + currentExceptionText();
@@ -98,6 +103,7 @@ void GuardedController::compute(const core::Observation& obs, const Eigen::Vecto
 
 void GuardedController::endTrial(const core::Observation& last, const Eigen::VectorXd& x) {
   try {
+    const OutsideGate outside;
     inner_->endTrial(last, x);
   } catch (...) {
     throw std::runtime_error(who_ + ": endTrial() threw: " + currentExceptionText());

@@ -73,6 +73,9 @@ std::unique_ptr<ControllerPluginRecord> load(const fs::path& file, const std::st
   }
   if (plugin.name.empty()) throw core::ConfigError(who + " gives no name (ControllerPlugin::name)");
   if (!plugin.make) throw core::ConfigError(who + " gives no factory (ControllerPlugin::make)");
+  for (const auto& spec : plugin.params) {
+    if (const std::string problem = core::specProblem(spec); !problem.empty()) throw core::ConfigError(who + ": its " + problem);
+  }
   if (!plugin.implements.empty()) {
     bool known = false;
     for (const auto& f : controllerRegistry()) known = known || f.name == plugin.implements;

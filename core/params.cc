@@ -102,6 +102,22 @@ ParamSpec ParamSpec::text(std::string key, std::string def, std::string meaning)
   return s;
 }
 
+std::string specProblem(const ParamSpec& spec) {
+  const std::string& k = spec.key;
+  std::string shown;
+  for (char c : k.substr(0, 40)) shown += std::isprint(static_cast<unsigned char>(c)) ? std::string(1, c) : std::string("\\x?");
+  bool name = !k.empty() && k.size() <= 64 && !std::isdigit(static_cast<unsigned char>(k[0]));
+  for (char c : k) name = name && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  if (!name) {
+    return "parameter key '" + shown + "' is not a name (letters, digits and _, not starting with a digit, at most 64): " +
+           "--set KEY=VALUE could not give it";
+  }
+  for (double v : spec.number_default) {
+    if (!std::isfinite(v)) return "parameter '" + k + "' has a default that is not finite (" + shortNumber(v) + ")";
+  }
+  return "";
+}
+
 ParamSet::ParamSet(std::vector<ParamSpec> specs) : specs_(std::move(specs)) {
   for (const auto& s : specs_) {
     if (s.kind == ParamSpec::Kind::kNumber || s.kind == ParamSpec::Kind::kVector) {
@@ -122,7 +138,9 @@ const ParamSpec& ParamSet::spec(const std::string& key) const {
   for (const auto& s : specs_) {
     if (s.key == key) return s;
   }
-  throw ParamError("unknown parameter '" + key + "'; valid keys: " + validKeys());
+  // A key pasted by mistake (a whole file) is shown by its start and length, not echoed whole.
+  const std::string shown = key.size() > 80 ? key.substr(0, 60) + "... (" + std::to_string(key.size()) + " characters)" : key;
+  throw ParamError("unknown parameter '" + shown + "'; valid keys: " + validKeys());
 }
 
 void ParamSet::set(const std::string& key, const std::string& value, const std::string& origin) {

@@ -59,6 +59,12 @@ struct ParamSpec {
   std::string rangeText() const;
 };
 
+// What is wrong with a parameter's declaration that came from outside (a plug-in's describe(), a
+// Python controller's robosim.Param): "" when nothing. Its key must be a name --set can give (letters,
+// digits and _, not starting with a digit: not "", "a b", "kp=1" or "k\nx"), and its numeric default
+// finite.
+std::string specProblem(const ParamSpec& spec);
+
 class ParamSet {
  public:
   explicit ParamSet(std::vector<ParamSpec> specs);

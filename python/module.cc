@@ -251,7 +251,11 @@ Result run(const std::string& name, const py::object& set, const py::object& dur
     if (py::isinstance<py::str>(controller) || py::hasattr(controller, "__fspath__")) {
       args.insert(args.end(), {"--controller", py::str(py::module_::import("os").attr("fspath")(controller)).cast<std::string>()});
     } else if (py::isinstance(controller, py::module_::import("robosim").attr("Controller"))) {
-      e.controller = pythonControllerFactory(controller, errors, e.implements);
+      try {
+        e.controller = pythonControllerFactory(controller, errors, e.implements);
+      } catch (const core::ConfigError& x) {
+        raiseStatus(g_param_error, x.what(), "bad_input");
+      }
       e.summary_extra["python_controller"] = {{"name", e.controller->name},
                                               {"class", py::str(py::type::of(controller).attr("__qualname__")).cast<std::string>()},
                                               {"implements", e.implements}};

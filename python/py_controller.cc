@@ -231,6 +231,9 @@ std::shared_ptr<const controllers::ControllerFactory> pythonControllerFactory(py
     } else {
       f->params.push_back(core::ParamSpec::vector(key, d.cast<std::vector<double>>(), unit, meaning).anySize());
     }
+    if (const std::string problem = core::specProblem(f->params.back()); !problem.empty()) {
+      throw core::ConfigError("Python controller '" + f->name + "': its " + problem);
+    }
   }
   // The object is shared by every run of this factory (the run, its reruns at dt/2 and dt/4): each
   // configures and resets it afresh. Released with the GIL held, by whoever drops the last copy.

@@ -1,5 +1,8 @@
 #include "render/run_plots.h"
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -125,10 +128,13 @@ void writePlots(const scenarios::Run& run, const scenarios::Visuals& v, const Ru
     written.push_back(file);
   }
   const std::string file = "plots/plot_data.json";
-  std::ofstream f(d / file, std::ios::binary);
-  f << plotData(plots, videoTimeline(run, o)).dump() << '\n';
-  f.close();
-  if (!f) throw std::runtime_error("cannot write " + (d / file).string());
+  // With the system's reason ("No space left on device"), as every other output's failure says it.
+  const std::string text = plotData(plots, videoTimeline(run, o)).dump() + '\n';
+  FILE* f = std::fopen((d / file).c_str(), "wb");
+  const bool written_whole = f && std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  const int error = errno;
+  if (f && std::fclose(f) != 0 && written_whole) throw std::runtime_error("cannot write " + (d / file).string() + ": " + std::strerror(errno));
+  if (!written_whole) throw std::runtime_error("cannot write " + (d / file).string() + ": " + std::strerror(error));
   written.push_back(file);
 }
 

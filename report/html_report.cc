@@ -43,11 +43,17 @@ void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers
   writeFileAtomically(staged / "report.html", renderPage(pageData({run}, answers, run.dir, true)));
 }
 
-void writeIndex(const std::filesystem::path& out_root) { writeIndex(out_root, embeddedSeedAnswers()); }
+std::vector<SkippedFolder> writeIndex(const std::filesystem::path& out_root) { return writeIndex(out_root, embeddedSeedAnswers()); }
 
-void writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers) {
-  const auto runs = readOutFolder(out_root);
-  writeFileAtomically(out_root / "index.html", renderPage(pageData(runs, answers, out_root, false)));
+std::vector<SkippedFolder> writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers) {
+  std::vector<SkippedFolder> skipped;
+  const auto runs = readOutFolder(out_root, &skipped);
+  nlohmann::json page = pageData(runs, answers, out_root, false);
+  page["has_skipped_folders"] = !skipped.empty();
+  page["skipped_folders"] = nlohmann::json::array();
+  for (const auto& f : skipped) page["skipped_folders"].push_back({{"name", f.name}, {"reason", f.reason}});
+  writeFileAtomically(out_root / "index.html", renderPage(page));
+  return skipped;
 }
 
 }  // namespace robosim::report

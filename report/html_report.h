@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "report/run_folder.h"
 #include "report/seed_answers.h"
 
 namespace robosim::report {
@@ -28,7 +30,8 @@ void writeScenarioReport(const std::filesystem::path& run_dir, const SeedAnswers
 
 // OUT_ROOT/index.html from every OUT_ROOT/*/summary.json. Throws std::runtime_error naming the
 // file and the reason (OUT_ROOT without any run included).
-void writeIndex(const std::filesystem::path& out_root);
-void writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers);
+// Returns the run folders left out (their summary.json unreadable), which the page names at its top.
+std::vector<SkippedFolder> writeIndex(const std::filesystem::path& out_root);
+std::vector<SkippedFolder> writeIndex(const std::filesystem::path& out_root, const SeedAnswers& answers);
 
 }  // namespace robosim::report

@@ -76,6 +76,7 @@ StatusLook statusLook(const std::string& status) {
       {"simulation_failed", {"error", "simulation failed"}},
       {"output_failed", {"error", "output failed"}},
       {"interrupted", {"warn", "interrupted"}},
+      {"timed_out", {"warn", "timed out (--timeout)"}},
   };
   const auto it = looks.find(status);
   return it == looks.end() ? StatusLook{"warn", "unknown"} : it->second;
@@ -409,7 +410,7 @@ json pageData(const std::vector<RunFolder>& runs, const SeedAnswers& answers, co
     anchor_of_scenario.emplace(cards.back()["scenario"].get<std::string>(), cards.back()["anchor"].get<std::string>());
   }
   page["runs"] = cards;
-  page["totals"] = {{"runs", runs.size()}, {"passed", passed}, {"failed", failed}, {"skipped", skipped},
+  page["totals"] = {{"runs", runs.size()}, {"runs_plural", runs.size() != 1}, {"passed", passed}, {"failed", failed}, {"skipped", skipped},
                     {"not_ok", not_ok}, {"all_ok", not_ok == 0},
                     {"failed_zero", failed == 0}, {"skipped_zero", skipped == 0}, {"wall_sum", seconds(wall_sum_s)}};
   // The run command's own clock (scripts/robosim.sh writes run_timing.json beside the runs): the

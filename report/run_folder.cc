@@ -194,7 +194,7 @@ RunFolder readRunFolder(const fs::path& dir) {
   return r;
 }
 
-std::vector<RunFolder> readOutFolder(const fs::path& out_root) {
+std::vector<RunFolder> readOutFolder(const fs::path& out_root, std::vector<SkippedFolder>* skipped) {
   std::error_code ec;
   if (!fs::is_directory(out_root, ec)) throw std::runtime_error(out_root.string() + ": not a folder");
   std::vector<fs::path> dirs;
@@ -205,7 +205,18 @@ std::vector<RunFolder> readOutFolder(const fs::path& out_root) {
   if (ec) throw std::runtime_error(out_root.string() + ": cannot be listed (" + ec.message() + ")");
   if (dirs.empty()) throw std::runtime_error(out_root.string() + ": no run folder (*/summary.json) in it");
   std::vector<RunFolder> runs;
-  for (const auto& d : dirs) runs.push_back(readRunFolder(d));
+  std::sort(dirs.begin(), dirs.end());
+  for (const auto& d : dirs) {
+    try {
+      runs.push_back(readRunFolder(d));
+    } catch (const std::exception& e) {
+      if (!skipped) throw;
+      skipped->push_back({displayName(d.filename().string()), e.what()});
+    }
+  }
+  if (runs.empty() && skipped && !skipped->empty()) {
+    throw std::runtime_error(out_root.string() + ": no run folder could be read (" + skipped->front().reason + ")");
+  }
   std::map<std::string, int> rank;
   std::istringstream order(embedded::kScenarioOrder);
   for (std::string line; std::getline(order, line);) {

@@ -30,9 +30,17 @@ RunFolder readRunFolder(const std::filesystem::path& dir);
 // A folder's name as the page shows it: UTF-8, U+FFFD in place of what is not.
 std::string displayName(const std::string& folder_name);
 
+// A run folder of OUT whose summary.json could not be read, and why (readRunFolder's message).
+struct SkippedFolder {
+  std::string name;
+  std::string reason;
+};
+
 // Every OUT/*/summary.json (hidden folders such as a run's staging folder skipped), in the
-// catalog's order of scenarios, then by folder name. Throws if OUT has none.
-std::vector<RunFolder> readOutFolder(const std::filesystem::path& out_root);
+// catalog's order of scenarios, then by folder name. Throws if OUT has none. With `skipped`, a
+// folder whose summary.json cannot be read is left out and said there (it throws only when no folder
+// can be read); without, the first such folder throws.
+std::vector<RunFolder> readOutFolder(const std::filesystem::path& out_root, std::vector<SkippedFolder>* skipped = nullptr);
 
 // summary.json's `model` is relative to the directory the run was started in (usually the
 // repository root) or absolute: tried against the run folder's ancestors, the current

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -16,6 +17,45 @@ namespace {
 
 // A parameter file is a few lines; far more is not one (and the YAML parser must not meet it).
 constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
+// Deeper than this, yaml-cpp recurses into "bad file" (at ~500 levels of indentation) or the stack.
+constexpr int kMaxNesting = 32;
+
+// How deeply the text nests, as a YAML parser would recurse: flow brackets [ { (outside quoted
+// strings and comments: a "[" in a value is text) and block levels (deeper indentation, or "- ").
+int nestingDepth(const std::string& text) {
+  int deepest = 0;
+  std::vector<size_t> indents;  // the block levels open above the current line
+  std::istringstream lines(text);
+  int flow = 0;
+  for (std::string line; std::getline(lines, line);) {
+    size_t at = line.find_first_not_of(' ');
+    if (at == std::string::npos || line[at] == '#') continue;
+    while (!indents.empty() && indents.back() >= at) indents.pop_back();
+    indents.push_back(at);
+    int block = static_cast<int>(indents.size());
+    for (size_t d = at; d + 1 < line.size() && line[d] == '-' && line[d + 1] == ' '; d = line.find_first_not_of(' ', d + 1)) ++block;
+    char quote = 0;
+    for (size_t i = at; i < line.size(); ++i) {
+      const char ch = line[i];
+      if (quote) {
+        if (ch == '\\' && quote == '"') ++i;  // an escape in a double-quoted string
+        else if (ch == quote) quote = 0;
+      } else if (ch == '"' || ch == '\'') {
+        quote = ch;
+      } else if (ch == '#' && (i == 0 || line[i - 1] == ' ')) {
+        break;  // a comment
+      } else if (ch == '[' || ch == '{') {
+        ++flow;
+        deepest = std::max(deepest, block + flow);
+      } else if ((ch == ']' || ch == '}') && flow > 0) {
+        --flow;
+      }
+    }
+    deepest = std::max(deepest, block + flow);
+  }
+  return deepest;
+}
 
 // YAML's own spellings of infinity and NaN (.inf, -.Inf, .NaN) as the parameters read them, so
 // that they are refused as "must be finite" rather than "not a number".
@@ -52,6 +92,10 @@ std::vector<std::pair<std::string, std::string>> readPairs(const YAML::Node& map
     } else {
       throw ParamError("config '" + where + "': '" + key + "' must be a scalar or a list");
     }
+    // A "\0" escape decodes to a NUL, which would cut every message that shows the value short.
+    if (text.find('\0') != std::string::npos || key.find('\0') != std::string::npos) {
+      throw ParamError("config '" + where + "': '" + key.substr(0, key.find('\0')) + "' holds a NUL character (a \\0 escape)");
+    }
     pairs.emplace_back(key, text);
   }
   return pairs;
@@ -70,14 +114,9 @@ ConfigFile readConfigFile(const std::string& path) {
   if (text.find('\0') != std::string::npos) {
     throw ParamError("config file '" + path + "' is not a text file (it holds a NUL byte)");
   }
-  int depth = 0, deepest = 0;
-  for (char ch : text) {
-    if (ch == '[' || ch == '{') deepest = std::max(deepest, ++depth);
-    else if ((ch == ']' || ch == '}') && depth > 0) --depth;
-  }
-  if (deepest > 32) {
+  if (const int deepest = nestingDepth(text); deepest > kMaxNesting) {
     throw ParamError("config file '" + path + "' is too deeply nested (" + std::to_string(deepest) +
-                     " levels of [ ] or { }; a parameter file needs 2)");
+                     " levels of mappings, lists, [ ] or { }; a parameter file needs 3)");
   }
   std::vector<YAML::Node> docs;
   try {

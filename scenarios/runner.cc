@@ -276,7 +276,11 @@ void Runner::buildControllers() {
     for (const std::string& s : selection_.sets) p->setAssignment(s, "--controller-set");
     std::unique_ptr<core::Controller> c = factory.make(plan_.task, *p);
     if (c->commandKind() != plan_.task.command) {
-      const auto kind = [](core::CommandKind k) { return k == core::CommandKind::kTorque ? "joint torques" : "joint velocities"; };
+      const auto kind = [](core::CommandKind k) -> std::string {
+        if (k == core::CommandKind::kTorque) return "joint torques";
+        if (k == core::CommandKind::kJointVelocity) return "joint velocities";
+        return "a command kind robosim does not know (CommandKind(" + std::to_string(static_cast<int>(k)) + "))";
+      };
       throw core::ConfigError("controller '" + name + "' commands " + kind(c->commandKind()) + ", but " + info_.name +
                               "'s plant takes " + kind(plan_.task.command));
     }
@@ -760,6 +764,18 @@ void Runner::noteJointLimits(Report& report) const {
 }
 
 Visuals Runner::visuals() const { return plan_.assessment->visuals(*run_); }
+
+void Runner::markStoppedWhileFrozen(const std::string& reason) {
+  interrupted_ = true;
+  char at[96] = "before the first step";
+  if (!run_->empty()) std::snprintf(at, sizeof(at), "after t = %g s of trial %d", run_->last().t(), run_->last().trial() + 1);
+  run_->failure_ = reason + " " + at;
+}
+
+void Runner::markFailedWhileFrozen(const std::string& reason) {
+  markStoppedWhileFrozen(reason);
+  interrupted_ = false;
+}
 
 void Runner::setStopRequest(std::function<bool()> stop, std::function<std::string()> reason) {
   stop_ = std::move(stop);

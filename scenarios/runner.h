@@ -88,6 +88,11 @@ class Runner {
   // Polled between steps: true stops the run there, kept as a failure naming `reason()`'s text.
   void setStopRequest(std::function<bool()> stop, std::function<std::string()> reason);
   bool interrupted() const { return interrupted_; }
+  // A watchdog's stop of a simulation frozen between two steps (controllers/plugin_gate.h): the run
+  // ends interrupted there, kept as a failure naming `reason` and the time of its last logged row.
+  void markStoppedWhileFrozen(const std::string& reason);
+  // The same for a run that cannot go on (its plug-in called exit()): a simulation failure there.
+  void markFailedWhileFrozen(const std::string& reason);
   // A simulated rerun's Run, handed to the Refiner that made it (throws StopRequested if stopped).
   std::unique_ptr<Run> releaseRefinedRun();
   // The scenario's values and checks of a completed run.

@@ -95,11 +95,13 @@ std::vector<std::string> writeSweepPlots(const SweepSpec& spec, const SweepTable
   const std::string& boundary_column = b.column;
   std::vector<std::string> needed = values;
   if (!boundary.empty()) needed.push_back(boundary_column);
-  for (const std::string& v : needed) {
+  for (size_t i = 0; i < needed.size(); ++i) {
+    const std::string& v = needed[i];
     const std::vector<double> column = table.numbers(v);
     bool any = false;
     for (double x : column) any = any || std::isfinite(x);
-    if (!any) throw scenarios::ParamError("--plot " + v + ": the sweep's table has no number in a column '" + v + "'");
+    const std::string option = i < values.size() ? "--plot " + v : "--boundary " + boundary;  // the last: the boundary's
+    if (!any) throw scenarios::ParamError(option + ": the sweep's table has no number in a column '" + v + "'");
   }
   // No link followed, nothing written outside the sweep's folder (report/atomic_file.h).
   report::requireRealFolder(fs::path(dir) / "plots");

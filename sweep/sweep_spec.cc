@@ -40,6 +40,9 @@ std::pair<SweptKey, std::string> keyAndSpec(const std::string& text, const std::
   if (!std::regex_match(key, m, key_re)) {
     throw ParamError(arg + ": '" + key + "' is not a parameter name or NAME[i] (a component of a vector parameter)");
   }
+  if (m[3].matched && m[3].str().size() > 6) {
+    throw ParamError(arg + ": the component " + key.substr(0, 40) + " is out of range (a vector has at most a few components)");
+  }
   SweptKey k{m[1].str(), m[3].matched ? std::stoi(m[3].str()) : -1};
   return {k, text.substr(eq + 1)};
 }
@@ -156,6 +159,10 @@ void applyPoint(const RunPoint& point, scenarios::ParamSet& params) {
       throw ParamError(where + ": '" + target.key + "' is not a number or a vector (see --list-params)");
     }
     std::vector<double> v = params.numbers(target.key);
+    if (target.component >= 0 && spec->kind == scenarios::ParamSpec::Kind::kNumber) {
+      throw ParamError(where + ": '" + target.key + "' is a number, not a vector: sweep " + target.key + ", not " + target.key + "[" +
+                       std::to_string(target.component) + "]");
+    }
     if (target.component < 0) {
       if (spec->kind == scenarios::ParamSpec::Kind::kVector && v.size() != 1) {
         throw ParamError(where + ": '" + target.key + "' is a vector of " + std::to_string(v.size()) +

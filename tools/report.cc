@@ -1,5 +1,7 @@
 // report: the HTML report of runs, from their output folders alone.
 //   build/tools/report OUT_DIR           OUT_DIR/index.html from every OUT_DIR/*/summary.json
+// Exit codes: 0 written; 1 written, but run folders whose summary.json cannot be read were left out
+// (each named on stderr and at the page's top); 2 usage, or nothing that could be shown.
 //   build/tools/report --single RUN_DIR  RUN_DIR/report.html for one run
 // --answers FILE replaces the seed answers compiled in (to try an edited table): one document, the
 // form of docs/seed-answers.yaml followed by scenarios: <name>: with each exercise's answers.
@@ -35,13 +37,17 @@ int main(int argc, char** argv) {
     const robosim::report::SeedAnswers answers = answers_file.empty()
                                                      ? robosim::report::embeddedSeedAnswers()
                                                      : robosim::report::loadSeedAnswers(answers_file);
+    std::vector<robosim::report::SkippedFolder> skipped;
     if (single) {
       robosim::report::writeScenarioReport(dir, answers);
     } else {
-      robosim::report::writeIndex(dir, answers);
+      skipped = robosim::report::writeIndex(dir, answers);
     }
     const auto page = std::filesystem::path(dir) / (single ? "report.html" : "index.html");
     std::printf("%s\n", page.lexically_normal().c_str());
+    // The page is written without them; each is named here and at the page's top.
+    for (const auto& f : skipped) std::fprintf(stderr, "report: left out %s: %s\n", f.name.c_str(), f.reason.c_str());
+    if (!skipped.empty()) return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "report: %s\n", e.what());
     return 2;

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -55,7 +56,7 @@ struct Options {
   int decimals = -1;
   std::string command;  // the command line, for the variant sheet
   long samples = 0, max_runs = 1000000;
-  uint64_t seed = 0;
+  std::string seed = "0";  // --seed, parsed strictly (parseSeed): CLI11 took '' as 0 and saturated 2^64
   int jobs = 0;
   bool resume = false, fresh = false, keep_runs = false, quiet = false, check = false;
 };
@@ -69,6 +70,16 @@ nlohmann::json machine() {
           {"arch", u.machine}};
 }
 
+// --seed: a whole number 0 .. 2^64 - 1, all of the text (no sign, no spaces, not empty).
+uint64_t parseSeed(const std::string& text) {
+  uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size()) {
+    throw scenarios::ParamError("--seed: '" + text.substr(0, 40) + "' is not a whole number from 0 to 18446744073709551615");
+  }
+  return seed;
+}
+
 // What is swept, validated before any run.
 sweep::SweepSpec parseSpec(const Options& o) {
   sweep::SweepSpec spec;
@@ -78,7 +89,7 @@ sweep::SweepSpec parseSpec(const Options& o) {
   if (!spec.random.empty() && o.samples < 1) throw scenarios::ParamError("--random needs --samples N (N >= 1)");
   if (spec.random.empty() && o.samples > 0) throw scenarios::ParamError("--samples needs --random");
   spec.samples = std::max(1L, o.samples);
-  spec.seed = o.seed;
+  spec.seed = parseSeed(o.seed);
   spec.decimals = o.decimals;
   if (!o.boundary.empty()) sweep::parseBoundary(o.boundary);
   return spec;

@@ -253,6 +253,8 @@ TEST(OutputTransaction, ARealRunKilledOrOutOfSpaceAtEachCallLeavesOneWholeRun) {
                                           << r.output;
         if (r.code == 4) {
           EXPECT_TRUE(now == a) << when << ": an output failure replaced the earlier run\n" << r.output;
+          // Every output names the system's reason (plot_data.json did not: issue 36, item 14).
+          if (fault == "error=ENOSPC") EXPECT_NE(r.output.find("No space left on device"), std::string::npos) << when << "\n" << r.output;
         } else if (r.code == 0) {
           EXPECT_TRUE(now == b) << when << ": exit 0 without the new run\n" << r.output;
         }

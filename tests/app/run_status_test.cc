@@ -77,5 +77,22 @@ TEST(RunStatus, AnInterruptedRunSaysWhereAndExitsWithTheSignal) {
   EXPECT_EQ(runStatus(evaluating).exit_code, 130);
 }
 
+TEST(RunStatus, ATimedOutRunIsItsOwnStatusWithExit124) {
+  RunOutcome simulating;
+  simulating.interrupted = true;
+  simulating.timed_out_s = 2.5;
+  simulating.run_failure = "timed out after 2.5 s (--timeout) at t = 0.5 s of trial 1";
+  EXPECT_EQ(runStatus(simulating).status, "timed_out");
+  EXPECT_EQ(runStatus(simulating).error, simulating.run_failure);
+  EXPECT_EQ(runStatus(simulating).exit_code, kExitTimedOut);
+  EXPECT_EQ(kExitTimedOut, 124);
+
+  RunOutcome evaluating;
+  evaluating.timed_out_s = 2.5;
+  evaluating.stop_phase = "evaluating the checks";
+  EXPECT_EQ(runStatus(evaluating).error, "timed out after 2.5 s (--timeout) while evaluating the checks");
+  EXPECT_EQ(runStatus(evaluating).status, "timed_out");
+}
+
 }  // namespace
 }  // namespace robosim::app

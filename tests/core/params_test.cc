@@ -1,6 +1,8 @@
 #include "core/params.h"
 
+#include <cmath>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -76,6 +78,24 @@ TEST(Params, RangesPerAxisValuesAndTypedSetters) {
   p.print(listed, true);
   EXPECT_NE(listed.str().find("4,16"), std::string::npos) << "values in effect:\n" << listed.str();
   EXPECT_NE(listed.str().find("[> 0 and <= 1e+06]"), std::string::npos) << listed.str();
+}
+
+}  // namespace
+}  // namespace robosim::core
+
+namespace robosim::core {
+namespace {
+
+// A declaration from outside (a plug-in's, a Python controller's) is checked (issue 36, item 15): a key
+// --set could not give, or a default that is not finite, is named.
+TEST(ParamSpecs, AKeyThatIsNoNameOrADefaultThatIsNotFiniteIsAProblem) {
+  EXPECT_EQ(specProblem(ParamSpec::number("kp_1", 2, "N/m", "")), "");
+  for (const std::string& key : std::vector<std::string>{"", "a b", "kp=1", "k\nx", "1kp", std::string(65, 'k')}) {
+    EXPECT_NE(specProblem(ParamSpec::number(key, 2, "", "")).find("is not a name"), std::string::npos) << key;
+  }
+  EXPECT_NE(specProblem(ParamSpec::number("kp", std::nan(""), "", "")).find("parameter 'kp' has a default that is not finite"),
+            std::string::npos);
+  EXPECT_NE(specProblem(ParamSpec::vector("kd", {1, HUGE_VAL}, "", "")).find("not finite"), std::string::npos);
 }
 
 }  // namespace

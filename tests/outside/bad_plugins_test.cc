@@ -96,6 +96,85 @@ INSTANTIATE_TEST_SUITE_P(
                       Failure{"nan_state", "produced a non-finite state derivative at t = 0.1 s"}),
     test::NamedByPrinted());
 
+// A plug-in that never returns (issue 36, item 4). The documented signals end the run within 2 s
+// whatever its code does: exit 130/143, the log up to the last finished step, an interrupted summary
+// that says why; --timeout S likewise (exit 124, status timed_out). One stuck in configure() is ended
+// with nothing written.
+std::string singleQuoted(const std::string& text) {
+  std::string q = "'";
+  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct Hang {
+  std::string label, fault, stop;  // stop: "INT", "TERM" or "timeout"
+  int code;
+  std::string status;
+};
+std::ostream& operator<<(std::ostream& os, const Hang& h) { return os << h.label; }
+class HangingPlugIn : public ::testing::TestWithParam<Hang> {};
+
+TEST_P(HangingPlugIn, IsEndedWithinTwoSecondsAndWrittenUpToItsLastStep) {
+  const Hang& h = GetParam();
+  const std::string dir = test::freshDir(test::testName());
+  const std::string run = "'" + installedRobosim() + "' mass_pulley_pid --controller " + plugin("faulty") +
+                          " --controller-set fault=" + h.fault + " --duration 5 --render all --width 64 --height 48 --quiet --out " + dir;
+  // The run started in the background, stopped after 0.5 s (by the signal, or by its own --timeout),
+  // and the seconds from then to its end measured.
+  const std::string script = h.stop == "timeout"
+      ? "s=$(date +%s.%N); " + run + " --timeout 0.5; rc=$?; echo rc=$rc took=$(echo \"$(date +%s.%N) - $s - 0.5\" | bc)"
+      : run + " & pid=$!; sleep 0.5; s=$(date +%s.%N); kill -" + h.stop + " $pid; wait $pid; rc=$?; "
+              "echo rc=$rc took=$(echo \"$(date +%s.%N) - $s\" | bc)";
+  const auto r = test::runCommand("timeout 30 bash -c " + singleQuoted(script));
+  ASSERT_NE(r.output.find("rc=" + std::to_string(h.code) + " "), std::string::npos) << r.output;
+  const double took = std::stod(r.output.substr(r.output.find("took=") + 5));
+  EXPECT_LT(took, 2.0) << "the run took " << took << " s to end after it was asked to\n" << r.output;
+  if (h.status.empty()) {
+    EXPECT_FALSE(fs::exists(dir)) << "a run stopped while configuring writes nothing";
+    return;
+  }
+  const auto s = test::readSummary(dir);
+  ASSERT_FALSE(s.is_null()) << r.output;
+  EXPECT_EQ(s["status"], h.status);
+  EXPECT_NE(s["error"].get<std::string>().find("the controller plug-in did not return within 1.5 s"), std::string::npos) << s["error"];
+  EXPECT_GE(s["final"]["t"].get<double>(), 0.09) << "the log up to the step where compute() hung (t >= 0.1 s)";
+  EXPECT_TRUE(fs::exists(dir + "/log.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/rollout.mp4")) << "an interrupted run draws nothing";
+  EXPECT_FALSE(fs::exists(dir + "/.robosim-stage")) << "the staging folder is not left behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Stopping, HangingPlugIn,
+    ::testing::Values(Hang{"sigint_in_compute", "hang", "INT", 130, "interrupted"},
+                      Hang{"sigterm_in_compute", "hang", "TERM", 143, "interrupted"},
+                      Hang{"timeout_in_compute", "hang", "timeout", 124, "timed_out"},
+                      Hang{"sigint_in_configure", "hang_configure", "INT", 130, ""}),
+    test::NamedByPrinted());
+
+// A plug-in that calls exit(0) (issue 36, item 10) does not make robosim report success: in compute(),
+// a simulation failure written up to the step (exit 3, the summary says so); in configure(), bad input
+// with nothing written (exit 2). Over an earlier run, the folder then holds the failed run, whole.
+TEST(ExitingPlugIn, IsAFailureThatSaysSoNotASilentSuccess) {
+  const std::string dir = test::freshDir(test::testName());
+  ASSERT_EQ(runInstalled("mass_pulley_pid --duration 0.5 --quiet --render none --out " + dir).code, 0);
+  const std::string run = "mass_pulley_pid --controller " + plugin("faulty") + " --duration 0.5 --quiet --render all --width 64 --height 48 ";
+  auto r = runInstalled(run + "--controller-set fault=exit --out " + dir);
+  EXPECT_EQ(r.code, 3) << r.output;
+  const auto s = test::readSummary(dir);
+  EXPECT_EQ(s["status"], "simulation_failed");
+  EXPECT_NE(s["error"].get<std::string>().find("a controller plug-in called exit()"), std::string::npos) << s["error"];
+  EXPECT_EQ(s["plugin"]["name"], "faulty") << "the folder holds the new, failed run";
+  EXPECT_NEAR(s["final"]["t"].get<double>(), 0.1, 0.002);
+  EXPECT_FALSE(fs::exists(dir + "/.robosim-stage"));
+
+  const std::string fresh = test::freshDir(test::testName() + "_configure");
+  r = runInstalled(run + "--controller-set fault=exit_configure --out " + fresh);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("a controller plug-in called exit() (a plug-in must return, or throw) while it was loaded or configured"),
+            std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(fresh)) << "nothing is written";
+}
+
 TEST(AllocatingPlugIn, IsReportedWithACountNotRefused) {
   const std::string dir = test::freshDir(test::testName());
   const auto r = runInstalled("mass_pulley_pid --controller " + plugin("faulty") +

@@ -7,8 +7,12 @@
 //   nan_command, nan_state  compute() writes NaN into the command / the state derivative at t >= 0.1 s
 //   resize_command          compute() assigns a command of another size
 //   allocate                compute() allocates on the heap at every call (reported, not refused)
+//   hang, hang_configure    compute() at t >= 0.1 s / configure() never returns (an endless loop that
+//                           no signal interrupts: what the binary's watchdog ends)
+//   exit, exit_configure    compute() at t >= 0.1 s / configure() calls exit(0)
 // and `kind` = velocity declares joint-velocity commands (the mass-pulley takes forces).
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -35,6 +39,8 @@ class Faulty : public robosim::core::Controller {
   }
   void configure(const robosim::core::ModelTerms& model) override {
     if (fault_ == "configure") throw std::runtime_error("configure() refuses this model on purpose");
+    if (fault_ == "hang_configure") spinForever();
+    if (fault_ == "exit_configure") std::exit(0);
     dof_ = model.dofOfJoint(task_.joints.at(0));
   }
   std::vector<robosim::core::SignalSpec> state() const override { return {{"z", "m s", "integral of the error"}}; }
@@ -51,11 +57,18 @@ class Faulty : public robosim::core::Controller {
     const bool late = obs.t >= 0.1;
     if (late && fault_ == "compute") throw std::logic_error("compute() fails on purpose at t >= 0.1 s");
     if (late && fault_ == "compute_int") throw "a C string, not an exception";
+    if (late && fault_ == "hang") spinForever();
+    if (late && fault_ == "exit") std::exit(0);
     if (late && fault_ == "nan_command") out.command.value[dof_] = std::numeric_limits<double>::quiet_NaN();
     if (late && fault_ == "nan_state") out.state_dot[0] = std::numeric_limits<double>::quiet_NaN();
     if (fault_ == "resize_command") out.command.value = VectorXd::Zero(out.command.value.size() + 1);
     // One heap allocation per call, kept in a member so that the compiler cannot elide it.
     if (fault_ == "allocate") scratch_.reset(new double[16]{e});
+  }
+  // Busy for ever; the volatile counter keeps the loop from being optimised away.
+  static void spinForever() {
+    for (volatile unsigned long spins = 0;; spins = spins + 1) {
+    }
   }
   void endTrial(const robosim::core::Observation&, const VectorXd&) override {
     if (fault_ == "end_trial") throw std::runtime_error("endTrial() fails on purpose");
@@ -76,7 +89,7 @@ robosim::core::ControllerPlugin describe() {
   return {"faulty", "0.0.1", "fails in the way its fault parameter says",
           {ParamSpec::choice("fault", "none",
                              {"none", "make", "make_int", "configure", "reset", "compute", "compute_int", "end_trial",
-                              "nan_command", "nan_state", "resize_command", "allocate"},
+                              "nan_command", "nan_state", "resize_command", "allocate", "hang", "hang_configure", "exit", "exit_configure"},
                              "the failure to inject"),
            ParamSpec::choice("kind", "torque", {"torque", "velocity"}, "the command kind it declares")},
           [](const robosim::core::Task& task, const robosim::core::ParamSet& p) -> std::unique_ptr<robosim::core::Controller> {

@@ -2,6 +2,8 @@
 of each exercise's law passes every check (own-law ones included: it declares `implements`), and
 the same law with one mistake fails the checks that mistake breaks; failures inside the controller
 are simulation failures, never crashes."""
+import re
+
 import numpy as np
 import pytest
 
@@ -169,3 +171,22 @@ def test_another_law_is_told_how_many_checks_do_not_apply_and_how_to_be_graded_a
     r = robosim.run("mass_pulley_pid", duration=0.5, controller=Hold())
     assert ("7 checks of the exercise's own law do not apply; declare implements = \"pid\" to be graded as it"
             in r.summary["notes"]), r.summary["notes"]
+
+
+@pytest.mark.parametrize("key,default,message", [
+    ("a b", 1.0, "parameter key 'a b' is not a name"),
+    ("kp=1", 1.0, "parameter key 'kp=1' is not a name"),
+    ("", 1.0, "parameter key '' is not a name"),
+    ("kp", float("nan"), "parameter 'kp' has a default that is not finite"),
+    ("kd", [1.0, float("inf")], "parameter 'kd' has a default that is not finite"),
+])
+def test_a_parameter_declared_wrong_is_refused_naming_it(key, default, message):
+    """robosim.Param keys must be names --set could give, their defaults finite (issue 36, item 15)."""
+    class Declared(robosim.Controller):
+        parameters = [robosim.Param(key, default, "", "a gain")]
+
+        def compute(self, obs, x, out):
+            pass  # never called: the declaration is refused first
+
+    with pytest.raises(robosim.ParamError, match=re.escape(message)):
+        robosim.run("mass_pulley_pid", duration=0.1, controller=Declared())

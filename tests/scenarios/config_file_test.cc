@@ -85,6 +85,15 @@ TEST(ConfigFile, DeepNestingBinaryBytesAndYamlInfinityAreSaidPlainly) {
   EXPECT_NE(yamlError("m2: .inf\n").find("value must be finite"), std::string::npos);
   EXPECT_NE(yamlError("q0: [-.Inf, 1]\n").find("value must be finite"), std::string::npos);
   EXPECT_EQ(yamlError("q0: [[1], 2]\n").find("too deeply"), std::string::npos) << "two levels are a parameter file's";
+  // Block style nests too (yaml-cpp said "bad file" at ~500 levels); a "[" inside a quoted value is
+  // text, not nesting; a "\0" escape is named, not a message cut short (issue 36, item 14).
+  std::string deep;
+  for (int i = 0; i < 600; ++i) deep += std::string(i, ' ') + "k" + std::to_string(i) + ":\n";
+  EXPECT_NE(yamlError(deep + std::string(600, ' ') + "x: 1\n").find("is too deeply nested (601 levels"), std::string::npos);
+  const std::string quoted = yamlError("integrator: \"" + std::string(40, '[') + "\"\n");
+  EXPECT_EQ(quoted.find("too deeply"), std::string::npos) << quoted;
+  EXPECT_NE(quoted.find("is not one of rk4, euler"), std::string::npos) << quoted;
+  EXPECT_NE(yamlError("integrator: \"eu\\0ler\"\n").find("'integrator' holds a NUL character (a \\0 escape)"), std::string::npos);
 }
 
 TEST(ConfigFile, TheControllerSectionNamesAControllerAndItsParameters) {

@@ -6,6 +6,7 @@
 // after an intended change with  ROBOSIM_UPDATE_GOLDEN=1 ctest --test-dir build -R Golden
 #include <cctype>
 #include <cmath>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -334,6 +335,22 @@ TEST(Scenarios, AFolderOfTheUsersFilesUnderOutputNamesIsRefusedAndKept) {
   EXPECT_FALSE(fs::exists(fifo_dir + "/log.csv"));
 }
 
+// A SIGINT that arrives during the commit (issue 36, item 13; strace sends it at the commit's second
+// rename, after the commit point): the folder holds the whole new run, and the exit code is still 130.
+TEST(Scenarios, ASignalDuringTheCommitLeavesTheWholeRunAndExits130) {
+  const std::string dir = freshDir("signal_in_commit");
+  const std::string renames = "rename,renameat,renameat2";
+  const test::Result r = test::runCommand("strace -f -qq -o /dev/null -e trace=" + renames + " -e inject=" + renames +
+                                          ":signal=INT:when=2 " + test::scenarioBinary("rp_task_frame_fl") +
+                                          " --quiet --render none --out " + dir);
+  EXPECT_EQ(r.code, 130) << r.output;
+  EXPECT_NE(r.output.find("interrupted by SIGINT after the run was written: " + dir + " holds the whole run"), std::string::npos)
+      << r.output;
+  const auto s = readSummary(dir);
+  EXPECT_EQ(s["status"], "ok");
+  for (const auto& f : s["outputs"]) EXPECT_TRUE(fs::exists(dir + "/" + f.get<std::string>())) << f;
+}
+
 TEST(Scenarios, AModelPathThatIsNotUtf8StillGivesAValidSummary) {
   const fs::path base = freshDir("not_utf8");
   const fs::path odd = base / std::string("bad\xff");  // a byte no UTF-8 text has
@@ -605,7 +622,11 @@ std::string editedModel(const std::string& model, const std::string& what, const
   const size_t at = text.find(what);
   EXPECT_NE(at, std::string::npos) << what << " not in " << model;
   if (at != std::string::npos) text.replace(at, what.size(), with);
-  const std::string path = ::testing::TempDir() + "/robosim_" + as;
+  // One file per test: test processes run side by side, and a file another one is rewriting is half
+  // there (the same rp_reversed.xml for three tests failed one of them now and then).
+  std::string name = test::testName();
+  std::replace(name.begin(), name.end(), '/', '_');
+  const std::string path = ::testing::TempDir() + "/robosim_" + name + "_" + as;
   std::ofstream(path) << text;
   return path;
 }

@@ -130,6 +130,13 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSweep{"metric_band", "mass_pulley_pid --grid KP=1,2 --metric 'ts=settling_time(theta,2)'", "a fraction in (0, 1)"},
                       BadSweep{"metric_named_as_swept", "mass_pulley_pid --grid KP=1,2 --metric 'KP=max(theta)'", "KP is a swept column"},
                       BadSweep{"answers_outside_out", "planar2r_circle --grid R=0.1,0.15 --answers ../variants.md", "a file name, written into the output folder"},
+                      // Lenient input refused (issue 36, items 14 and 15).
+                      BadSweep{"component_of_a_number", "mass_pulley_pid --grid KP[0]=1,2", "'KP' is a number, not a vector: sweep KP, not KP[0]"},
+                      BadSweep{"component_out_of_range", "mass_pulley_pid --grid q0[99999999999]=1,2", "is out of range"},
+                      BadSweep{"seed_empty", "mass_pulley_pid --random 'M=uniform(1,2)' --samples 2 --seed ''",
+                               "--seed: '' is not a whole number from 0 to 18446744073709551615"},
+                      BadSweep{"seed_above_2_64", "mass_pulley_pid --random 'M=uniform(1,2)' --samples 2 --seed 18446744073709551616",
+                               "--seed: '18446744073709551616' is not a whole number"},
                       BadSweep{"answers_as_lock", "planar2r_circle --grid R=0.1,0.15 --answers .robosim.lock",
                                "a name robosim keeps for itself"},
                       BadSweep{"answer_without_sheet", "planar2r_circle --grid R=0.1,0.15 --answer q0_up", "--answer needs --answers"},

@@ -44,5 +44,23 @@ TEST(ReportTool, AFolderWithoutRunsIsExitTwoAndWritesNothing) {
   EXPECT_NE(d.output.find("nested deeper than"), std::string::npos) << d.output;
 }
 
+// One malformed summary.json among good runs (issue 36, item 16): the page is written with the others
+// and names the one left out at its top; the tool says so on stderr and exits 1.
+TEST(ReportTool, AMalformedRunIsLeftOutWithANoteNotTheWholePage) {
+  const fs::path dir = test::freshDir("report_one_broken");
+  const std::string good = (dir / "rp_task_frame_fl").string();
+  ASSERT_EQ(test::runCommand(test::scenarioBinary("rp_task_frame_fl") + " --quiet --render none --out " + good).code, 0);
+  fs::create_directories(dir / "broken");
+  std::ofstream(dir / "broken" / "summary.json") << "{ not json";
+  const test::Result r = report(dir.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("report: left out broken: "), std::string::npos) << r.output;
+  std::ifstream page(dir / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(page)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("Run folders left out"), std::string::npos);
+  EXPECT_NE(html.find("<code>broken</code>: "), std::string::npos);
+  EXPECT_NE(html.find("data-run=\"rp_task_frame_fl\""), std::string::npos) << "the good run is on the page";
+}
+
 }  // namespace
 }  // namespace robosim
