@@ -23,6 +23,7 @@
 #include "app/run_watchdog.h"
 #include "app/exit_guard.h"
 #include "app/summary.h"
+#include "app/time_options.h"
 #include "controllers/registry.h"
 #include "report/html_report.h"
 #include "scenarios/catalog.h"
@@ -52,7 +53,9 @@ struct Options {
   int log_every = 1;
   long max_frames = 36000;  // 20 min at 30 fps: hours of software rendering beyond
   bool force = false;
-  double timeout_s = 0;  // --timeout: 0 = none
+  std::string timeout;    // --timeout as given (parsed by timeOption: a finite number of seconds > 0)
+  bool timeout_given = false;
+  double timeout_s = 0;   // 0 = none
 };
 
 std::string fmt(const char* f, double v) {
@@ -120,10 +123,10 @@ void addOutputOptions(CLI::App& app, Options& o) {
       ->capture_default_str()
       ->check(CLI::Range(1L, 1000000000L));
   app.add_flag("--force", o.force, "run above the cost limits (1e7 steps, a 2 GB log.csv; not --max-frames)");
-  app.add_option("--timeout", o.timeout_s,
+  app.add_option("--timeout", o.timeout,
                  "end the run after S seconds of wall time, whatever its controller is doing: exit 124, status "
                  "timed_out, the log up to there (default: none)")
-      ->check(CLI::Range(0.0, 1e9));
+      ->each([&](const std::string&) { o.timeout_given = true; });
 }
 
 // Parse: the command line into `o`. Returns an exit code when the run ends here (--help, a usage
@@ -262,6 +265,14 @@ class CliRun {
       return code;
     }
     if (o_.list_params) return listParams(entry_, o_);
+    if (o_.timeout_given) {
+      try {
+        if (o_.timeout.empty()) throw ParamError("--timeout was given an empty string (leave the option out for no limit)");
+        o_.timeout_s = timeOption("--timeout", o_.timeout, 0);
+      } catch (const ParamError& e) {
+        return refuse({true, "param", e.what()});
+      }
+    }
     if (embedded_) {
       if (!configure()) return kExitBadInput;
       simulate();

@@ -26,7 +26,7 @@ namespace {
 
 void runWatched(const std::function<void()>& work, const Watch& watch) {
   using Clock = std::chrono::steady_clock;
-  controllers::PluginGate::enable();
+  if (watch.freeze) controllers::PluginGate::enable();
   std::mutex m;
   std::condition_variable finished;
   bool done = false;
@@ -50,6 +50,7 @@ void runWatched(const std::function<void()>& work, const Watch& watch) {
     if (!asked && watch.stop_requested()) asked = Clock::now();
     if (!asked || Clock::now() - *asked < watch.grace) continue;
     lock.unlock();
+    if (!watch.freeze) endProcess(watch.take_over());
     const bool frozen = controllers::PluginGate::freeze(std::chrono::milliseconds(200));
     lock.lock();
     if (done) {  // it finished meanwhile: nothing to take over

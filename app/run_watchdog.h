@@ -17,6 +17,9 @@ struct Watch {
   std::function<int()> abandon;          // a run that cannot be frozen (stuck outside a plug-in call, e.g. in
                                          // a plug-in's static initializer while loading): returns the exit code
   std::chrono::milliseconds grace{1500};
+  // false: the work is not one run on one thread (a sweep's pool): no gate, and take_over is called
+  // once the grace has passed, for whatever of the work is finished.
+  bool freeze = true;
 };
 
 // Runs `work` on a worker thread and waits for it. Returns normally when it finished; otherwise the

@@ -130,13 +130,19 @@ void SweepTable::load(const std::string& path, long runs, const std::function<st
       }
     }
     auto& kept = rows_[index];
+    for (size_t i = 0; i < header.size(); ++i) kept[header[i]] = cells[i];
+  }
+  // Each row's value columns, as the row had them: an empty cell is a value the row did not have —
+  // except in a column empty in every row (a value every run gives as ""), which stays a column of
+  // the table, where it was (a resumed table is the uninterrupted one, byte for byte).
+  std::vector<bool> all_empty(header.size(), true);
+  for (const auto& [index, cells] : rows_) {
+    for (size_t i = first_value; i < end_value; ++i) all_empty[i] = all_empty[i] && cells.at(header[i]).empty();
+  }
+  for (const auto& [index, cells] : rows_) {
     std::vector<std::string>& order = value_order_[index];
-    for (size_t i = 0; i < header.size(); ++i) {
-      if (i >= first_value && i < end_value) {
-        if (cells[i].empty()) continue;  // the row had no such value
-        order.push_back(header[i]);
-      }
-      kept[header[i]] = cells[i];
+    for (size_t i = first_value; i < end_value; ++i) {
+      if (!cells.at(header[i]).empty() || all_empty[i]) order.push_back(header[i]);
     }
   }
 }

@@ -15,7 +15,10 @@ void runOnThreads(long first, long end, int jobs, const PoolCallbacks& cb) {
       if (cb.stop && cb.stop()) return;
       const long i = next.fetch_add(1);
       if (i >= end) return;
-      if (cb.skip && cb.skip(i)) continue;
+      {
+        std::lock_guard<std::mutex> lock(done_mutex);  // skip reads what done writes
+        if (cb.skip && cb.skip(i)) continue;
+      }
       const RunRow row = cb.run(i);
       std::lock_guard<std::mutex> lock(done_mutex);
       cb.done(row);

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <mutex>
 #include <charconv>
 #include <chrono>
 #include <csignal>
@@ -25,6 +26,7 @@
 #include "app/run_pipeline.h"
 #include "app/run_request.h"
 #include "app/run_status.h"
+#include "app/run_watchdog.h"
 #include "app/time_options.h"
 #include "core/bounded_file.h"
 #include "report/atomic_file.h"
@@ -393,6 +395,7 @@ class Sweep {
       return row;
     };
     cb.done = [&](const sweep::RunRow& row) {
+      std::lock_guard<std::mutex> hold(rows_mutex_);
       if (row.status == "interrupted") return;  // not a result: run again by --resume
       table_.add(row);
       progress_->advance(row.status != "ok" && row.status != "incomplete");
@@ -404,8 +407,31 @@ class Sweep {
     };
     cb.stop = stop;
     cb.unreturned = [&](const std::vector<long>& indices) { unreturned_ = indices; };
-    if (mpi_) sweep::runOnMpiRanks(*mpi_, n_, jobs_, cb);
-    else sweep::runOnThreads(0, n_, jobs_, cb);
+    if (mpi_) {
+      sweep::runOnMpiRanks(*mpi_, n_, jobs_, cb);
+      return;
+    }
+    // Watched (app/run_watchdog.h): a signal that a run does not heed within 1.5 s (a plug-in inside
+    // a call that never returns) ends the sweep with the finished rows written.
+    app::Watch watch;
+    watch.freeze = false;
+    watch.stop_requested = stop;
+    watch.take_over = [this] { return endWithFinishedRows(); };
+    app::runWatched([&] { sweep::runOnThreads(0, n_, jobs_, cb); }, watch);
+  }
+
+  // The sweep ended by its watchdog: the rows finished so far, and sweep.json saying so; the runs that
+  // did not return are left to --resume. The rows are held for good (the process ends here).
+  int endWithFinishedRows() {
+    rows_mutex_.lock();
+    save();
+    writeSummary(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count());
+    const char* signal_name = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+    std::cerr << "sweep: interrupted by " << signal_name << "; a run did not return within 1.5 s (a controller plug-in "
+              << "inside a call that does not return), so the sweep ended with the " << table_.size() << " finished rows in "
+              << csv_.string() << " (--resume runs the rest)\n";
+    if (!write_error_.empty()) std::cerr << "sweep: error while writing outputs: " << write_error_ << "\n";
+    return app::exitCodeForSignal(g_stop_signal ? g_stop_signal : SIGTERM);
   }
 
   int interrupted() {
@@ -470,6 +496,7 @@ class Sweep {
   sweep::SweepBase base_;
   nlohmann::json grid_json_, random_json_, settings_, identity_;
   fs::path out_, csv_, json_file_;
+  std::mutex rows_mutex_;  // table_ between the runs' threads and the watchdog
   std::unique_ptr<app::OutputLock> lock_;
   sweep::SweepTable table_;
   int jobs_ = 1;

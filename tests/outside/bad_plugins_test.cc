@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/outside/outside.h"
 #include "tests/support/param_name.h"
@@ -150,6 +151,25 @@ INSTANTIATE_TEST_SUITE_P(
                       Hang{"timeout_in_compute", "hang", "timeout", 124, "timed_out"},
                       Hang{"sigint_in_configure", "hang_configure", "INT", 130, ""}),
     test::NamedByPrinted());
+
+// The same plug-in in a sweep: SIGINT ends it within 2 s with the rows finished so far (none here:
+// every run hangs) and sweep.json saying it was interrupted; --resume runs the rest.
+TEST(HangingPlugIn, ASweepIsEndedWithinTwoSecondsWithItsFinishedRows) {
+  const std::string dir = test::freshDir(test::testName());
+  const std::string sweep = "'" + outsideDir() + "/prefix/bin/robosim-sweep' mass_pulley_pid --grid KP=20,40 --controller " +
+                            plugin("faulty") + " --controller-set fault=hang --duration 5 --jobs 2 --quiet --out " + dir;
+  const std::string script = sweep + " & pid=$!; sleep 0.5; s=$(date +%s.%N); kill -INT $pid; wait $pid; rc=$?; "
+                             "echo rc=$rc took=$(echo \"$(date +%s.%N) - $s\" | bc)";
+  const auto r = test::runCommand("timeout 30 bash -c " + singleQuoted(script));
+  ASSERT_NE(r.output.find("rc=130 "), std::string::npos) << r.output;
+  EXPECT_LT(std::stod(r.output.substr(r.output.find("took=") + 5)), 2.0) << r.output;
+  EXPECT_NE(r.output.find("a run did not return within 1.5 s"), std::string::npos) << r.output;
+  const nlohmann::json record = nlohmann::json::parse(test::runCommand("cat '" + dir + "/sweep.json'").output, nullptr, false);
+  ASSERT_TRUE(record.is_object()) << r.output;
+  EXPECT_EQ(record["interrupted_by"], "SIGINT");
+  EXPECT_EQ(record["complete"], false);
+  EXPECT_TRUE(fs::exists(dir + "/sweep.csv"));
+}
 
 // A plug-in that calls exit(0) (issue 36, item 10) does not make robosim report success: in compute(),
 // a simulation failure written up to the step (exit 3, the summary says so); in configure(), bad input

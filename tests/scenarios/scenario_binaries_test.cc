@@ -150,6 +150,8 @@ const std::vector<BadInput>& badInputs() {
       {"bad_integrator", "--set integrator=leapfrog", "is not one of rk4, euler"},
       {"missing_config", "--config /nonexistent/cfg.yaml", "cannot read config file"},
       {"nan_duration", "--duration nan", "--duration must be a finite number > 0 s"},
+      {"nan_timeout", "--timeout nan", "--timeout must be a finite number > 0 s"},
+      {"word_timeout", "--timeout soon", "--timeout must be a number of seconds: 'soon' is not a number"},
       {"hex_dt", "--dt 0x10", "--dt must be a number of seconds"},
       {"fractional_steps", "--dt 0.001 --duration 1.0005", "must be a whole multiple of --dt"},
       {"too_many_steps", "--dt 0.001 --duration 20000", "above the limit of 1e+07"},
@@ -216,7 +218,7 @@ TEST_P(BadInputs, ExitTwoWithAClearMessageAndNothingWritten) {
 
 // An option given an empty string (a script's unset variable) is refused, not taken as absent.
 TEST(Scenarios, AnEmptyOptionIsRefusedNotIgnored) {
-  for (const char* option : {"--config", "--duration", "--dt", "--controller"}) {
+  for (const char* option : {"--config", "--duration", "--dt", "--controller", "--timeout"}) {
     const std::string dir = freshDir(std::string("empty_option") + option);
     const test::Result r = runBinary("rp_task_frame_fl", std::string("--quiet --render none ") + option + " '' --out " + dir);
     EXPECT_EQ(r.code, 2) << option << ": " << r.output;

@@ -292,6 +292,34 @@ TEST(Sweep, AFreshSweepKilledAtOnceLeavesNoEarlierRowsToAdopt) {
   EXPECT_EQ(table(dir + "/sweep.csv"), table(whole + "/sweep.csv")) << "rows of the seed-7 sweep were kept";
 }
 
+// The sweep's own files under fault injection (issue 36, item 5): killed by SIGKILL at each rename
+// it makes (sweep.json, sweep.csv, the plots: each written as a temporary file and renamed), the folder
+// holds a table of whole rows that --resume completes to the uninterrupted table, byte for byte but
+// wall_s.
+TEST(Sweep, AKillAtAnyRenameLeavesATableThatResumesToTheWholeOne) {
+  ASSERT_EQ(test::runCommand("strace -V > /dev/null 2>&1").code, 0) << "strace is missing (scripts/install-deps.sh installs it)";
+  const std::string args = "mass_pulley_pid --grid KP=20:80:4 --duration 0.5 --quiet --jobs 1";
+  const std::string whole = test::freshDir(test::testName() + "_whole"), dir = test::freshDir(test::testName());
+  ASSERT_EQ(sweepRun(args + " --out " + whole).code, 0);
+  const std::string renames = "rename,renameat,renameat2";
+  const auto counted = test::runCommand("strace -f -qq -e trace=" + renames + " -o /dev/stdout '" + sweepTool() + "' " + args +
+                                        " --out " + test::freshDir(test::testName() + "_count") + " | grep -c rename");
+  const int calls = std::stoi(counted.output);
+  ASSERT_GE(calls, 3) << counted.output;
+  for (int n = 1; n <= calls; ++n) {
+    fs::remove_all(dir);
+    const auto killed = test::runCommand("strace -f -qq -o /dev/null -e trace=" + renames + " -e inject=" + renames +
+                                         ":signal=KILL:when=" + std::to_string(n) + " '" + sweepTool() + "' " + args + " --out " + dir);
+    if (fs::exists(dir + "/sweep.csv")) {
+      const auto part = table(dir + "/sweep.csv");
+      for (const auto& row : part) EXPECT_EQ(row.size(), part.front().size()) << "kill at rename #" << n << ": whole rows only";
+    }
+    const auto resumed = sweepRun(args + " --resume --out " + dir);
+    ASSERT_EQ(resumed.code, 0) << "kill at rename #" << n << " of " << calls << " (exit " << killed.code << "): " << resumed.output;
+    EXPECT_EQ(table(dir + "/sweep.csv"), table(whole + "/sweep.csv")) << "kill at rename #" << n << " of " << calls;
+  }
+}
+
 TEST(Sweep, SigtermIsExit143WithTheFinishedRows) {
   const std::string dir = test::freshDir(test::testName());
   const int code = interruptAfter("mass_pulley_pid --grid KP=20:80:30 --duration 4 --quiet --jobs 1 --out " + dir,
