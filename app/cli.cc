@@ -274,6 +274,8 @@ class CliRun {
       }
     }
     if (embedded_) {
+      // robosim.run: no watchdog and no exit guard (the module is loaded RTLD_LOCAL, so its exit() does
+      // not stand in for the C library's): an embedding keeps its process to itself.
       if (!configure()) return kExitBadInput;
       simulate();
     } else if (!configureAndSimulateWatched()) {
@@ -333,23 +335,31 @@ class CliRun {
       return stopExitCode();
     };
     runWatched([&] {
-      g_watched_thread = std::this_thread::get_id();
-      g_on_plugin_exit = [this] { endAfterPluginExit(); };
-      setExitGuard([] {
-        if (!g_on_plugin_exit || std::this_thread::get_id() != g_watched_thread) return;
-        const std::function<void()> end = std::move(g_on_plugin_exit);
-        g_on_plugin_exit = nullptr;
-        end();  // ends the process
-      });
+      armExitGuard();
       configured = configure();
       if (!configured) return;
       phase_ = kSimulating;
       simulate();
       g_on_plugin_exit = nullptr;
     }, watch);
+    disarmExitGuard();
+    return configured;
+  }
+
+  // exit() on this thread, until disarmed, ends the run through endAfterPluginExit (exit_guard.h).
+  void armExitGuard() {
+    g_watched_thread = std::this_thread::get_id();
+    g_on_plugin_exit = [this] { endAfterPluginExit(); };
+    setExitGuard([] {
+      if (!g_on_plugin_exit || std::this_thread::get_id() != g_watched_thread) return;
+      const std::function<void()> end = std::move(g_on_plugin_exit);
+      g_on_plugin_exit = nullptr;
+      end();  // ends the process
+    });
+  }
+  void disarmExitGuard() {
     g_on_plugin_exit = nullptr;
     setExitGuard(nullptr);
-    return configured;
   }
 
   // exit() called on the run's thread (by a plug-in: robosim's own code never calls it): loading or
