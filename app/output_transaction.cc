@@ -196,6 +196,10 @@ bool checkOutputNames(int dirfd, const std::string& dir) {
   std::vector<std::string> names(std::begin(kFixedOutputs), std::end(kFixedOutputs));
   names.push_back("plots/plot_data.json");
   struct stat st;
+  // plots itself: a FIFO or a device there is refused as well (a link or a file is an output failure).
+  if (entryAt(dirfd, "plots", st) && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode) && !S_ISLNK(st.st_mode)) {
+    refuse("plots", "is a " + kindOf(st) + ", where robosim keeps its plots");
+  }
   for (const std::string& name : names) {
     if (outputEntry(dirfd, name, st) && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode) && !S_ISLNK(st.st_mode)) {
       refuse(name, "is a " + kindOf(st) + " (" + (S_ISFIFO(st.st_mode) ? "a FIFO" : S_ISSOCK(st.st_mode) ? "a socket" : "a device") +

@@ -28,6 +28,7 @@
 #include "app/run_status.h"
 #include "app/run_watchdog.h"
 #include "app/time_options.h"
+#include "controllers/plugin_loader.h"
 #include "core/bounded_file.h"
 #include "report/atomic_file.h"
 #include "report/seed_answers.h"
@@ -88,6 +89,13 @@ sweep::SweepSpec parseSpec(const Options& o) {
   for (const auto& g : o.grid) spec.grid.push_back(sweep::parseGrid(g));
   for (const auto& r : o.random) spec.random.push_back(sweep::parseRandom(r));
   if (spec.grid.empty() && spec.random.empty()) throw scenarios::ParamError("nothing to sweep: give --grid or --random");
+  // One axis or draw per key: a second (--grid KP=20,40 --grid KP=1,2) would overwrite the first's values.
+  const std::vector<std::string> columns = sweep::sweptColumns(spec);
+  for (size_t i = 0; i < columns.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (columns[i] == columns[j]) throw scenarios::ParamError(columns[i] + " is swept twice (--grid or --random): give it once");
+    }
+  }
   if (!spec.random.empty() && o.samples < 1) throw scenarios::ParamError("--random needs --samples N (N >= 1)");
   if (spec.random.empty() && o.samples > 0) throw scenarios::ParamError("--samples needs --random");
   spec.samples = std::max(1L, o.samples);
@@ -232,6 +240,14 @@ class Sweep {
     settings_ = {{"duration_s", base_.duration_s}, {"dt_s", base_.dt_s}, {"set", q.sets}, {"config", q.config},
                  {"controller", q.controller}, {"controller_set", q.controller_sets},
                  {"controller_config", q.controller_config}, {"metrics", metrics_json}, {"decimals", o_.decimals}};
+    // What the files named there hold, not only their names: a --resume after the file was edited (KI: 30
+    // became KI: 5) is another sweep's (their reads were checked, bounded, before the runs).
+    const auto digest = [](const std::string& file) {
+      return file.empty() ? std::string() : controllers::sha256Of(file, "'" + file + "'");
+    };
+    settings_["config_sha256"] = digest(q.config);
+    settings_["controller_config_sha256"] = digest(q.controller_config);
+    if (q.controller.find('/') != std::string::npos) settings_["controller_sha256"] = digest(q.controller);
     return {{"scenario", info_.name}, {"grid", grid_json_}, {"random", random_json_},
             {"samples", spec_.random.empty() ? 0 : spec_.samples}, {"seed", spec_.seed}, {"settings", settings_}};
   }
@@ -305,6 +321,15 @@ class Sweep {
                                   "the table's rows cannot be proved this sweep's: --fresh starts again");
     }
     for (const auto& [key, value] : identity_.items()) {
+      if (key == "settings" && before.contains(key) && before[key].is_object() && value.is_object()) {
+        for (const auto& [setting, v] : value.items()) {  // named one by one, not as two whole objects
+          if (!before[key].contains(setting) || before[key][setting] != v) {
+            throw scenarios::ParamError("--resume: " + json_file_.string() + " was made by another sweep: its settings' " +
+                                        setting + " " + (before[key].contains(setting) ? before[key][setting].dump() : "(none)") +
+                                        ", this one's " + v.dump() + " (the same options and files continue it; --fresh replaces it)");
+          }
+        }
+      }
       if (!before.contains(key) || before[key] != value) {
         throw scenarios::ParamError("--resume: " + json_file_.string() + " was made by another sweep: its " + key + " " +
                                     (before.contains(key) ? before[key].dump() : std::string("(none)")) + ", this one's " +

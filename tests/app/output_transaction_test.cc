@@ -405,6 +405,11 @@ TEST(OutputTransaction, ASpecialFileUnderAnOutputNameIsRefusedUnopened) {
       EXPECT_EQ(fs::status(dir / name).type(), fs::file_type::fifo);
     }
   }
+  // plots itself as a FIFO: refused too, before the run.
+  const fs::path plots = test::freshDir("special_plots");
+  fs::create_directories(plots);
+  ASSERT_EQ(::mkfifo((plots / "plots").c_str(), 0644), 0);
+  expectOpenRefused(plots, "plots", "is a special file, where robosim keeps its plots");
 }
 
 // Files of robosim's names that no run of robosim's wrote are never deleted: a folder holding them

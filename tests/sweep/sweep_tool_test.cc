@@ -137,6 +137,7 @@ INSTANTIATE_TEST_SUITE_P(
                                "--seed: '' is not a whole number from 0 to 18446744073709551615"},
                       BadSweep{"seed_above_2_64", "mass_pulley_pid --random 'M=uniform(1,2)' --samples 2 --seed 18446744073709551616",
                                "--seed: '18446744073709551616' is not a whole number"},
+                      BadSweep{"swept_twice", "mass_pulley_pid --grid KP=20,40 --grid KP=1,2", "KP is swept twice"},
                       BadSweep{"answers_as_lock", "planar2r_circle --grid R=0.1,0.15 --answers .robosim.lock",
                                "a name robosim keeps for itself"},
                       BadSweep{"answer_without_sheet", "planar2r_circle --grid R=0.1,0.15 --answer q0_up", "--answer needs --answers"},
@@ -230,6 +231,21 @@ TEST(Sweep, LinksPlantedUnderItsNamesAreRefusedNotFollowed) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(victim)) ++entries;
   EXPECT_EQ(entries, 1u) << "something was written through a link into " << victim;
   EXPECT_EQ(test::runCommand("cat '" + (victim / "file").string() + "'").output, "not robosim's");
+}
+
+// A --resume after the --config file was edited is another sweep's: its rows would mix two files'
+// parameters (issue 36, item 5). The file's content is part of the settings sweep.json records.
+TEST(Sweep, AResumeAfterTheConfigFileChangedIsRefused) {
+  const std::string dir = test::freshDir(test::testName()), config = dir + "_config.yaml";
+  std::ofstream(config) << "KI: 30\n";
+  const std::string args = "mass_pulley_pid --grid KP=20,40 --duration 0.5 --quiet --config " + config + " --out " + dir;
+  ASSERT_EQ(sweepRun(args).code, 0);
+  std::ofstream(config) << "KI: 5\n";
+  const auto r = sweepRun(args + " --resume");
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("was made by another sweep: its settings' config_sha256"), std::string::npos) << r.output;
+  std::ofstream(config) << "KI: 30\n";
+  EXPECT_EQ(sweepRun(args + " --resume").code, 0) << "the same file again continues it";
 }
 
 // Starts a sweep, waits until its sweep.csv holds `rows` rows, sends `sig`; returns the exit code.
